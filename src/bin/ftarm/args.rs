@@ -1,0 +1,49 @@
+//! Shared argument handling: robots by preset or file, angle lists, finite numbers.
+
+use ftarm::error::{Error, Result};
+use ftarm::presets::load_robot;
+use ftarm::robot::Robot;
+use ftarm::theta_list::parse_list;
+
+/// A clap value parser for finite f64 (clap's own accepts `NaN` and `inf`).
+pub fn finite_f64(s: &str) -> Result<f64, String> {
+    let x: f64 = s.trim().parse().map_err(|_| format!("'{s}' is not a number"))?;
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(format!("'{s}' is not finite"))
+    }
+}
+
+/// The robot named by `--robot` and the configuration of `--theta-deg` (rad); the robot's
+/// home configuration when `--theta-deg` is absent.
+pub fn robot_and_theta(robot: &str, theta_deg: Option<&str>) -> Result<(Robot, Vec<f64>)> {
+    let robot = load_robot(robot)?;
+    let theta = match theta_deg {
+        Some(text) => {
+            let deg = parse_list(text, "--theta-deg")?;
+            if deg.len() != robot.dof() {
+                return Err(Error::invalid(
+                    "--theta-deg",
+                    format!(
+                        "expected {} joint angles for robot '{}', got {}",
+                        robot.dof(),
+                        robot.name(),
+                        deg.len()
+                    ),
+                ));
+            }
+            deg.iter().map(|d| d.to_radians()).collect()
+        }
+        None => robot.home().to_vec(),
+    };
+    Ok((robot, theta))
+}
+
+/// Pretty JSON on stdout.
+pub fn print_json(value: &impl serde::Serialize) -> Result<()> {
+    let text = serde_json::to_string_pretty(value)
+        .map_err(|e| Error::invalid("--json", format!("cannot encode the result: {e}")))?;
+    println!("{text}");
+    Ok(())
+}
