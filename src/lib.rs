@@ -11,6 +11,7 @@ pub mod error;
 pub mod frame;
 pub mod gradients;
 pub mod jacobian_derivative;
+pub mod kernel;
 pub mod kinematics;
 pub mod linalg;
 pub mod matrix_file;
@@ -22,3 +23,6 @@ pub mod robot;
 pub mod robot_spec;
 pub mod stepper;
 pub mod theta_list;
+
+#[cfg(feature = "app")]
+pub mod app;

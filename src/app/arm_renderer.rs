@@ -1,0 +1,253 @@
+//! GPU side of the 3D view: wgpu pipelines for instanced, lit cylinders and for grid lines,
+//! drawn inside egui's render pass through an egui-wgpu paint callback with a depth buffer.
+
+use bytemuck::{Pod, Zeroable};
+use egui_wgpu::wgpu;
+use egui_wgpu::wgpu::util::DeviceExt as _;
+
+use super::arm_mesh::{Instance, LineVertex, MeshVertex, unit_cylinder};
+
+/// Depth bits requested from eframe (`NativeOptions::depth_buffer`, `WebOptions::depth_buffer`);
+/// the pipelines below must use the same format.
+pub const DEPTH_BITS: u8 = 24;
+
+/// Uniforms of `arm.wgsl`.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Pod, Zeroable)]
+pub struct Globals {
+    /// Clip-from-world matrix (columns).
+    pub view_proj: [[f32; 4]; 4],
+    /// Eye position (w unused).
+    pub eye: [f32; 4],
+    /// x: 1 to gamma-encode in the shader; y: ambient light.
+    pub params: [f32; 4],
+}
+
+/// Pipelines and buffers, kept in egui-wgpu's callback resources.
+pub struct ArmRenderer {
+    mesh_pipeline: wgpu::RenderPipeline,
+    line_pipeline: wgpu::RenderPipeline,
+    bind_group: wgpu::BindGroup,
+    uniforms: wgpu::Buffer,
+    mesh: wgpu::Buffer,
+    mesh_len: u32,
+    instances: wgpu::Buffer,
+    instance_cap: usize,
+    instance_len: u32,
+    lines: wgpu::Buffer,
+    line_cap: usize,
+    line_len: u32,
+    gamma_encode: bool,
+}
+
+fn buffer(device: &wgpu::Device, label: &str, size: usize, usage: wgpu::BufferUsages) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some(label),
+        size: size.max(16) as u64,
+        usage: usage | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}
+
+impl ArmRenderer {
+    /// Creates the pipelines for the given colour target format.
+    pub fn new(device: &wgpu::Device, target_format: wgpu::TextureFormat) -> Self {
+        let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("arm.wgsl"),
+            source: wgpu::ShaderSource::Wgsl(include_str!("arm.wgsl").into()),
+        });
+        let bgl = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("arm globals"),
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            }],
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("arm layout"),
+            bind_group_layouts: &[Some(&bgl)],
+            immediate_size: 0,
+        });
+        let uniforms = buffer(
+            device,
+            "arm globals",
+            size_of::<Globals>(),
+            wgpu::BufferUsages::UNIFORM,
+        );
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("arm globals"),
+            layout: &bgl,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: uniforms.as_entire_binding(),
+            }],
+        });
+        let depth = egui_wgpu::depth_format_from_bits(DEPTH_BITS, 0).map(|format| {
+            wgpu::DepthStencilState {
+                format,
+                depth_write_enabled: Some(true),
+                depth_compare: Some(wgpu::CompareFunction::Less),
+                stencil: wgpu::StencilState::default(),
+                bias: wgpu::DepthBiasState::default(),
+            }
+        });
+        let blend = Some(wgpu::ColorTargetState {
+            format: target_format,
+            blend: Some(wgpu::BlendState::ALPHA_BLENDING),
+            write_mask: wgpu::ColorWrites::ALL,
+        });
+        let mesh_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
+        let inst_attrs = wgpu::vertex_attr_array![
+            2 => Float32x4, 3 => Float32x4, 4 => Float32x4, 5 => Float32x4,
+            6 => Float32x4, 7 => Float32x4, 8 => Float32x4, 9 => Float32x4
+        ];
+        let mesh_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("arm mesh"),
+            layout: Some(&layout),
+            vertex: wgpu::VertexState {
+                module: &shader,
+                entry_point: Some("vs_mesh"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                buffers: &[
+                    Some(wgpu::VertexBufferLayout {
+                        array_stride: size_of::<MeshVertex>() as u64,
+                        step_mode: wgpu::VertexStepMode::Vertex,
+                        attributes: &mesh_attrs,
+                    }),
+                    Some(wgpu::VertexBufferLayout {
+                        array_stride: size_of::<Instance>() as u64,
+                        step_mode: wgpu::VertexStepMode::Instance,
+                        attributes: &inst_attrs,
+                    }),
+                ],
+            },
+            primitive: wgpu::PrimitiveState {
+                topology: wgpu::PrimitiveTopology::TriangleList,
+                cull_mode: None,
+                ..wgpu::PrimitiveState::default()
+            },
+            depth_stencil: depth.clone(),
+            multisample: wgpu::MultisampleState::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &shader,
+                entry_point: Some("fs_mesh"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                targets: &[blend.clone()],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        let line_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x4];
+        let line_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("arm grid"),
+            layout: Some(&layout),
+            vertex: wgpu::VertexState {
+                module: &shader,
+                entry_point: Some("vs_line"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                buffers: &[Some(wgpu::VertexBufferLayout {
+                    array_stride: size_of::<LineVertex>() as u64,
+                    step_mode: wgpu::VertexStepMode::Vertex,
+                    attributes: &line_attrs,
+                })],
+            },
+            primitive: wgpu::PrimitiveState {
+                topology: wgpu::PrimitiveTopology::LineList,
+                ..wgpu::PrimitiveState::default()
+            },
+            depth_stencil: depth,
+            multisample: wgpu::MultisampleState::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &shader,
+                entry_point: Some("fs_line"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                targets: &[blend],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        let verts = unit_cylinder(28);
+        let mesh = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("unit cylinder"),
+            contents: bytemuck::cast_slice(&verts),
+            usage: wgpu::BufferUsages::VERTEX,
+        });
+        Self {
+            mesh_pipeline,
+            line_pipeline,
+            bind_group,
+            uniforms,
+            mesh,
+            mesh_len: verts.len() as u32,
+            instances: buffer(device, "arm instances", 64 * size_of::<Instance>(), wgpu::BufferUsages::VERTEX),
+            instance_cap: 64,
+            instance_len: 0,
+            lines: buffer(device, "arm grid", 256 * size_of::<LineVertex>(), wgpu::BufferUsages::VERTEX),
+            line_cap: 256,
+            line_len: 0,
+            gamma_encode: !target_format.is_srgb(),
+        }
+    }
+
+    /// Uploads this frame's uniforms, instances and lines.
+    pub fn prepare(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        globals: &Globals,
+        instances: &[Instance],
+        lines: &[LineVertex],
+    ) {
+        let mut g = *globals;
+        g.params[0] = if self.gamma_encode { 1.0 } else { 0.0 };
+        queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&g));
+        if instances.len() > self.instance_cap {
+            self.instance_cap = instances.len().next_power_of_two();
+            self.instances = buffer(
+                device,
+                "arm instances",
+                self.instance_cap * size_of::<Instance>(),
+                wgpu::BufferUsages::VERTEX,
+            );
+        }
+        if lines.len() > self.line_cap {
+            self.line_cap = lines.len().next_power_of_two();
+            self.lines = buffer(
+                device,
+                "arm grid",
+                self.line_cap * size_of::<LineVertex>(),
+                wgpu::BufferUsages::VERTEX,
+            );
+        }
+        if !instances.is_empty() {
+            queue.write_buffer(&self.instances, 0, bytemuck::cast_slice(instances));
+        }
+        if !lines.is_empty() {
+            queue.write_buffer(&self.lines, 0, bytemuck::cast_slice(lines));
+        }
+        self.instance_len = instances.len() as u32;
+        self.line_len = lines.len() as u32;
+    }
+
+    /// Draws into egui's render pass (viewport and scissor already set to the view).
+    pub fn paint(&self, pass: &mut wgpu::RenderPass<'static>) {
+        pass.set_bind_group(0, &self.bind_group, &[]);
+        if self.line_len > 0 {
+            pass.set_pipeline(&self.line_pipeline);
+            pass.set_vertex_buffer(0, self.lines.slice(..));
+            pass.draw(0..self.line_len, 0..1);
+        }
+        if self.instance_len > 0 {
+            pass.set_pipeline(&self.mesh_pipeline);
+            pass.set_vertex_buffer(0, self.mesh.slice(..));
+            pass.set_vertex_buffer(1, self.instances.slice(..));
+            pass.draw(0..self.mesh_len, 0..self.instance_len);
+        }
+    }
+}

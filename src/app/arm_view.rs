@@ -1,0 +1,197 @@
+//! The 3D view: an egui-wgpu paint callback drawing the [`Scene`] of the arm with a depth
+//! buffer and simple lighting, orbit / pan / zoom by mouse, wheel and touch, and a reset.
+//! Without a wgpu render state (headless tests) it falls back to a flat projection drawn
+//! with egui's painter, so the app still works and can be tested without a GPU.
+
+use egui::{Color32, Pos2, Rect, Sense, Stroke, Ui, Vec2};
+use egui_wgpu::wgpu;
+use glam::{Mat4, Vec3, Vec4};
+
+use super::arm_mesh::{self, Instance, Scene};
+use super::arm_renderer::{ArmRenderer, Globals};
+use super::camera::OrbitCamera;
+use super::model::ArmModel;
+use super::palette;
+
+/// The paint callback: this frame's uniforms and geometry.
+struct ArmCallback {
+    globals: Globals,
+    instances: Vec<Instance>,
+    lines: Vec<arm_mesh::LineVertex>,
+}
+
+impl egui_wgpu::CallbackTrait for ArmCallback {
+    fn prepare(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        _screen: &egui_wgpu::ScreenDescriptor,
+        _encoder: &mut wgpu::CommandEncoder,
+        resources: &mut egui_wgpu::CallbackResources,
+    ) -> Vec<wgpu::CommandBuffer> {
+        if let Some(r) = resources.get_mut::<ArmRenderer>() {
+            r.prepare(device, queue, &self.globals, &self.instances, &self.lines);
+        }
+        Vec::new()
+    }
+
+    fn paint(
+        &self,
+        _info: egui::PaintCallbackInfo,
+        pass: &mut wgpu::RenderPass<'static>,
+        resources: &egui_wgpu::CallbackResources,
+    ) {
+        if let Some(r) = resources.get::<ArmRenderer>() {
+            r.paint(pass);
+        }
+    }
+}
+
+/// Installs the renderer into egui-wgpu's callback resources (call once at start-up).
+pub fn install(render_state: &egui_wgpu::RenderState) {
+    let renderer = ArmRenderer::new(&render_state.device, render_state.target_format);
+    render_state
+        .renderer
+        .write()
+        .callback_resources
+        .insert(renderer);
+}
+
+/// View options and camera.
+#[derive(Debug, Clone, Default)]
+pub struct ArmView {
+    /// The orbit camera.
+    pub camera: OrbitCamera,
+    /// Draw a triad at every DH frame.
+    pub show_frames: bool,
+}
+
+impl ArmView {
+    /// Draws the view into the rest of `ui`; `gpu` says whether a wgpu renderer is installed.
+    pub fn show(&mut self, ui: &mut Ui, model: &ArmModel, gpu: bool) {
+        let rect = ui.available_rect_before_wrap();
+        let resp = ui.allocate_rect(rect, Sense::click_and_drag());
+        self.interact(ui, &resp, rect);
+        let scene = arm_mesh::build(model, self.show_frames);
+        let aspect = rect.width() / rect.height().max(1.0);
+        let view_proj = self.camera.view_proj(scene.reach, aspect);
+        let painter = ui.painter_at(rect);
+        painter.rect_filled(rect, 0.0, Color32::from_rgb(28, 30, 36));
+        if gpu {
+            let eye = self.camera.eye(scene.reach);
+            let callback = ArmCallback {
+                globals: Globals {
+                    view_proj: view_proj.to_cols_array_2d(),
+                    eye: [eye.x, eye.y, eye.z, 1.0],
+                    params: [0.0, 0.22, 0.0, 0.0],
+                },
+                instances: scene.cylinders.iter().filter_map(|c| c.instance()).collect(),
+                lines: scene.lines.clone(),
+            };
+            painter.add(egui_wgpu::Callback::new_paint_callback(rect, callback));
+        } else {
+            paint_flat(&painter, rect, view_proj, &scene);
+        }
+        self.overlay(ui, rect, model);
+    }
+
+    fn interact(&mut self, ui: &Ui, resp: &egui::Response, rect: Rect) {
+        let (multi, scroll, zoom, shift) = ui.input(|i| {
+            (
+                i.multi_touch(),
+                i.smooth_scroll_delta,
+                i.zoom_delta(),
+                i.modifiers.shift,
+            )
+        });
+        if let Some(touch) = multi.filter(|_| resp.hovered() || resp.dragged()) {
+            // Two fingers: pan by their mean motion and pinch to zoom.
+            let d = touch.translation_delta;
+            self.camera.pan(glam::Vec2::new(d.x, d.y), rect.height());
+            self.camera.zoom(touch.zoom_delta);
+            return;
+        }
+        if resp.dragged() {
+            let d = resp.drag_delta();
+            let d = glam::Vec2::new(d.x, d.y);
+            let pan = resp.dragged_by(egui::PointerButton::Secondary)
+                || resp.dragged_by(egui::PointerButton::Middle)
+                || shift;
+            if pan {
+                self.camera.pan(d, rect.height());
+            } else {
+                self.camera.orbit(d);
+            }
+        }
+        if resp.hovered() {
+            if scroll.y != 0.0 {
+                self.camera.zoom((scroll.y * 0.004).exp());
+            }
+            if zoom != 1.0 {
+                self.camera.zoom(zoom);
+            }
+        }
+        if resp.double_clicked() {
+            self.camera = OrbitCamera::default();
+        }
+    }
+
+    fn overlay(&mut self, ui: &mut Ui, rect: Rect, model: &ArmModel) {
+        let area = Rect::from_min_size(rect.min + Vec2::splat(8.0), Vec2::new(rect.width() - 16.0, 24.0));
+        let mut child = ui.new_child(egui::UiBuilder::new().max_rect(area).layout(egui::Layout::left_to_right(egui::Align::Center)));
+        if child.button("⟲ Reset view").on_hover_text("or double-click the view").clicked() {
+            self.camera = OrbitCamera::default();
+        }
+        child.checkbox(&mut self.show_frames, "frame triads");
+        child.label(
+            egui::RichText::new(format!("{} · drag: orbit · right/shift-drag: pan · wheel/pinch: zoom", model.robot().name()))
+                .small()
+                .color(Color32::from_gray(170)),
+        );
+    }
+}
+
+/// Projects `p` to the screen; `None` behind the camera.
+fn project(vp: Mat4, rect: Rect, p: Vec3) -> Option<(Pos2, f32)> {
+    let c: Vec4 = vp * p.extend(1.0);
+    if c.w <= 1e-6 {
+        return None;
+    }
+    let ndc = c.truncate() / c.w;
+    let x = rect.left() + (ndc.x * 0.5 + 0.5) * rect.width();
+    let y = rect.top() + (0.5 - ndc.y * 0.5) * rect.height();
+    Some((Pos2::new(x, y), ndc.z))
+}
+
+/// Flat fallback: grid lines and cylinders as thick strokes, far ones first.
+fn paint_flat(painter: &egui::Painter, rect: Rect, vp: Mat4, scene: &Scene) {
+    for pair in scene.lines.chunks_exact(2) {
+        if let (Some((a, _)), Some((b, _))) = (
+            project(vp, rect, Vec3::from(pair[0].pos)),
+            project(vp, rect, Vec3::from(pair[1].pos)),
+        ) {
+            painter.line_segment([a, b], Stroke::new(1.0, Color32::from_gray(70)));
+        }
+    }
+    let mut items: Vec<(f32, Pos2, Pos2, f32, Color32)> = Vec::new();
+    let px_per_m = {
+        // Approximate scale at the scene centre for stroke widths.
+        let o = project(vp, rect, Vec3::ZERO);
+        let x = project(vp, rect, Vec3::new(0.0, 0.0, scene.reach * 0.1));
+        match (o, x) {
+            (Some((a, _)), Some((b, _))) => (a.distance(b) / (scene.reach * 0.1)).max(1.0),
+            _ => 100.0,
+        }
+    };
+    for c in &scene.cylinders {
+        if let (Some((a, za)), Some((b, zb))) = (project(vp, rect, c.from), project(vp, rect, c.to)) {
+            let w = (2.0 * c.radius * px_per_m).clamp(1.0, 40.0);
+            let color = palette::rgb32(c.color);
+            items.push((za.max(zb), a, b, w, color));
+        }
+    }
+    items.sort_by(|x, y| y.0.total_cmp(&x.0));
+    for (_, a, b, w, color) in items {
+        painter.line_segment([a, b], Stroke::new(w, color));
+    }
+}

@@ -1,0 +1,90 @@
+//! Joint panel: one slider per joint in degrees (with numeric entry, inside the joint's limits
+//! or ±360° for joints without limits) and a lock toggle per joint; locked joints are frozen
+//! and excluded from the self-motion of eq. 8.
+
+use egui::{RichText, Slider, Ui};
+
+use super::model::ArmModel;
+use super::palette;
+
+/// What the user did in the joint panel this frame.
+#[derive(Debug, Default, Clone, PartialEq)]
+pub struct JointEdits {
+    /// The joint whose angle the user changed, if any (0-based).
+    pub moved: Option<usize>,
+    /// Whether a lock toggle changed.
+    pub locks_changed: bool,
+    /// Whether a slider is being dragged right now.
+    pub dragging: bool,
+    /// Where each joint's slider is on screen.
+    pub slider_rects: Vec<egui::Rect>,
+}
+
+/// Accessible name of joint `i`'s (0-based) slider.
+pub fn slider_name(i: usize) -> String {
+    format!("θ{}", i + 1)
+}
+
+/// Accessible name of joint `i`'s (0-based) lock toggle.
+pub fn lock_name(i: usize) -> String {
+    format!("lock joint {}", i + 1)
+}
+
+/// Draws the joint sliders and lock toggles; returns what changed.
+pub fn show(ui: &mut Ui, model: &mut ArmModel, running: bool) -> JointEdits {
+    let mut edits = JointEdits::default();
+    let n = model.robot().dof();
+    let worst = model.measures().worst;
+    let width = (ui.available_width() - 120.0).max(80.0);
+    ui.spacing_mut().slider_width = width;
+    for i in 0..n {
+        let [lo, hi] = model.range_deg(i);
+        let locked = model.locked()[i];
+        let mut deg = model.theta()[i].to_degrees();
+        ui.horizontal(|ui| {
+            let mut lock = locked;
+            let lock_resp = ui
+                .toggle_value(&mut lock, if lock { "🔒" } else { "🔓" })
+                .on_hover_text(if lock {
+                    "locked: frozen and excluded from self-motion (click to unlock)"
+                } else {
+                    "free (click to lock this joint)"
+                })
+                .accessible_name(lock_name(i));
+            if lock_resp.changed() {
+                model.set_locked(i, lock);
+                edits.locks_changed = true;
+            }
+            let mut label = RichText::new(format!("θ{}", i + 1)).monospace();
+            if i == worst {
+                label = label.color(palette::WORST);
+            }
+            if locked {
+                label = label.color(palette::LOCKED_TEXT);
+            }
+            ui.label(label);
+            let resp = ui
+                .add_enabled(
+                    !locked,
+                    Slider::new(&mut deg, lo..=hi)
+                        .suffix("°")
+                        .fixed_decimals(1)
+                        .drag_value_speed(0.5)
+                        .smart_aim(false),
+                )
+                .accessible_name(slider_name(i));
+            edits.slider_rects.push(resp.rect);
+            if resp.dragged() {
+                edits.dragging = true;
+            }
+            if resp.changed() && deg.is_finite() {
+                model.set_joint_deg(i, deg);
+                edits.moved = Some(i);
+            }
+        });
+    }
+    if running && edits.dragging {
+        ui.label(RichText::new("Dragging a slider takes over from the self-motion.").italics());
+    }
+    edits
+}

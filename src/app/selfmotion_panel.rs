@@ -1,0 +1,125 @@
+//! Self-motion panel: play / pause / single step / reset of the eq. 8 motion
+//! `θ̇ = (I − J⁺J)(ρ∇K + ∇I)`, its ρ and speed, what a slider drag does, the live K(t) and
+//! I(t) plot, the pose drift and the stepper's finish message.
+
+use egui::{DragValue, RichText, Slider, Ui};
+use egui_plot::{Legend, Line, Plot, PlotPoints};
+
+use super::model::ArmModel;
+use super::palette;
+use super::selfmotion::{SelfMotion, TakeOver};
+
+/// Accessible name of the play / pause button.
+pub const PLAY: &str = "play";
+/// Accessible name of the single-step button.
+pub const STEP: &str = "step";
+/// Accessible name of the reset button.
+pub const RESET: &str = "reset";
+
+/// Draws the panel and applies the button presses; returns where the play button is.
+pub fn show(ui: &mut Ui, sm: &mut SelfMotion, model: &mut ArmModel) -> egui::Rect {
+    let play_rect = ui.horizontal(|ui| {
+        let running = sm.is_running();
+        let play = ui
+            .button(if running { "⏸ Pause" } else { "▶ Play" })
+            .on_hover_text("run the self-motion of eq. 8 (the end effector stays put)")
+            .accessible_name(PLAY);
+        if play.clicked() {
+            if running {
+                sm.pause();
+            } else {
+                sm.play(model);
+            }
+        }
+        if ui
+            .add_enabled(!running, egui::Button::new("⏭ Step"))
+            .on_hover_text("one stepper step")
+            .accessible_name(STEP)
+            .clicked()
+        {
+            sm.single_step(model);
+        }
+        if ui
+            .add_enabled(sm.can_reset(), egui::Button::new("⟲ Reset"))
+            .on_hover_text("back to where play was first pressed")
+            .accessible_name(RESET)
+            .clicked()
+        {
+            sm.reset(model);
+        }
+        ui.label(format!("steps: {}", sm.total_steps()));
+        if running {
+            ui.label(format!("{:.0} steps/s", sm.steps_per_second()));
+        }
+        play.rect
+    })
+    .inner;
+    ui.horizontal(|ui| {
+        ui.label("ρ").on_hover_text("weight of K against I in eq. 8");
+        let mut rho = sm.rho;
+        if ui
+            .add(DragValue::new(&mut rho).range(0.0..=100.0).speed(0.05).max_decimals(3))
+            .accessible_name("rho")
+            .changed()
+            && rho.is_finite()
+        {
+            sm.rho = rho;
+            sm.invalidate();
+        }
+        ui.label("speed");
+        ui.add(
+            Slider::new(&mut sm.steps_per_frame, 1..=400)
+                .logarithmic(true)
+                .suffix(" steps/frame"),
+        )
+        .accessible_name("speed");
+    });
+    ui.horizontal(|ui| {
+        ui.label("slider drag while running:");
+        ui.radio_value(&mut sm.takeover, TakeOver::Pause, "pause");
+        ui.radio_value(&mut sm.takeover, TakeOver::Continue, "continue");
+    });
+    let (dp, dr) = sm.drift();
+    ui.label(format!(
+        "pose drift: {:.1e} m, {:.1e} rad (held end-effector pose)",
+        dp, dr
+    ))
+    .on_hover_text("largest pose error of any accepted step, after the Newton correction");
+    if let Some(notice) = sm.notice() {
+        ui.label(RichText::new(notice).color(palette::K_LINE));
+    }
+    if let Some(f) = sm.finish() {
+        let color = if f.is_converged() {
+            palette::BEST
+        } else {
+            palette::WORST
+        };
+        ui.label(RichText::new(f.message()).color(color));
+    }
+    if let Some(e) = sm.error() {
+        ui.colored_label(palette::WORST, e);
+    }
+    history_plot(ui, sm);
+    play_rect
+}
+
+fn history_plot(ui: &mut Ui, sm: &SelfMotion) {
+    let h = sm.history();
+    let k: PlotPoints<'_> = h.iter().map(|s| [s.step, finite(s.k)]).collect();
+    let i: PlotPoints<'_> = h.iter().map(|s| [s.step, finite(s.isotropy)]).collect();
+    Plot::new("history_plot")
+        .height(140.0)
+        .legend(Legend::default())
+        .include_y(0.0)
+        .include_x(0.0)
+        .x_axis_label("step")
+        .allow_scroll(false)
+        .show(ui, |plot_ui| {
+            plot_ui.line(Line::new("K(t)", k).color(palette::K_LINE).width(2.0));
+            plot_ui.line(Line::new("I(t)", i).color(palette::BOUND_LINE).width(1.5));
+        });
+}
+
+fn finite(x: f64) -> f64 {
+    if x.is_finite() { x } else { 0.0 }
+}

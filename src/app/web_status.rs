@@ -1,0 +1,72 @@
+//! Machine-readable status for browser tests: a hidden DOM element `#ftarm-status` whose
+//! text is JSON `{k, worst_joint, theta_deg, steps, running, …}` (see `web/README-app.md`).
+
+use serde::Serialize;
+
+/// Id of the DOM element holding the status.
+pub const ELEMENT_ID: &str = "ftarm-status";
+
+/// A rectangle in CSS pixels `[x, y, width, height]` relative to the canvas.
+pub type RectPx = [f32; 4];
+
+/// The published status.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Status {
+    /// K (eq. 3).
+    pub k: f64,
+    /// F, 1-based.
+    pub worst_joint: usize,
+    /// I (eq. 7).
+    pub isotropy: f64,
+    /// θ in degrees.
+    pub theta_deg: Vec<f64>,
+    /// Self-motion steps since the last reset.
+    pub steps: usize,
+    /// Whether self-motion is playing.
+    pub running: bool,
+    /// Measured stepper steps per second while playing.
+    pub steps_per_s: f64,
+    /// Frames drawn.
+    pub frames: u64,
+    /// Robot name.
+    pub robot: String,
+    /// `"wgpu:<backend>"` or `"none"` (flat fallback).
+    pub renderer: String,
+    /// Screen rectangles of the joint sliders, in CSS pixels.
+    pub sliders: Vec<RectPx>,
+    /// Screen rectangle of the play / pause button.
+    pub play: Option<RectPx>,
+    /// Screen rectangle of the 3D view.
+    pub view: Option<RectPx>,
+    /// Notice shown to the user (for example a discarded saved state).
+    pub notice: Option<String>,
+}
+
+/// A rectangle as [`RectPx`].
+pub fn rect_px(r: egui::Rect) -> RectPx {
+    [r.min.x, r.min.y, r.width(), r.height()]
+}
+
+/// Writes the status into the page (web); does nothing natively.
+pub fn publish(status: &Status) {
+    #[cfg(target_arch = "wasm32")]
+    {
+        let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+            return;
+        };
+        let el = document.get_element_by_id(ELEMENT_ID).or_else(|| {
+            let el = document.create_element("pre").ok()?;
+            el.set_id(ELEMENT_ID);
+            let _ = el.set_attribute("hidden", "");
+            document.body()?.append_child(&el).ok()?;
+            Some(el)
+        });
+        if let Some(el) = el {
+            el.set_text_content(Some(&serde_json::to_string(status).unwrap_or_default()));
+        }
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        let _ = status;
+    }
+}

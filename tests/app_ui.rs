@@ -1,0 +1,149 @@
+//! Headless UI tests of the visualiser (egui_kittest, no GPU: the 3D view uses its flat
+//! fallback). They drive the app through its accessibility tree like a user would.
+#![cfg(feature = "app")]
+
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+use ftarm::app::dh_editor::cell_name;
+use ftarm::app::joint_panel::slider_name;
+use ftarm::app::model::ArmModel;
+use ftarm::app::readouts::k_text;
+use ftarm::app::{FtApp, selfmotion_panel};
+use ftarm::presets::preset;
+
+fn harness(app: FtApp) -> Harness<'static, FtApp> {
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1500.0, 1000.0))
+        .build_ui_state(|ui, app: &mut FtApp| app.show(ui), app);
+    h.run_steps(2);
+    h
+}
+
+fn optimized_at(theta_deg: &[f64]) -> FtApp {
+    let robot = preset("optimized").expect("preset");
+    let theta = theta_deg.iter().map(|d| d.to_radians()).collect();
+    FtApp::with_model(ArmModel::with_theta(robot, theta).expect("valid θ"))
+}
+
+#[test]
+fn moving_a_slider_changes_theta_and_the_k_readout() {
+    let mut h = harness(FtApp::default());
+    let k0 = h.state().model().measures().k;
+    let label0 = k_text(h.state().model().measures());
+    assert!(!h.query_all_by_label(&label0).collect::<Vec<_>>().is_empty());
+
+    h.get_by_label(&slider_name(1)).set_value_accesskit(40.0);
+    h.run_steps(2);
+
+    let theta = h.state().model().theta_deg();
+    assert!((theta[1] - 40.0).abs() < 1e-9, "θ2 = {}", theta[1]);
+    let k1 = h.state().model().measures().k;
+    assert!((k1 - k0).abs() > 1e-4, "K did not change: {k0} → {k1}");
+    let label1 = k_text(h.state().model().measures());
+    assert_ne!(label0, label1);
+    assert!(
+        !h.query_all_by_label(&label1).collect::<Vec<_>>().is_empty(),
+        "the K readout shows {label1}"
+    );
+}
+
+#[test]
+fn play_from_a_fixed_start_on_the_table_iii_arm_raises_k() {
+    let start = [0.0, 40.0, 100.0, 300.0, 300.0, 250.0, 90.0];
+    let mut h = harness(optimized_at(&start));
+    let k0 = h.state().model().measures().k;
+    h.get_by_label(selfmotion_panel::PLAY).click();
+    h.run_steps(20);
+    let app = h.state();
+    assert!(app.selfmotion().total_steps() > 0, "no steps taken");
+    let k1 = app.model().measures().k;
+    assert!(k1 > k0 + 1e-3, "K did not rise: {k0} → {k1}");
+    // The sliders follow: the model's θ is the stepper's θ.
+    assert_ne!(app.model().theta_deg(), start.to_vec());
+    // The end effector held still (eq. 8 moves only in the nullspace).
+    let (dp, dr) = app.selfmotion().drift();
+    assert!(dp < 1e-8 && dr < 1e-8, "pose drift {dp} m, {dr} rad");
+}
+
+#[test]
+fn dragging_a_slider_while_running_pauses() {
+    let start = [0.0, 40.0, 100.0, 300.0, 300.0, 250.0, 90.0];
+    let mut h = harness(optimized_at(&start));
+    h.get_by_label(selfmotion_panel::PLAY).click();
+    h.run_steps(3);
+    assert!(h.state().selfmotion().is_running());
+    h.get_by_label(&slider_name(0)).set_value_accesskit(10.0);
+    h.run_steps(2);
+    assert!(!h.state().selfmotion().is_running());
+    assert!(
+        h.state()
+            .selfmotion()
+            .notice()
+            .is_some_and(|n| n.contains("joint 1"))
+    );
+}
+
+#[test]
+fn a_preset_switch_loads_the_robot_at_home() {
+    let mut h = harness(FtApp::default());
+    assert_eq!(h.state().model().robot().name(), "Optimized (Table III)");
+    h.get_by_label("PA-10 (Table I)").click();
+    h.run_steps(2);
+    let app = h.state();
+    assert_eq!(app.model().robot().name(), "PA-10");
+    let home: Vec<f64> = app.model().robot().home().iter().map(|t| t.to_degrees()).collect();
+    assert_eq!(app.model().theta_deg(), home);
+    // PA-10 at home: K = 0 is not expected; the readout is finite.
+    assert!(app.model().measures().k.is_finite());
+}
+
+#[test]
+fn a_bad_dh_entry_shows_an_error_and_keeps_the_last_valid_robot() {
+    let mut h = harness(FtApp::default());
+    let before = h.state().model().robot().clone();
+    let cell = cell_name(1, 1); // joint 2, a
+    h.get_by_label(&cell).focus();
+    h.run_steps(1);
+    h.get_by_label(&cell).type_text("x");
+    h.run_steps(2);
+    assert_eq!(h.state().model().robot(), &before, "robot changed on a bad entry");
+    assert!(h.state().robot_panel().draft.has_errors());
+    assert!(
+        !h.query_all_by_label_contains("is not a number")
+            .collect::<Vec<_>>()
+            .is_empty(),
+        "no inline error shown"
+    );
+    // Limits the wrong way round parse but do not validate.
+    let mut h = harness(FtApp::default());
+    h.get_by_label(&cell_name(0, 4)).focus();
+    h.run_steps(1);
+    h.get_by_label(&cell_name(0, 4)).type_text("90");
+    h.run_steps(1);
+    h.get_by_label(&cell_name(0, 5)).focus();
+    h.run_steps(1);
+    h.get_by_label(&cell_name(0, 5)).type_text("-90");
+    h.run_steps(2);
+    assert_eq!(h.state().model().robot(), &before);
+    assert!(
+        !h.query_all_by_label_contains("must be below")
+            .collect::<Vec<_>>()
+            .is_empty(),
+        "no validation error shown"
+    );
+}
+
+#[test]
+fn a_good_dh_entry_changes_the_robot_and_keeps_theta() {
+    let mut h = harness(FtApp::default());
+    let theta = h.state().model().theta_deg();
+    let cell = cell_name(6, 2); // joint 7, d = 1.1
+    h.get_by_label(&cell).focus();
+    h.run_steps(1);
+    h.get_by_label(&cell).type_text("5");
+    h.run_steps(2);
+    let app = h.state();
+    assert!((app.model().robot().joints()[6].d - 1.15).abs() < 1e-12);
+    assert_eq!(app.model().theta_deg(), theta);
+    assert!(!app.robot_panel().draft.has_errors());
+}

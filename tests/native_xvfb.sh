@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# Starts the native ftarm-app under Xvfb, lets it draw, takes a screenshot of the screen
+# (`import -window root`) and checks that the app drew frames through wgpu without an error
+# and that the screenshot is not blank.
+#
+# Usage: tests/native_xvfb.sh            (builds target/release/ftarm-app if missing)
+#        FTARM_APP_BIN=path tests/native_xvfb.sh
+# Writes target/xvfb/shot.png and target/xvfb/app.log.
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+OUT="$ROOT/target/xvfb"
+mkdir -p "$OUT"
+log() { printf '[native_xvfb] %s\n' "$*" >&2; }
+
+as_root() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
+PKGS=(xvfb xauth imagemagick libgl1 libegl1 libgl1-mesa-dri libegl-mesa0 mesa-vulkan-drivers
+      libvulkan1 libxkbcommon-x11-0 libxcursor1 libxi6 libxrandr2)
+missing=()
+for p in "${PKGS[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+    log "installing ${missing[*]}"
+    as_root apt-get update -qq
+    as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+BIN="${FTARM_APP_BIN:-$ROOT/target/release/ftarm-app}"
+if [ ! -x "$BIN" ]; then
+    log "building $BIN"
+    cargo build --release --bin ftarm-app
+fi
+
+DISPLAY_NUM=$(( 90 + RANDOM % 400 ))
+Xvfb ":$DISPLAY_NUM" -screen 0 1600x1000x24 -nolisten tcp >"$OUT/xvfb.log" 2>&1 &
+XVFB_PID=$!
+APP_PID=""
+cleanup() {
+    [ -n "$APP_PID" ] && kill "$APP_PID" 2>/dev/null || true
+    kill "$XVFB_PID" 2>/dev/null || true
+}
+trap cleanup EXIT
+for _ in $(seq 50); do [ -e "/tmp/.X11-unix/X$DISPLAY_NUM" ] && break; sleep 0.1; done
+
+FRAMES="${FTARM_XVFB_FRAMES:-90}"
+rm -f "$OUT/shot.png"
+DISPLAY=":$DISPLAY_NUM" WAYLAND_DISPLAY= XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp}" \
+    FTARM_EXIT_AFTER_FRAMES="$FRAMES" RUST_BACKTRACE=1 \
+    "$BIN" "#robot=optimized" >"$OUT/app.log" 2>&1 &
+APP_PID=$!
+
+# Wait for the first drawn frame, then take the screenshot while the app keeps drawing.
+ok=0
+for _ in $(seq 600); do
+    if grep -q "ftarm-app: first frame" "$OUT/app.log"; then ok=1; break; fi
+    kill -0 "$APP_PID" 2>/dev/null || break
+    sleep 0.1
+done
+if [ "$ok" = 1 ]; then
+    sleep 1.5
+    DISPLAY=":$DISPLAY_NUM" import -window root "$OUT/shot.png" || true
+fi
+rc=0
+for _ in $(seq 1200); do kill -0 "$APP_PID" 2>/dev/null || break; sleep 0.1; done
+if kill -0 "$APP_PID" 2>/dev/null; then
+    log "the app did not exit after $FRAMES frames"; kill "$APP_PID"; rc=1
+else
+    wait "$APP_PID" || rc=$?
+fi
+APP_PID=""
+cat "$OUT/app.log" >&2
+
+fail() { log "FAIL: $*"; exit 1; }
+[ "$rc" = 0 ] || fail "ftarm-app exited with status $rc"
+grep -q "ftarm-app: drew $FRAMES frames with renderer wgpu" "$OUT/app.log" || fail "no wgpu frames reported"
+if grep -Eiq "panicked|\bERROR\b|validation error" "$OUT/app.log"; then fail "errors in the app's output"; fi
+[ -s "$OUT/shot.png" ] || fail "no screenshot"
+colours=$(identify -format '%k' "$OUT/shot.png")
+sd=$(convert "$OUT/shot.png" -colorspace gray -format '%[fx:standard_deviation]' info:)
+log "screenshot $OUT/shot.png: $colours colours, grey std-dev $sd"
+[ "$colours" -gt 200 ] || fail "screenshot looks blank ($colours colours)"
+log "PASS: $(grep 'drew' "$OUT/app.log")"

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# End-to-end checks of the visualiser beyond `cargo test` (items 3–5 of issue 3):
+#   1. web/build.sh        — toolchain (if missing) + wasm build into dist/
+#   2. web/tests/          — chromium + playwright-core: canvas, slider, self-motion, no
+#                            console errors; prints steps/s while drawing and the .wasm size
+#   3. tests/native_xvfb.sh — the native binary under Xvfb renders frames through wgpu
+# Usage: web/test.sh   (FTARM_SKIP_BUILD=1 reuses dist/; FTARM_BROWSER_MODES=webgl to skip WebGPU)
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+log() { printf '[web/test] %s\n' "$*" >&2; }
+t_all=$(date +%s)
+
+if [ "${FTARM_SKIP_BUILD:-0}" != 1 ]; then
+    t=$(date +%s); web/build.sh; log "web build: $(( $(date +%s) - t )) s"
+fi
+
+if ! dpkg-query -W -f='${Status}' chromium 2>/dev/null | grep -q "install ok installed"; then
+    log "installing chromium"
+    if [ "$(id -u)" = 0 ]; then SUDO=(); else SUDO=(sudo); fi
+    "${SUDO[@]}" apt-get update -qq
+    "${SUDO[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends chromium
+fi
+if [ ! -d web/node_modules/playwright-core ]; then
+    (cd web && npm ci --no-audit --no-fund 2>/dev/null || npm install --no-audit --no-fund)
+fi
+t=$(date +%s)
+node web/tests/browser.test.mjs
+log "browser test: $(( $(date +%s) - t )) s"
+
+t=$(date +%s)
+if [ ! -x target/release/ftarm-app ] || [ "${FTARM_REBUILD_NATIVE:-1}" = 1 ]; then
+    cargo build --release --bin ftarm-app
+fi
+tests/native_xvfb.sh
+log "native Xvfb test: $(( $(date +%s) - t )) s"
+log "all passed in $(( $(date +%s) - t_all )) s"

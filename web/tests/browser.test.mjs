@@ -1,0 +1,176 @@
+// Real-browser test of the built web app (dist/): Debian's chromium driven by playwright-core.
+//
+//  * loads dist/ from a local python http.server, waits for the app's status element;
+//  * checks the canvas shows the arm (not blank; red and green joints present);
+//  * drags joint 1's slider and sees θ1 and K change;
+//  * plays the self-motion for a few seconds and sees K rise;
+//  * fails on any console error, page error or panic;
+//  * benchmarks stepper steps/s while drawing (speed 400 steps/frame) and prints the .wasm size.
+//
+// Env: FTARM_BROWSER_MODES=webgl,webgpu (default "webgl,webgpu"), FTARM_SHOTS=dir for screenshots.
+import { chromium } from "playwright-core";
+import { spawn } from "node:child_process";
+import { mkdtempSync, rmSync, statSync, writeFileSync, mkdirSync, existsSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join, dirname } from "node:path";
+import { fileURLToPath } from "node:url";
+import { createServer } from "node:net";
+import { decodePng, imageStats } from "./png.mjs";
+
+const here = dirname(fileURLToPath(import.meta.url));
+const dist = join(here, "..", "..", "dist");
+const modes = (process.env.FTARM_BROWSER_MODES || "webgl,webgpu").split(",").filter(Boolean);
+const shots = process.env.FTARM_SHOTS || "";
+const START = "robot=optimized&theta=0,40,100,300,300,250,90";
+
+const COMMON_FLAGS = [
+  "--headless", "--no-sandbox", "--disable-quic", "--no-first-run",
+  "--disable-background-networking", "--disable-component-update", "--disable-sync",
+  "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
+];
+const MODE_FLAGS = {
+  webgl: [],
+  webgpu: ["--enable-unsafe-webgpu", "--enable-features=Vulkan", "--use-vulkan=swiftshader",
+           "--use-webgpu-adapter=swiftshader"],
+};
+
+function freePort() {
+  return new Promise((resolve, reject) => {
+    const s = createServer();
+    s.listen(0, "127.0.0.1", () => { const p = s.address().port; s.close(() => resolve(p)); });
+    s.on("error", reject);
+  });
+}
+
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+
+async function waitFor(fn, what, timeoutMs = 60000) {
+  const t0 = Date.now();
+  for (;;) {
+    const v = await fn();
+    if (v) return v;
+    if (Date.now() - t0 > timeoutMs) throw new Error(`timed out waiting for ${what}`);
+    await sleep(100);
+  }
+}
+
+async function status(page) {
+  const text = await page.evaluate(() => document.getElementById("ftarm-status")?.textContent || "");
+  return text ? JSON.parse(text) : null;
+}
+
+async function frameAfter(page, frames) {
+  return waitFor(async () => { const s = await status(page); return s && s.frames >= frames ? s : null; },
+    `frame ${frames}`);
+}
+
+async function runMode(mode, port) {
+  const profile = mkdtempSync(join(tmpdir(), `ftarm-chromium-${mode}-`));
+  const errors = [];
+  const context = await chromium.launchPersistentContext(profile, {
+    executablePath: "/usr/bin/chromium",
+    headless: true,
+    args: [...COMMON_FLAGS, ...MODE_FLAGS[mode]],
+    viewport: { width: 1500, height: 950 },
+  });
+  const result = { mode };
+  try {
+    const page = context.pages()[0] || (await context.newPage());
+    page.on("console", (m) => { if (m.type() === "error") errors.push(`console.error: ${m.text()}`); });
+    page.on("pageerror", (e) => errors.push(`page error: ${e.message}`));
+    await page.goto(`http://127.0.0.1:${port}/#${START}`);
+    const s0 = await frameAfter(page, 5);
+    const bad = await page.evaluate(() => document.body.getAttribute("data-ftarm-error"));
+    if (bad) throw new Error("the page shows an error: " + (await page.textContent("#error")));
+    result.renderer = s0.renderer;
+    result.graphics = await page.evaluate(() => window.ftarmGraphics);
+    if (!s0.renderer.startsWith("wgpu")) throw new Error(`no wgpu renderer: ${s0.renderer}`);
+
+    // 1. The canvas shows the arm.
+    const [vx, vy, vw, vh] = s0.view;
+    await sleep(300);
+    const png = await page.screenshot({ clip: { x: vx, y: vy + 30, width: vw, height: vh - 30 } });
+    if (shots) { mkdirSync(shots, { recursive: true }); writeFileSync(join(shots, `view-${mode}.png`), png); }
+    const st = imageStats(decodePng(png));
+    result.canvas = st;
+    if (st.distinct < 40 || st.farShare < 0.02) throw new Error(`3D view looks blank: ${JSON.stringify(st)}`);
+    if (st.redShare < 0.0003 || st.greenShare < 0.0003) {
+      throw new Error(`no red/green joints in the 3D view: ${JSON.stringify(st)}`);
+    }
+
+    // 2. Drag joint 1's slider: θ1 and K change.
+    const [sx, sy, sw, sh] = s0.sliders[0];
+    const k0 = s0.k, t0 = s0.theta_deg[0];
+    await page.mouse.move(sx + sw * 0.5, sy + sh / 2);
+    await page.mouse.down();
+    for (let i = 1; i <= 10; i++) await page.mouse.move(sx + sw * (0.5 + 0.03 * i), sy + sh / 2);
+    await page.mouse.up();
+    const s1 = await frameAfter(page, (await status(page)).frames + 3);
+    result.slider = { theta1: [t0, s1.theta_deg[0]], k: [k0, s1.k] };
+    if (Math.abs(s1.theta_deg[0] - t0) < 1) throw new Error(`θ1 did not move: ${t0} → ${s1.theta_deg[0]}`);
+    if (Math.abs(s1.k - k0) < 1e-4) throw new Error(`K did not change: ${k0} → ${s1.k}`);
+
+    // 3. Self-motion: press play, K rises.
+    const [px, py, pw, ph] = s1.play;
+    await page.mouse.click(px + pw / 2, py + ph / 2);
+    const kStart = s1.k;
+    await sleep(3000);
+    const s2 = await status(page);
+    result.selfmotion = { k: [kStart, s2.k], steps: s2.steps, running: s2.running };
+    if (s2.steps <= 0) throw new Error("self-motion took no steps");
+    if (!(s2.k > kStart + 1e-3)) throw new Error(`K did not rise: ${kStart} → ${s2.k}`);
+    if (shots) writeFileSync(join(shots, `after-play-${mode}.png`), await page.screenshot());
+
+    // 4. Benchmark: fresh page at speed 400 steps/frame, steps/s while drawing.
+    await page.goto(`http://127.0.0.1:${port}/?bench#${START}&speed=400&play=1`);
+    const b0 = await frameAfter(page, 5);
+    const tA = Date.now(), a = await status(page);
+    await sleep(3000);
+    const b = await status(page), tB = Date.now();
+    const secs = (tB - tA) / 1000;
+    result.bench = {
+      steps_per_s: (b.steps - a.steps) / secs,
+      meter_steps_per_s: b.steps_per_s,
+      fps: (b.frames - a.frames) / secs,
+      running_at_end: b.running,
+      k: [b0.k, b.k],
+    };
+  } finally {
+    await context.close();
+    rmSync(profile, { recursive: true, force: true });
+  }
+  if (errors.length) throw new Error(`${mode}: console/page errors:\n  ${errors.join("\n  ")}`);
+  return result;
+}
+
+async function main() {
+  if (!existsSync(join(dist, "index.html"))) throw new Error(`no ${dist}/index.html: run web/build.sh`);
+  const port = await freePort();
+  const server = spawn("python3", ["-m", "http.server", String(port), "--bind", "127.0.0.1", "--directory", dist],
+    { stdio: "ignore" });
+  let failed = false;
+  try {
+    await waitFor(async () => {
+      try { return (await fetch(`http://127.0.0.1:${port}/`)).ok; } catch { return false; }
+    }, "http server", 15000);
+    const wasm = statSync(join(dist, "ftarm_app_bg.wasm")).size;
+    console.log(`wasm size: ${wasm} bytes (${(wasm / 1048576).toFixed(2)} MiB)`);
+    for (const mode of modes) {
+      const t0 = Date.now();
+      try {
+        const r = await runMode(mode, port);
+        console.log(`PASS ${mode} (${((Date.now() - t0) / 1000).toFixed(1)} s): ${JSON.stringify(r)}`);
+        console.log(`BENCH ${mode}: ${r.bench.steps_per_s.toFixed(0)} steps/s while drawing at ` +
+          `${r.bench.fps.toFixed(1)} fps (meter ${r.bench.meter_steps_per_s.toFixed(0)})`);
+      } catch (e) {
+        failed = true;
+        console.log(`FAIL ${mode} (${((Date.now() - t0) / 1000).toFixed(1)} s): ${e.stack || e}`);
+      }
+    }
+  } finally {
+    server.kill();
+  }
+  process.exit(failed ? 1 : 0);
+}
+
+main().catch((e) => { console.error(e); process.exit(1); });
