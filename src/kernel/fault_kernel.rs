@@ -1,0 +1,64 @@
+//! [`FaultKernel`]: a robot prepared for fast, allocation-free evaluation of K (eq. 3), the
+//! threshold test K > γ and the measures with ∇K and ∇I (eqs. 11–17).
+
+use super::chain::{Chain, ChainEval};
+use super::failure::{FailureValues, failure_values};
+use super::gradients::{FastAnalysis, analyze_with_gradients};
+use super::threshold::k_exceeds;
+use crate::robot::Robot;
+
+/// The fast path for one robot. Cheap to clone; `Sync`, so one kernel serves every thread.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FaultKernel {
+    chain: Chain,
+}
+
+impl FaultKernel {
+    /// Prepares `robot`.
+    pub fn new(robot: &Robot) -> Self {
+        Self {
+            chain: Chain::new(robot),
+        }
+    }
+
+    /// Number of joints n.
+    pub fn dof(&self) -> usize {
+        self.chain.dof()
+    }
+
+    /// The prepared DH chain.
+    pub fn chain(&self) -> &Chain {
+        &self.chain
+    }
+
+    /// FK and the Jacobian at `theta` (rad, length n).
+    pub fn evaluate(&self, theta: &[f64]) -> ChainEval {
+        self.chain.evaluate(theta)
+    }
+
+    /// fσm for every f, K and F at `theta`.
+    #[inline]
+    pub fn failure_values(&self, theta: &[f64]) -> FailureValues {
+        let eval = self.chain.evaluate(theta);
+        failure_values(&eval.columns[..eval.n])
+    }
+
+    /// K = min_f fσm (eq. 3) at `theta`.
+    #[inline]
+    pub fn k(&self, theta: &[f64]) -> f64 {
+        self.failure_values(theta).k
+    }
+
+    /// Whether K > γ at `theta` (see [`super::threshold`]).
+    #[inline]
+    pub fn k_exceeds(&self, theta: &[f64], gamma: f64) -> bool {
+        let eval = self.chain.evaluate(theta);
+        k_exceeds(&eval.columns[..eval.n], gamma)
+    }
+
+    /// fσm, K, F, σ₁, σ₆, I, ∇K and ∇I at `theta`.
+    #[inline]
+    pub fn analyze(&self, theta: &[f64]) -> FastAnalysis {
+        analyze_with_gradients(&self.chain.evaluate(theta))
+    }
+}

@@ -1,0 +1,31 @@
+//! Positive-definiteness of a symmetric 6×6 matrix by an LDLᵀ factorisation (Cholesky without
+//! square roots): A ≻ 0 exactly when every pivot d_j is positive (Sylvester's criterion).
+
+use super::sym6::Sym6;
+
+/// Whether every LDLᵀ pivot of `a` is positive, i.e. whether `a` is positive definite (up to
+/// round-off of order ε‖a‖ in its smallest eigenvalue).
+#[inline]
+pub fn is_positive_definite(a: &Sym6) -> bool {
+    // l[i][k] holds L_ik · d_k for k < i (the "w" form), inv[k] = 1/d_k.
+    let mut w = [[0.0; 6]; 6];
+    let mut inv = [0.0; 6];
+    for j in 0..6 {
+        let mut d = a[j][j];
+        for k in 0..j {
+            d -= w[j][k] * w[j][k] * inv[k];
+        }
+        if !(d > 0.0) {
+            return false;
+        }
+        inv[j] = 1.0 / d;
+        for i in j + 1..6 {
+            let mut s = a[i][j];
+            for k in 0..j {
+                s -= w[i][k] * w[j][k] * inv[k];
+            }
+            w[i][j] = s;
+        }
+    }
+    true
+}

@@ -1,0 +1,59 @@
+//! The fast path: K (eq. 3), the threshold test K > γ and the measures with ∇K and ∇I
+//! (eqs. 11–17) without allocation and without n + 1 SVDs per configuration.
+//!
+//! [`crate::measures::analyze`] is the reference: it builds J (eq. 1) and runs a full f64 SVD
+//! of J and of every failure Jacobian ᶠJ (eq. 2). This module computes the same numbers as:
+//!
+//! 1. **FK and J** in closed form on fixed-size arrays ([`chain`]): one `sin_cos` per joint.
+//! 2. **One Gram matrix** G = JJᵀ ([`sym6`]); every ᶠJᶠJᵀ is the rank-1 downdate
+//!    G − j_f j_fᵀ, so fσm² is the smallest eigenvalue of a 6×6 symmetric matrix.
+//! 3. **λ₆ without an eigendecomposition** ([`tridiagonal`], [`extreme_eigen`]): Householder
+//!    tridiagonalisation, then Laguerre's iteration on the Sturm sequence from below, which
+//!    converges monotonically and cubically.
+//! 4. **Threshold** ([`threshold`]): K > γ ⇔ every G − j_f j_fᵀ − γ²I is positive definite,
+//!    one LDLᵀ each, stopping at the first failure that is not.
+//! 5. **Gradients** ([`gradients`]): u from inverse iteration, v = ᶠJᵀu/σ, and the O(n)
+//!    contraction of eq. 13.
+//!
+//! # What the fast path trades, and where it falls back
+//!
+//! Squaring J loses precision: λ₆ of a Gram matrix is only known to O(ε·tr G) absolutely, so
+//! √λ₆ alone is accurate to ≈ ε·tr G / (2σ²) relatively and to only ≈ √ε·‖J‖ near a
+//! singularity. The kernel therefore
+//!
+//! - returns √λ₆ directly only when λ₆ ≥ [`smallest_singular::DIRECT_RATIO`]·tr G
+//!   (relative error ≲ 1e-13);
+//! - otherwise recomputes σ = ‖ᶠJᵀu‖ from the unsquared columns with the eigenvector u, an
+//!   error second order in u's angle error, so small and zero fσm come out to ≈ ε‖J‖
+//!   absolute (the PA-10's structurally zero K stays ~1e-16);
+//! - falls back to the exact SVD of ᶠJ ([`fallback`], the reference's own routine) when a
+//!   Sturm count shows λ₅ − λ₆ < [`smallest_singular::GAP_RATIO`]·tr G (u is then not
+//!   determined well enough to certify σ), or when anything is non-finite;
+//! - for the gradients, takes the singular vectors from the exact SVD when σ² <
+//!   [`gradients::VECTOR_RATIO`]·tr G, where v = ᶠJᵀu/σ would lose digits.
+//!
+//! [`FailureValues::fallbacks`] counts the fallbacks. The threshold test has no fallback: it
+//! may disagree with K > γ only where |K − γ| ≲ ε·tr G / γ. Ties between failures (and between
+//! σ₅ and σ₆) are resolved by round-off, as in the reference; ∇K there is a one-sided
+//! derivative (see [`crate::gradients`]).
+//!
+//! The fast path covers fσm, K, F, σ₁, σ₆, I and their gradients; σ₂…σ₅, σ_ave (eq. 6) and the
+//! bound of eq. 4 remain with [`crate::measures::analyze`].
+
+pub mod batch;
+pub mod chain;
+pub mod extreme_eigen;
+pub mod failure;
+pub mod fallback;
+pub mod fault_kernel;
+pub mod gradients;
+pub mod ldlt;
+pub mod smallest_singular;
+pub mod sym6;
+pub mod threshold;
+pub mod tridiagonal;
+
+pub use chain::{Chain, ChainEval};
+pub use failure::FailureValues;
+pub use fault_kernel::FaultKernel;
+pub use gradients::FastAnalysis;

@@ -1,0 +1,51 @@
+//! Symmetric 6×6 matrices: the Gram matrix G = J Jᵀ and its rank-1 downdates
+//! ᶠJ ᶠJᵀ = G − j_f j_fᵀ (the failure Jacobians of eq. 2 without forming them).
+
+use super::chain::Column;
+
+/// A symmetric 6×6 matrix stored in full (both triangles kept equal).
+pub type Sym6 = [[f64; 6]; 6];
+
+/// G = Σ_k j_k j_kᵀ over `columns`.
+#[inline]
+pub fn gram(columns: &[Column]) -> Sym6 {
+    let mut g = [[0.0; 6]; 6];
+    for c in columns {
+        for r in 0..6 {
+            for s in r..6 {
+                g[r][s] += c[r] * c[s];
+            }
+        }
+    }
+    mirror(&mut g);
+    g
+}
+
+/// Copies the upper triangle into the lower one.
+#[inline(always)]
+pub fn mirror(a: &mut Sym6) {
+    for r in 0..6 {
+        for s in 0..r {
+            a[r][s] = a[s][r];
+        }
+    }
+}
+
+/// `G − j jᵀ − shift·I`: the Gram matrix of ᶠJ (eq. 2) for `j = j_f`, shifted.
+#[inline(always)]
+pub fn downdate(g: &Sym6, j: &Column, shift: f64) -> Sym6 {
+    let mut a = *g;
+    for r in 0..6 {
+        for s in 0..6 {
+            a[r][s] -= j[r] * j[s];
+        }
+        a[r][r] -= shift;
+    }
+    a
+}
+
+/// The trace: Σ σ_i² = ‖J‖_F², the scale against which Gram-matrix round-off is measured.
+#[inline(always)]
+pub fn trace(a: &Sym6) -> f64 {
+    (0..6).map(|i| a[i][i]).sum()
+}

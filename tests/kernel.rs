@@ -1,0 +1,290 @@
+//! The fast kernel against the reference (`measures::analyze`, `gradients::gradients`): fσm to
+//! 1e-10 relative / 1e-12 absolute, the threshold test against K > γ, and the gradients, on
+//! thousands of random configurations of the three presets and of random DH arms in both
+//! conventions.
+
+use ftarm::dh::Convention;
+use ftarm::gradients::gradients;
+use ftarm::kernel::FaultKernel;
+use ftarm::kinematics::Kinematics;
+use ftarm::measures::analyze;
+use ftarm::presets::preset;
+use ftarm::robot::Robot;
+use ftarm::robot_spec::{JointSpec, RobotSpec, ToolSpec};
+use rand::rngs::SmallRng;
+use rand::{Rng, SeedableRng};
+
+const REL: f64 = 1e-10;
+const ABS: f64 = 1e-12;
+
+fn random_theta(rng: &mut SmallRng, n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|_| rng.random_range(-std::f64::consts::PI..std::f64::consts::PI))
+        .collect()
+}
+
+fn close(fast: f64, exact: f64) -> bool {
+    (fast - exact).abs() <= ABS.max(REL * exact.abs())
+}
+
+fn random_robot(rng: &mut SmallRng, n: usize, convention: Convention) -> Robot {
+    let alphas = [-90.0, 90.0, 0.0, 45.0, -30.0];
+    let joints = (0..n)
+        .map(|_| JointSpec {
+            alpha_deg: if rng.random_bool(0.7) {
+                alphas[rng.random_range(0..alphas.len())]
+            } else {
+                rng.random_range(-180.0..180.0)
+            },
+            a: if rng.random_bool(0.5) {
+                0.0
+            } else {
+                rng.random_range(-1.5..1.5)
+            },
+            d: if rng.random_bool(0.5) {
+                0.0
+            } else {
+                rng.random_range(-1.5..1.5)
+            },
+            theta_offset_deg: rng.random_range(-90.0..90.0),
+            limits_deg: None,
+        })
+        .collect();
+    let tool = rng.random_bool(0.5).then(|| ToolSpec {
+        position: [
+            rng.random_range(-0.3..0.3),
+            rng.random_range(-0.3..0.3),
+            rng.random_range(0.0..0.5),
+        ],
+    });
+    let spec = RobotSpec {
+        name: "random".into(),
+        description: None,
+        convention,
+        joints,
+        tool,
+        home_deg: None,
+    };
+    Robot::new(spec).expect("valid random robot")
+}
+
+/// Checks fσm, K and F of one configuration; returns the number of fallbacks.
+fn check_failures(robot: &Robot, kernel: &FaultKernel, theta: &[f64]) -> u32 {
+    let reference = analyze(&Kinematics::new(robot, theta).jacobian()).measures;
+    let fast = kernel.failure_values(theta);
+    for (f, (&a, &b)) in fast
+        .sigma_fail()
+        .iter()
+        .zip(&reference.sigma_fail)
+        .enumerate()
+    {
+        assert!(
+            close(a, b),
+            "{}: f = {f}: fast {a:e} vs SVD {b:e} (diff {:e}) at {theta:?}",
+            robot.name(),
+            a - b
+        );
+    }
+    assert!(
+        close(fast.k, reference.k),
+        "K {} vs {}",
+        fast.k,
+        reference.k
+    );
+    let mut sorted = reference.sigma_fail.clone();
+    sorted.sort_by(f64::total_cmp);
+    if sorted.len() > 1 && sorted[1] - sorted[0] > 1e-9 {
+        assert_eq!(fast.worst, reference.worst);
+    }
+    fast.fallbacks
+}
+
+#[test]
+fn presets_match_the_reference_svd() {
+    let mut rng = SmallRng::seed_from_u64(1);
+    for key in ["pa10", "modified", "optimized"] {
+        let robot = preset(key).expect("preset");
+        let kernel = FaultKernel::new(&robot);
+        let mut fallbacks = 0;
+        let home = robot.home().to_vec();
+        fallbacks += check_failures(&robot, &kernel, &home);
+        for _ in 0..3000 {
+            let theta = random_theta(&mut rng, robot.dof());
+            fallbacks += check_failures(&robot, &kernel, &theta);
+        }
+        eprintln!("{key}: {fallbacks} fallbacks in 3001 configurations");
+    }
+}
+
+#[test]
+fn pa10_k_stays_zero() {
+    let robot = preset("pa10").expect("preset");
+    let kernel = FaultKernel::new(&robot);
+    let mut rng = SmallRng::seed_from_u64(2);
+    for _ in 0..2000 {
+        let theta = random_theta(&mut rng, 7);
+        let k = kernel.k(&theta);
+        assert!(k.abs() <= ABS, "PA-10 K = {k:e} at {theta:?}");
+    }
+}
+
+#[test]
+fn optimized_home_k_is_the_papers() {
+    let robot = preset("optimized").expect("preset");
+    let kernel = FaultKernel::new(&robot);
+    let k = kernel.k(robot.home());
+    assert!((k - 0.366752).abs() < 5e-7, "K = {k}");
+}
+
+#[test]
+fn random_arms_of_both_conventions_match_the_reference_svd() {
+    let mut rng = SmallRng::seed_from_u64(3);
+    let mut total_fallbacks = 0;
+    let mut checked = 0;
+    for convention in [Convention::Standard, Convention::Modified] {
+        for _ in 0..150 {
+            let n = *[3, 6, 7, 7, 7, 8, 9, 12]
+                .get(rng.random_range(0..8))
+                .unwrap_or(&7);
+            let robot = random_robot(&mut rng, n, convention);
+            let kernel = FaultKernel::new(&robot);
+            for _ in 0..20 {
+                let theta = random_theta(&mut rng, n);
+                total_fallbacks += check_failures(&robot, &kernel, &theta);
+                checked += 1;
+            }
+        }
+    }
+    eprintln!("random arms: {total_fallbacks} fallbacks in {checked} configurations");
+}
+
+#[test]
+fn near_singular_configurations_match_to_1e_12_absolute() {
+    // The modified and optimized arms at the stretched-out configuration (θ = 0) and small
+    // perturbations of it are near-singular: J loses rank.
+    let mut rng = SmallRng::seed_from_u64(4);
+    for key in ["modified", "optimized", "pa10"] {
+        let robot = preset(key).expect("preset");
+        let kernel = FaultKernel::new(&robot);
+        for scale in [0.0, 1e-12, 1e-9, 1e-6, 1e-4, 1e-2] {
+            for _ in 0..50 {
+                let theta: Vec<f64> = (0..7)
+                    .map(|_| scale * rng.random_range(-1.0..1.0))
+                    .collect();
+                check_failures(&robot, &kernel, &theta);
+            }
+        }
+    }
+}
+
+#[test]
+fn threshold_agrees_with_k_above_gamma() {
+    let mut rng = SmallRng::seed_from_u64(5);
+    for key in ["pa10", "modified", "optimized"] {
+        let robot = preset(key).expect("preset");
+        let kernel = FaultKernel::new(&robot);
+        for gamma in [0.0, 0.05, 0.2, 0.3] {
+            let mut passed = 0;
+            for _ in 0..2000 {
+                let theta = random_theta(&mut rng, 7);
+                let k = analyze(&Kinematics::new(&robot, &theta).jacobian())
+                    .measures
+                    .k;
+                // Round-off in λ₆ of the Gram matrix is O(ε·tr G): near K = γ the test is
+                // ambiguous within |K² − γ²| ≲ 1e-13 (tr G ≲ 100 for these arms).
+                if (k - gamma).abs() <= 1e-9 || (k * k - gamma * gamma).abs() <= 1e-13 {
+                    continue;
+                }
+                let fast = kernel.k_exceeds(&theta, gamma);
+                assert_eq!(fast, k > gamma, "{key}: K = {k}, γ = {gamma} at {theta:?}");
+                passed += usize::from(fast);
+            }
+            eprintln!("{key} γ = {gamma}: {passed}/2000 above");
+        }
+    }
+}
+
+fn assert_gradient_close(name: &str, fast: &[f64], exact: &[f64], theta: &[f64]) {
+    let norm = exact.iter().map(|g| g * g).sum::<f64>().sqrt().max(1.0);
+    for (i, (a, b)) in fast.iter().zip(exact).enumerate() {
+        assert!(
+            (a - b).abs() <= 1e-7 * norm,
+            "{name}[{i}]: fast {a:e} vs reference {b:e} at {theta:?}"
+        );
+    }
+}
+
+#[test]
+fn gradients_match_the_reference() {
+    let mut rng = SmallRng::seed_from_u64(6);
+    let mut robots: Vec<Robot> = ["pa10", "modified", "optimized"]
+        .iter()
+        .map(|k| preset(k).expect("preset"))
+        .collect();
+    for convention in [Convention::Standard, Convention::Modified] {
+        for _ in 0..10 {
+            robots.push(random_robot(&mut rng, 7, convention));
+        }
+    }
+    let mut checked = 0;
+    for robot in &robots {
+        let kernel = FaultKernel::new(robot);
+        for _ in 0..300 {
+            let theta = random_theta(&mut rng, robot.dof());
+            let kin = Kinematics::new(robot, &theta);
+            let analysis = analyze(&kin.jacobian());
+            let m = &analysis.measures;
+            let mut sorted = m.sigma_fail.clone();
+            sorted.sort_by(f64::total_cmp);
+            let s = &analysis.svd.sigma;
+            // Gradients are defined only where F is unique and σ₆, σ₁ are simple and nonzero.
+            if sorted[1] - sorted[0] < 1e-6
+                || m.k < 1e-6
+                || s[0] - s[1] < 1e-6
+                || s[4] - s[5] < 1e-6
+                || s[5] < 1e-6
+            {
+                continue;
+            }
+            let reference = gradients(&kin, &analysis);
+            let fast = kernel.analyze(&theta);
+            assert!(
+                close(fast.isotropy, m.isotropy),
+                "{}: I {} vs {} (σ {s:?}; fast σ1 {} σ6 {}) at {theta:?}",
+                robot.name(),
+                fast.isotropy,
+                m.isotropy,
+                fast.sigma_max,
+                fast.sigma_min
+            );
+            assert_gradient_close("∇K", &fast.grad_k[..7], &reference.grad_k, &theta);
+            assert_gradient_close("∇I", &fast.grad_i[..7], &reference.grad_i, &theta);
+            checked += 1;
+        }
+    }
+    assert!(
+        checked > 3000,
+        "only {checked} configurations had defined gradients"
+    );
+}
+
+#[test]
+fn short_arms_have_zero_k() {
+    let mut rng = SmallRng::seed_from_u64(7);
+    for n in 2..=6 {
+        let robot = random_robot(&mut rng, n, Convention::Standard);
+        let kernel = FaultKernel::new(&robot);
+        let theta = random_theta(&mut rng, n);
+        let fast = kernel.failure_values(&theta);
+        assert_eq!(fast.k, 0.0);
+        assert!(!kernel.k_exceeds(&theta, 0.0));
+        let reference = analyze(&Kinematics::new(&robot, &theta).jacobian()).measures;
+        let a = kernel.analyze(&theta);
+        assert!(
+            close(a.isotropy, reference.isotropy),
+            "n = {n}: I {} vs {}",
+            a.isotropy,
+            reference.isotropy
+        );
+    }
+}
