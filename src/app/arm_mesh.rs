@@ -116,7 +116,12 @@ fn col(f: &Frame, i: usize) -> Vec3 {
 /// The robot's reach: the sum of its link lengths, offsets and tool offset (at least 0.1 m).
 pub fn reach(model: &ArmModel) -> f32 {
     let r = model.robot();
-    let sum: f64 = r.joints().iter().map(|j| j.a.abs() + j.d.abs()).sum::<f64>() + r.tool().norm();
+    let sum: f64 = r
+        .joints()
+        .iter()
+        .map(|j| j.a.abs() + j.d.abs())
+        .sum::<f64>()
+        + r.tool().norm();
     (sum as f32).max(0.1)
 }
 
@@ -182,7 +187,14 @@ pub fn build(model: &ArmModel, frames: bool) -> Scene {
         let locked = model.locked().get(k).copied().unwrap_or(false);
         let (color, r) = if locked {
             let grey = palette::LOCKED;
-            ([color[0] * 0.35 + grey[0] * 0.65, color[1] * 0.35 + grey[1] * 0.65, color[2] * 0.35 + grey[2] * 0.65], joint_r)
+            (
+                [
+                    color[0] * 0.35 + grey[0] * 0.65,
+                    color[1] * 0.35 + grey[1] * 0.65,
+                    color[2] * 0.35 + grey[2] * 0.65,
+                ],
+                joint_r,
+            )
         } else {
             (color, joint_r)
         };
@@ -272,10 +284,22 @@ fn grid(reach: f32, z: f32) -> Vec<LineVertex> {
         let t = i as f32 * step;
         let a = if i == 0 { 0.55 } else { 0.3 };
         let color = [0.6, 0.62, 0.66, a];
-        out.push(LineVertex { pos: [t, -ext, z], color });
-        out.push(LineVertex { pos: [t, ext, z], color });
-        out.push(LineVertex { pos: [-ext, t, z], color });
-        out.push(LineVertex { pos: [ext, t, z], color });
+        out.push(LineVertex {
+            pos: [t, -ext, z],
+            color,
+        });
+        out.push(LineVertex {
+            pos: [t, ext, z],
+            color,
+        });
+        out.push(LineVertex {
+            pos: [-ext, t, z],
+            color,
+        });
+        out.push(LineVertex {
+            pos: [ext, t, z],
+            color,
+        });
     }
     out
 }

@@ -40,7 +40,12 @@ pub struct ArmRenderer {
     gamma_encode: bool,
 }
 
-fn buffer(device: &wgpu::Device, label: &str, size: usize, usage: wgpu::BufferUsages) -> wgpu::Buffer {
+fn buffer(
+    device: &wgpu::Device,
+    label: &str,
+    size: usize,
+    usage: wgpu::BufferUsages,
+) -> wgpu::Buffer {
     device.create_buffer(&wgpu::BufferDescriptor {
         label: Some(label),
         size: size.max(16) as u64,
@@ -185,10 +190,20 @@ impl ArmRenderer {
             uniforms,
             mesh,
             mesh_len: verts.len() as u32,
-            instances: buffer(device, "arm instances", 64 * size_of::<Instance>(), wgpu::BufferUsages::VERTEX),
+            instances: buffer(
+                device,
+                "arm instances",
+                64 * size_of::<Instance>(),
+                wgpu::BufferUsages::VERTEX,
+            ),
             instance_cap: 64,
             instance_len: 0,
-            lines: buffer(device, "arm grid", 256 * size_of::<LineVertex>(), wgpu::BufferUsages::VERTEX),
+            lines: buffer(
+                device,
+                "arm grid",
+                256 * size_of::<LineVertex>(),
+                wgpu::BufferUsages::VERTEX,
+            ),
             line_cap: 256,
             line_len: 0,
             gamma_encode: !target_format.is_srgb(),

@@ -85,7 +85,11 @@ impl ArmView {
                     eye: [eye.x, eye.y, eye.z, 1.0],
                     params: [0.0, 0.22, 0.0, 0.0],
                 },
-                instances: scene.cylinders.iter().filter_map(|c| c.instance()).collect(),
+                instances: scene
+                    .cylinders
+                    .iter()
+                    .filter_map(|c| c.instance())
+                    .collect(),
                 lines: scene.lines.clone(),
             };
             painter.add(egui_wgpu::Callback::new_paint_callback(rect, callback));
@@ -137,16 +141,30 @@ impl ArmView {
     }
 
     fn overlay(&mut self, ui: &mut Ui, rect: Rect, model: &ArmModel) {
-        let area = Rect::from_min_size(rect.min + Vec2::splat(8.0), Vec2::new(rect.width() - 16.0, 24.0));
-        let mut child = ui.new_child(egui::UiBuilder::new().max_rect(area).layout(egui::Layout::left_to_right(egui::Align::Center)));
-        if child.button("⟲ Reset view").on_hover_text("or double-click the view").clicked() {
+        let area = Rect::from_min_size(
+            rect.min + Vec2::splat(8.0),
+            Vec2::new(rect.width() - 16.0, 24.0),
+        );
+        let mut child = ui.new_child(
+            egui::UiBuilder::new()
+                .max_rect(area)
+                .layout(egui::Layout::left_to_right(egui::Align::Center)),
+        );
+        if child
+            .button("⟲ Reset view")
+            .on_hover_text("or double-click the view")
+            .clicked()
+        {
             self.camera = OrbitCamera::default();
         }
         child.checkbox(&mut self.show_frames, "frame triads");
         child.label(
-            egui::RichText::new(format!("{} · drag: orbit · right/shift-drag: pan · wheel/pinch: zoom", model.robot().name()))
-                .small()
-                .color(Color32::from_gray(170)),
+            egui::RichText::new(format!(
+                "{} · drag: orbit · right/shift-drag: pan · wheel/pinch: zoom",
+                model.robot().name()
+            ))
+            .small()
+            .color(Color32::from_gray(170)),
         );
     }
 }
@@ -184,7 +202,8 @@ fn paint_flat(painter: &egui::Painter, rect: Rect, vp: Mat4, scene: &Scene) {
         }
     };
     for c in &scene.cylinders {
-        if let (Some((a, za)), Some((b, zb))) = (project(vp, rect, c.from), project(vp, rect, c.to)) {
+        if let (Some((a, za)), Some((b, zb))) = (project(vp, rect, c.from), project(vp, rect, c.to))
+        {
             let w = (2.0 * c.radius * px_per_m).clamp(1.0, 40.0);
             let color = palette::rgb32(c.color);
             items.push((za.max(zb), a, b, w, color));

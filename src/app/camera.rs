@@ -67,9 +67,11 @@ impl OrbitCamera {
     pub fn view_proj(&self, reach: f32, aspect: f32) -> Mat4 {
         let eye = self.eye(reach);
         let target = Vec3::from(self.target) * reach;
-        let view = Mat4::look_at_rh(eye, target, Vec3::Z);
+        let view = glam::camera::rh::view::look_at_mat4(eye, target, Vec3::Z);
         let dist = self.distance * reach;
-        let proj = Mat4::perspective_rh(FOV_Y, aspect.max(0.01), dist * 0.02, dist * 20.0);
+        // wgpu's clip space is DirectX's: depth 0..1, y up.
+        let proj =
+            glam::camera::rh::proj::directx::perspective(FOV_Y, aspect.max(0.01), dist * 0.02, dist * 20.0);
         proj * view
     }
 

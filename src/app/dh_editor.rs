@@ -97,7 +97,11 @@ impl DhDraft {
 
     /// All error messages, one a line.
     pub fn errors(&self) -> Vec<String> {
-        let mut out: Vec<String> = self.field_errors.iter().map(|(_, _, m)| m.clone()).collect();
+        let mut out: Vec<String> = self
+            .field_errors
+            .iter()
+            .map(|(_, _, m)| m.clone())
+            .collect();
         out.extend(self.robot_error.clone());
         out
     }
@@ -150,10 +154,7 @@ impl DhDraft {
         if !self.field_errors.is_empty() {
             return None;
         }
-        let home_deg = self
-            .home_deg
-            .clone()
-            .filter(|h| h.len() == joints.len());
+        let home_deg = self.home_deg.clone().filter(|h| h.len() == joints.len());
         Some(RobotSpec {
             name: self.name.clone(),
             description: self.description.clone(),
@@ -216,46 +217,51 @@ impl DhDraft {
             }
         });
         let mut remove = None;
-        Grid::new("dh_grid").striped(true).num_columns(8).show(ui, |ui| {
-            ui.label("joint");
-            for c in COLUMNS {
-                ui.label(RichText::new(c).strong());
-            }
-            ui.label("");
-            ui.end_row();
-            for r in 0..self.rows.len() {
-                ui.label(format!("{}", r + 1));
-                for c in 0..6 {
-                    let bad = self.has_field_error(r, c);
-                    let mut edit = TextEdit::singleline(&mut self.rows[r][c]).desired_width(52.0);
-                    if c >= 4 {
-                        edit = edit.hint_text("none");
-                    }
-                    if bad {
-                        edit = edit.text_color(palette::WORST);
-                    }
-                    let resp = ui.add(edit).accessible_name(cell_name(r, c));
-                    changed |= resp.changed();
+        Grid::new("dh_grid")
+            .striped(true)
+            .num_columns(8)
+            .show(ui, |ui| {
+                ui.label("joint");
+                for c in COLUMNS {
+                    ui.label(RichText::new(c).strong());
                 }
-                if self.rows.len() > MIN_JOINTS
-                    && ui
-                        .small_button("✖")
-                        .on_hover_text("remove this joint")
-                        .accessible_name(format!("remove joint {}", r + 1))
-                        .clicked()
-                {
-                    remove = Some(r);
-                }
+                ui.label("");
                 ui.end_row();
-            }
-        });
+                for r in 0..self.rows.len() {
+                    ui.label(format!("{}", r + 1));
+                    for c in 0..6 {
+                        let bad = self.has_field_error(r, c);
+                        let mut edit =
+                            TextEdit::singleline(&mut self.rows[r][c]).desired_width(52.0);
+                        if c >= 4 {
+                            edit = edit.hint_text("none");
+                        }
+                        if bad {
+                            edit = edit.text_color(palette::WORST);
+                        }
+                        let resp = ui.add(edit).accessible_name(cell_name(r, c));
+                        changed |= resp.changed();
+                    }
+                    if self.rows.len() > MIN_JOINTS
+                        && ui
+                            .small_button("✖")
+                            .on_hover_text("remove this joint")
+                            .accessible_name(format!("remove joint {}", r + 1))
+                            .clicked()
+                    {
+                        remove = Some(r);
+                    }
+                    ui.end_row();
+                }
+            });
         if let Some(r) = remove {
             self.rows.remove(r);
             changed = true;
         }
         ui.horizontal(|ui| {
             if self.rows.len() < MAX_JOINTS && ui.button("+ joint").clicked() {
-                self.rows.push(["0", "0", "0", "0", "", ""].map(str::to_owned));
+                self.rows
+                    .push(["0", "0", "0", "0", "", ""].map(str::to_owned));
                 changed = true;
             }
             ui.label("tool");

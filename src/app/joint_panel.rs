@@ -43,9 +43,10 @@ pub fn show(ui: &mut Ui, model: &mut ArmModel, running: bool) -> JointEdits {
         let mut deg = model.theta()[i].to_degrees();
         ui.horizontal(|ui| {
             let mut lock = locked;
+            let icon = if locked { "🔒" } else { "🔓" };
             let lock_resp = ui
-                .toggle_value(&mut lock, if lock { "🔒" } else { "🔓" })
-                .on_hover_text(if lock {
+                .toggle_value(&mut lock, icon)
+                .on_hover_text(if locked {
                     "locked: frozen and excluded from self-motion (click to unlock)"
                 } else {
                     "free (click to lock this joint)"

@@ -210,7 +210,11 @@ impl FtApp {
                     edits = joint_panel::show(ui, &mut self.model, self.selfmotion.is_running());
                     ui.separator();
                     ui.heading("Self-motion (eq. 8)");
-                    play_rect = Some(selfmotion_panel::show(ui, &mut self.selfmotion, &mut self.model));
+                    play_rect = Some(selfmotion_panel::show(
+                        ui,
+                        &mut self.selfmotion,
+                        &mut self.model,
+                    ));
                 });
             });
         if let Some(j) = edits.moved {
@@ -267,7 +271,7 @@ impl FtApp {
         };
         web_status::publish(&status);
         self.status = Some(status);
-        if let Some(n) = self.exit_after {
+        if self.exit_after.is_some() {
             // Smoke-test mode: keep drawing, report the first frame and exit after n.
             ui.ctx().request_repaint();
             if self.frames == 2 {

@@ -122,10 +122,8 @@ pub fn decode(hash: &str) -> Result<Option<Link>, String> {
                 });
             }
             "theta" => {
-                let v: Result<Vec<f64>, _> = value
-                    .split(',')
-                    .map(|x| x.trim().parse::<f64>())
-                    .collect();
+                let v: Result<Vec<f64>, _> =
+                    value.split(',').map(|x| x.trim().parse::<f64>()).collect();
                 let v = v.map_err(|_| format!("link: bad theta '{value}'"))?;
                 if v.iter().any(|x| !x.is_finite()) {
                     return Err("link: theta must be finite".to_owned());
@@ -161,7 +159,9 @@ pub fn decode(hash: &str) -> Result<Option<Link>, String> {
     };
     let theta = theta_deg.map(|t| t.iter().map(|d| d.to_radians()).collect::<Vec<_>>());
     if let Some(t) = &theta {
-        robot.check_theta(t, "link theta").map_err(|e| e.to_string())?;
+        robot
+            .check_theta(t, "link theta")
+            .map_err(|e| e.to_string())?;
     }
     if let Some(&bad) = locked.iter().find(|&&j| j >= robot.dof()) {
         return Err(format!("link: joint {} does not exist", bad + 1));
@@ -178,7 +178,8 @@ pub fn decode(hash: &str) -> Result<Option<Link>, String> {
 /// Applies a link: the model it describes.
 pub fn to_model(link: Link) -> ArmModel {
     let mut model = match link.theta {
-        Some(t) => ArmModel::with_theta(link.robot.clone(), t).unwrap_or_else(|_| ArmModel::new(link.robot)),
+        Some(t) => ArmModel::with_theta(link.robot.clone(), t)
+            .unwrap_or_else(|_| ArmModel::new(link.robot)),
         None => ArmModel::new(link.robot),
     };
     for j in link.locked {

@@ -18,47 +18,54 @@ pub const RESET: &str = "reset";
 
 /// Draws the panel and applies the button presses; returns where the play button is.
 pub fn show(ui: &mut Ui, sm: &mut SelfMotion, model: &mut ArmModel) -> egui::Rect {
-    let play_rect = ui.horizontal(|ui| {
-        let running = sm.is_running();
-        let play = ui
-            .button(if running { "⏸ Pause" } else { "▶ Play" })
-            .on_hover_text("run the self-motion of eq. 8 (the end effector stays put)")
-            .accessible_name(PLAY);
-        if play.clicked() {
-            if running {
-                sm.pause();
-            } else {
-                sm.play(model);
+    let play_rect = ui
+        .horizontal(|ui| {
+            let running = sm.is_running();
+            let play = ui
+                .button(if running { "⏸ Pause" } else { "▶ Play" })
+                .on_hover_text("run the self-motion of eq. 8 (the end effector stays put)")
+                .accessible_name(PLAY);
+            if play.clicked() {
+                if running {
+                    sm.pause();
+                } else {
+                    sm.play(model);
+                }
             }
-        }
-        if ui
-            .add_enabled(!running, egui::Button::new("⏭ Step"))
-            .on_hover_text("one stepper step")
-            .accessible_name(STEP)
-            .clicked()
-        {
-            sm.single_step(model);
-        }
-        if ui
-            .add_enabled(sm.can_reset(), egui::Button::new("⟲ Reset"))
-            .on_hover_text("back to where play was first pressed")
-            .accessible_name(RESET)
-            .clicked()
-        {
-            sm.reset(model);
-        }
-        ui.label(format!("steps: {}", sm.total_steps()));
-        if running {
-            ui.label(format!("{:.0} steps/s", sm.steps_per_second()));
-        }
-        play.rect
-    })
-    .inner;
+            if ui
+                .add_enabled(!running, egui::Button::new("⏭ Step"))
+                .on_hover_text("one stepper step")
+                .accessible_name(STEP)
+                .clicked()
+            {
+                sm.single_step(model);
+            }
+            if ui
+                .add_enabled(sm.can_reset(), egui::Button::new("⟲ Reset"))
+                .on_hover_text("back to where play was first pressed")
+                .accessible_name(RESET)
+                .clicked()
+            {
+                sm.reset(model);
+            }
+            ui.label(format!("steps: {}", sm.total_steps()));
+            if running {
+                ui.label(format!("{:.0} steps/s", sm.steps_per_second()));
+            }
+            play.rect
+        })
+        .inner;
     ui.horizontal(|ui| {
-        ui.label("ρ").on_hover_text("weight of K against I in eq. 8");
+        ui.label("ρ")
+            .on_hover_text("weight of K against I in eq. 8");
         let mut rho = sm.rho;
         if ui
-            .add(DragValue::new(&mut rho).range(0.0..=100.0).speed(0.05).max_decimals(3))
+            .add(
+                DragValue::new(&mut rho)
+                    .range(0.0..=100.0)
+                    .speed(0.05)
+                    .max_decimals(3),
+            )
             .accessible_name("rho")
             .changed()
             && rho.is_finite()
