@@ -1,52 +1,54 @@
-//! The smallest eigenvalue of a 6×6 symmetric tridiagonal T and its eigenvector, without a
-//! full eigendecomposition.
+//! The smallest eigenvalue of a 6×6 symmetric tridiagonal T (eight at once, one per lane) and
+//! its eigenvector, without a full eigendecomposition.
 //!
 //! The LDLᵀ pivots `q_k(μ)` of `T − μI` (the Sturm sequence) give, with their first two
 //! μ-derivatives, the number of eigenvalues below μ and `S₁ = Σ 1/(λ_i − μ)`,
 //! `S₂ = Σ 1/(λ_i − μ)²`. Laguerre's iteration `μ ← μ + 6 / (S₁ + √(5(6S₂ − S₁²)))` started
 //! below λ_min increases monotonically to λ_min and converges cubically (the characteristic
-//! polynomial has only real roots), typically in 2–4 steps. The eigenvector then comes from
-//! two steps of inverse iteration with the (positive semi-definite) `T − μI`.
+//! polynomial has only real roots), typically in 3–5 steps. The eigenvector then comes from
+//! two steps of inverse iteration with the positive semi-definite `T − μI`.
 
+use super::lanes::{F8, LANES, M8, and, any, not, or};
 use super::tridiagonal::Tridiagonal;
 
 /// Most Laguerre steps (the iteration converges in far fewer).
 const MAX_STEPS: usize = 40;
-const N: f64 = 6.0;
+/// A Laguerre step below this · |μ| means μ has converged (the next error is O(step³)).
+const CONVERGED: f64 = 1e-6;
 
-/// Sturm data of `T − μI`: eigenvalues below μ, S₁ and S₂.
+/// Sturm data of `T − μI`: eigenvalues below μ (as a float count), S₁ and S₂.
 #[derive(Debug, Clone, Copy)]
 struct Terms {
-    below: u32,
-    s1: f64,
-    s2: f64,
+    below: F8,
+    s1: F8,
+    s2: F8,
 }
 
 #[inline(always)]
-fn terms(t: &Tridiagonal, mu: f64, pivmin: f64) -> Terms {
-    let mut below = 0;
-    let (mut s1, mut s2) = (0.0, 0.0);
-    let (mut q, mut dq, mut ddq) = (1.0, 0.0, 0.0);
+fn terms(t: &Tridiagonal, mu: F8, pivmin: F8) -> Terms {
+    let (zero, one) = (F8::splat(0.0), F8::splat(1.0));
+    let mut below = zero;
+    let (mut s1, mut s2) = (zero, zero);
+    let (mut q, mut dq, mut ddq) = (one, zero, zero);
     for k in 0..6 {
         let (mut qn, dqn, ddqn) = if k == 0 {
-            (t.diag[0] - mu, -1.0, 0.0)
+            (t.diag[0] - mu, -one, zero)
         } else {
             let c = t.off2[k - 1];
-            let r = 1.0 / q;
+            let r = one / q;
             let cr2 = c * r * r;
             (
                 t.diag[k] - mu - c * r,
-                -1.0 + cr2 * dq,
-                cr2 * (ddq - 2.0 * dq * dq * r),
+                cr2 * dq - one,
+                cr2 * (ddq - F8::splat(2.0) * dq * dq * r),
             )
         };
-        if qn.abs() < pivmin {
-            qn = -pivmin;
-        }
-        below += u32::from(qn < 0.0);
-        let a = dqn / qn;
+        qn = F8::select(qn.abs().lt(pivmin), -pivmin, qn);
+        below += F8::select(qn.lt(zero), one, zero);
+        let rq = one / qn;
+        let a = dqn * rq;
         s1 -= a;
-        s2 += a * a - ddqn / qn;
+        s2 += a * a - ddqn * rq;
         (q, dq, ddq) = (qn, dqn, ddqn);
     }
     Terms { below, s1, s2 }
@@ -54,103 +56,133 @@ fn terms(t: &Tridiagonal, mu: f64, pivmin: f64) -> Terms {
 
 /// Smallest pivot magnitude (LAPACK's `pivmin` idea), relative to T's scale.
 #[inline(always)]
-fn pivmin(t: &Tridiagonal) -> f64 {
-    let m = t.off2.iter().fold(1.0_f64, |m, &e| m.max(e));
-    f64::MIN_POSITIVE * m
+fn pivmin(t: &Tridiagonal) -> F8 {
+    let mut m = F8::splat(1.0);
+    for e in &t.off2 {
+        m = m.max(*e);
+    }
+    m * F8::splat(f64::MIN_POSITIVE)
 }
 
 /// Gershgorin lower bound of T's spectrum.
-fn gershgorin_lower(t: &Tridiagonal) -> f64 {
-    let e: [f64; 5] = t.off2.map(f64::sqrt);
-    (0..6)
-        .map(|k| {
-            let left = if k > 0 { e[k - 1] } else { 0.0 };
-            let right = if k < 5 { e[k] } else { 0.0 };
-            t.diag[k] - left - right
-        })
-        .fold(f64::INFINITY, f64::min)
-}
-
-/// How many eigenvalues of T lie below `mu` (Sylvester's law of inertia).
-#[inline]
-pub fn count_below(t: &Tridiagonal, mu: f64) -> u32 {
-    terms(t, mu, pivmin(t)).below
-}
-
-/// λ_min(T) by Laguerre's iteration from below (see the module docs); absolute accuracy
-/// O(ε‖T‖). NaN only for non-finite input.
-#[inline]
-pub fn smallest_eigenvalue(t: &Tridiagonal) -> f64 {
-    let pm = pivmin(t);
-    let mut mu = 0.0;
-    let mut cur = terms(t, mu, pm);
-    if cur.below > 0 {
-        // Round-off made T slightly indefinite: start from the Gershgorin bound instead.
-        mu = gershgorin_lower(t);
-        mu -= f64::EPSILON * mu.abs();
-        cur = terms(t, mu, pm);
-        if cur.below > 0 || !mu.is_finite() {
-            return mu;
+fn gershgorin_lower(t: &Tridiagonal) -> F8 {
+    let e = t.off.map(F8::abs);
+    let mut lo = F8::splat(f64::INFINITY);
+    for k in 0..6 {
+        let mut r = t.diag[k];
+        if k > 0 {
+            r -= e[k - 1];
         }
+        if k < 5 {
+            r -= e[k];
+        }
+        lo = lo.zip(r, f64::min);
     }
+    lo
+}
+
+/// Whether at least two eigenvalues of T lie below `mu`, lane by lane.
+#[inline(always)]
+pub fn two_below(t: &Tridiagonal, mu: F8) -> M8 {
+    let below = terms(t, mu, pivmin(t)).below;
+    F8::splat(1.5).lt(below)
+}
+
+/// λ_min(T) per lane by Laguerre's iteration from below (see the module docs); absolute
+/// accuracy O(ε‖T‖). NaN only for non-finite input.
+#[inline(always)]
+pub fn smallest_eigenvalue(t: &Tridiagonal) -> F8 {
+    let zero = F8::splat(0.0);
+    let pm = pivmin(t);
+    let mut mu = zero;
+    let mut cur = terms(t, mu, pm);
+    let indefinite = zero.lt(cur.below);
+    if any(&indefinite) {
+        // Round-off made T slightly indefinite: start from the Gershgorin bound instead.
+        let g = gershgorin_lower(t);
+        let g = g - g.abs() * F8::splat(f64::EPSILON);
+        mu = F8::select(indefinite, g, mu);
+        let fresh = terms(t, mu, pm);
+        cur = Terms {
+            below: F8::select(indefinite, fresh.below, cur.below),
+            s1: F8::select(indefinite, fresh.s1, cur.s1),
+            s2: F8::select(indefinite, fresh.s2, cur.s2),
+        };
+    }
+    let mut done: M8 = zero.lt(cur.below);
     for _ in 0..MAX_STEPS {
-        let disc = ((N - 1.0) * (N * cur.s2 - cur.s1 * cur.s1)).max(0.0);
-        let mut step = N / (cur.s1 + disc.sqrt());
-        if !(step > 0.0 && step.is_finite()) {
+        if done.iter().all(|&d| d) {
             break;
         }
-        // Round-off can carry the last step past λ_min: halve it until it stays below.
-        let mut next = terms(t, mu + step, pm);
-        while next.below > 0 && step > 4.0 * f64::EPSILON * mu.abs() {
-            step *= 0.5;
-            next = terms(t, mu + step, pm);
+        let disc = (F8::splat(5.0) * (F8::splat(6.0) * cur.s2 - cur.s1 * cur.s1)).max(zero);
+        let step = F8::splat(6.0) / (cur.s1 + disc.sqrt());
+        let mut valid = [false; LANES];
+        for i in 0..LANES {
+            valid[i] = !done[i] && step.0[i] > 0.0 && step.0[i].is_finite();
         }
-        if next.below > 0 || mu + step == mu {
-            break;
+        let trial = F8::select(valid, mu + step, mu);
+        let next = terms(t, trial, pm);
+        let mut ok = [false; LANES];
+        for i in 0..LANES {
+            ok[i] = valid[i] && next.below.0[i] == 0.0 && trial.0[i] != mu.0[i];
         }
-        mu += step;
-        cur = next;
-        if step <= 4.0 * f64::EPSILON * mu.abs() {
-            break;
-        }
+        // In exact arithmetic a step never passes λ_min; in floating point it does only when
+        // the step lands on λ_min to within round-off, so μ + step is then the answer.
+        let over = and(valid, not(ok));
+        mu = F8::select(valid, trial, mu);
+        cur = Terms {
+            below: F8::select(ok, next.below, cur.below),
+            s1: F8::select(ok, next.s1, cur.s1),
+            s2: F8::select(ok, next.s2, cur.s2),
+        };
+        let small = step.lt(F8::splat(CONVERGED) * mu.abs() + F8::splat(f64::MIN_POSITIVE));
+        done = or(or(done, not(valid)), or(over, small));
     }
     mu
 }
 
-/// A unit eigenvector of T for the eigenvalue at (or just above) `mu`, by two steps of inverse
+/// Unit eigenvectors of T for the eigenvalues at (or just above) `mu`, by two steps of inverse
 /// iteration with `T − μI` (LDLᵀ without pivoting; `T − μI` is positive semi-definite when μ
 /// comes from [`smallest_eigenvalue`], so the factorisation is stable).
-#[inline]
-pub fn inverse_iteration(t: &Tridiagonal, mu: f64) -> [f64; 6] {
-    let scale = t.diag.iter().fold(0.0_f64, |m, d| m.max(d.abs()))
-        + t.off2.iter().fold(0.0_f64, |m, e| m.max(*e)).sqrt();
-    let tiny = (f64::EPSILON * scale).max(f64::MIN_POSITIVE);
-    // Factor T − μI = L D Lᵀ, L unit lower bidiagonal with multipliers l_k.
-    let mut q = [0.0; 6];
-    let mut l = [0.0; 5];
-    let guard = |x: f64| if x.abs() < tiny { tiny.copysign(x) } else { x };
-    q[0] = guard(t.diag[0] - mu);
-    for k in 0..5 {
-        l[k] = t.off[k] / q[k];
-        q[k + 1] = guard(t.diag[k + 1] - mu - l[k] * t.off[k]);
+#[inline(always)]
+pub fn inverse_iteration(t: &Tridiagonal, mu: F8) -> [F8; 6] {
+    let one = F8::splat(1.0);
+    let mut scale = F8::splat(0.0);
+    for k in 0..6 {
+        scale = scale.max(t.diag[k].abs());
     }
-    let mut x = [1.0, 0.8, 0.6, 0.5, 0.4, 0.3];
+    for k in 0..5 {
+        scale = scale.max(t.off[k].abs());
+    }
+    let tiny = (scale * F8::splat(f64::EPSILON)).max(F8::splat(f64::MIN_POSITIVE));
+    let guard = |x: F8| F8::select(x.abs().lt(tiny), tiny.zip(x, f64::copysign), x);
+    let mut rq = [one; 6];
+    let mut l = [F8::splat(0.0); 5];
+    let mut q = guard(t.diag[0] - mu);
+    rq[0] = one / q;
+    for k in 0..5 {
+        l[k] = t.off[k] * rq[k];
+        q = guard(t.diag[k + 1] - mu - l[k] * t.off[k]);
+        rq[k + 1] = one / q;
+    }
+    let mut x = [1.0, 0.8, 0.6, 0.5, 0.4, 0.3].map(F8::splat);
     for _ in 0..2 {
         for k in 0..5 {
             x[k + 1] -= l[k] * x[k];
         }
         for k in 0..6 {
-            x[k] /= q[k];
+            x[k] = x[k] * rq[k];
         }
         for k in (0..5).rev() {
             x[k] -= l[k] * x[k + 1];
         }
-        let norm = x.iter().map(|v| v * v).sum::<f64>().sqrt();
-        if !(norm > 0.0 && norm.is_finite()) {
-            return [f64::NAN; 6];
+        let mut norm2 = F8::splat(0.0);
+        for v in &x {
+            norm2 += *v * *v;
         }
+        let inv = one / norm2.sqrt();
         for v in &mut x {
-            *v /= norm;
+            *v = *v * inv;
         }
     }
     x

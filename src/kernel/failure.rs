@@ -1,10 +1,11 @@
 //! Every failure singular value fσm = σ₆(ᶠJ) (eq. 2) and K = min_f fσm (eq. 3) from one Gram
-//! matrix G = JJᵀ and n rank-1 downdates ᶠJᶠJᵀ = G − j_f j_fᵀ.
+//! matrix G = JJᵀ and n rank-1 downdates ᶠJᶠJᵀ = G − j_f j_fᵀ, eight failures at a time.
 
 use super::chain::Column;
 use super::fallback::svd_without;
-use super::smallest_singular::smallest_singular;
-use super::sym6::{Sym6, downdate, gram, trace};
+use super::lanes::LANES;
+use super::smallest_singular::{NO_SKIP, smallest_singular};
+use super::sym6::{Sym6, downdate, gram, pack, trace};
 use crate::measures::TASK_DIM;
 use crate::robot::MAX_JOINTS;
 
@@ -27,16 +28,6 @@ impl FailureValues {
     /// fσm as a slice of length n.
     pub fn sigma_fail(&self) -> &[f64] {
         &self.sigma_fail[..self.n]
-    }
-}
-
-/// σ₆ of the columns without `f`, via the Gram downdate or, failing certification, the SVD.
-#[inline]
-pub fn failure_sigma(g: &Sym6, columns: &[Column], f: usize, scale: f64) -> (f64, bool) {
-    let a = downdate(g, &columns[f], 0.0);
-    match smallest_singular(&a, columns, Some(f), scale, false) {
-        Some(s) => (s.sigma, false),
-        None => (svd_without(columns, Some(f)).sigma_min6(), true),
     }
 }
 
@@ -69,11 +60,26 @@ pub fn failure_values_from_gram(columns: &[Column], g: &Sym6, scale: f64) -> Fai
         worst: 0,
         fallbacks: 0,
     };
-    for f in 0..n {
-        let (s, fell_back) = failure_sigma(g, columns, f, scale);
-        out.sigma_fail[f] = s;
-        out.fallbacks += u32::from(fell_back);
-        if f == 0 || s < out.sigma_fail[out.worst] {
+    for f0 in (0..n).step_by(LANES) {
+        let mut mats = [*g; LANES];
+        let mut skip = [NO_SKIP; LANES];
+        for l in 0..LANES.min(n - f0) {
+            mats[l] = downdate(g, &columns[f0 + l], 0.0);
+            skip[l] = f0 + l;
+        }
+        let lanes = smallest_singular(&pack(&mats), columns, &skip, scale, false);
+        for l in 0..LANES.min(n - f0) {
+            let f = f0 + l;
+            out.sigma_fail[f] = if lanes.uncertain_value[l] {
+                out.fallbacks += 1;
+                svd_without(columns, Some(f)).sigma_min6()
+            } else {
+                lanes.sigma.0[l]
+            };
+        }
+    }
+    for f in 1..n {
+        if out.sigma_fail[f] < out.sigma_fail[out.worst] {
             out.worst = f;
         }
     }

@@ -4,12 +4,11 @@
 //! [`crate::jacobian_derivative::contract`] on fixed-size arrays.
 
 use super::chain::{ChainEval, Column};
-use super::extreme_eigen::{inverse_iteration, smallest_eigenvalue};
 use super::failure::{FailureValues, failure_values, failure_values_from_gram};
 use super::fallback::{svd_without, triplet};
-use super::smallest_singular::{norm_of_transpose_times, smallest_singular};
-use super::sym6::{Sym6, downdate, gram, trace};
-use super::tridiagonal::Tridiagonal;
+use super::lanes::LANES;
+use super::smallest_singular::{NO_SKIP, Smallest, smallest_singular};
+use super::sym6::{downdate, gram, pack, trace};
 use crate::measures::TASK_DIM;
 use crate::robot::MAX_JOINTS;
 
@@ -21,7 +20,7 @@ pub const VECTOR_RATIO: f64 = 1e-8;
 pub struct FastAnalysis {
     /// fσm, K and F.
     pub failures: FailureValues,
-    /// σ₁ of J (0 when n < 6 is irrelevant: still ‖J‖₂).
+    /// σ₁ = ‖J‖₂; 0 when n < 6 (not needed there).
     pub sigma_max: f64,
     /// σ₆ of J; 0 when n < 6.
     pub sigma_min: f64,
@@ -67,60 +66,43 @@ pub fn contract(eval: &ChainEval, u: &[f64; 6], w: &[f64], out: &mut [f64]) {
     }
 }
 
-/// v = Mᵀu/σ expanded to n entries (0 at `skip`).
-fn right_vector(
-    columns: &[Column],
-    skip: Option<usize>,
-    u: &[f64; 6],
-    sigma: f64,
-) -> [f64; MAX_JOINTS] {
+/// v = Mᵀu/‖Mᵀu‖ expanded to n entries (0 at `skip`).
+fn right_vector(columns: &[Column], skip: Option<usize>, u: &[f64; 6]) -> [f64; MAX_JOINTS] {
     let mut v = [0.0; MAX_JOINTS];
+    let mut norm2 = 0.0;
     for (k, c) in columns.iter().enumerate() {
         if Some(k) != skip {
-            v[k] =
-                (c[0] * u[0] + c[1] * u[1] + c[2] * u[2] + c[3] * u[3] + c[4] * u[4] + c[5] * u[5])
-                    / sigma;
+            let d =
+                c[0] * u[0] + c[1] * u[1] + c[2] * u[2] + c[3] * u[3] + c[4] * u[4] + c[5] * u[5];
+            v[k] = d;
+            norm2 += d * d;
         }
+    }
+    let inv = 1.0 / norm2.sqrt();
+    for x in &mut v {
+        *x *= inv;
     }
     v
 }
 
-/// (σ₆, u₆, v₆) of the columns without `skip`, whose Gram matrix is `a`.
-fn smallest_triplet(
-    a: &Sym6,
+/// Lane `l` of the fast result as a triplet, or the exact SVD's triplet `index` of the columns
+/// without `skip` where the fast one cannot be certified or σ² < [`VECTOR_RATIO`]·tr G.
+fn triplet_of(
+    lanes: &Smallest,
+    l: usize,
     columns: &[Column],
     skip: Option<usize>,
     scale: f64,
+    index: usize,
 ) -> Option<Triplet> {
-    match smallest_singular(a, columns, skip, scale, true) {
-        Some(s) if s.sigma * s.sigma >= VECTOR_RATIO * scale => {
-            let u = s.u?;
-            Some((s.sigma, u, right_vector(columns, skip, &u, s.sigma)))
+    let sigma = lanes.sigma.0[l];
+    match &lanes.u {
+        Some(u) if !lanes.uncertain_vector[l] && sigma * sigma >= VECTOR_RATIO * scale => {
+            let u = u.map(|x| x.0[l]);
+            Some((sigma, u, right_vector(columns, skip, &u)))
         }
-        _ => triplet(
-            &svd_without(columns, skip),
-            TASK_DIM - 1,
-            columns.len(),
-            skip,
-        ),
+        _ => triplet(&svd_without(columns, skip), index, columns.len(), skip),
     }
-}
-
-/// (σ₁, u₁, v₁) of J from its Gram matrix (λ_max(G) = −λ_min(−T)).
-fn largest_triplet(g: &Sym6, columns: &[Column]) -> Option<Triplet> {
-    let t = Tridiagonal::new(g).negated();
-    let mu = smallest_eigenvalue(&t);
-    let x = inverse_iteration(&t, mu);
-    let mut u = t.back_transform(&x);
-    let norm = u.iter().map(|v| v * v).sum::<f64>().sqrt();
-    if !(norm > 0.0 && norm.is_finite()) {
-        return None;
-    }
-    for v in &mut u {
-        *v /= norm;
-    }
-    let sigma = norm_of_transpose_times(columns, None, &u);
-    (sigma > 0.0 && sigma.is_finite()).then(|| (sigma, u, right_vector(columns, None, &u, sigma)))
 }
 
 /// Measures and gradients at an evaluated configuration.
@@ -145,23 +127,38 @@ pub fn analyze_with_gradients(eval: &ChainEval) -> FastAnalysis {
     if !(scale > 0.0) {
         return out;
     }
-    if n > TASK_DIM {
-        let f = failures.worst;
-        let a = downdate(&g, &columns[f], 0.0);
-        if let Some((_, u, v)) = smallest_triplet(&a, columns, Some(f), scale) {
-            contract(eval, &u, &v[..n], &mut out.grad_k[..n]);
-        }
-    }
-    let Some((s1, u1, v1)) = largest_triplet(&g, columns) else {
-        return out;
-    };
-    out.sigma_max = s1;
     if n < TASK_DIM {
         return out;
     }
-    let Some((s6, u6, v6)) = smallest_triplet(&g, columns, None, scale) else {
+    // Lane 0: ᶠJᶠJᵀ of the worst failure; lane 1: G (σ₆ of J); lane 2: −G (σ₁ of J).
+    let f = failures.worst;
+    let mut neg = g;
+    for row in &mut neg {
+        for x in row.iter_mut() {
+            *x = -*x;
+        }
+    }
+    let mut mats = [g; LANES];
+    mats[0] = downdate(&g, &columns[f], 0.0);
+    mats[2] = neg;
+    let mut skip = [NO_SKIP; LANES];
+    skip[0] = f;
+    let lanes = smallest_singular(&pack(&mats), columns, &skip, scale, true);
+    if n > TASK_DIM
+        && let Some((_, u, v)) = triplet_of(&lanes, 0, columns, Some(f), scale, TASK_DIM - 1)
+    {
+        contract(eval, &u, &v[..n], &mut out.grad_k[..n]);
+    }
+    let (Some((s1, u1, v1)), Some((s6, u6, v6))) = (
+        triplet_of(&lanes, 2, columns, None, 0.0, 0),
+        triplet_of(&lanes, 1, columns, None, scale, TASK_DIM - 1),
+    ) else {
         return out;
     };
+    if !(s1 > 0.0) {
+        return out;
+    }
+    out.sigma_max = s1;
     out.sigma_min = s6;
     out.isotropy = s6 / s1;
     let mut d1 = [0.0; MAX_JOINTS];

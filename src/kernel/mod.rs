@@ -47,6 +47,7 @@ pub mod failure;
 pub mod fallback;
 pub mod fault_kernel;
 pub mod gradients;
+pub mod lanes;
 pub mod ldlt;
 pub mod smallest_singular;
 pub mod sym6;

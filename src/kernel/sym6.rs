@@ -49,3 +49,17 @@ pub fn downdate(g: &Sym6, j: &Column, shift: f64) -> Sym6 {
 pub fn trace(a: &Sym6) -> f64 {
     (0..6).map(|i| a[i][i]).sum()
 }
+
+/// Eight symmetric matrices packed lane by lane (matrix l in lane l).
+#[inline(always)]
+pub fn pack(mats: &[Sym6; super::lanes::LANES]) -> super::tridiagonal::Sym6x8 {
+    let mut a = [[super::lanes::F8::splat(0.0); 6]; 6];
+    for (l, m) in mats.iter().enumerate() {
+        for r in 0..6 {
+            for s in 0..6 {
+                a[r][s].0[l] = m[r][s];
+            }
+        }
+    }
+    a
+}

@@ -1,6 +1,7 @@
 //! `ftarm`: the command-line interface to ftarm's fault-tolerance core.
 
 mod args;
+mod bench;
 mod measure;
 mod selfmotion;
 mod text;
@@ -25,6 +26,8 @@ enum Command {
     MeasureJacobian(measure::MatrixArgs),
     /// Runs the self-motion stepper of eq. 8 to convergence, holding the end-effector pose.
     Selfmotion(selfmotion::SelfmotionArgs),
+    /// Throughput of the fast fault-tolerance kernel, the reference path and the stepper.
+    Bench(bench::BenchArgs),
 }
 
 fn main() -> ExitCode {
@@ -33,6 +36,7 @@ fn main() -> ExitCode {
         Command::Measure(a) => measure::run(a),
         Command::MeasureJacobian(a) => measure::run_matrix(a),
         Command::Selfmotion(a) => selfmotion::run(a),
+        Command::Bench(a) => bench::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
