@@ -13,7 +13,11 @@ fn permalink_round_trips_a_preset_and_a_custom_robot() {
     let hash = permalink::encode(&model);
     assert!(hash.starts_with("robot=pa10&theta=0,33.5,"), "{hash}");
     assert!(hash.ends_with("&lock=3"), "{hash}");
-    let back = permalink::to_model(permalink::decode(&format!("#{hash}")).expect("ok").expect("some"));
+    let back = permalink::to_model(
+        permalink::decode(&format!("#{hash}"))
+            .expect("ok")
+            .expect("some"),
+    );
     assert_eq!(back.robot(), model.robot());
     assert_eq!(back.locked(), model.locked());
     for (a, b) in back.theta_deg().iter().zip(model.theta_deg()) {

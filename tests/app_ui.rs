@@ -55,7 +55,14 @@ fn play_from_a_fixed_start_on_the_table_iii_arm_raises_k() {
     h.get_by_label(selfmotion_panel::PLAY).click();
     h.run_steps(20);
     let app = h.state();
-    assert!(app.selfmotion().total_steps() > 0, "no steps taken");
+    assert!(
+        app.selfmotion().total_steps() > 0,
+        "no steps taken: running {}, notice {:?}, error {:?}, finish {:?}",
+        app.selfmotion().is_running(),
+        app.selfmotion().notice(),
+        app.selfmotion().error(),
+        app.selfmotion().finish()
+    );
     let k1 = app.model().measures().k;
     assert!(k1 > k0 + 1e-3, "K did not rise: {k0} → {k1}");
     // The sliders follow: the model's θ is the stepper's θ.
@@ -71,7 +78,14 @@ fn dragging_a_slider_while_running_pauses() {
     let mut h = harness(optimized_at(&start));
     h.get_by_label(selfmotion_panel::PLAY).click();
     h.run_steps(3);
-    assert!(h.state().selfmotion().is_running());
+    let sm = h.state().selfmotion();
+    assert!(
+        sm.is_running(),
+        "not running: steps {}, finish {:?}, notice {:?}",
+        sm.total_steps(),
+        sm.finish(),
+        sm.notice()
+    );
     h.get_by_label(&slider_name(0)).set_value_accesskit(10.0);
     h.run_steps(2);
     assert!(!h.state().selfmotion().is_running());
@@ -91,7 +105,13 @@ fn a_preset_switch_loads_the_robot_at_home() {
     h.run_steps(2);
     let app = h.state();
     assert_eq!(app.model().robot().name(), "PA-10");
-    let home: Vec<f64> = app.model().robot().home().iter().map(|t| t.to_degrees()).collect();
+    let home: Vec<f64> = app
+        .model()
+        .robot()
+        .home()
+        .iter()
+        .map(|t| t.to_degrees())
+        .collect();
     assert_eq!(app.model().theta_deg(), home);
     // PA-10 at home: K = 0 is not expected; the readout is finite.
     assert!(app.model().measures().k.is_finite());
@@ -106,7 +126,11 @@ fn a_bad_dh_entry_shows_an_error_and_keeps_the_last_valid_robot() {
     h.run_steps(1);
     h.get_by_label(&cell).type_text("x");
     h.run_steps(2);
-    assert_eq!(h.state().model().robot(), &before, "robot changed on a bad entry");
+    assert_eq!(
+        h.state().model().robot(),
+        &before,
+        "robot changed on a bad entry"
+    );
     assert!(h.state().robot_panel().draft.has_errors());
     assert!(
         !h.query_all_by_label_contains("is not a number")

@@ -151,7 +151,7 @@ impl ArmView {
                 .layout(egui::Layout::left_to_right(egui::Align::Center)),
         );
         if child
-            .button("⟲ Reset view")
+            .button("Reset view")
             .on_hover_text("or double-click the view")
             .clicked()
         {

@@ -70,8 +70,12 @@ impl OrbitCamera {
         let view = glam::camera::rh::view::look_at_mat4(eye, target, Vec3::Z);
         let dist = self.distance * reach;
         // wgpu's clip space is DirectX's: depth 0..1, y up.
-        let proj =
-            glam::camera::rh::proj::directx::perspective(FOV_Y, aspect.max(0.01), dist * 0.02, dist * 20.0);
+        let proj = glam::camera::rh::proj::directx::perspective(
+            FOV_Y,
+            aspect.max(0.01),
+            dist * 0.02,
+            dist * 20.0,
+        );
         proj * view
     }
 

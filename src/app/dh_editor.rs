@@ -244,7 +244,7 @@ impl DhDraft {
                     }
                     if self.rows.len() > MIN_JOINTS
                         && ui
-                            .small_button("✖")
+                            .small_button("remove")
                             .on_hover_text("remove this joint")
                             .accessible_name(format!("remove joint {}", r + 1))
                             .clicked()
@@ -279,7 +279,7 @@ impl DhDraft {
         });
         let applied = if changed { self.revalidate() } else { None };
         for e in self.errors() {
-            ui.colored_label(palette::WORST, format!("⚠ {e}"));
+            ui.colored_label(palette::WORST, format!("Error: {e}"));
         }
         if self.has_errors() {
             ui.label(

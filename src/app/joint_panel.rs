@@ -22,7 +22,7 @@ pub struct JointEdits {
 
 /// Accessible name of joint `i`'s (0-based) slider.
 pub fn slider_name(i: usize) -> String {
-    format!("θ{}", i + 1)
+    format!("joint {} angle", i + 1)
 }
 
 /// Accessible name of joint `i`'s (0-based) lock toggle.
@@ -40,10 +40,11 @@ pub fn show(ui: &mut Ui, model: &mut ArmModel, running: bool) -> JointEdits {
     for i in 0..n {
         let [lo, hi] = model.range_deg(i);
         let locked = model.locked()[i];
-        let mut deg = model.theta()[i].to_degrees();
+        let shown = model.theta()[i].to_degrees();
+        let mut deg = shown;
         ui.horizontal(|ui| {
             let mut lock = locked;
-            let icon = if locked { "🔒" } else { "🔓" };
+            let icon = if locked { "locked" } else { "free" };
             let lock_resp = ui
                 .toggle_value(&mut lock, icon)
                 .on_hover_text(if locked {
@@ -71,14 +72,17 @@ pub fn show(ui: &mut Ui, model: &mut ArmModel, running: bool) -> JointEdits {
                         .suffix("°")
                         .fixed_decimals(1)
                         .drag_value_speed(0.5)
-                        .smart_aim(false),
+                        .smart_aim(false)
+                        .clamping(egui::SliderClamping::Edits),
                 )
                 .accessible_name(slider_name(i));
             edits.slider_rects.push(resp.rect);
             if resp.dragged() {
                 edits.dragging = true;
             }
-            if resp.changed() && deg.is_finite() {
+            // The slider may round-trip θ through degrees (250° ↦ 250.00000000000003°):
+            // only a real change counts as the user moving the joint.
+            if resp.changed() && deg.is_finite() && (deg - shown).abs() > 1e-9 {
                 model.set_joint_deg(i, deg);
                 edits.moved = Some(i);
             }

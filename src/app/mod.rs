@@ -297,7 +297,7 @@ impl FtApp {
             ui.label(RichText::new(readouts::k_text(self.model.measures())).strong());
             ui.separator();
             if ui
-                .button("🔗 Copy link")
+                .button("Copy link")
                 .on_hover_text("copy a permalink to this robot, θ and locks")
                 .clicked()
             {
@@ -311,7 +311,7 @@ impl FtApp {
         });
         if let Some(n) = self.notice.clone() {
             ui.horizontal(|ui| {
-                ui.colored_label(palette::K_LINE, format!("ℹ {n}"));
+                ui.colored_label(palette::K_LINE, format!("Note: {n}"));
                 if ui.small_button("dismiss").clicked() {
                     self.notice = None;
                 }

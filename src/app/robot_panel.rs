@@ -96,10 +96,10 @@ impl RobotPanel {
             }
         });
         ui.horizontal(|ui| {
-            if ui.button("📂 Load JSON…").clicked() {
+            if ui.button("Load JSON…").clicked() {
                 self.files.open(ui.ctx());
             }
-            if ui.button("💾 Save JSON…").clicked()
+            if ui.button("Save JSON…").clicked()
                 && let Some(s) = self
                     .files
                     .save(&file_name(robot.name()), &robot.spec().to_json())
@@ -121,7 +121,7 @@ impl RobotPanel {
                 ui.label(RichText::new(s).small());
             }
             Some(Err(e)) => {
-                ui.colored_label(palette::WORST, format!("⚠ {e}"));
+                ui.colored_label(palette::WORST, format!("Error: {e}"));
             }
             None => {}
         }

@@ -22,7 +22,7 @@ pub fn show(ui: &mut Ui, sm: &mut SelfMotion, model: &mut ArmModel) -> egui::Rec
         .horizontal(|ui| {
             let running = sm.is_running();
             let play = ui
-                .button(if running { "⏸ Pause" } else { "▶ Play" })
+                .button(if running { "Pause" } else { "Play" })
                 .on_hover_text("run the self-motion of eq. 8 (the end effector stays put)")
                 .accessible_name(PLAY);
             if play.clicked() {
@@ -33,7 +33,7 @@ pub fn show(ui: &mut Ui, sm: &mut SelfMotion, model: &mut ArmModel) -> egui::Rec
                 }
             }
             if ui
-                .add_enabled(!running, egui::Button::new("⏭ Step"))
+                .add_enabled(!running, egui::Button::new("Step"))
                 .on_hover_text("one stepper step")
                 .accessible_name(STEP)
                 .clicked()
@@ -41,7 +41,7 @@ pub fn show(ui: &mut Ui, sm: &mut SelfMotion, model: &mut ArmModel) -> egui::Rec
                 sm.single_step(model);
             }
             if ui
-                .add_enabled(sm.can_reset(), egui::Button::new("⟲ Reset"))
+                .add_enabled(sm.can_reset(), egui::Button::new("Reset"))
                 .on_hover_text("back to where play was first pressed")
                 .accessible_name(RESET)
                 .clicked()
