@@ -40,13 +40,20 @@ pub fn parse_matrix(text: &str, source: &str) -> Result<Jacobian> {
         {
             return Err(Error::invalid(
                 format!("{source}: line {}", line_no + 1),
-                format!("has {} entries but the first row has {}", row.len(), first.len()),
+                format!(
+                    "has {} entries but the first row has {}",
+                    row.len(),
+                    first.len()
+                ),
             ));
         }
         if row.len() > MAX_JOINTS {
             return Err(Error::invalid(
                 format!("{source}: line {}", line_no + 1),
-                format!("has {} columns; at most {MAX_JOINTS} are allowed", row.len()),
+                format!(
+                    "has {} columns; at most {MAX_JOINTS} are allowed",
+                    row.len()
+                ),
             ));
         }
         rows.push(row);

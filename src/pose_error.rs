@@ -14,7 +14,11 @@ pub fn pose_error(target: &Frame, current: &Frame) -> Vector6<f64> {
 
 /// The rotation vector (axis · angle) of a rotation matrix, accurate for tiny angles too.
 pub fn rotation_vector(r: &Matrix3<f64>) -> Vector3<f64> {
-    let s = Vector3::new(r[(2, 1)] - r[(1, 2)], r[(0, 2)] - r[(2, 0)], r[(1, 0)] - r[(0, 1)]) * 0.5;
+    let s = Vector3::new(
+        r[(2, 1)] - r[(1, 2)],
+        r[(0, 2)] - r[(2, 0)],
+        r[(1, 0)] - r[(0, 1)],
+    ) * 0.5;
     let sin = s.norm();
     let cos = (r.trace() - 1.0) * 0.5;
     let angle = sin.atan2(cos);

@@ -26,7 +26,10 @@ pub struct Robot {
 
 fn check_length(what: &str, x: f64) -> Result<f64> {
     if !x.is_finite() {
-        return Err(Error::invalid(what, format!("must be a finite number, got {x}")));
+        return Err(Error::invalid(
+            what,
+            format!("must be a finite number, got {x}"),
+        ));
     }
     if x.abs() > MAX_LENGTH_M {
         return Err(Error::invalid(
@@ -39,7 +42,10 @@ fn check_length(what: &str, x: f64) -> Result<f64> {
 
 fn check_angle(what: &str, deg: f64) -> Result<f64> {
     if !deg.is_finite() {
-        return Err(Error::invalid(what, format!("must be a finite number, got {deg}")));
+        return Err(Error::invalid(
+            what,
+            format!("must be a finite number, got {deg}"),
+        ));
     }
     if deg.abs() > MAX_ANGLE_DEG {
         return Err(Error::invalid(

@@ -64,7 +64,10 @@ pub struct ToolSpec {
     pub position: [f64; 3],
 }
 
-#[expect(clippy::trivially_copy_pass_by_ref, reason = "serde's skip_serializing_if signature")]
+#[expect(
+    clippy::trivially_copy_pass_by_ref,
+    reason = "serde's skip_serializing_if signature"
+)]
 fn is_zero(x: &f64) -> bool {
     *x == 0.0
 }
@@ -81,7 +84,8 @@ impl RobotSpec {
                 ),
             ));
         }
-        serde_json::from_str(text).map_err(|e| Error::invalid(source, format!("invalid robot JSON: {e}")))
+        serde_json::from_str(text)
+            .map_err(|e| Error::invalid(source, format!("invalid robot JSON: {e}")))
     }
 
     /// Pretty JSON of this spec.

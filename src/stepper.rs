@@ -87,7 +87,10 @@ pub enum Finish {
 impl Finish {
     /// Whether this finish is a convergence (as opposed to a stop).
     pub fn is_converged(self) -> bool {
-        matches!(self, Self::Stationary | Self::StepTooSmall | Self::NoProgress)
+        matches!(
+            self,
+            Self::Stationary | Self::StepTooSmall | Self::NoProgress
+        )
     }
 
     /// A one-line description for users.
@@ -190,13 +193,21 @@ fn project_nullspace(svd: &Svd6, g: &DVector<f64>) -> DVector<f64> {
 impl Stepper {
     /// A stepper at `theta` (rad) that holds the current end-effector pose; `locked` lists
     /// 0-based joints that must not move.
-    pub fn new(robot: Robot, theta: Vec<f64>, locked: &[usize], config: StepperConfig) -> Result<Self> {
+    pub fn new(
+        robot: Robot,
+        theta: Vec<f64>,
+        locked: &[usize],
+        config: StepperConfig,
+    ) -> Result<Self> {
         robot.check_theta(&theta, "theta")?;
         let n = robot.dof();
         if let Some(&bad) = locked.iter().find(|&&l| l >= n) {
             return Err(Error::invalid(
                 "lock",
-                format!("joint {} does not exist (the robot has {n} joints)", bad + 1),
+                format!(
+                    "joint {} does not exist (the robot has {n} joints)",
+                    bad + 1
+                ),
             ));
         }
         if !config.rho.is_finite() || config.rho < 0.0 {

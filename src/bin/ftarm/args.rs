@@ -7,7 +7,10 @@ use ftarm::theta_list::parse_list;
 
 /// A clap value parser for finite f64 (clap's own accepts `NaN` and `inf`).
 pub fn finite_f64(s: &str) -> Result<f64, String> {
-    let x: f64 = s.trim().parse().map_err(|_| format!("'{s}' is not a number"))?;
+    let x: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("'{s}' is not a number"))?;
     if x.is_finite() {
         Ok(x)
     } else {

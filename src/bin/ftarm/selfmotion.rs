@@ -110,8 +110,14 @@ pub fn run(a: &SelfmotionArgs) -> Result<()> {
         e.isotropy,
         a.rho * e.k + e.isotropy
     );
-    println!("start theta  [{}] deg", fmt(s.theta_deg.as_deref().unwrap_or(&[])));
-    println!("final theta  [{}] deg", fmt(e.theta_deg.as_deref().unwrap_or(&[])));
+    println!(
+        "start theta  [{}] deg",
+        fmt(s.theta_deg.as_deref().unwrap_or(&[]))
+    );
+    println!(
+        "final theta  [{}] deg",
+        fmt(e.theta_deg.as_deref().unwrap_or(&[]))
+    );
     println!("steps        {}  ({})", report.steps, report.finish);
     println!("pose drift   {ep:.3e} m, {eo:.3e} rad (max over all steps)");
     Ok(())

@@ -26,10 +26,18 @@ pub fn measure_text(r: &MeasureReport) -> String {
     }
     let _ = writeln!(s, "singular values  {}", list(&r.singular_values, 6));
     let _ = writeln!(s, "f sigma_m f=1..{} {}", r.n, list(&r.sigma_fail, 6));
-    let _ = writeln!(s, "K                {:.6}   worst joint F = {}", r.k, r.worst_joint);
+    let _ = writeln!(
+        s,
+        "K                {:.6}   worst joint F = {}",
+        r.k, r.worst_joint
+    );
     let _ = writeln!(s, "isotropy I       {:.6}", r.isotropy);
     let _ = writeln!(s, "sigma_ave        {:.6}", r.sigma_ave);
-    let _ = writeln!(s, "eq. 4 bound      {:.6}   (sigma = {})", r.bound, r.bound_sigma);
+    let _ = writeln!(
+        s,
+        "eq. 4 bound      {:.6}   (sigma = {})",
+        r.bound, r.bound_sigma
+    );
     if let Some(g) = &r.grad_k {
         let _ = writeln!(s, "grad K [1/rad]   {}", list(g, 6));
     }
@@ -39,7 +47,11 @@ pub fn measure_text(r: &MeasureReport) -> String {
     if let Some(p) = &r.pose {
         let _ = writeln!(s, "position [m]     {}", list(&p.position, 6));
         for (i, row) in p.rotation.iter().enumerate() {
-            let label = if i == 0 { "rotation         " } else { "                 " };
+            let label = if i == 0 {
+                "rotation         "
+            } else {
+                "                 "
+            };
             let _ = writeln!(s, "{label}{}", list(row, 6));
         }
     }
