@@ -2,6 +2,8 @@
 
 mod args;
 mod bench;
+#[cfg(test)]
+mod fuzz;
 mod measure;
 mod selfmotion;
 mod text;

@@ -3,8 +3,10 @@
 use clap::Args;
 
 use ftarm::error::{Error, Result};
+use ftarm::kinematics::Jacobian;
 use ftarm::matrix_file::parse_matrix;
 use ftarm::report::MeasureReport;
+use ftarm::robot_spec::MAX_FILE_BYTES;
 
 use crate::args::{print_json, robot_and_theta};
 use crate::text::measure_text;
@@ -40,13 +42,26 @@ pub fn run(a: &MeasureArgs) -> Result<()> {
     emit(&MeasureReport::of_robot(&robot, &theta), a.json)
 }
 
+/// Reads and parses the `--matrix` file (at most 1 MiB).
+pub fn read_matrix(path: &str) -> Result<Jacobian> {
+    let io = |e: std::io::Error| Error::Io {
+        path: path.to_owned(),
+        why: e.to_string(),
+    };
+    let len = std::fs::metadata(path).map_err(io)?.len();
+    if len > MAX_FILE_BYTES as u64 {
+        return Err(Error::invalid(
+            path,
+            format!("file is {len} bytes; matrix files are limited to 1 MiB"),
+        ));
+    }
+    let text = std::fs::read_to_string(path).map_err(io)?;
+    parse_matrix(&text, path)
+}
+
 /// Runs `ftarm measure-jacobian`.
 pub fn run_matrix(a: &MatrixArgs) -> Result<()> {
-    let text = std::fs::read_to_string(&a.matrix).map_err(|e| Error::Io {
-        path: a.matrix.clone(),
-        why: e.to_string(),
-    })?;
-    let j = parse_matrix(&text, &a.matrix)?;
+    let j = read_matrix(&a.matrix)?;
     emit(&MeasureReport::of_jacobian(&j), a.json)
 }
 

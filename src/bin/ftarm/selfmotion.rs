@@ -52,8 +52,8 @@ struct SelfmotionReport {
     max_pose_error: PoseDrift,
 }
 
-/// Runs `ftarm selfmotion`.
-pub fn run(a: &SelfmotionArgs) -> Result<()> {
+/// Validates the arguments and builds the stepper with its locked joints (0-based).
+pub fn prepare(a: &SelfmotionArgs) -> Result<(Stepper, Vec<usize>)> {
     let (robot, theta) = robot_and_theta(&a.robot, a.theta_deg.as_deref())?;
     let locked = match &a.lock {
         Some(text) => parse_joints(text, robot.dof(), "--lock")?,
@@ -63,8 +63,14 @@ pub fn run(a: &SelfmotionArgs) -> Result<()> {
         rho: a.rho,
         ..StepperConfig::default()
     };
-    let start = MeasureReport::of_robot(&robot, &theta);
-    let mut stepper = Stepper::new(robot, theta, &locked, config)?;
+    let stepper = Stepper::new(robot, theta, &locked, config)?;
+    Ok((stepper, locked))
+}
+
+/// Runs `ftarm selfmotion`.
+pub fn run(a: &SelfmotionArgs) -> Result<()> {
+    let (mut stepper, locked) = prepare(a)?;
+    let start = MeasureReport::of_robot(stepper.robot(), stepper.theta());
     let summary = stepper.run(a.max_steps, |_| false);
     let end = MeasureReport::of_robot(stepper.robot(), stepper.theta());
     let (ep, eo) = stepper.max_pose_error();
