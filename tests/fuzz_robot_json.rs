@@ -112,7 +112,7 @@ fn hostile_number() -> impl Strategy<Value = f64> {
         Just(1e300),
         Just(-1e-300),
         Just(1000.0),
-        Just(1000.000_001),
+        Just(1_000.000_001),
         Just(0.0),
     ]
 }
