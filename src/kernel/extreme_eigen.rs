@@ -26,21 +26,21 @@ struct Terms {
 
 #[inline(always)]
 fn terms(t: &Tridiagonal, mu: F8, pivmin: F8) -> Terms {
-    let (zero, one) = (F8::splat(0.0), F8::splat(1.0));
+    let (zero, one, two) = (F8::splat(0.0), F8::splat(1.0), F8::splat(2.0));
     let mut below = zero;
     let (mut s1, mut s2) = (zero, zero);
-    let (mut q, mut dq, mut ddq) = (one, zero, zero);
+    // q, q′, q″ of the previous pivot and 1/q.
+    let (mut r, mut dq, mut ddq) = (zero, zero, zero);
     for k in 0..6 {
         let (mut qn, dqn, ddqn) = if k == 0 {
             (t.diag[0] - mu, -one, zero)
         } else {
             let c = t.off2[k - 1];
-            let r = one / q;
             let cr2 = c * r * r;
             (
                 t.diag[k] - mu - c * r,
                 cr2 * dq - one,
-                cr2 * (ddq - F8::splat(2.0) * dq * dq * r),
+                cr2 * (ddq - two * dq * dq * r),
             )
         };
         qn = F8::select(qn.abs().lt(pivmin), -pivmin, qn);
@@ -49,7 +49,7 @@ fn terms(t: &Tridiagonal, mu: F8, pivmin: F8) -> Terms {
         let a = dqn * rq;
         s1 -= a;
         s2 += a * a - ddqn * rq;
-        (q, dq, ddq) = (qn, dqn, ddqn);
+        (r, dq, ddq) = (rq, dqn, ddqn);
     }
     Terms { below, s1, s2 }
 }

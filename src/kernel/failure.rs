@@ -5,7 +5,7 @@ use super::chain::Column;
 use super::fallback::svd_without;
 use super::lanes::LANES;
 use super::smallest_singular::{NO_SKIP, smallest_singular};
-use super::sym6::{Sym6, downdate, gram, pack, trace};
+use super::sym6::{Sym6, downdate_lanes, gram, trace};
 use crate::measures::TASK_DIM;
 use crate::robot::MAX_JOINTS;
 
@@ -61,13 +61,13 @@ pub fn failure_values_from_gram(columns: &[Column], g: &Sym6, scale: f64) -> Fai
         fallbacks: 0,
     };
     for f0 in (0..n).step_by(LANES) {
-        let mut mats = [*g; LANES];
+        let count = LANES.min(n - f0);
         let mut skip = [NO_SKIP; LANES];
-        for l in 0..LANES.min(n - f0) {
-            mats[l] = downdate(g, &columns[f0 + l], 0.0);
-            skip[l] = f0 + l;
+        for (l, s) in skip.iter_mut().enumerate().take(count) {
+            *s = f0 + l;
         }
-        let lanes = smallest_singular(&pack(&mats), columns, &skip, scale, false);
+        let a = downdate_lanes(g, &columns[f0..f0 + count]);
+        let lanes = smallest_singular(a, columns, &skip, scale, false);
         for l in 0..LANES.min(n - f0) {
             let f = f0 + l;
             out.sigma_fail[f] = if lanes.uncertain_value[l] {

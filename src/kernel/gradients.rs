@@ -143,7 +143,7 @@ pub fn analyze_with_gradients(eval: &ChainEval) -> FastAnalysis {
     mats[2] = neg;
     let mut skip = [NO_SKIP; LANES];
     skip[0] = f;
-    let lanes = smallest_singular(&pack(&mats), columns, &skip, scale, true);
+    let lanes = smallest_singular(pack(&mats), columns, &skip, scale, true);
     if n > TASK_DIM
         && let Some((_, u, v)) = triplet_of(&lanes, 0, columns, Some(f), scale, TASK_DIM - 1)
     {

@@ -58,7 +58,7 @@ pub fn norm_of_transpose_times(columns: &[Column], skip: &[usize; LANES], u: &[F
 /// tr G of the full J.
 #[inline(always)]
 pub fn smallest_singular(
-    a: &Sym6x8,
+    a: Sym6x8,
     columns: &[Column],
     skip: &[usize; LANES],
     scale: f64,

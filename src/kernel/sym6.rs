@@ -2,6 +2,8 @@
 //! ᶠJ ᶠJᵀ = G − j_f j_fᵀ (the failure Jacobians of eq. 2 without forming them).
 
 use super::chain::Column;
+use super::lanes::{F8, LANES};
+use super::tridiagonal::Sym6x8;
 
 /// A symmetric 6×6 matrix stored in full (both triangles kept equal).
 pub type Sym6 = [[f64; 6]; 6];
@@ -50,10 +52,31 @@ pub fn trace(a: &Sym6) -> f64 {
     (0..6).map(|i| a[i][i]).sum()
 }
 
+/// `G − j_l j_lᵀ` in lane l for the columns `js` (lanes without a column hold G itself),
+/// built directly in lane-major (SoA) form.
+#[inline(always)]
+pub fn downdate_lanes(g: &Sym6, js: &[Column]) -> Sym6x8 {
+    debug_assert!(js.len() <= LANES, "at most eight columns");
+    let mut col = [F8::splat(0.0); 6];
+    for (l, j) in js.iter().enumerate() {
+        for r in 0..6 {
+            col[r].0[l] = j[r];
+        }
+    }
+    let mut a = [[F8::splat(0.0); 6]; 6];
+    for r in 0..6 {
+        for s in r..6 {
+            a[r][s] = F8::splat(g[r][s]) - col[r] * col[s];
+            a[s][r] = a[r][s];
+        }
+    }
+    a
+}
+
 /// Eight symmetric matrices packed lane by lane (matrix l in lane l).
 #[inline(always)]
-pub fn pack(mats: &[Sym6; super::lanes::LANES]) -> super::tridiagonal::Sym6x8 {
-    let mut a = [[super::lanes::F8::splat(0.0); 6]; 6];
+pub fn pack(mats: &[Sym6; LANES]) -> Sym6x8 {
+    let mut a = [[F8::splat(0.0); 6]; 6];
     for (l, m) in mats.iter().enumerate() {
         for r in 0..6 {
             for s in 0..6 {

@@ -22,9 +22,8 @@ pub struct Tridiagonal {
 impl Tridiagonal {
     /// Reduces `a` (backward stable: T is exactly similar to a + E with ‖E‖ = O(ε‖a‖)).
     #[inline(always)]
-    pub fn new(a: &Sym6x8) -> Self {
+    pub fn new(mut a: Sym6x8) -> Self {
         let zero = F8::splat(0.0);
-        let mut a = *a;
         let mut off = [zero; 5];
         let mut vectors = [[zero; 6]; 4];
         let mut betas = [zero; 4];
