@@ -35,7 +35,10 @@ pub fn show(ui: &mut Ui, model: &mut ArmModel, running: bool) -> JointEdits {
     let mut edits = JointEdits::default();
     let n = model.robot().dof();
     let worst = model.measures().worst;
-    let width = (ui.available_width() - 120.0).max(80.0);
+    // Leave room for the lock toggle, the label and the value box so the row never grows
+    // the panel (which would widen the slider again on the next frame).
+    let width = (ui.available_width() - 200.0).clamp(80.0, 600.0);
+    let previous = ui.spacing().slider_width;
     ui.spacing_mut().slider_width = width;
     for i in 0..n {
         let [lo, hi] = model.range_deg(i);
@@ -88,6 +91,7 @@ pub fn show(ui: &mut Ui, model: &mut ArmModel, running: bool) -> JointEdits {
             }
         });
     }
+    ui.spacing_mut().slider_width = previous;
     if running && edits.dragging {
         ui.label(RichText::new("Dragging a slider takes over from the self-motion.").italics());
     }

@@ -105,11 +105,12 @@ impl FtApp {
         if let Some(hash) = hash.filter(|h| !h.trim_start_matches('#').is_empty()) {
             match permalink::decode(&hash) {
                 Ok(Some(link)) => {
-                    let (speed, play) = (link.speed, link.play);
+                    let (speed, play, repeat) = (link.speed, link.play, link.repeat);
                     app.set_model(permalink::to_model(link));
                     if let Some(s) = speed {
                         app.selfmotion.steps_per_frame = s;
                     }
+                    app.selfmotion.repeat = repeat;
                     if play {
                         app.selfmotion.play(&app.model);
                     }
@@ -268,6 +269,7 @@ impl FtApp {
             play: play_rect.map(rect_px),
             view: view_rect.map(rect_px),
             notice: self.notice.clone(),
+            finish: self.selfmotion.finish().map(|f| f.message().to_owned()),
         };
         web_status::publish(&status);
         self.status = Some(status);

@@ -21,6 +21,8 @@ pub struct Link {
     pub speed: Option<usize>,
     /// Start the self-motion right away (`play=1`, optional; for demos and benchmarks).
     pub play: bool,
+    /// Restart the self-motion whenever it converges (`repeat=1`; for benchmarks).
+    pub repeat: bool,
 }
 
 fn is_unreserved(b: u8) -> bool {
@@ -109,6 +111,7 @@ pub fn decode(hash: &str) -> Result<Option<Link>, String> {
     let mut locked = Vec::new();
     let mut speed = None;
     let mut play = false;
+    let mut repeat = false;
     for part in hash.split('&').filter(|p| !p.is_empty()) {
         let (key, value) = part.split_once('=').unwrap_or((part, ""));
         match key {
@@ -149,6 +152,7 @@ pub fn decode(hash: &str) -> Result<Option<Link>, String> {
                 speed = Some(v.clamp(1, 400));
             }
             "play" => play = value == "1" || value == "true",
+            "repeat" => repeat = value == "1" || value == "true",
             _ => {}
         }
     }
@@ -172,6 +176,7 @@ pub fn decode(hash: &str) -> Result<Option<Link>, String> {
         locked,
         speed,
         play,
+        repeat,
     }))
 }
 

@@ -43,6 +43,9 @@ pub struct SelfMotion {
     pub steps_per_frame: usize,
     /// What a slider drag does while running.
     pub takeover: TakeOver,
+    /// Benchmark mode: when the motion converges, start again from the start configuration
+    /// (so the stepper keeps running while the app draws).
+    pub repeat: bool,
     stepper: Option<Stepper>,
     running: bool,
     start_theta: Option<Vec<f64>>,
@@ -61,6 +64,7 @@ impl Default for SelfMotion {
             rho: 1.0,
             steps_per_frame: 40,
             takeover: TakeOver::Pause,
+            repeat: false,
             stepper: None,
             running: false,
             start_theta: None,
@@ -223,6 +227,7 @@ impl SelfMotion {
             rho: self.rho,
             steps_per_frame: self.steps_per_frame,
             takeover: self.takeover,
+            repeat: self.repeat,
             ..Self::default()
         };
     }
@@ -279,7 +284,9 @@ impl SelfMotion {
                 }
                 StepOutcome::Finished(f) => {
                     self.finish = Some(f);
-                    self.running = false;
+                    if !self.repeat {
+                        self.running = false;
+                    }
                     break;
                 }
             }
@@ -294,6 +301,13 @@ impl SelfMotion {
         model.set_theta(&theta);
         if taken > 0 || self.finish.is_some() {
             self.push_sample(model);
+        }
+        if self.repeat && self.running && self.finish.is_some() {
+            if let Some(start) = self.start_theta.clone() {
+                model.set_theta(&start);
+            }
+            self.stepper = None;
+            self.finish = None;
         }
     }
 }

@@ -74,6 +74,7 @@ pub fn show(ui: &mut Ui, sm: &mut SelfMotion, model: &mut ArmModel) -> egui::Rec
             sm.invalidate();
         }
         ui.label("speed");
+        ui.spacing_mut().slider_width = (ui.available_width() - 150.0).clamp(60.0, 300.0);
         ui.add(
             Slider::new(&mut sm.steps_per_frame, 1..=400)
                 .logarithmic(true)

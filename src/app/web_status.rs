@@ -40,6 +40,8 @@ pub struct Status {
     pub view: Option<RectPx>,
     /// Notice shown to the user (for example a discarded saved state).
     pub notice: Option<String>,
+    /// The self-motion's finish message, once it has finished.
+    pub finish: Option<String>,
 }
 
 /// A rectangle as [`RectPx`].

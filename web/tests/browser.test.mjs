@@ -2,7 +2,7 @@
 //
 //  * loads dist/ from a local python http.server, waits for the app's status element;
 //  * checks the canvas shows the arm (not blank; red and green joints present);
-//  * drags joint 1's slider and sees θ1 and K change;
+//  * drags joint 2's slider and sees θ2 and K change;
 //  * plays the self-motion for a few seconds and sees K rise;
 //  * fails on any console error, page error or panic;
 //  * benchmarks stepper steps/s while drawing (speed 400 steps/frame) and prints the .wasm size.
@@ -79,7 +79,7 @@ async function runMode(mode, port) {
     page.on("console", (m) => { if (m.type() === "error") errors.push(`console.error: ${m.text()}`); });
     page.on("pageerror", (e) => errors.push(`page error: ${e.message}`));
     await page.goto(`http://127.0.0.1:${port}/#${START}`);
-    const s0 = await frameAfter(page, 5);
+    const s0 = await frameAfter(page, 2);
     const bad = await page.evaluate(() => document.body.getAttribute("data-ftarm-error"));
     if (bad) throw new Error("the page shows an error: " + (await page.textContent("#error")));
     result.renderer = s0.renderer;
@@ -88,6 +88,8 @@ async function runMode(mode, port) {
 
     // 1. The canvas shows the arm.
     const [vx, vy, vw, vh] = s0.view;
+    // A few pointer events make egui draw more frames so the layout settles.
+    for (let i = 0; i < 5; i++) { await page.mouse.move(vx + vw / 2 + i, vy + vh / 2); await sleep(100); }
     await sleep(300);
     const png = await page.screenshot({ clip: { x: vx, y: vy + 30, width: vw, height: vh - 30 } });
     if (shots) { mkdirSync(shots, { recursive: true }); writeFileSync(join(shots, `view-${mode}.png`), png); }
@@ -98,16 +100,19 @@ async function runMode(mode, port) {
       throw new Error(`no red/green joints in the 3D view: ${JSON.stringify(st)}`);
     }
 
-    // 2. Drag joint 1's slider: θ1 and K change.
-    const [sx, sy, sw, sh] = s0.sliders[0];
-    const k0 = s0.k, t0 = s0.theta_deg[0];
+    // 2. Drag joint 2's slider (joint 1 only turns the whole arm, K is blind to it).
+    const [sx, sy, sw, sh] = s0.sliders[1];
+    const k0 = s0.k, t0 = s0.theta_deg[1];
     await page.mouse.move(sx + sw * 0.5, sy + sh / 2);
     await page.mouse.down();
     for (let i = 1; i <= 10; i++) await page.mouse.move(sx + sw * (0.5 + 0.03 * i), sy + sh / 2);
     await page.mouse.up();
-    const s1 = await frameAfter(page, (await status(page)).frames + 3);
-    result.slider = { theta1: [t0, s1.theta_deg[0]], k: [k0, s1.k] };
-    if (Math.abs(s1.theta_deg[0] - t0) < 1) throw new Error(`θ1 did not move: ${t0} → ${s1.theta_deg[0]}`);
+    const s1 = await waitFor(async () => {
+      const s = await status(page);
+      return s && Math.abs(s.theta_deg[1] - t0) >= 1 ? s : null;
+    }, "θ2 to follow the slider drag", 15000).catch(async () => status(page));
+    result.slider = { theta2: [t0, s1.theta_deg[1]], k: [k0, s1.k] };
+    if (Math.abs(s1.theta_deg[1] - t0) < 1) throw new Error(`θ2 did not move: ${t0} → ${s1.theta_deg[1]}`);
     if (Math.abs(s1.k - k0) < 1e-4) throw new Error(`K did not change: ${k0} → ${s1.k}`);
 
     // 3. Self-motion: press play, K rises.
@@ -116,14 +121,14 @@ async function runMode(mode, port) {
     const kStart = s1.k;
     await sleep(3000);
     const s2 = await status(page);
-    result.selfmotion = { k: [kStart, s2.k], steps: s2.steps, running: s2.running };
+    result.selfmotion = { k: [kStart, s2.k], steps: s2.steps, running: s2.running, finish: s2.finish };
     if (s2.steps <= 0) throw new Error("self-motion took no steps");
     if (!(s2.k > kStart + 1e-3)) throw new Error(`K did not rise: ${kStart} → ${s2.k}`);
     if (shots) writeFileSync(join(shots, `after-play-${mode}.png`), await page.screenshot());
 
     // 4. Benchmark: fresh page at speed 400 steps/frame, steps/s while drawing.
-    await page.goto(`http://127.0.0.1:${port}/?bench#${START}&speed=400&play=1`);
-    const b0 = await frameAfter(page, 5);
+    await page.goto(`http://127.0.0.1:${port}/?bench#${START}&speed=400&play=1&repeat=1`);
+    const b0 = await frameAfter(page, 2);
     const tA = Date.now(), a = await status(page);
     await sleep(3000);
     const b = await status(page), tB = Date.now();
