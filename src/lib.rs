@@ -6,6 +6,7 @@
 //! K = min_f fσm (eq. 3), the isotropy I (eq. 7), their analytic gradients (eqs. 11–17) and the
 //! self-motion stepper of eq. 8. The core never depends on egui.
 
+pub mod analysis;
 pub mod dh;
 pub mod error;
 pub mod frame;
