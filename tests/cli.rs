@@ -127,51 +127,35 @@ fn fails_with(args: &[&str], needle: &str) {
 
 #[test]
 fn bad_input_exits_2_with_a_message_naming_it() {
-    fails_with(
-        &["measure", "--robot", "nosuch"],
-        "--robot 'nosuch': not a preset",
-    );
-    fails_with(
-        &["measure", "--robot", "pa10", "--theta-deg", "1,2,3"],
-        "expected 7 joint angles",
-    );
-    fails_with(
-        &["measure", "--robot", "pa10", "--theta-deg", "1,2,x,4,5,6,7"],
-        "value 3 ('x') is not a number",
-    );
-    fails_with(
-        &[
-            "measure",
-            "--robot",
-            "pa10",
-            "--theta-deg",
-            "1,2,NaN,4,5,6,7",
-        ],
-        "value 3 ('NaN') is not finite",
-    );
-    fails_with(
-        &[
-            "measure",
-            "--robot",
-            "pa10",
-            "--theta-deg",
-            "1,2,inf,4,5,6,7",
-        ],
-        "is not finite",
-    );
-    fails_with(&["selfmotion", "--robot", "pa10", "--rho", "abc"], "--rho");
-    fails_with(
-        &["selfmotion", "--robot", "pa10", "--rho", "nan"],
-        "not finite",
-    );
-    fails_with(
-        &["selfmotion", "--robot", "pa10", "--lock", "9"],
-        "--lock: joint 9 does not exist",
-    );
-    fails_with(
-        &["selfmotion", "--robot", "pa10", "--max-steps", "many"],
-        "--max-steps",
-    );
+    let cases = [
+        ("measure --robot nosuch", "--robot 'nosuch': not a preset"),
+        (
+            "measure --robot pa10 --theta-deg 1,2,3",
+            "expected 7 joint angles",
+        ),
+        (
+            "measure --robot pa10 --theta-deg 1,2,x,4,5,6,7",
+            "value 3 ('x') is not a number",
+        ),
+        (
+            "measure --robot pa10 --theta-deg 1,2,NaN,4,5,6,7",
+            "value 3 ('NaN') is not finite",
+        ),
+        (
+            "measure --robot pa10 --theta-deg 1,2,inf,4,5,6,7",
+            "is not finite",
+        ),
+        ("selfmotion --robot pa10 --rho abc", "--rho"),
+        ("selfmotion --robot pa10 --rho nan", "not finite"),
+        (
+            "selfmotion --robot pa10 --lock 9",
+            "--lock: joint 9 does not exist",
+        ),
+        ("selfmotion --robot pa10 --max-steps many", "--max-steps"),
+    ];
+    for (args, needle) in cases {
+        fails_with(&args.split(' ').collect::<Vec<_>>(), needle);
+    }
     let bad = temp_file("bad.json", "{\"name\": \"x\", \"joints\": [");
     fails_with(
         &["measure", "--robot", &bad],

@@ -71,10 +71,7 @@ fn eq5_printed_matrix_matches_independent_values_and_the_paper() {
 #[test]
 fn table3_design_configuration() {
     let robot = preset("optimized").expect("preset");
-    let theta: Vec<f64> = [0.0f64, 23.0, 132.0, 316.0, 307.0, 273.0, 114.0]
-        .iter()
-        .map(|d| d.to_radians())
-        .collect();
+    let theta = common::radians(&[0.0, 23.0, 132.0, 316.0, 307.0, 273.0, 114.0]);
     assert_eq!(robot.home(), theta.as_slice());
     let j = Kinematics::new(&robot, &theta).jacobian();
     for (r, row) in TABLE3_J.iter().enumerate() {

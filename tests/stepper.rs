@@ -50,10 +50,7 @@ fn stepper_keeps_the_pose_and_never_lowers_the_objective() {
 #[test]
 fn selfmotion_raises_k_on_the_table3_arm_and_converges() {
     let robot = preset("optimized").expect("preset");
-    let theta: Vec<f64> = [10.0f64, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0]
-        .iter()
-        .map(|d| d.to_radians())
-        .collect();
+    let theta = common::radians(&[10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0]);
     let mut s = Stepper::new(robot, theta, &[], StepperConfig::default()).expect("stepper");
     let k0 = s.measures().k;
     let summary = s.run(10_000, |_| false);

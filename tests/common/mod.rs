@@ -17,6 +17,11 @@ pub fn rng(seed: u64) -> SmallRng {
     SmallRng::seed_from_u64(seed)
 }
 
+/// Degrees to radians, element-wise.
+pub fn radians(deg: &[f64]) -> Vec<f64> {
+    deg.iter().map(|d| d.to_radians()).collect()
+}
+
 /// A random configuration in (−π, π]ⁿ.
 pub fn random_theta(rng: &mut SmallRng, n: usize) -> Vec<f64> {
     (0..n)
