@@ -2,11 +2,16 @@
 
 mod args;
 mod bench;
+mod design_search;
 #[cfg(test)]
 mod fuzz;
 mod measure;
+mod optimize;
+mod progress;
 mod selfmotion;
 mod text;
+mod trajectory;
+mod workspace;
 
 use std::process::ExitCode;
 
@@ -30,6 +35,14 @@ enum Command {
     Selfmotion(selfmotion::SelfmotionArgs),
     /// Throughput of the fast fault-tolerance kernel, the reference path and the stepper.
     Bench(bench::BenchArgs),
+    /// Multi-start search for the configuration of maximum K and of rho*K + I (§III).
+    Optimize(optimize::OptimizeArgs),
+    /// §III: the sigma_ave table over a and d7, and the best K per d7.
+    DesignSearch(design_search::DesignSearchArgs),
+    /// §IV.A, Table IV: Monte Carlo reachable and fault-tolerant workspace volumes.
+    Workspace(workspace::WorkspaceArgs),
+    /// §IV.B-C, Figs. 4 and 7: max K along a line through the design point.
+    Trajectory(trajectory::TrajectoryArgs),
 }
 
 fn main() -> ExitCode {
@@ -39,6 +52,10 @@ fn main() -> ExitCode {
         Command::MeasureJacobian(a) => measure::run_matrix(a),
         Command::Selfmotion(a) => selfmotion::run(a),
         Command::Bench(a) => bench::run(a),
+        Command::Optimize(a) => optimize::run(a),
+        Command::DesignSearch(a) => design_search::run(a),
+        Command::Workspace(a) => workspace::run(a),
+        Command::Trajectory(a) => trajectory::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

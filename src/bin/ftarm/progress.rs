@@ -1,0 +1,79 @@
+//! Shared plumbing of the analysis commands: the rayon pool of `--threads`, the progress bar
+//! on stderr and CSV output.
+
+use std::sync::atomic::AtomicBool;
+
+use indicatif::{ProgressBar, ProgressStyle};
+
+use ftarm::analysis::{Cancelled, Control};
+use ftarm::error::{Error, Result};
+
+/// Runs `f` with a progress bar labelled `label` on a rayon pool of `threads` threads
+/// (all cores when `None`).
+pub fn with_progress<T: Send>(
+    label: &str,
+    threads: Option<usize>,
+    f: impl FnOnce(Control<'_>) -> std::result::Result<T, Cancelled> + Send,
+) -> Result<T> {
+    let mut builder = rayon::ThreadPoolBuilder::new();
+    if let Some(t) = threads {
+        if t == 0 {
+            return Err(Error::invalid("--threads", "must be at least 1"));
+        }
+        builder = builder.num_threads(t);
+    }
+    let pool = builder
+        .build()
+        .map_err(|e| Error::invalid("--threads", format!("cannot start the thread pool: {e}")))?;
+    let bar = ProgressBar::new(1);
+    bar.set_style(
+        ProgressStyle::with_template(
+            "{msg} [{elapsed_precise}] {wide_bar} {pos}/{len} (eta {eta})",
+        )
+        .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    bar.set_message(label.to_owned());
+    let cancel = AtomicBool::new(false);
+    let progress = |done: usize, total: usize| {
+        bar.set_length(total as u64);
+        bar.set_position(done as u64);
+    };
+    let out = pool.install(|| {
+        f(Control {
+            progress: &progress,
+            cancel: &cancel,
+        })
+    });
+    bar.finish_and_clear();
+    out.map_err(|e| match e {
+        Cancelled::Invalid(e) => e,
+        Cancelled::ByUser => Error::invalid(label, "cancelled"),
+    })
+}
+
+/// Writes `text` to `path` (for `--csv`).
+pub fn write_file(path: &str, text: &str) -> Result<()> {
+    std::fs::write(path, text).map_err(|e| Error::Io {
+        path: path.to_owned(),
+        why: e.to_string(),
+    })
+}
+
+/// Joins numbers for a CSV cell list (`;`-separated, so the cell stays one CSV field).
+pub fn cell_list(xs: &[f64]) -> String {
+    xs.iter()
+        .map(|x| format!("{x:.4}"))
+        .collect::<Vec<_>>()
+        .join(";")
+}
+
+/// Checks that a count option is at least `min`.
+pub fn at_least(name: &str, value: usize, min: usize) -> Result<()> {
+    if value < min {
+        return Err(Error::invalid(
+            name,
+            format!("must be at least {min}, got {value}"),
+        ));
+    }
+    Ok(())
+}

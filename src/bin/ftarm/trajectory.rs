@@ -1,0 +1,188 @@
+//! `ftarm trajectory`: §IV.B–C, Figs. 4 and 7 (see [`ftarm::analysis::trajectory`]).
+
+use std::fmt::Write as _;
+
+use clap::{Args, ValueEnum};
+
+use ftarm::analysis::trajectory::{Mode, TrajectoryConfig, trajectory};
+use ftarm::error::{Error, Result};
+
+use crate::args::{finite_f64, print_json, robot_and_theta};
+use crate::progress::{at_least, cell_list, with_progress, write_file};
+
+/// Axis of motion.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Axis {
+    /// Base x axis.
+    X,
+    /// Base y axis.
+    Y,
+    /// Base z axis.
+    Z,
+}
+
+/// Which maximisation of K.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum TrajectoryMode {
+    /// Over all self-motion manifolds (Fig. 4).
+    Global,
+    /// ∇K following on the current manifold (Fig. 7).
+    Local,
+}
+
+/// Arguments of `ftarm trajectory`.
+#[derive(Debug, Args)]
+pub struct TrajectoryArgs {
+    /// Robot JSON file or preset (pa10, modified, optimized).
+    #[arg(long, default_value = "optimized")]
+    pub robot: String,
+    /// Design configuration in degrees (default: the robot's home, eq. 18 for "optimized").
+    #[arg(long, allow_hyphen_values = true)]
+    pub theta_deg: Option<String>,
+    /// Axis of motion.
+    #[arg(long, value_enum, default_value = "x")]
+    pub axis: Axis,
+    /// Which maximisation of K.
+    #[arg(long, value_enum, default_value = "global")]
+    pub mode: TrajectoryMode,
+    /// First offset from the design point, m.
+    #[arg(long, default_value = "-6", allow_hyphen_values = true, value_parser = finite_f64)]
+    pub from: f64,
+    /// Last offset, m.
+    #[arg(long, default_value = "3", allow_hyphen_values = true, value_parser = finite_f64)]
+    pub to: f64,
+    /// Spacing of the points, m.
+    #[arg(long, default_value = "0.1", value_parser = finite_f64)]
+    pub step: f64,
+    /// Random IK starts per point (global mode).
+    #[arg(long, default_value_t = 24)]
+    pub starts: usize,
+    /// Seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Print a JSON summary (with every point) on stdout.
+    #[arg(long)]
+    pub json: bool,
+    /// Write every point to this CSV file.
+    #[arg(long)]
+    pub csv: Option<String>,
+}
+
+/// Runs `ftarm trajectory`.
+pub fn run(a: &TrajectoryArgs) -> Result<()> {
+    let (robot, design) = robot_and_theta(&a.robot, a.theta_deg.as_deref())?;
+    if !(a.step > 0.0) {
+        return Err(Error::invalid("--step", "must be > 0"));
+    }
+    if !(a.from <= a.to)
+        || (a.to - a.from) / a.step > 100_000.0
+        || a.from.abs() > 1e3
+        || a.to.abs() > 1e3
+    {
+        return Err(Error::invalid(
+            "--from",
+            "needs --from ≤ --to within ±1000 m and at most 100 000 points",
+        ));
+    }
+    at_least("--starts", a.starts, 1)?;
+    let config = TrajectoryConfig {
+        axis: match a.axis {
+            Axis::X => 0,
+            Axis::Y => 1,
+            Axis::Z => 2,
+        },
+        from: a.from,
+        to: a.to,
+        step: a.step,
+        mode: match a.mode {
+            TrajectoryMode::Global => Mode::Global,
+            TrajectoryMode::Local => Mode::Local,
+        },
+        starts: a.starts,
+        seed: a.seed,
+        ..TrajectoryConfig::default()
+    };
+    let t0 = std::time::Instant::now();
+    let res = with_progress("trajectory", a.threads, |c| {
+        trajectory(&robot, &design, &config, c)
+    })?;
+    let secs = t0.elapsed().as_secs_f64();
+    if let Some(path) = &a.csv {
+        let mut s = String::from("offset,x,y,z,reachable,k,delta_theta,solutions,theta_deg\n");
+        for p in &res.points {
+            let _ = writeln!(
+                s,
+                "{:.4},{:.5},{:.5},{:.5},{},{:.6},{},{},{}",
+                p.offset,
+                p.position[0],
+                p.position[1],
+                p.position[2],
+                u8::from(p.reachable),
+                p.k,
+                p.delta_theta
+                    .map_or_else(String::new, |d| format!("{d:.6}")),
+                p.solutions,
+                cell_list(&p.theta_deg)
+            );
+        }
+        write_file(path, &s)?;
+    }
+    let at_zero = res
+        .points
+        .iter()
+        .min_by(|x, y| x.offset.abs().total_cmp(&y.offset.abs()));
+    let best = res.points.iter().max_by(|x, y| x.k.total_cmp(&y.k));
+    let max_dtheta = res
+        .points
+        .iter()
+        .filter_map(|p| p.delta_theta)
+        .fold(0.0_f64, f64::max);
+    let reachable = res.points.iter().filter(|p| p.reachable).count();
+    if a.json {
+        let v = serde_json::json!({
+            "robot": robot.name(),
+            "seed": a.seed,
+            "seconds": secs,
+            "axis": res.axis,
+            "mode": res.mode,
+            "design_k": res.design_k,
+            "k_at_design_point": at_zero.map(|p| p.k),
+            "max_k": best.map(|p| p.k),
+            "max_k_offset": best.map(|p| p.offset),
+            "max_delta_theta": max_dtheta,
+            "reachable_points": reachable,
+            "points": res.points,
+        });
+        return print_json(&v);
+    }
+    println!(
+        "robot {}  axis {}  mode {:?}  {} points, {} reachable  ({secs:.1} s)",
+        robot.name(),
+        res.axis,
+        res.mode,
+        res.points.len(),
+        reachable
+    );
+    println!(
+        "K at the design configuration {:.6}; K at offset 0 {:.6}; max K {:.6} at offset {:.2} m; max |dtheta| {:.3} rad",
+        res.design_k,
+        at_zero.map_or(0.0, |p| p.k),
+        best.map_or(0.0, |p| p.k),
+        best.map_or(0.0, |p| p.offset),
+        max_dtheta
+    );
+    println!("offset      K   |dtheta|");
+    for p in &res.points {
+        println!(
+            "{:>6.2} {:>8.5} {:>8}",
+            p.offset,
+            p.k,
+            p.delta_theta
+                .map_or_else(|| "-".to_owned(), |d| format!("{d:.4}"))
+        );
+    }
+    Ok(())
+}

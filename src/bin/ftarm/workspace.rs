@@ -1,0 +1,174 @@
+//! `ftarm workspace`: §IV.A and Table IV (see [`ftarm::analysis::workspace`]).
+
+use std::fmt::Write as _;
+
+use clap::{Args, ValueEnum};
+
+use ftarm::analysis::workspace::{Estimate, WorkspaceConfig, WorkspaceSummary, workspace};
+use ftarm::error::{Error, Result};
+
+use crate::args::{finite_f64, print_json, robot_and_theta};
+use crate::progress::{at_least, with_progress, write_file};
+
+/// Which maximisation of K to use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum WorkspaceMode {
+    /// Over all self-motion manifolds (point-to-point tasks).
+    Global,
+    /// ∇K following from the design configuration (trajectory tasks).
+    Local,
+    /// Both on the same samples.
+    Both,
+}
+
+/// Arguments of `ftarm workspace`.
+#[derive(Debug, Args)]
+pub struct WorkspaceArgs {
+    /// Robot JSON file or preset (pa10, modified, optimized).
+    #[arg(long, default_value = "optimized")]
+    pub robot: String,
+    /// Design configuration in degrees (default: the robot's home, eq. 18 for "optimized").
+    #[arg(long, allow_hyphen_values = true)]
+    pub theta_deg: Option<String>,
+    /// γ: a pose is fault tolerant when K > γ.
+    #[arg(long, default_value = "0.2", value_parser = finite_f64)]
+    pub threshold: f64,
+    /// Which maximisation of K.
+    #[arg(long, value_enum, default_value = "both")]
+    pub mode: WorkspaceMode,
+    /// Positions N, uniform in the ball of radius R_max.
+    #[arg(long, default_value_t = 200)]
+    pub positions: usize,
+    /// Orientations M per position, Haar-uniform.
+    #[arg(long, default_value_t = 8)]
+    pub orientations: usize,
+    /// Random IK starts per position and pose.
+    #[arg(long, default_value_t = 6)]
+    pub ik_starts: usize,
+    /// R_max in metres (default: Σ√(a²+d²) + |tool|, 5.1 m for Table III).
+    #[arg(long, value_parser = finite_f64)]
+    pub radius: Option<f64>,
+    /// Seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Print a JSON summary on stdout.
+    #[arg(long)]
+    pub json: bool,
+    /// Write every position (with its orientation-volume percentages, for slices) to this CSV.
+    #[arg(long)]
+    pub csv: Option<String>,
+}
+
+fn fmt(e: Option<Estimate>) -> String {
+    e.map_or_else(
+        || "      -".to_owned(),
+        |e| format!("{:>6.2} ± {:.2}", e.percent, e.se),
+    )
+}
+
+fn print_summary(s: &WorkspaceSummary) {
+    println!(
+        "{:>6}  {:>14}  {:>14}  {:>14}  {:>14}  {:>14}  {:>14}",
+        s.positions,
+        fmt(Some(s.reach3)),
+        fmt(Some(s.reach6)),
+        fmt(s.ft3_global),
+        fmt(s.ft6_global),
+        fmt(s.ft3_local),
+        fmt(s.ft6_local)
+    );
+}
+
+/// Runs `ftarm workspace`.
+pub fn run(a: &WorkspaceArgs) -> Result<()> {
+    let (robot, design) = robot_and_theta(&a.robot, a.theta_deg.as_deref())?;
+    at_least("--positions", a.positions, 1)?;
+    at_least("--orientations", a.orientations, 1)?;
+    at_least("--ik-starts", a.ik_starts, 1)?;
+    if a.threshold < 0.0 {
+        return Err(Error::invalid("--threshold", "must be ≥ 0"));
+    }
+    if let Some(r) = a.radius
+        && !(r > 0.0 && r <= 1e3)
+    {
+        return Err(Error::invalid("--radius", "must lie in (0, 1000] m"));
+    }
+    let config = WorkspaceConfig {
+        positions: a.positions,
+        orientations: a.orientations,
+        ik_starts: a.ik_starts,
+        threshold: a.threshold,
+        radius: a.radius,
+        global: a.mode != WorkspaceMode::Local,
+        local: a.mode != WorkspaceMode::Global,
+        seed: a.seed,
+        ..WorkspaceConfig::default()
+    };
+    let t0 = std::time::Instant::now();
+    let res = with_progress("workspace", a.threads, |c| {
+        workspace(&robot, &design, &config, c)
+    })?;
+    let secs = t0.elapsed().as_secs_f64();
+    if let Some(path) = &a.csv {
+        let mut s = String::from(
+            "x,y,z,reach3,k3_global,k3_local,orient_reach_pct,orient_ft_global_pct,orient_ft_local_pct\n",
+        );
+        for p in &res.samples {
+            let _ = writeln!(
+                s,
+                "{:.5},{:.5},{:.5},{},{:.6},{:.6},{:.3},{:.3},{:.3}",
+                p.position[0],
+                p.position[1],
+                p.position[2],
+                u8::from(p.reach3),
+                p.k3_global,
+                p.k3_local,
+                100.0 * p.orient_reach,
+                100.0 * p.orient_ft_global,
+                100.0 * p.orient_ft_local
+            );
+        }
+        write_file(path, &s)?;
+    }
+    if a.json {
+        let v = serde_json::json!({
+            "robot": robot.name(),
+            "seed": a.seed,
+            "radius_m": res.radius,
+            "threshold": res.threshold,
+            "positions": a.positions,
+            "orientations": res.orientations,
+            "ik_starts": a.ik_starts,
+            "seconds": secs,
+            "summary": res.summary,
+            "convergence": res.convergence,
+        });
+        return print_json(&v);
+    }
+    println!(
+        "robot {}  R_max {:.3} m  K > {}  N = {} positions x M = {} orientations  ({secs:.1} s)",
+        robot.name(),
+        res.radius,
+        res.threshold,
+        a.positions,
+        a.orientations
+    );
+    println!("volumes in % (± standard error); paper: 100, 49, 78, 10, 63, 1.3");
+    println!(
+        "{:>6}  {:>14}  {:>14}  {:>14}  {:>14}  {:>14}  {:>14}",
+        "N", "reach 3D", "reach 6D", "FT 3D global", "FT 6D global", "FT 3D local", "FT 6D local"
+    );
+    for s in &res.convergence {
+        print_summary(s);
+    }
+    let s = &res.summary;
+    println!(
+        "3D with >= 1 of the M sampled orientations fault tolerant: global {}  local {}",
+        fmt(s.ft3_global_sampled),
+        fmt(s.ft3_local_sampled)
+    );
+    Ok(())
+}
