@@ -322,23 +322,18 @@ pub fn trace_loop(
     trace
 }
 
-/// The largest K found on the self-motion manifolds through the configurations `solutions`
-/// (all at the pose `task`): each loop not yet visited is traced and its best point refined
-/// by [`ascend_k`]. Stops as soon as K > `stop_above`. Returns (K, θ) of the best point.
-pub fn global_max_k(
+/// The largest K on each self-motion loop through the configurations `solutions` (all at the
+/// pose `task`): each loop not yet visited is traced and its best point refined by
+/// [`ascend_k`]; one (K, θ) per loop, in the order found. Stops as soon as K > `stop_above`.
+pub fn loop_maxima(
     arm: &Arm,
     task: &Task,
     solutions: &[Vec<f64>],
     trace: TraceOptions,
     stop_above: Option<f64>,
-) -> Option<(f64, Vec<f64>)> {
+) -> Vec<(f64, Vec<f64>)> {
     let mut visited: Vec<Vec<f64>> = Vec::new();
-    let mut best: Option<(f64, Vec<f64>)> = None;
-    let consider = |k: f64, th: &[f64], best: &mut Option<(f64, Vec<f64>)>| {
-        if best.as_ref().is_none_or(|(bk, _)| k > *bk) {
-            *best = Some((k, th.to_vec()));
-        }
-    };
+    let mut out: Vec<(f64, Vec<f64>)> = Vec::new();
     for sol in solutions {
         if visited
             .iter()
@@ -348,9 +343,9 @@ pub fn global_max_k(
         }
         let t = trace_loop(arm, task, sol, trace, stop_above);
         let i = t.argmax();
-        consider(t.k[i], &t.points[i], &mut best);
         if t.exceeded {
-            return best;
+            out.push((t.k[i], t.points[i].clone()));
+            return out;
         }
         let refined = ascend_k(
             arm,
@@ -359,11 +354,29 @@ pub fn global_max_k(
             AscentOptions::default(),
             stop_above,
         );
-        consider(refined.k, &refined.theta, &mut best);
-        if stop_above.is_some_and(|g| refined.k > g) {
-            return best;
+        let done = stop_above.is_some_and(|g| refined.k > g);
+        if refined.k >= t.k[i] {
+            out.push((refined.k, refined.theta));
+        } else {
+            out.push((t.k[i], t.points[i].clone()));
+        }
+        if done {
+            return out;
         }
         visited.extend(t.points);
     }
-    best
+    out
+}
+
+/// The largest K over [`loop_maxima`], with its configuration.
+pub fn global_max_k(
+    arm: &Arm,
+    task: &Task,
+    solutions: &[Vec<f64>],
+    trace: TraceOptions,
+    stop_above: Option<f64>,
+) -> Option<(f64, Vec<f64>)> {
+    loop_maxima(arm, task, solutions, trace, stop_above)
+        .into_iter()
+        .max_by(|a, b| a.0.total_cmp(&b.0))
 }

@@ -17,7 +17,7 @@ use nalgebra::{Rotation3, Vector3};
 use serde::Serialize;
 
 use super::ik::{NewtonOptions, Task, end_frame, newton, solve_from_starts};
-use super::manifold::{AscentOptions, TraceOptions, ascend_k, global_max_k};
+use super::manifold::{AscentOptions, TraceOptions, ascend_k, loop_maxima};
 use super::sampling::{config_distance, wrap_angle};
 use super::{Arm, Cancelled, Control, par_map, rng_for};
 use crate::frame::Frame;
@@ -203,6 +203,28 @@ pub fn offsets(config: &TrajectoryConfig) -> Vec<f64> {
     (lo..=hi).map(|i| i as f64 * step).collect()
 }
 
+/// Loop maxima within this of the best K count as ties in global mode.
+pub const TIE: f64 = 1e-6;
+
+fn nearest_zero(offs: &[f64]) -> usize {
+    offs.iter()
+        .enumerate()
+        .min_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+        .map_or(0, |(i, _)| i)
+}
+
+/// Of `maxima`, those within [`TIE`] of the largest K; the one nearest `prev` (or the best).
+fn pick(maxima: &[(f64, Vec<f64>)], prev: Option<&[f64]>) -> Option<Vec<f64>> {
+    let best = maxima.iter().map(|m| m.0).fold(f64::NEG_INFINITY, f64::max);
+    let ties = maxima.iter().filter(|m| m.0 >= best - TIE);
+    match prev {
+        Some(p) => ties
+            .min_by(|a, b| config_distance(&a.1, p).total_cmp(&config_distance(&b.1, p)))
+            .map(|m| m.1.clone()),
+        None => ties.max_by(|a, b| a.0.total_cmp(&b.0)).map(|m| m.1.clone()),
+    }
+}
+
 /// Runs the trajectory from `design` (rad) of `robot`; see the module docs.
 pub fn trajectory(
     robot: &Robot,
@@ -251,24 +273,37 @@ pub fn trajectory(
                     &mut rng,
                     1e-3,
                 );
-                let best = global_max_k(&arm, &task, &sols, TraceOptions::default(), None);
-                (sols.len(), best)
+                let maxima = loop_maxima(&arm, &task, &sols, TraceOptions::default(), None);
+                (sols.len(), maxima)
             })?;
-            for (i, (nsol, best)) in res.into_iter().enumerate() {
+            let mut maxima: Vec<Vec<(f64, Vec<f64>)>> = Vec::with_capacity(res.len());
+            for (i, (nsol, m)) in res.into_iter().enumerate() {
                 points[i].solutions = nsol;
-                if let Some((k, th)) = best {
+                maxima.push(m);
+            }
+            // Several loops often share the largest K (the arm's symmetries); of those within
+            // TIE of the best, take the one nearest the previous point's choice, walking out
+            // from the design point, so ‖Δθ‖ shows real manifold jumps only.
+            let zero = nearest_zero(&offs);
+            let mut prev: Option<Vec<f64>> = Some(design.to_vec());
+            for i in zero..offs.len() {
+                prev = pick(&maxima[i], prev.as_deref());
+                thetas[i].clone_from(&prev);
+            }
+            prev = thetas[zero].clone();
+            for i in (0..zero).rev() {
+                prev = pick(&maxima[i], prev.as_deref());
+                thetas[i].clone_from(&prev);
+            }
+            for i in 0..offs.len() {
+                if let Some(th) = &thetas[i] {
                     points[i].reachable = true;
-                    points[i].k = k;
-                    thetas[i] = Some(th);
+                    points[i].k = arm.k(th);
                 }
             }
         }
         Mode::Local => {
-            let zero = offs
-                .iter()
-                .enumerate()
-                .min_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
-                .map_or(0, |(i, _)| i);
+            let zero = nearest_zero(&offs);
             let total = offs.len();
             let mut done = 0;
             let start_task = Task::Pose(home);

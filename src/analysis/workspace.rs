@@ -40,7 +40,10 @@ pub struct WorkspaceConfig {
     pub positions: usize,
     /// Orientations per position M.
     pub orientations: usize,
-    /// Random IK starts per position and per pose.
+    /// Random IK starts per position, each followed by a K ascent on the position manifold
+    /// (global 3D).
+    pub position_starts: usize,
+    /// Random IK starts per pose (6D).
     pub ik_starts: usize,
     /// γ: fault tolerant when K > γ (paper: 0.2).
     pub threshold: f64,
@@ -61,6 +64,7 @@ impl Default for WorkspaceConfig {
         Self {
             positions: 200,
             orientations: 8,
+            position_starts: 32,
             ik_starts: 6,
             threshold: 0.2,
             radius: None,
@@ -182,11 +186,14 @@ fn sample(
     i: usize,
 ) -> PositionSample {
     let g = config.threshold;
-    let mut rng = rng_for(config.seed, 0x3D, i as u64);
-    let p = uniform_ball(radius, &mut rng);
+    // Poses and IK starts use separate generators, so the sampled poses do not depend on
+    // the number of starts.
+    let mut rng_pose = rng_for(config.seed, 0x3D, i as u64);
+    let mut rng = rng_for(config.seed, 0x1C, i as u64);
+    let p = uniform_ball(radius, &mut rng_pose);
     let home = end_frame(&arm.robot, design);
     let pos_task = Task::Position(p);
-    let mut sols3 = solve_from_starts(arm, &pos_task, &[], config.ik_starts, &mut rng, 1e-3);
+    let mut sols3 = solve_from_starts(arm, &pos_task, &[], config.position_starts, &mut rng, 1e-3);
     let mut k3_local = 0.0;
     if config.local
         && let Some((th, k)) = follow_path(
@@ -203,7 +210,7 @@ fn sample(
     let reach3 = !sols3.is_empty();
     let mut k3_global = 0.0_f64;
     if config.global {
-        for s in sols3.iter().take(4) {
+        for s in &sols3 {
             let a = ascend_k(
                 arm,
                 Some(&pos_task),
@@ -220,7 +227,7 @@ fn sample(
     let m = config.orientations.max(1);
     let (mut reach, mut ftg, mut ftl) = (0_usize, 0_usize, 0_usize);
     for _ in 0..m {
-        let q = haar_rotation(&mut rng);
+        let q = haar_rotation(&mut rng_pose);
         let task = Task::Pose(Frame {
             rotation: q,
             translation: p,

@@ -42,7 +42,10 @@ pub struct WorkspaceArgs {
     /// Orientations M per position, Haar-uniform.
     #[arg(long, default_value_t = 8)]
     pub orientations: usize,
-    /// Random IK starts per position and pose.
+    /// Random IK starts per position, each ascended on the position manifold (global 3D).
+    #[arg(long, default_value_t = 32)]
+    pub position_starts: usize,
+    /// Random IK starts per pose (6D).
     #[arg(long, default_value_t = 6)]
     pub ik_starts: usize,
     /// R_max in metres (default: Σ√(a²+d²) + |tool|, 5.1 m for Table III).
@@ -88,6 +91,7 @@ pub fn run(a: &WorkspaceArgs) -> Result<()> {
     at_least("--positions", a.positions, 1)?;
     at_least("--orientations", a.orientations, 1)?;
     at_least("--ik-starts", a.ik_starts, 1)?;
+    at_least("--position-starts", a.position_starts, 1)?;
     if a.threshold < 0.0 {
         return Err(Error::invalid("--threshold", "must be ≥ 0"));
     }
@@ -100,6 +104,7 @@ pub fn run(a: &WorkspaceArgs) -> Result<()> {
         positions: a.positions,
         orientations: a.orientations,
         ik_starts: a.ik_starts,
+        position_starts: a.position_starts,
         threshold: a.threshold,
         radius: a.radius,
         global: a.mode != WorkspaceMode::Local,
@@ -142,6 +147,7 @@ pub fn run(a: &WorkspaceArgs) -> Result<()> {
             "positions": a.positions,
             "orientations": res.orientations,
             "ik_starts": a.ik_starts,
+            "position_starts": a.position_starts,
             "seconds": secs,
             "summary": res.summary,
             "convergence": res.convergence,
