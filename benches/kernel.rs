@@ -39,7 +39,11 @@ fn kernel_benches(c: &mut Criterion) {
     g.bench_function("reference_k", |b| {
         b.iter(|| {
             for t in &thetas {
-                black_box(analyze(&Kinematics::new(&robot, black_box(t)).jacobian()).measures.k);
+                black_box(
+                    analyze(&Kinematics::new(&robot, black_box(t)).jacobian())
+                        .measures
+                        .k,
+                );
             }
         });
     });
@@ -78,15 +82,33 @@ fn kernel_benches(c: &mut Criterion) {
     let mut s = c.benchmark_group("stepper");
     s.measurement_time(Duration::from_secs(3));
     s.sample_size(20);
-    let stepper = Stepper::new(robot.clone(), robot.home().to_vec(), &[], StepperConfig::default())
-        .expect("stepper at home");
-    let start = Stepper::new(robot.clone(), thetas[0].clone(), &[], StepperConfig::default())
-        .expect("stepper at a random configuration");
+    let stepper = Stepper::new(
+        robot.clone(),
+        robot.home().to_vec(),
+        &[],
+        StepperConfig::default(),
+    )
+    .expect("stepper at home");
+    let start = Stepper::new(
+        robot.clone(),
+        thetas[0].clone(),
+        &[],
+        StepperConfig::default(),
+    )
+    .expect("stepper at a random configuration");
     s.bench_function("step_from_home", |b| {
-        b.iter_batched(|| stepper.clone(), |mut st| black_box(st.step()), BatchSize::SmallInput);
+        b.iter_batched(
+            || stepper.clone(),
+            |mut st| black_box(st.step()),
+            BatchSize::SmallInput,
+        );
     });
     s.bench_function("step_from_random", |b| {
-        b.iter_batched(|| start.clone(), |mut st| black_box(st.step()), BatchSize::SmallInput);
+        b.iter_batched(
+            || start.clone(),
+            |mut st| black_box(st.step()),
+            BatchSize::SmallInput,
+        );
     });
     s.finish();
 }

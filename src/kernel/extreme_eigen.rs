@@ -187,3 +187,110 @@ pub fn inverse_iteration(t: &Tridiagonal, mu: F8) -> [F8; 6] {
     }
     x
 }
+
+/// Sturm data of one tridiagonal (the scalar form of `terms`).
+fn terms_of(t: &Tridiagonal<f64>, mu: f64, pivmin: f64) -> (u32, f64, f64) {
+    let (mut below, mut s1, mut s2) = (0u32, 0.0, 0.0);
+    let (mut r, mut dq, mut ddq) = (0.0, 0.0, 0.0);
+    for k in 0..6 {
+        let (mut q, dqn, ddqn) = if k == 0 {
+            (t.diag[0] - mu, -1.0, 0.0)
+        } else {
+            let c = t.off2[k - 1];
+            let cr2 = c * r * r;
+            (
+                t.diag[k] - mu - c * r,
+                cr2 * dq - 1.0,
+                cr2 * (ddq - 2.0 * dq * dq * r),
+            )
+        };
+        if q.abs() < pivmin {
+            q = -pivmin;
+        }
+        below += u32::from(q < 0.0);
+        let rq = 1.0 / q;
+        let a = dqn * rq;
+        s1 -= a;
+        s2 += a * a - ddqn * rq;
+        (r, dq, ddq) = (rq, dqn, ddqn);
+    }
+    (below, s1, s2)
+}
+
+fn pivmin_of(t: &Tridiagonal<f64>) -> f64 {
+    f64::MIN_POSITIVE * t.off2.iter().fold(1.0_f64, |m, &e| m.max(e))
+}
+
+/// How many eigenvalues of one tridiagonal lie below `mu`.
+pub fn count_below_of(t: &Tridiagonal<f64>, mu: f64) -> u32 {
+    terms_of(t, mu, pivmin_of(t)).0
+}
+
+/// λ_min of one tridiagonal (the scalar form of [`smallest_eigenvalue`]).
+pub fn smallest_eigenvalue_of(t: &Tridiagonal<f64>) -> f64 {
+    let pm = pivmin_of(t);
+    let mut mu = 0.0;
+    let mut cur = terms_of(t, mu, pm);
+    if cur.0 > 0 {
+        let e: [f64; 5] = t.off.map(f64::abs);
+        mu = (0..6)
+            .map(|k| {
+                t.diag[k] - if k > 0 { e[k - 1] } else { 0.0 } - if k < 5 { e[k] } else { 0.0 }
+            })
+            .fold(f64::INFINITY, f64::min);
+        mu -= f64::EPSILON * mu.abs();
+        cur = terms_of(t, mu, pm);
+        if cur.0 > 0 || !mu.is_finite() {
+            return mu;
+        }
+    }
+    for _ in 0..MAX_STEPS {
+        let disc = (5.0 * (6.0 * cur.2 - cur.1 * cur.1)).max(0.0);
+        let step = 6.0 / (cur.1 + disc.sqrt());
+        if !(step > 0.0 && step.is_finite()) {
+            break;
+        }
+        let next = terms_of(t, mu + step, pm);
+        mu += step;
+        if next.0 > 0 || step <= CONVERGED * mu.abs() {
+            break;
+        }
+        cur = next;
+    }
+    mu
+}
+
+/// Unit eigenvector of one tridiagonal at `mu` (the scalar form of [`inverse_iteration`]).
+pub fn inverse_iteration_of(t: &Tridiagonal<f64>, mu: f64) -> [f64; 6] {
+    let scale = t
+        .diag
+        .iter()
+        .chain(&t.off)
+        .fold(0.0_f64, |m, x| m.max(x.abs()));
+    let tiny = (scale * f64::EPSILON).max(f64::MIN_POSITIVE);
+    let guard = |x: f64| if x.abs() < tiny { tiny.copysign(x) } else { x };
+    let mut rq = [1.0; 6];
+    let mut l = [0.0; 5];
+    rq[0] = 1.0 / guard(t.diag[0] - mu);
+    for k in 0..5 {
+        l[k] = t.off[k] * rq[k];
+        rq[k + 1] = 1.0 / guard(t.diag[k + 1] - mu - l[k] * t.off[k]);
+    }
+    let mut x = [1.0, 0.8, 0.6, 0.5, 0.4, 0.3];
+    for _ in 0..2 {
+        for k in 0..5 {
+            x[k + 1] -= l[k] * x[k];
+        }
+        for k in 0..6 {
+            x[k] *= rq[k];
+        }
+        for k in (0..5).rev() {
+            x[k] -= l[k] * x[k + 1];
+        }
+        let inv = 1.0 / x.iter().map(|v| v * v).sum::<f64>().sqrt();
+        for v in &mut x {
+            *v *= inv;
+        }
+    }
+    x
+}

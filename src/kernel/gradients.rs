@@ -4,11 +4,13 @@
 //! [`crate::jacobian_derivative::contract`] on fixed-size arrays.
 
 use super::chain::{ChainEval, Column};
-use super::failure::{FailureValues, failure_values, failure_values_from_gram};
+use super::extreme_eigen::{count_below_of, inverse_iteration_of, smallest_eigenvalue_of};
+use super::failure::FailureValues;
 use super::fallback::{svd_without, triplet};
 use super::lanes::LANES;
-use super::smallest_singular::{NO_SKIP, Smallest, smallest_singular};
-use super::sym6::{downdate, gram, pack, trace};
+use super::smallest_singular::{GAP_RATIO, NO_SKIP, smallest_singular};
+use super::sym6::{Sym6, downdate_lanes, gram, trace};
+use super::tridiagonal::Tridiagonal;
 use crate::measures::TASK_DIM;
 use crate::robot::MAX_JOINTS;
 
@@ -85,73 +87,140 @@ fn right_vector(columns: &[Column], skip: Option<usize>, u: &[f64; 6]) -> [f64; 
     v
 }
 
-/// Lane `l` of the fast result as a triplet, or the exact SVD's triplet `index` of the columns
-/// without `skip` where the fast one cannot be certified or σ² < [`VECTOR_RATIO`]·tr G.
-fn triplet_of(
-    lanes: &Smallest,
-    l: usize,
-    columns: &[Column],
-    skip: Option<usize>,
-    scale: f64,
-    index: usize,
-) -> Option<Triplet> {
-    let sigma = lanes.sigma.0[l];
-    match &lanes.u {
-        Some(u) if !lanes.uncertain_vector[l] && sigma * sigma >= VECTOR_RATIO * scale => {
-            let u = u.map(|x| x.0[l]);
-            Some((sigma, u, right_vector(columns, skip, &u)))
+/// Per job (a failure f < n, or J itself at index n): σ₆, u₆ and whether u₆ is certified.
+struct Jobs {
+    sigma: [f64; MAX_JOINTS + 1],
+    u: [[f64; 6]; MAX_JOINTS + 1],
+    vector_ok: [bool; MAX_JOINTS + 1],
+    fallbacks: u32,
+}
+
+/// σ₆ and u₆ of every ᶠJ (jobs `0..n`, only when n > 6) and of J (job n), eight per lane pass.
+fn run_jobs(columns: &[Column], g: &Sym6, scale: f64) -> Jobs {
+    let n = columns.len();
+    let mut out = Jobs {
+        sigma: [0.0; MAX_JOINTS + 1],
+        u: [[0.0; 6]; MAX_JOINTS + 1],
+        vector_ok: [false; MAX_JOINTS + 1],
+        fallbacks: 0,
+    };
+    let first = if n > TASK_DIM { 0 } else { n };
+    for c0 in (first..=n).step_by(LANES) {
+        let count = LANES.min(n + 1 - c0);
+        let mut js = [[0.0; 6]; LANES];
+        let mut skip = [NO_SKIP; LANES];
+        for l in 0..count {
+            if c0 + l < n {
+                js[l] = columns[c0 + l];
+                skip[l] = c0 + l;
+            }
         }
-        _ => triplet(&svd_without(columns, skip), index, columns.len(), skip),
+        let lanes = smallest_singular(downdate_lanes(g, &js[..count]), columns, &skip, scale, true);
+        for l in 0..count {
+            let job = c0 + l;
+            let skip_col = (job < n).then_some(job);
+            let sigma = lanes.sigma.0[l];
+            if lanes.uncertain_value[l] {
+                out.fallbacks += u32::from(job < n);
+                out.sigma[job] = svd_without(columns, skip_col).sigma_min6();
+            } else {
+                out.sigma[job] = sigma;
+            }
+            if let Some(u) = &lanes.u {
+                out.u[job] = u.map(|x| x.0[l]);
+                out.vector_ok[job] =
+                    !lanes.uncertain_vector[l] && sigma * sigma >= VECTOR_RATIO * scale;
+            }
+        }
     }
+    out
+}
+
+/// (σ₆, u₆, v₆) of job `job`, from the lanes or, uncertified, from the exact SVD.
+fn smallest_triplet(jobs: &Jobs, job: usize, columns: &[Column]) -> Option<Triplet> {
+    let n = columns.len();
+    let skip = (job < n).then_some(job);
+    if jobs.vector_ok[job] {
+        let u = jobs.u[job];
+        Some((jobs.sigma[job], u, right_vector(columns, skip, &u)))
+    } else {
+        triplet(&svd_without(columns, skip), TASK_DIM - 1, n, skip)
+    }
+}
+
+/// (σ₁, u₁, v₁) of J: λ_max(G) = −λ_min(−G) on one tridiagonalisation, u₁ by inverse iteration,
+/// σ₁ = ‖Jᵀu₁‖; the exact SVD when σ₁ ≈ σ₂.
+fn largest_triplet(g: &Sym6, columns: &[Column], scale: f64) -> Option<Triplet> {
+    let mut neg = *g;
+    for row in &mut neg {
+        for x in row.iter_mut() {
+            *x = -*x;
+        }
+    }
+    let t = Tridiagonal::<f64>::new(neg);
+    let mu = smallest_eigenvalue_of(&t);
+    let mut u = t.back_transform(&inverse_iteration_of(&t, mu));
+    let norm = u.iter().map(|x| x * x).sum::<f64>().sqrt();
+    if !(norm > 0.0 && norm.is_finite()) || count_below_of(&t, mu + GAP_RATIO * scale) >= 2 {
+        return triplet(&svd_without(columns, None), 0, columns.len(), None);
+    }
+    for x in &mut u {
+        *x /= norm;
+    }
+    let v = right_vector(columns, None, &u);
+    let sigma = columns
+        .iter()
+        .map(|c| {
+            let d =
+                c[0] * u[0] + c[1] * u[1] + c[2] * u[2] + c[3] * u[3] + c[4] * u[4] + c[5] * u[5];
+            d * d
+        })
+        .sum::<f64>()
+        .sqrt();
+    Some((sigma, u, v))
 }
 
 /// Measures and gradients at an evaluated configuration.
 pub fn analyze_with_gradients(eval: &ChainEval) -> FastAnalysis {
     let n = eval.n;
     let columns = &eval.columns[..n];
-    let g = gram(columns);
-    let scale = trace(&g);
-    let failures = if n > TASK_DIM {
-        failure_values_from_gram(columns, &g, scale)
-    } else {
-        failure_values(columns)
-    };
     let mut out = FastAnalysis {
-        failures,
+        failures: FailureValues {
+            n,
+            sigma_fail: [0.0; MAX_JOINTS],
+            k: 0.0,
+            worst: 0,
+            fallbacks: 0,
+        },
         sigma_max: 0.0,
         sigma_min: 0.0,
         isotropy: 0.0,
         grad_k: [0.0; MAX_JOINTS],
         grad_i: [0.0; MAX_JOINTS],
     };
-    if !(scale > 0.0) {
+    let g = gram(columns);
+    let scale = trace(&g);
+    if n < TASK_DIM || !(scale > 0.0) {
         return out;
     }
-    if n < TASK_DIM {
-        return out;
-    }
-    // Lane 0: ᶠJᶠJᵀ of the worst failure; lane 1: G (σ₆ of J); lane 2: −G (σ₁ of J).
-    let f = failures.worst;
-    let mut neg = g;
-    for row in &mut neg {
-        for x in row.iter_mut() {
-            *x = -*x;
+    let jobs = run_jobs(columns, &g, scale);
+    if n > TASK_DIM {
+        let fv = &mut out.failures;
+        fv.sigma_fail[..n].copy_from_slice(&jobs.sigma[..n]);
+        fv.fallbacks = jobs.fallbacks;
+        for f in 1..n {
+            if fv.sigma_fail[f] < fv.sigma_fail[fv.worst] {
+                fv.worst = f;
+            }
+        }
+        fv.k = fv.sigma_fail[fv.worst];
+        if let Some((_, u, v)) = smallest_triplet(&jobs, fv.worst, columns) {
+            contract(eval, &u, &v[..n], &mut out.grad_k[..n]);
         }
     }
-    let mut mats = [g; LANES];
-    mats[0] = downdate(&g, &columns[f], 0.0);
-    mats[2] = neg;
-    let mut skip = [NO_SKIP; LANES];
-    skip[0] = f;
-    let lanes = smallest_singular(pack(&mats), columns, &skip, scale, true);
-    if n > TASK_DIM
-        && let Some((_, u, v)) = triplet_of(&lanes, 0, columns, Some(f), scale, TASK_DIM - 1)
-    {
-        contract(eval, &u, &v[..n], &mut out.grad_k[..n]);
-    }
     let (Some((s1, u1, v1)), Some((s6, u6, v6))) = (
-        triplet_of(&lanes, 2, columns, None, 0.0, 0),
-        triplet_of(&lanes, 1, columns, None, scale, TASK_DIM - 1),
+        largest_triplet(&g, columns, scale),
+        smallest_triplet(&jobs, n, columns),
     ) else {
         return out;
     };

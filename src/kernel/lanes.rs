@@ -149,3 +149,76 @@ pub fn or(a: M8, b: M8) -> M8 {
 pub fn not(a: M8) -> M8 {
     a.map(|b| !b)
 }
+
+/// What the Householder reduction needs of a number type: f64 (one matrix) or F8 (eight).
+pub trait Lane:
+    Copy
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + AddAssign
+    + SubAssign
+{
+    /// One flag per lane.
+    type Mask: Copy;
+    /// Every lane equal to `x`.
+    fn splat(x: f64) -> Self;
+    /// Square root.
+    #[must_use]
+    fn sqrt(self) -> Self;
+    /// `self < o` per lane.
+    fn less(self, o: Self) -> Self::Mask;
+    /// `a` where `m`, else `b`.
+    fn choose(m: Self::Mask, a: Self, b: Self) -> Self;
+    /// −n where x ≥ 0, else n (the sign choice of a Householder reflector).
+    fn reflector_alpha(n: Self, x: Self) -> Self;
+}
+
+impl Lane for f64 {
+    type Mask = bool;
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        x
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        f64::sqrt(self)
+    }
+    #[inline(always)]
+    fn less(self, o: Self) -> bool {
+        self < o
+    }
+    #[inline(always)]
+    fn choose(m: bool, a: Self, b: Self) -> Self {
+        if m { a } else { b }
+    }
+    #[inline(always)]
+    fn reflector_alpha(n: Self, x: Self) -> Self {
+        if x >= 0.0 { -n } else { n }
+    }
+}
+
+impl Lane for F8 {
+    type Mask = M8;
+    #[inline(always)]
+    fn splat(x: f64) -> Self {
+        Self([x; LANES])
+    }
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        self.map(f64::sqrt)
+    }
+    #[inline(always)]
+    fn less(self, o: Self) -> M8 {
+        self.lt(o)
+    }
+    #[inline(always)]
+    fn choose(m: M8, a: Self, b: Self) -> Self {
+        Self::select(m, a, b)
+    }
+    #[inline(always)]
+    fn reflector_alpha(n: Self, x: Self) -> Self {
+        n.zip(x, |n, x| if x >= 0.0 { -n } else { n })
+    }
+}

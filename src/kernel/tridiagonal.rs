@@ -1,29 +1,29 @@
-//! Householder reduction of eight symmetric 6×6 matrices (one per lane) to tridiagonal form,
-//! `A = Q T Qᵀ`, keeping the four reflectors so that eigenvectors of T map back to A.
+//! Householder reduction of a symmetric 6×6 matrix (or eight, one per lane) to tridiagonal
+//! form, `A = Q T Qᵀ`, keeping the four reflectors so that eigenvectors of T map back to A.
 
-use super::lanes::{F8, M8};
+use super::lanes::{F8, Lane};
 
 /// A symmetric 6×6 matrix per lane, stored in full.
 pub type Sym6x8 = [[F8; 6]; 6];
 
 /// `T = Qᵀ A Q` (symmetric tridiagonal) and `Q = H₀H₁H₂H₃`, `H_k = I − β_k v_k v_kᵀ`.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Tridiagonal {
+pub struct Tridiagonal<L = F8> {
     /// Diagonal of T.
-    pub diag: [F8; 6],
+    pub diag: [L; 6],
     /// Off-diagonal of T, `e_k = T[k+1][k]`.
-    pub off: [F8; 5],
+    pub off: [L; 5],
     /// Squared off-diagonal, `e_k²`.
-    pub off2: [F8; 5],
-    vectors: [[F8; 6]; 4],
-    betas: [F8; 4],
+    pub off2: [L; 5],
+    vectors: [[L; 6]; 4],
+    betas: [L; 4],
 }
 
-impl Tridiagonal {
+impl<L: Lane> Tridiagonal<L> {
     /// Reduces `a` (backward stable: T is exactly similar to a + E with ‖E‖ = O(ε‖a‖)).
     #[inline(always)]
-    pub fn new(mut a: Sym6x8) -> Self {
-        let zero = F8::splat(0.0);
+    pub fn new(mut a: [[L; 6]; 6]) -> Self {
+        let zero = L::splat(0.0);
         let mut off = [zero; 5];
         let mut vectors = [[zero; 6]; 4];
         let mut betas = [zero; 4];
@@ -33,16 +33,16 @@ impl Tridiagonal {
             for row in &a[k + 2..6] {
                 tail += row[k] * row[k];
             }
-            let reflect: M8 = zero.lt(tail);
+            let reflect = zero.less(tail);
             let norm = (x0 * x0 + tail).sqrt();
-            let alpha = norm.zip(x0, |n, x| if x >= 0.0 { -n } else { n });
+            let alpha = L::reflector_alpha(norm, x0);
             let mut v = [zero; 6];
             v[k + 1] = x0 - alpha;
             for i in k + 2..6 {
                 v[i] = a[i][k];
             }
-            let beta = F8::select(reflect, F8::splat(2.0) / (v[k + 1] * v[k + 1] + tail), zero);
-            off[k] = F8::select(reflect, alpha, x0);
+            let beta = L::choose(reflect, L::splat(2.0) / (v[k + 1] * v[k + 1] + tail), zero);
+            off[k] = L::choose(reflect, alpha, x0);
             // p = β A v, w = p − (β/2)(vᵀp) v, A ← A − v wᵀ − w vᵀ on the trailing block.
             let mut p = [zero; 6];
             let mut vp = zero;
@@ -54,7 +54,7 @@ impl Tridiagonal {
                 p[i] = beta * s;
                 vp += v[i] * p[i];
             }
-            let half = F8::splat(0.5) * beta * vp;
+            let half = L::splat(0.5) * beta * vp;
             let mut w = [zero; 6];
             for i in k + 1..6 {
                 w[i] = p[i] - half * v[i];
@@ -84,11 +84,11 @@ impl Tridiagonal {
 
     /// `Q x`: maps eigenvectors of T to eigenvectors of A.
     #[inline(always)]
-    pub fn back_transform(&self, x: &[F8; 6]) -> [F8; 6] {
+    pub fn back_transform(&self, x: &[L; 6]) -> [L; 6] {
         let mut y = *x;
         for k in (0..4).rev() {
             let v = &self.vectors[k];
-            let mut dot = F8::splat(0.0);
+            let mut dot = L::splat(0.0);
             for i in k + 1..6 {
                 dot += v[i] * y[i];
             }
