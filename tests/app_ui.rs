@@ -75,7 +75,9 @@ fn play_from_a_fixed_start_on_the_table_iii_arm_raises_k() {
 #[test]
 fn dragging_a_slider_while_running_pauses() {
     let start = [0.0, 40.0, 100.0, 300.0, 300.0, 250.0, 90.0];
-    let mut h = harness(optimized_at(&start));
+    let mut app = optimized_at(&start);
+    app.selfmotion_mut().steps_per_frame = 1;
+    let mut h = harness(app);
     h.get_by_label(selfmotion_panel::PLAY).click();
     h.run_steps(3);
     let sm = h.state().selfmotion();

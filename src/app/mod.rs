@@ -195,7 +195,8 @@ impl FtApp {
     /// Draws the whole app into `ui` (the root ui of the window).
     pub fn show(&mut self, ui: &mut Ui) {
         self.frames += 1;
-        self.selfmotion.on_frame(&mut self.model);
+        let dt = f64::from(ui.input(|i| i.unstable_dt));
+        self.selfmotion.on_frame(&mut self.model, dt);
         if self.selfmotion.is_running() {
             ui.ctx().request_repaint();
         }
@@ -262,6 +263,8 @@ impl FtApp {
             steps: self.selfmotion.total_steps(),
             running: self.selfmotion.is_running(),
             steps_per_s: self.selfmotion.steps_per_second(),
+            step_us: self.selfmotion.step_micros(),
+            frame_ms: dt * 1e3,
             frames: self.frames,
             robot: self.model.robot().name().to_owned(),
             renderer: self.renderer.clone(),
@@ -288,6 +291,7 @@ impl FtApp {
                 self.frames, self.renderer, m.k
             );
             ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
+            self.exit_after = None;
         }
     }
 

@@ -149,7 +149,7 @@ pub fn decode(hash: &str) -> Result<Option<Link>, String> {
                 let v: usize = value
                     .parse()
                     .map_err(|_| format!("link: bad speed '{value}'"))?;
-                speed = Some(v.clamp(1, 400));
+                speed = Some(v.clamp(1, super::selfmotion::MAX_STEPS_PER_FRAME));
             }
             "play" => play = value == "1" || value == "true",
             "repeat" => repeat = value == "1" || value == "true",

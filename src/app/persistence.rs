@@ -72,7 +72,9 @@ pub fn parse(text: &str) -> Result<Restored, String> {
     model.set_locks(&stored.locked);
     let mut stored = stored;
     stored.camera = stored.camera.sanitized();
-    stored.steps_per_frame = stored.steps_per_frame.clamp(1, 400);
+    stored.steps_per_frame = stored
+        .steps_per_frame
+        .clamp(1, super::selfmotion::MAX_STEPS_PER_FRAME);
     Ok(Restored { model, stored })
 }
 

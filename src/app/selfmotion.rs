@@ -10,8 +10,14 @@ use crate::stepper::{Finish, StepOutcome, Stepper, StepperConfig};
 
 /// Most history samples kept for the K(t), I(t) plot.
 const HISTORY_CAP: usize = 20_000;
-/// Wall-clock budget per frame for stepping, seconds (keeps the UI responsive).
-const FRAME_BUDGET_S: f64 = 0.012;
+/// Stepping may use at most this share of the previous frame's duration...
+const FRAME_SHARE: f64 = 0.5;
+/// ...but at least this many seconds per frame...
+const MIN_BUDGET_S: f64 = 0.004;
+/// ...and at most this many (so the UI keeps responding on slow machines).
+const MAX_BUDGET_S: f64 = 0.1;
+/// Largest steps-per-frame setting.
+pub const MAX_STEPS_PER_FRAME: usize = 2000;
 
 /// What a slider drag does while self-motion runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -115,9 +121,15 @@ impl SelfMotion {
         self.drift
     }
 
-    /// Measured steps per second over the last second of running.
+    /// Measured steps per second over the last second of running (wall clock, drawing
+    /// included).
     pub fn steps_per_second(&self) -> f64 {
         self.rate.rate
+    }
+
+    /// Mean time of one stepper step over the last second of running, microseconds.
+    pub fn step_micros(&self) -> f64 {
+        self.rate.step_us
     }
 
     /// Whether there is a start configuration to reset to.
@@ -260,54 +272,60 @@ impl SelfMotion {
         }
     }
 
-    /// Called once per frame: while playing, takes up to `steps_per_frame` steps.
-    pub fn on_frame(&mut self, model: &mut ArmModel) {
+    /// Called once per frame: while playing, takes up to `steps_per_frame` steps within a
+    /// time budget of half the previous frame's duration `frame_dt` (seconds), so stepping
+    /// keeps pace whether the display runs at 60 fps or, with a software renderer, at 4.
+    pub fn on_frame(&mut self, model: &mut ArmModel, frame_dt: f64) {
         if !self.running {
             return;
         }
         if !self.ensure_stepper(model) {
             return;
         }
-        self.advance_by(model, self.steps_per_frame.max(1), FRAME_BUDGET_S);
+        let dt = if frame_dt.is_finite() { frame_dt } else { 0.0 };
+        let budget = (dt * FRAME_SHARE).clamp(MIN_BUDGET_S, MAX_BUDGET_S);
+        self.advance_by(model, self.steps_per_frame.max(1), budget);
     }
 
     fn advance_by(&mut self, model: &mut ArmModel, steps: usize, budget_s: f64) {
-        let Some(stepper) = self.stepper.as_mut() else {
-            return;
-        };
         let t0 = Instant::now();
         let mut taken = 0;
-        for _ in 0..steps {
+        while taken < steps {
+            let Some(stepper) = self.stepper.as_mut() else {
+                break;
+            };
             match stepper.step() {
-                StepOutcome::Moved { .. } => {
-                    taken += 1;
-                }
+                StepOutcome::Moved { .. } => taken += 1,
                 StepOutcome::Finished(f) => {
                     self.finish = Some(f);
-                    if !self.repeat {
+                    self.drift = stepper.max_pose_error();
+                    if !(self.repeat && self.running) {
                         self.running = false;
+                        break;
                     }
-                    break;
+                    // Benchmark mode: start again from the start configuration.
+                    if let Some(start) = self.start_theta.clone() {
+                        model.set_theta(&start);
+                    }
+                    self.stepper = None;
+                    if !self.ensure_stepper(model) {
+                        break;
+                    }
                 }
             }
             if t0.elapsed().as_secs_f64() > budget_s {
                 break;
             }
         }
-        let theta = stepper.theta().to_vec();
-        self.drift = stepper.max_pose_error();
+        if let Some(stepper) = self.stepper.as_ref() {
+            let theta = stepper.theta().to_vec();
+            self.drift = stepper.max_pose_error();
+            model.set_theta(&theta);
+        }
         self.total_steps += taken;
-        self.rate.add(taken);
-        model.set_theta(&theta);
+        self.rate.add(taken, t0.elapsed().as_secs_f64());
         if taken > 0 || self.finish.is_some() {
             self.push_sample(model);
-        }
-        if self.repeat && self.running && self.finish.is_some() {
-            if let Some(start) = self.start_theta.clone() {
-                model.set_theta(&start);
-            }
-            self.stepper = None;
-            self.finish = None;
         }
     }
 }
@@ -318,24 +336,32 @@ impl SelfMotion {
 struct RateMeter {
     window_start: Option<Instant>,
     steps: usize,
+    busy_s: f64,
     rate: f64,
+    step_us: f64,
 }
 
 impl RateMeter {
     fn restart(&mut self) {
         self.window_start = None;
         self.steps = 0;
+        self.busy_s = 0.0;
     }
 
-    fn add(&mut self, steps: usize) {
+    fn add(&mut self, steps: usize, busy_s: f64) {
         let now = Instant::now();
         let start = *self.window_start.get_or_insert(now);
         self.steps += steps;
+        self.busy_s += busy_s;
         let elapsed = now.duration_since(start).as_secs_f64();
         if elapsed >= 1.0 {
             self.rate = self.steps as f64 / elapsed;
+            if self.steps > 0 {
+                self.step_us = self.busy_s / self.steps as f64 * 1e6;
+            }
             self.window_start = Some(now);
             self.steps = 0;
+            self.busy_s = 0.0;
         }
     }
 }

@@ -7,7 +7,7 @@ use egui_plot::{Legend, Line, Plot, PlotPoints};
 
 use super::model::ArmModel;
 use super::palette;
-use super::selfmotion::{SelfMotion, TakeOver};
+use super::selfmotion::{MAX_STEPS_PER_FRAME, SelfMotion, TakeOver};
 
 /// Accessible name of the play / pause button.
 pub const PLAY: &str = "play";
@@ -76,7 +76,7 @@ pub fn show(ui: &mut Ui, sm: &mut SelfMotion, model: &mut ArmModel) -> egui::Rec
         ui.label("speed");
         ui.spacing_mut().slider_width = (ui.available_width() - 150.0).clamp(60.0, 300.0);
         ui.add(
-            Slider::new(&mut sm.steps_per_frame, 1..=400)
+            Slider::new(&mut sm.steps_per_frame, 1..=MAX_STEPS_PER_FRAME)
                 .logarithmic(true)
                 .suffix(" steps/frame"),
         )

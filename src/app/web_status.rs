@@ -26,6 +26,10 @@ pub struct Status {
     pub running: bool,
     /// Measured stepper steps per second while playing.
     pub steps_per_s: f64,
+    /// Mean time of one stepper step while playing, microseconds (stepping only).
+    pub step_us: f64,
+    /// Duration of the last frame, milliseconds.
+    pub frame_ms: f64,
     /// Frames drawn.
     pub frames: u64,
     /// Robot name.

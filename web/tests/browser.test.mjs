@@ -5,7 +5,7 @@
 //  * drags joint 2's slider and sees θ2 and K change;
 //  * plays the self-motion for a few seconds and sees K rise;
 //  * fails on any console error, page error or panic;
-//  * benchmarks stepper steps/s while drawing (speed 400 steps/frame) and prints the .wasm size.
+//  * benchmarks stepper steps/s while drawing (speed 2000 steps/frame) and prints the .wasm size.
 //
 // Env: FTARM_BROWSER_MODES=webgl,webgpu (default "webgl,webgpu"), FTARM_SHOTS=dir for screenshots.
 import { chromium } from "playwright-core";
@@ -127,7 +127,7 @@ async function runMode(mode, port) {
     if (shots) writeFileSync(join(shots, `after-play-${mode}.png`), await page.screenshot());
 
     // 4. Benchmark: fresh page at speed 400 steps/frame, steps/s while drawing.
-    await page.goto(`http://127.0.0.1:${port}/?bench#${START}&speed=400&play=1&repeat=1`);
+    await page.goto(`http://127.0.0.1:${port}/?bench#${START}&speed=2000&play=1&repeat=1`);
     const b0 = await frameAfter(page, 2);
     const tA = Date.now(), a = await status(page);
     await sleep(3000);
@@ -136,6 +136,9 @@ async function runMode(mode, port) {
     result.bench = {
       steps_per_s: (b.steps - a.steps) / secs,
       meter_steps_per_s: b.steps_per_s,
+      step_us: b.step_us,
+      stepping_only_steps_per_s: b.step_us > 0 ? 1e6 / b.step_us : 0,
+      frame_ms: b.frame_ms,
       fps: (b.frames - a.frames) / secs,
       running_at_end: b.running,
       k: [b0.k, b.k],
@@ -166,7 +169,8 @@ async function main() {
         const r = await runMode(mode, port);
         console.log(`PASS ${mode} (${((Date.now() - t0) / 1000).toFixed(1)} s): ${JSON.stringify(r)}`);
         console.log(`BENCH ${mode}: ${r.bench.steps_per_s.toFixed(0)} steps/s while drawing at ` +
-          `${r.bench.fps.toFixed(1)} fps (meter ${r.bench.meter_steps_per_s.toFixed(0)})`);
+          `${r.bench.fps.toFixed(1)} fps (meter ${r.bench.meter_steps_per_s.toFixed(0)}); one step ` +
+          `${r.bench.step_us.toFixed(0)} µs = ${r.bench.stepping_only_steps_per_s.toFixed(0)} steps/s of stepping alone`);
       } catch (e) {
         failed = true;
         console.log(`FAIL ${mode} (${((Date.now() - t0) / 1000).toFixed(1)} s): ${e.stack || e}`);
