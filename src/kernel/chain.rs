@@ -1,10 +1,13 @@
 //! Allocation-free DH forward kinematics and the 6×n geometric Jacobian (eq. 1) on fixed-size
 //! arrays, with the same frame conventions as [`crate::kinematics::Kinematics`].
 //!
-//! Each joint costs one `sin_cos` and a closed-form update of the running frame: for the
+//! The n `sin_cos` are evaluated eight at a time ([`super::sincos`]); each joint then costs a
+//! closed-form update of the running frame: for the
 //! standard convention `R ← R·Rz(θ)·Rx(α)`, `p ← p + a·x′ + d·z` (x′ the new x axis, z the
 //! old z axis); for the modified convention `R ← R·Rx(α)·Rz(θ)`, `p ← p + a·x + d·z′`.
 
+use super::lanes::{F8, LANES};
+use super::sincos::sin_cos;
 use crate::dh::Convention;
 use crate::robot::{MAX_JOINTS, Robot};
 
@@ -115,8 +118,21 @@ impl Chain {
         let mut p = [0.0; 3];
         let mut points = [[0.0; 3]; MAX_JOINTS];
         let standard = self.convention == Convention::Standard;
-        for (k, (row, &t)) in self.rows[..n].iter().zip(theta).enumerate() {
-            let (st, ct) = (t + row.offset).sin_cos();
+        let mut sines = [0.0; MAX_JOINTS];
+        let mut cosines = [0.0; MAX_JOINTS];
+        for k0 in (0..n).step_by(LANES) {
+            let mut angles = F8::splat(0.0);
+            for l in 0..LANES.min(n - k0) {
+                angles.0[l] = theta[k0 + l] + self.rows[k0 + l].offset;
+            }
+            let (s, c) = sin_cos(angles);
+            for l in 0..LANES.min(n - k0) {
+                sines[k0 + l] = s.0[l];
+                cosines[k0 + l] = c.0[l];
+            }
+        }
+        for (k, row) in self.rows[..n].iter().enumerate() {
+            let (st, ct) = (sines[k], cosines[k]);
             let (sa, ca) = (row.sin_alpha, row.cos_alpha);
             if standard {
                 out.axes[k] = z;

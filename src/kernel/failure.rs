@@ -2,10 +2,12 @@
 //! matrix G = JJᵀ and n rank-1 downdates ᶠJᶠJᵀ = G − j_f j_fᵀ, eight failures at a time.
 
 use super::chain::Column;
+use super::extreme_eigen::{count_below_of, inverse_iteration_of, smallest_eigenvalue};
 use super::fallback::svd_without;
 use super::lanes::LANES;
-use super::smallest_singular::{NO_SKIP, smallest_singular};
+use super::smallest_singular::{DIRECT_RATIO, GAP_RATIO, NO_SKIP, smallest_singular};
 use super::sym6::{Sym6, downdate_lanes, gram, trace};
+use super::tridiagonal::Tridiagonal;
 use crate::measures::TASK_DIM;
 use crate::robot::MAX_JOINTS;
 
@@ -85,4 +87,68 @@ pub fn failure_values_from_gram(columns: &[Column], g: &Sym6, scale: f64) -> Fai
     }
     out.k = out.sigma_fail[out.worst];
     out
+}
+
+/// Round-off bound on λ₆ of a Gram matrix, in units of ε·tr G: failures whose λ₆ exceeds the
+/// smallest by more than twice this cannot be the worst one.
+const EIGEN_ERROR: f64 = 32.0;
+
+/// K alone (eq. 3). For n ≤ 8 it skips the refinement of every failure that cannot be the
+/// worst: only failures whose λ₆ is within round-off of the smallest are refined (one
+/// scalar inverse iteration each); the value equals [`failure_values`]`.k`.
+#[inline]
+pub fn k_only(columns: &[Column]) -> f64 {
+    let n = columns.len();
+    if n <= TASK_DIM {
+        return 0.0;
+    }
+    if n > LANES {
+        return failure_values(columns).k;
+    }
+    let g = gram(columns);
+    let scale = trace(&g);
+    let t = Tridiagonal::new(downdate_lanes(&g, columns));
+    let mu = smallest_eigenvalue(&t);
+    let lowest = mu.0[..n].iter().copied().fold(f64::INFINITY, f64::min);
+    let margin = 2.0 * EIGEN_ERROR * f64::EPSILON * scale;
+    let mut k = f64::INFINITY;
+    for f in 0..n {
+        let m = mu.0[f];
+        if m.is_finite() && m > lowest + margin {
+            continue;
+        }
+        let sigma = if m.is_finite() && m >= DIRECT_RATIO * scale {
+            m.sqrt()
+        } else {
+            refined_sigma(&t.lane(f), m, columns, f, scale)
+                .unwrap_or_else(|| svd_without(columns, Some(f)).sigma_min6())
+        };
+        k = k.min(sigma);
+    }
+    k
+}
+
+/// ‖ᶠJᵀu‖ with u the eigenvector of λ₆ = `mu` of one failure's tridiagonal; `None` when σ₅ ≈ σ₆
+/// or anything is non-finite (see [`super::smallest_singular`]).
+fn refined_sigma(
+    t: &Tridiagonal<f64>,
+    mu: f64,
+    columns: &[Column],
+    f: usize,
+    scale: f64,
+) -> Option<f64> {
+    if !mu.is_finite() || count_below_of(t, mu + GAP_RATIO * scale) >= 2 {
+        return None;
+    }
+    let u = t.back_transform(&inverse_iteration_of(t, mu));
+    let norm = u.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let mut s = 0.0;
+    for (k, c) in columns.iter().enumerate() {
+        if k != f {
+            let d = c.iter().zip(&u).map(|(a, b)| a * b).sum::<f64>() / norm;
+            s += d * d;
+        }
+    }
+    let sigma = s.sqrt();
+    sigma.is_finite().then_some(sigma)
 }

@@ -2,7 +2,7 @@
 //! threshold test K > γ and the measures with ∇K and ∇I (eqs. 11–17).
 
 use super::chain::{Chain, ChainEval};
-use super::failure::{FailureValues, failure_values};
+use super::failure::{FailureValues, failure_values, k_only};
 use super::gradients::{FastAnalysis, analyze_with_gradients};
 use super::threshold::k_exceeds;
 use crate::robot::Robot;
@@ -46,7 +46,8 @@ impl FaultKernel {
     /// K = min_f fσm (eq. 3) at `theta`.
     #[inline]
     pub fn k(&self, theta: &[f64]) -> f64 {
-        self.failure_values(theta).k
+        let eval = self.chain.evaluate(theta);
+        k_only(&eval.columns[..eval.n])
     }
 
     /// Whether K > γ at `theta` (see [`super::threshold`]).

@@ -4,7 +4,8 @@
 //! [`crate::measures::analyze`] is the reference: it builds J (eq. 1) and runs a full f64 SVD
 //! of J and of every failure Jacobian ᶠJ (eq. 2). This module computes the same numbers as:
 //!
-//! 1. **FK and J** in closed form on fixed-size arrays ([`chain`]): one `sin_cos` per joint.
+//! 1. **FK and J** in closed form on fixed-size arrays ([`chain`]), the n `sin_cos` eight at a
+//!    time ([`sincos`]).
 //! 2. **One Gram matrix** G = JJᵀ ([`sym6`]); every ᶠJᶠJᵀ is the rank-1 downdate
 //!    G − j_f j_fᵀ, so fσm² is the smallest eigenvalue of a 6×6 symmetric matrix.
 //! 3. **λ₆ without an eigendecomposition** ([`tridiagonal`], [`extreme_eigen`]): Householder
@@ -49,6 +50,7 @@ pub mod fault_kernel;
 pub mod gradients;
 pub mod lanes;
 pub mod ldlt;
+pub mod sincos;
 pub mod smallest_singular;
 pub mod sym6;
 pub mod threshold;

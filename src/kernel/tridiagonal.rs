@@ -100,3 +100,16 @@ impl<L: Lane> Tridiagonal<L> {
         y
     }
 }
+
+impl Tridiagonal<F8> {
+    /// Lane `l` as a single tridiagonal with its own Q.
+    pub fn lane(&self, l: usize) -> Tridiagonal<f64> {
+        Tridiagonal {
+            diag: self.diag.map(|x| x.0[l]),
+            off: self.off.map(|x| x.0[l]),
+            off2: self.off2.map(|x| x.0[l]),
+            vectors: self.vectors.map(|v| v.map(|x| x.0[l])),
+            betas: self.betas.map(|x| x.0[l]),
+        }
+    }
+}
