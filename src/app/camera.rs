@@ -25,8 +25,8 @@ impl Default for OrbitCamera {
         Self {
             yaw: -0.75,
             pitch: 0.32,
-            distance: 2.9,
-            target: [0.0, 0.0, 0.15],
+            distance: 3.3,
+            target: [0.0, 0.0, 0.3],
         }
     }
 }

@@ -21,10 +21,15 @@ pub const K_LINE: Color32 = Color32::from_rgb(240, 170, 40);
 pub const BOUND_LINE: Color32 = Color32::from_rgb(120, 170, 255);
 
 /// Position of `value` between the worst (`min`) and best (`max`) failure, in 0..=1.
+/// When every failure is alike, all are bad (0) if they are ≈ 0 (a singular arm, K = 0)
+/// and all good (1) otherwise.
 pub fn rank(value: f64, min: f64, max: f64) -> f32 {
     let span = max - min;
-    if !(span.is_finite() && value.is_finite()) || span <= 1e-12 {
-        return 1.0;
+    if !(span.is_finite() && value.is_finite()) {
+        return 0.0;
+    }
+    if span <= 1e-9 {
+        return if max.abs() < 1e-9 { 0.0 } else { 1.0 };
     }
     (((value - min) / span).clamp(0.0, 1.0)) as f32
 }
