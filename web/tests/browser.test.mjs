@@ -7,7 +7,8 @@
 //  * fails on any console error, page error or panic;
 //  * benchmarks stepper steps/s while drawing (speed 2000 steps/frame) and prints the .wasm size.
 //
-// Env: FTARM_BROWSER_MODES=webgl,webgpu (default "webgl,webgpu"), FTARM_SHOTS=dir for screenshots.
+//  * without WebGL2/WebGPU the page shows a clear message (mode "nographics").
+// Env: FTARM_BROWSER_MODES (default "webgl,webgpu,nographics"), FTARM_SHOTS=dir for screenshots.
 import { chromium } from "playwright-core";
 import { spawn } from "node:child_process";
 import { mkdtempSync, rmSync, statSync, writeFileSync, mkdirSync, existsSync } from "node:fs";
@@ -19,7 +20,7 @@ import { decodePng, imageStats } from "./png.mjs";
 
 const here = dirname(fileURLToPath(import.meta.url));
 const dist = join(here, "..", "..", "dist");
-const modes = (process.env.FTARM_BROWSER_MODES || "webgl,webgpu").split(",").filter(Boolean);
+const modes = (process.env.FTARM_BROWSER_MODES || "webgl,webgpu,nographics").split(",").filter(Boolean);
 const shots = process.env.FTARM_SHOTS || "";
 const START = "robot=optimized&theta=0,40,100,300,300,250,90";
 
@@ -29,6 +30,8 @@ const COMMON_FLAGS = [
   "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
 ];
 const MODE_FLAGS = {
+  // No WebGL and no WebGPU adapter: the page must say so clearly instead of crashing.
+  nographics: ["--disable-3d-apis", "--disable-features=WebGPU"],
   webgl: [],
   webgpu: ["--enable-unsafe-webgpu", "--enable-features=Vulkan", "--use-vulkan=swiftshader",
            "--use-webgpu-adapter=swiftshader"],
@@ -79,6 +82,14 @@ async function runMode(mode, port) {
     page.on("console", (m) => { if (m.type() === "error") errors.push(`console.error: ${m.text()}`); });
     page.on("pageerror", (e) => errors.push(`page error: ${e.message}`));
     await page.goto(`http://127.0.0.1:${port}/#${START}`);
+    if (mode === "nographics") {
+      const msg = await waitFor(async () => page.evaluate(() =>
+        document.body.getAttribute("data-ftarm-error") && document.getElementById("error").textContent),
+        "the no-graphics message", 30000);
+      if (!/WebGPU or WebGL2/.test(msg)) throw new Error(`unclear message: ${msg}`);
+      result.message = msg.slice(0, 120);
+      return result;
+    }
     const s0 = await frameAfter(page, 2);
     const bad = await page.evaluate(() => document.body.getAttribute("data-ftarm-error"));
     if (bad) throw new Error("the page shows an error: " + (await page.textContent("#error")));
@@ -168,7 +179,7 @@ async function main() {
       try {
         const r = await runMode(mode, port);
         console.log(`PASS ${mode} (${((Date.now() - t0) / 1000).toFixed(1)} s): ${JSON.stringify(r)}`);
-        console.log(`BENCH ${mode}: ${r.bench.steps_per_s.toFixed(0)} steps/s while drawing at ` +
+        if (r.bench) console.log(`BENCH ${mode}: ${r.bench.steps_per_s.toFixed(0)} steps/s while drawing at ` +
           `${r.bench.fps.toFixed(1)} fps (meter ${r.bench.meter_steps_per_s.toFixed(0)}); one step ` +
           `${r.bench.step_us.toFixed(0)} µs = ${r.bench.stepping_only_steps_per_s.toFixed(0)} steps/s of stepping alone`);
       } catch (e) {
