@@ -126,10 +126,9 @@ impl Chain {
                 angles.0[l] = theta[k0 + l] + self.rows[k0 + l].offset;
             }
             let (s, c) = sin_cos(angles);
-            for l in 0..LANES.min(n - k0) {
-                sines[k0 + l] = s.0[l];
-                cosines[k0 + l] = c.0[l];
-            }
+            let m = LANES.min(n - k0);
+            sines[k0..k0 + m].copy_from_slice(&s.0[..m]);
+            cosines[k0..k0 + m].copy_from_slice(&c.0[..m]);
         }
         for (k, row) in self.rows[..n].iter().enumerate() {
             let (st, ct) = (sines[k], cosines[k]);
@@ -171,12 +170,8 @@ impl Chain {
             p[2] + x[2] * tl[0] + y[2] * tl[1] + z[2] * tl[2],
         ];
         out.end = end;
-        for k in 0..n {
-            let lever = [
-                end[0] - points[k][0],
-                end[1] - points[k][1],
-                end[2] - points[k][2],
-            ];
+        for (k, point) in points[..n].iter().enumerate() {
+            let lever = [end[0] - point[0], end[1] - point[1], end[2] - point[2]];
             let zk = out.axes[k];
             let lin = cross(&zk, &lever);
             out.levers[k] = lever;

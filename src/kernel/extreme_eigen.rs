@@ -171,7 +171,7 @@ pub fn inverse_iteration(t: &Tridiagonal, mu: F8) -> [F8; 6] {
             x[k + 1] -= l[k] * x[k];
         }
         for k in 0..6 {
-            x[k] = x[k] * rq[k];
+            x[k] *= rq[k];
         }
         for k in (0..5).rev() {
             x[k] -= l[k] * x[k + 1];
@@ -182,7 +182,7 @@ pub fn inverse_iteration(t: &Tridiagonal, mu: F8) -> [F8; 6] {
         }
         let inv = one / norm2.sqrt();
         for v in &mut x {
-            *v = *v * inv;
+            *v *= inv;
         }
     }
     x

@@ -200,7 +200,7 @@ pub fn analyze_with_gradients(eval: &ChainEval) -> FastAnalysis {
     };
     let g = gram(columns);
     let scale = trace(&g);
-    if n < TASK_DIM || !(scale > 0.0) {
+    if n < TASK_DIM || scale.is_nan() || scale <= 0.0 {
         return out;
     }
     let jobs = run_jobs(columns, &g, scale);
@@ -224,7 +224,7 @@ pub fn analyze_with_gradients(eval: &ChainEval) -> FastAnalysis {
     ) else {
         return out;
     };
-    if !(s1 > 0.0) {
+    if s1.is_nan() || s1 <= 0.0 {
         return out;
     }
     out.sigma_max = s1;

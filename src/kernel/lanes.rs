@@ -34,8 +34,8 @@ impl F8 {
     #[must_use]
     pub fn zip(self, o: Self, f: impl Fn(f64, f64) -> f64) -> Self {
         let mut r = [0.0; LANES];
-        for i in 0..LANES {
-            r[i] = f(self.0[i], o.0[i]);
+        for (x, (a, b)) in r.iter_mut().zip(self.0.iter().zip(&o.0)) {
+            *x = f(*a, *b);
         }
         Self(r)
     }
@@ -65,8 +65,8 @@ impl F8 {
     #[inline(always)]
     pub fn lt(self, o: Self) -> M8 {
         let mut m = [false; LANES];
-        for i in 0..LANES {
-            m[i] = self.0[i] < o.0[i];
+        for (x, (a, b)) in m.iter_mut().zip(self.0.iter().zip(&o.0)) {
+            *x = a < b;
         }
         m
     }

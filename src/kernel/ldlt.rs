@@ -15,7 +15,7 @@ pub fn is_positive_definite(a: &Sym6) -> bool {
         for k in 0..j {
             d -= w[j][k] * w[j][k] * inv[k];
         }
-        if !(d > 0.0) {
+        if d.is_nan() || d <= 0.0 {
             return false;
         }
         inv[j] = 1.0 / d;

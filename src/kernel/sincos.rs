@@ -3,12 +3,13 @@
 //! and fdlibm's minimax kernels on [−π/4, π/4] (error below one ulp there). Angles beyond
 //! [`REDUCTION_LIMIT`] go to the standard library instead.
 
+use std::f64::consts::FRAC_2_PI as INV_PIO2;
+
 use super::lanes::{F8, LANES};
 
 /// |x| above this (rad) is left to `f64::sin_cos` (the three-part reduction needs |n| < 2²⁰).
 pub const REDUCTION_LIMIT: f64 = 1.0e5;
 
-const INV_PIO2: f64 = 6.366_197_723_675_813_4e-1;
 const PIO2_1: f64 = 1.570_796_326_734_125_6;
 const PIO2_2: f64 = 6.077_100_506_303_966e-11;
 const PIO2_3: f64 = 2.022_266_248_711_166_5e-21;
@@ -31,7 +32,7 @@ const C6: f64 = -1.135_964_755_778_819_5e-11;
 /// `(sin x, cos x)` lane by lane.
 #[inline(always)]
 pub fn sin_cos(x: F8) -> (F8, F8) {
-    if x.0.iter().any(|v| !(v.abs() <= REDUCTION_LIMIT)) {
+    if x.0.iter().any(|v| v.is_nan() || v.abs() > REDUCTION_LIMIT) {
         let mut s = [0.0; LANES];
         let mut c = [0.0; LANES];
         for i in 0..LANES {
@@ -57,8 +58,8 @@ pub fn sin_cos(x: F8) -> (F8, F8) {
         let q = n - 4.0 * n4;
         let swap = q.abs() == 1.0;
         let (a, b) = if swap { (cr, sr) } else { (sr, cr) };
-        s[i] = if q < -0.5 || q > 1.5 { -a } else { a };
-        c[i] = if q > 0.5 || q < -1.5 { -b } else { b };
+        s[i] = if (-0.5..=1.5).contains(&q) { a } else { -a };
+        c[i] = if (-1.5..=0.5).contains(&q) { b } else { -b };
     }
     (F8(s), F8(c))
 }

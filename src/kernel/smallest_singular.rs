@@ -88,7 +88,7 @@ pub fn smallest_singular(
     }
     let inv = F8::splat(1.0) / norm2.sqrt();
     for v in &mut u {
-        *v = *v * inv;
+        *v *= inv;
     }
     let refined = norm_of_transpose_times(columns, skip, &u);
     let bad: M8 = refined.0.map(|s| !s.is_finite());

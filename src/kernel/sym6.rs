@@ -25,6 +25,10 @@ pub fn gram(columns: &[Column]) -> Sym6 {
 
 /// Copies the upper triangle into the lower one.
 #[inline(always)]
+#[expect(
+    clippy::needless_range_loop,
+    reason = "a transpose reads a[s][r] while writing a[r][s]"
+)]
 pub fn mirror(a: &mut Sym6) {
     for r in 0..6 {
         for s in 0..r {
@@ -37,11 +41,11 @@ pub fn mirror(a: &mut Sym6) {
 #[inline(always)]
 pub fn downdate(g: &Sym6, j: &Column, shift: f64) -> Sym6 {
     let mut a = *g;
-    for r in 0..6 {
-        for s in 0..6 {
-            a[r][s] -= j[r] * j[s];
+    for (r, row) in a.iter_mut().enumerate() {
+        for (x, js) in row.iter_mut().zip(j) {
+            *x -= j[r] * js;
         }
-        a[r][r] -= shift;
+        row[r] -= shift;
     }
     a
 }

@@ -201,7 +201,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     let mut ks = vec![0.0; count];
 
     let k_eval_single = rate(count, min_time, || {
-        k_batch(&kernel, black_box(&thetas), &mut ks)
+        k_batch(&kernel, black_box(&thetas), &mut ks);
     });
     let mut ks_par = vec![0.0; count];
     let k_eval_all_threads = rate(count, min_time, || {
