@@ -67,7 +67,7 @@ pub fn min_norm_hull(g: &[Vec<f64>]) -> Vec<f64> {
         }
         b[s] = 1.0;
         let Some(x) = a.lu().solve(&b) else { continue };
-        if (0..s).any(|r| !(x[r] >= -1e-12)) {
+        if (0..s).any(|r| x[r].is_nan() || x[r] < -1e-12) {
             continue;
         }
         let mut p = vec![0.0; g[0].len()];
@@ -151,7 +151,7 @@ pub fn ascend_k(
             let Some(projected) = projected else { break };
             let d = min_norm_hull(&projected);
             let norm = d.iter().map(|x| x * x).sum::<f64>().sqrt();
-            if !(norm > 1e-12) {
+            if norm.is_nan() || norm <= 1e-12 {
                 break;
             }
             direction = Some(d.iter().map(|x| x / norm).collect());
@@ -205,7 +205,7 @@ pub fn null_vector_7(eval: &ChainEval) -> Option<[f64; 7]> {
         *vi = if i % 2 == 0 { det } else { -det };
     }
     let norm = v.iter().map(|x| x * x).sum::<f64>().sqrt();
-    if !(norm > 1e-12) {
+    if norm.is_nan() || norm <= 1e-12 {
         return None;
     }
     for x in &mut v {

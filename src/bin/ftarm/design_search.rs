@@ -74,16 +74,19 @@ pub struct DesignSearchArgs {
 /// Runs `ftarm design-search`.
 pub fn run(a: &DesignSearchArgs) -> Result<()> {
     let a_values = parse_list(&a.a_values, "--a-values")?;
-    if a_values.iter().any(|x| !(*x > 0.0 && *x <= 100.0)) {
+    if a_values
+        .iter()
+        .any(|x| !(0.0..=100.0).contains(x) || *x == 0.0)
+    {
         return Err(Error::invalid(
             "--a-values",
             "every a must lie in (0, 100] m",
         ));
     }
-    if !(a.a > 0.0 && a.a <= 100.0) {
+    if !(0.0..=100.0).contains(&a.a) || a.a == 0.0 {
         return Err(Error::invalid("--a", "must lie in (0, 100] m"));
     }
-    if !(a.d7_step > 0.0) || !(a.d7_max >= 0.0) || a.d7_max / a.d7_step > 10_000.0 {
+    if a.d7_step <= 0.0 || a.d7_max < 0.0 || a.d7_max / a.d7_step > 10_000.0 {
         return Err(Error::invalid(
             "--d7-step",
             "needs --d7-step > 0, --d7-max ≥ 0 and at most 10 000 values",

@@ -74,10 +74,10 @@ pub struct TrajectoryArgs {
 /// Runs `ftarm trajectory`.
 pub fn run(a: &TrajectoryArgs) -> Result<()> {
     let (robot, design) = robot_and_theta(&a.robot, a.theta_deg.as_deref())?;
-    if !(a.step > 0.0) {
+    if a.step <= 0.0 {
         return Err(Error::invalid("--step", "must be > 0"));
     }
-    if !(a.from <= a.to)
+    if a.from > a.to
         || (a.to - a.from) / a.step > 100_000.0
         || a.from.abs() > 1e3
         || a.to.abs() > 1e3

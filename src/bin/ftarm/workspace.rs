@@ -96,7 +96,7 @@ pub fn run(a: &WorkspaceArgs) -> Result<()> {
         return Err(Error::invalid("--threshold", "must be ≥ 0"));
     }
     if let Some(r) = a.radius
-        && !(r > 0.0 && r <= 1e3)
+        && (r <= 0.0 || r > 1e3)
     {
         return Err(Error::invalid("--radius", "must lie in (0, 1000] m"));
     }
