@@ -2,11 +2,12 @@
 //! matrix G = JJᵀ and n rank-1 downdates ᶠJᶠJᵀ = G − j_f j_fᵀ, eight failures at a time.
 
 use super::chain::Column;
-use super::extreme_eigen::{count_below_of, inverse_iteration_of, smallest_eigenvalue};
+use super::extreme_eigen::{count_below_of, inverse_iteration_of, smallest_eigenvalue_of};
 use super::fallback::svd_without;
 use super::lanes::LANES;
+use super::ldlt::Ldlt;
 use super::smallest_singular::{DIRECT_RATIO, GAP_RATIO, NO_SKIP, smallest_singular};
-use super::sym6::{Sym6, downdate_lanes, gram, trace};
+use super::sym6::{Sym6, downdate, downdate_lanes, gram, trace};
 use super::tridiagonal::Tridiagonal;
 use crate::measures::TASK_DIM;
 use crate::robot::MAX_JOINTS;
@@ -89,44 +90,79 @@ pub fn failure_values_from_gram(columns: &[Column], g: &Sym6, scale: f64) -> Fai
     out
 }
 
-/// Round-off bound on λ₆ of a Gram matrix, in units of ε·tr G: failures whose λ₆ exceeds the
-/// smallest by more than twice this cannot be the worst one.
+/// Round-off bound on λ₆ of a Gram matrix, in units of ε·tr G: a failure whose λ₆ exceeds the
+/// smallest found so far by more than twice this cannot be the worst one.
 const EIGEN_ERROR: f64 = 32.0;
 
-/// K alone (eq. 3). For n ≤ 8 it skips the refinement of every failure that cannot be the
-/// worst: only failures whose λ₆ is within round-off of the smallest are refined (one
-/// scalar inverse iteration each); the value equals [`failure_values`]`.k`.
+/// K alone (eq. 3) by branch and bound; the value equals [`failure_values`]`.k`.
+///
+/// With `G = LDLᵀ`, the matrix determinant lemma gives det(ᶠJᶠJᵀ) = det G·(1 − j_fᵀG⁻¹j_f),
+/// a cheap proxy for fσm (for n = 7 it is det G·n_f², n the unit null vector of J); failures
+/// are visited in increasing order of it. A later failure is skipped when
+/// `G − j_f j_fᵀ − τI` is positive definite for τ = μ* + margin (μ* the smallest λ₆ found
+/// so far, or the refined σ² where larger), which by Haynsworth's inertia formula holds exactly when `G − τI ≻ 0` and
+/// `j_fᵀ(G − τI)⁻¹j_f < 1`: one LDLᵀ per value of τ and one triangular solve per failure. Only
+/// the failures that survive (1.2 per configuration on random Table III configurations) get
+/// the tridiagonal eigen-solve and the refinement of [`super::smallest_singular`].
 #[inline]
 pub fn k_only(columns: &[Column]) -> f64 {
     let n = columns.len();
     if n <= TASK_DIM {
         return 0.0;
     }
-    if n > LANES {
-        return failure_values(columns).k;
-    }
     let g = gram(columns);
     let scale = trace(&g);
-    let t = Tridiagonal::new(downdate_lanes(&g, columns));
-    let mu = smallest_eigenvalue(&t);
-    let lowest = mu.0[..n].iter().copied().fold(f64::INFINITY, f64::min);
-    let margin = 2.0 * EIGEN_ERROR * f64::EPSILON * scale;
-    let mut k = f64::INFINITY;
-    for f in 0..n {
-        let m = mu.0[f];
-        if m.is_finite() && m > lowest + margin {
-            continue;
+    let mut order = [0usize; MAX_JOINTS];
+    let mut proxy = [0.0; MAX_JOINTS];
+    if let Some(base) = Ldlt::new(&g) {
+        for f in 0..n {
+            proxy[f] = 1.0 - base.quadratic_inverse(&columns[f]);
         }
-        let sigma = if m.is_finite() && m >= DIRECT_RATIO * scale {
-            m.sqrt()
+    }
+    for (f, o) in order.iter_mut().enumerate().take(n) {
+        *o = f;
+    }
+    order[..n].sort_unstable_by(|&a, &b| proxy[a].total_cmp(&proxy[b]));
+    let margin = 2.0 * EIGEN_ERROR * f64::EPSILON * scale;
+    let mut best_mu = f64::INFINITY;
+    let mut shifted: Option<(f64, Option<Ldlt>)> = None;
+    let mut k = f64::INFINITY;
+    for &f in &order[..n] {
+        if best_mu.is_finite() {
+            let tau = best_mu + margin;
+            if shifted.as_ref().is_none_or(|(t, _)| *t != tau) {
+                let mut a = g;
+                for (i, row) in a.iter_mut().enumerate() {
+                    row[i] -= tau;
+                }
+                shifted = Some((tau, Ldlt::new(&a)));
+            }
+            if let Some((_, Some(l))) = &shifted
+                && l.quadratic_inverse(&columns[f]) < 1.0 - PRUNE_SLACK
+            {
+                continue;
+            }
+        }
+        let t = Tridiagonal::<f64>::new(downdate(&g, &columns[f], 0.0));
+        let mu = smallest_eigenvalue_of(&t);
+        let sigma = if mu.is_finite() && mu >= DIRECT_RATIO * scale {
+            mu.sqrt()
         } else {
-            refined_sigma(&t.lane(f), m, columns, f, scale)
+            refined_sigma(&t, mu, columns, f, scale)
                 .unwrap_or_else(|| svd_without(columns, Some(f)).sigma_min6())
         };
         k = k.min(sigma);
+        // τ must not undercut the best λ₆: the refined σ² = ‖ᶠJᵀu‖² is an upper bound of it.
+        let lambda = mu.max(sigma * sigma);
+        if lambda.is_finite() {
+            best_mu = best_mu.min(lambda);
+        }
     }
     k
 }
+
+/// `j_fᵀ(G − τI)⁻¹j_f` must be below 1 by this much for a failure to be skipped.
+const PRUNE_SLACK: f64 = 1e-8;
 
 /// ‖ᶠJᵀu‖ with u the eigenvector of λ₆ = `mu` of one failure's tridiagonal; `None` when σ₅ ≈ σ₆
 /// or anything is non-finite (see [`super::smallest_singular`]).

@@ -1,5 +1,6 @@
-//! Positive-definiteness of a symmetric 6×6 matrix by an LDLᵀ factorisation (Cholesky without
-//! square roots): A ≻ 0 exactly when every pivot d_j is positive (Sylvester's criterion).
+//! Positive-definiteness (and the determinant) of a symmetric 6×6 matrix by an LDLᵀ
+//! factorisation (Cholesky without square roots): A ≻ 0 exactly when every pivot d_j is
+//! positive (Sylvester's criterion), and det A = Π d_j.
 
 use super::sym6::Sym6;
 
@@ -28,4 +29,56 @@ pub fn is_positive_definite(a: &Sym6) -> bool {
         }
     }
     true
+}
+
+/// An LDLᵀ factorisation of a positive definite 6×6 matrix, for quadratic forms `jᵀA⁻¹j`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ldlt {
+    /// `w[i][k] = L_ik · d_k` for k < i.
+    w: [[f64; 6]; 6],
+    /// `1 / d_k`.
+    inv: [f64; 6],
+}
+
+impl Ldlt {
+    /// Factors `a`; `None` unless every pivot is positive.
+    #[inline]
+    pub fn new(a: &Sym6) -> Option<Self> {
+        let mut w = [[0.0; 6]; 6];
+        let mut inv = [0.0; 6];
+        for j in 0..6 {
+            let mut d = a[j][j];
+            for k in 0..j {
+                d -= w[j][k] * w[j][k] * inv[k];
+            }
+            if d.is_nan() || d <= 0.0 {
+                return None;
+            }
+            inv[j] = 1.0 / d;
+            for i in j + 1..6 {
+                let mut s = a[i][j];
+                for k in 0..j {
+                    s -= w[i][k] * w[j][k] * inv[k];
+                }
+                w[i][j] = s;
+            }
+        }
+        Some(Self { w, inv })
+    }
+
+    /// `jᵀ A⁻¹ j = ‖D^{-1/2} L⁻¹ j‖²`.
+    #[inline]
+    pub fn quadratic_inverse(&self, j: &[f64; 6]) -> f64 {
+        let mut y = [0.0; 6];
+        let mut q = 0.0;
+        for i in 0..6 {
+            let mut s = j[i];
+            for k in 0..i {
+                s -= self.w[i][k] * self.inv[k] * y[k];
+            }
+            y[i] = s;
+            q += s * s * self.inv[i];
+        }
+        q
+    }
 }
