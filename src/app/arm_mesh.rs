@@ -42,7 +42,7 @@ pub struct MeshVertex {
     pub normal: [f32; 3],
 }
 
-/// What kind of part a cylinder is (the 2D fallback draws them differently).
+/// What part of the arm a cylinder is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Part {
     /// A link.
