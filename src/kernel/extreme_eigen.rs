@@ -228,6 +228,12 @@ pub fn count_below_of(t: &Tridiagonal<f64>, mu: f64) -> u32 {
 
 /// λ_min of one tridiagonal (the scalar form of [`smallest_eigenvalue`]).
 pub fn smallest_eigenvalue_of(t: &Tridiagonal<f64>) -> f64 {
+    smallest_eigenvalue_within(t, CONVERGED)
+}
+
+/// λ_min of one tridiagonal, stopping once a Laguerre step is below `tolerance`·|μ|. A loose
+/// tolerance suffices where μ only seeds inverse iteration (the refined path).
+pub fn smallest_eigenvalue_within(t: &Tridiagonal<f64>, tolerance: f64) -> f64 {
     let pm = pivmin_of(t);
     let mut mu = 0.0;
     let mut cur = terms_of(t, mu, pm);
@@ -252,7 +258,7 @@ pub fn smallest_eigenvalue_of(t: &Tridiagonal<f64>) -> f64 {
         }
         let next = terms_of(t, mu + step, pm);
         mu += step;
-        if next.0 > 0 || step <= CONVERGED * mu.abs() {
+        if next.0 > 0 || step <= tolerance * mu.abs() {
             break;
         }
         cur = next;

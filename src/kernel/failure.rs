@@ -2,7 +2,9 @@
 //! matrix G = JJᵀ and n rank-1 downdates ᶠJᶠJᵀ = G − j_f j_fᵀ, eight failures at a time.
 
 use super::chain::Column;
-use super::extreme_eigen::{count_below_of, inverse_iteration_of, smallest_eigenvalue_of};
+use super::extreme_eigen::{
+    count_below_of, inverse_iteration_of, smallest_eigenvalue_of, smallest_eigenvalue_within,
+};
 use super::fallback::svd_without;
 use super::lanes::LANES;
 use super::ldlt::Ldlt;
@@ -144,7 +146,11 @@ pub fn k_only(columns: &[Column]) -> f64 {
             }
         }
         let t = Tridiagonal::<f64>::new(downdate(&g, &columns[f], 0.0));
-        let mu = smallest_eigenvalue_of(&t);
+        // Loose first: below DIRECT_RATIO·tr G the value comes from the refinement anyway.
+        let mut mu = smallest_eigenvalue_within(&t, SEED_TOLERANCE);
+        if mu.is_finite() && mu >= 0.5 * DIRECT_RATIO * scale {
+            mu = smallest_eigenvalue_of(&t);
+        }
         let sigma = if mu.is_finite() && mu >= DIRECT_RATIO * scale {
             mu.sqrt()
         } else {
@@ -160,6 +166,9 @@ pub fn k_only(columns: &[Column]) -> f64 {
     }
     k
 }
+
+/// Laguerre tolerance where λ₆ only seeds the inverse iteration of the refinement.
+const SEED_TOLERANCE: f64 = 1e-3;
 
 /// `j_fᵀ(G − τI)⁻¹j_f` must be below 1 by this much for a failure to be skipped.
 const PRUNE_SLACK: f64 = 1e-8;

@@ -1,6 +1,6 @@
-//! Positive-definiteness (and the determinant) of a symmetric 6×6 matrix by an LDLᵀ
-//! factorisation (Cholesky without square roots): A ≻ 0 exactly when every pivot d_j is
-//! positive (Sylvester's criterion), and det A = Π d_j.
+//! Positive-definiteness of a symmetric 6×6 matrix by an LDLᵀ factorisation (Cholesky without
+//! square roots): A ≻ 0 exactly when every pivot d_j is positive (Sylvester's criterion); the
+//! factors also give quadratic forms jᵀA⁻¹j.
 
 use super::sym6::Sym6;
 
@@ -73,8 +73,8 @@ impl Ldlt {
         let mut q = 0.0;
         for i in 0..6 {
             let mut s = j[i];
-            for k in 0..i {
-                s -= self.w[i][k] * self.inv[k] * y[k];
+            for ((w, inv), yk) in self.w[i][..i].iter().zip(&self.inv[..i]).zip(&y[..i]) {
+                s -= w * inv * yk;
             }
             y[i] = s;
             q += s * s * self.inv[i];
