@@ -66,12 +66,15 @@ def numpy_jacobians(thetas):
     return j
 
 
+CLOCK = time.perf_counter
+
+
 def run_numpy(thetas, batch=10000):
     out = np.empty(len(thetas))
-    start = time.perf_counter()
+    start = CLOCK()
     for i in range(0, len(thetas), batch):
         out[i : i + batch] = failure_k(numpy_jacobians(thetas[i : i + batch]))
-    return out, time.perf_counter() - start
+    return out, CLOCK() - start
 
 
 def run_rtb(thetas):
@@ -80,10 +83,10 @@ def run_rtb(thetas):
     links = [rtb.RevoluteDH(d=D[k], a=A[k], alpha=np.radians(ALPHA_DEG[k])) for k in range(N)]
     robot = rtb.DHRobot(links, name="table3")
     out = np.empty(len(thetas))
-    start = time.perf_counter()
+    start = CLOCK()
     for i, q in enumerate(thetas):
         out[i] = failure_k(robot.jacob0(q)[None])[0]
-    return out, time.perf_counter() - start
+    return out, CLOCK() - start
 
 
 def run_pinocchio(thetas):
@@ -102,19 +105,19 @@ def run_pinocchio(thetas):
     frame = model.addFrame(pin.Frame("tool", parent, 0, placement, pin.FrameType.OP_FRAME))
     data = model.createData()
     out = np.empty(len(thetas))
-    start = time.perf_counter()
+    start = CLOCK()
     for i, q in enumerate(thetas):
         j = pin.computeFrameJacobian(model, data, q, frame, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
         out[i] = failure_k(j[None])[0]
-    return out, time.perf_counter() - start
+    return out, CLOCK() - start
 
 
-def run_ftarm(binary, thetas, threads):
+def run_ftarm(binary, thetas, threads, clock):
     with tempfile.TemporaryDirectory() as tmp:
         cfg = os.path.join(tmp, "configurations.txt")
         kout = os.path.join(tmp, "k.txt")
         np.savetxt(cfg, thetas, fmt="%.17e")
-        cmd = [binary, "bench", "--json", "--input", cfg, "--k-out", kout]
+        cmd = [binary, "bench", "--json", "--input", cfg, "--k-out", kout, "--clock", clock]
         if threads:
             cmd += ["--threads", str(threads)]
         report = json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
@@ -141,14 +144,20 @@ def main():
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--threads", type=int, default=0, help="ftarm's all-threads figure (0: every core)")
     p.add_argument("--markdown", help="also write the table as Markdown to this file")
+    p.add_argument("--clock", choices=["wall", "cpu"], default="wall",
+                   help="wall time, or process/thread CPU time (steadier on a loaded machine); "
+                        "ftarm's all-threads figure is always wall time")
     a = p.parse_args()
+    global CLOCK
+    CLOCK = time.process_time if a.clock == "cpu" else time.perf_counter
 
     rng = np.random.default_rng(a.seed)
     thetas = rng.uniform(-np.pi, np.pi, size=(a.configurations, N))
     thetas[0] = np.radians(HOME_DEG)
 
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     print(f"{a.configurations} configurations of the Table III arm (seed {a.seed}) on {cpu_name()}, "
-          f"{os.cpu_count()} logical CPUs", flush=True)
+          f"{os.cpu_count()} logical CPUs, load average {load:.2f}, {a.clock} clock", flush=True)
     k_np, t_np = run_numpy(thetas)
     print(f"  numpy done ({t_np:.2f} s)", flush=True)
     m_rtb = min(a.rtb_configurations, a.configurations)
@@ -157,7 +166,7 @@ def main():
     m_pin = min(a.pinocchio_configurations, a.configurations)
     k_pin, t_pin = run_pinocchio(thetas[:m_pin])
     print(f"  pinocchio done ({t_pin:.2f} s)", flush=True)
-    report, k_ft = run_ftarm(a.ftarm, thetas, a.threads)
+    report, k_ft = run_ftarm(a.ftarm, thetas, a.threads, a.clock)
     print("  ftarm done", flush=True)
 
     # Agreement on K: every peer against ftarm's fast kernel (and numpy) on the same configurations.
@@ -197,7 +206,7 @@ def main():
         f"K at the design configuration (eq. 18): {home_k:.6f} (paper: 0.366752)",
         f"ftarm fallbacks to the exact SVD per configuration: {report['fallbacks_per_configuration']:.4f}",
         f"peers timed on {a.configurations} (numpy), {m_rtb} (RTB), {m_pin} (Pinocchio) configurations; "
-        f"ftarm on all {report['configurations']}",
+        f"ftarm on all {report['configurations']}; {a.clock} clock, load average {load:.2f}",
     ]
     text = "\n".join(lines + summary)
     print()

@@ -10,11 +10,17 @@
 //!    G − j_f j_fᵀ, so fσm² is the smallest eigenvalue of a 6×6 symmetric matrix.
 //! 3. **λ₆ without an eigendecomposition** ([`tridiagonal`], [`extreme_eigen`]): Householder
 //!    tridiagonalisation, then Laguerre's iteration on the Sturm sequence from below, which
-//!    converges monotonically and cubically.
-//! 4. **Threshold** ([`threshold`]): K > γ ⇔ every G − j_f j_fᵀ − γ²I is positive definite,
+//!    converges monotonically and cubically. All n failures (and J) go through it together,
+//!    one per SIMD lane ([`lanes`]) for [`failure::failure_values`] and the gradients.
+//! 4. **K alone** ([`failure::k_only`]) is a branch and bound: failures are visited in order of
+//!    det(ᶠJᶠJᵀ) = det G·(1 − j_fᵀG⁻¹j_f) (matrix determinant lemma) and skipped when
+//!    `G − j_f j_fᵀ − τI ≻ 0` for τ just above the best λ₆ so far (Haynsworth inertia: one
+//!    LDLᵀ of G − τI and a triangular solve per failure), so usually only the worst failure
+//!    gets an eigen-solve.
+//! 5. **Threshold** ([`threshold`]): K > γ ⇔ every G − j_f j_fᵀ − γ²I is positive definite,
 //!    one LDLᵀ each, stopping at the first failure that is not.
-//! 5. **Gradients** ([`gradients`]): u from inverse iteration, v = ᶠJᵀu/σ, and the O(n)
-//!    contraction of eq. 13.
+//! 6. **Gradients** ([`gradients`]): u from inverse iteration, v = ᶠJᵀu/‖ᶠJᵀu‖, σ₁ of J from a
+//!    scalar tridiagonal of −G, and the O(n) contraction of eq. 13.
 //!
 //! # What the fast path trades, and where it falls back
 //!

@@ -48,6 +48,11 @@ pub struct BenchArgs {
     /// Least time spent timing each operation, seconds.
     #[arg(long, default_value = "0.5", value_parser = finite_f64)]
     pub min_time: f64,
+    /// Clock for the single-thread figures: `wall`, or `cpu` (this thread's CPU time from
+    /// /proc/thread-self/stat, 10 ms ticks; steadier on a loaded machine). The all-threads
+    /// figure always uses wall time.
+    #[arg(long, default_value = "wall", value_parser = ["wall", "cpu"])]
+    pub clock: String,
     /// Print one JSON object instead of text.
     #[arg(long)]
     pub json: bool,
@@ -58,6 +63,8 @@ struct BenchReport {
     robot: String,
     configurations: usize,
     threads: usize,
+    /// `wall` or `cpu` (single-thread figures).
+    clock: String,
     seed: Option<u64>,
     gamma: f64,
     /// Operations per second.
@@ -75,17 +82,46 @@ struct BenchReport {
     mean_k: f64,
 }
 
-/// Calls `pass` (which processes `per_pass` operations) until `min_time` has elapsed;
-/// returns operations per second.
-fn rate(per_pass: usize, min_time: Duration, mut pass: impl FnMut()) -> f64 {
+/// This thread's CPU time (user + system) in seconds, from /proc/thread-self/stat.
+fn thread_cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/thread-self/stat").ok()?;
+    let after = stat.rsplit_once(')')?.1;
+    let fields: Vec<&str> = after.split_whitespace().collect();
+    let ticks: f64 = fields.get(11)?.parse::<f64>().ok()? + fields.get(12)?.parse::<f64>().ok()?;
+    // USER_HZ is 100 on Linux.
+    Some(ticks / 100.0)
+}
+
+/// Which clock [`rate`] reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Clock {
+    Wall,
+    Cpu,
+}
+
+impl Clock {
+    fn now(self, start: Instant) -> f64 {
+        match self {
+            Self::Wall => start.elapsed().as_secs_f64(),
+            Self::Cpu => thread_cpu_seconds().unwrap_or_else(|| start.elapsed().as_secs_f64()),
+        }
+    }
+}
+
+/// Calls `pass` (which processes `per_pass` operations) until `min_time` has elapsed on
+/// `clock`; returns operations per second.
+fn rate(per_pass: usize, min_time: Duration, clock: Clock, mut pass: impl FnMut()) -> f64 {
     pass(); // warm-up
-    let start = Instant::now();
+    let origin = Instant::now();
+    let t0 = clock.now(origin);
     let mut passes = 0usize;
-    while passes == 0 || start.elapsed() < min_time {
+    let mut spent = 0.0;
+    while passes == 0 || spent < min_time.as_secs_f64() {
         pass();
         passes += 1;
+        spent = clock.now(origin) - t0;
     }
-    (passes * per_pass) as f64 / start.elapsed().as_secs_f64()
+    (passes * per_pass) as f64 / spent.max(1e-9)
 }
 
 fn read_configurations(path: &str, n: usize) -> Result<Vec<f64>> {
@@ -135,35 +171,40 @@ fn random_configurations(n: usize, count: usize, seed: u64) -> Vec<f64> {
         .collect()
 }
 
-/// Steps per second of [`Stepper::step`] from up to 200 of the configurations, 5 steps each.
-fn stepper_rate(robot: &Robot, thetas: &[f64], min_time: Duration) -> f64 {
+/// Steps per second of [`Stepper::step`] from up to 200 of the configurations, at most 5 steps
+/// each (the steppers are built outside the timed region).
+fn stepper_rate(robot: &Robot, thetas: &[f64], min_time: Duration, clock: Clock) -> f64 {
     let n = robot.dof();
-    let starts: Vec<&[f64]> = thetas.chunks_exact(n).take(200).collect();
+    let fresh = || -> Vec<Stepper> {
+        thetas
+            .chunks_exact(n)
+            .take(200)
+            .filter_map(|t| {
+                Stepper::new(robot.clone(), t.to_vec(), &[], StepperConfig::default()).ok()
+            })
+            .collect()
+    };
+    let origin = Instant::now();
     let mut steps = 0usize;
-    let mut spent = Duration::ZERO;
-    while spent < min_time || steps == 0 {
+    let mut spent = 0.0;
+    while spent < min_time.as_secs_f64() || steps == 0 {
+        let mut steppers = fresh();
         let before = steps;
-        for theta in &starts {
-            let Ok(mut stepper) =
-                Stepper::new(robot.clone(), theta.to_vec(), &[], StepperConfig::default())
-            else {
-                continue;
-            };
+        let t0 = clock.now(origin);
+        for stepper in &mut steppers {
             for _ in 0..5 {
-                let t = Instant::now();
-                let outcome = black_box(stepper.step());
-                spent += t.elapsed();
                 steps += 1;
-                if matches!(outcome, StepOutcome::Finished(_)) {
+                if matches!(black_box(stepper.step()), StepOutcome::Finished(_)) {
                     break;
                 }
             }
         }
+        spent += clock.now(origin) - t0;
         if steps == before {
             return 0.0;
         }
     }
-    steps as f64 / spent.as_secs_f64()
+    steps as f64 / spent.max(1e-9)
 }
 
 /// Runs `ftarm bench`.
@@ -198,29 +239,34 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         .map_err(|e| Error::invalid("--threads", e.to_string()))?;
     let kernel = FaultKernel::new(&robot);
     let min_time = Duration::from_secs_f64(a.min_time);
+    let clock = if a.clock == "cpu" && thread_cpu_seconds().is_some() {
+        Clock::Cpu
+    } else {
+        Clock::Wall
+    };
     let mut ks = vec![0.0; count];
 
-    let k_eval_single = rate(count, min_time, || {
+    let k_eval_single = rate(count, min_time, clock, || {
         k_batch(&kernel, black_box(&thetas), &mut ks);
     });
     let mut ks_par = vec![0.0; count];
-    let k_eval_all_threads = rate(count, min_time, || {
+    let k_eval_all_threads = rate(count, min_time, Clock::Wall, || {
         pool.install(|| k_batch_parallel(&kernel, black_box(&thetas), &mut ks_par));
     });
     let mut above = 0usize;
-    let threshold_single = rate(count, min_time, || {
+    let threshold_single = rate(count, min_time, clock, || {
         above = thetas
             .chunks_exact(n)
             .filter(|t| kernel.k_exceeds(black_box(t), a.gamma))
             .count();
     });
-    let grad_single = rate(count, min_time, || {
+    let grad_single = rate(count, min_time, clock, || {
         for t in thetas.chunks_exact(n) {
             black_box(kernel.analyze(black_box(t)));
         }
     });
     let reference_subset = &thetas[..n * count.min(20_000)];
-    let reference_k_single = rate(reference_subset.len() / n, min_time, || {
+    let reference_k_single = rate(reference_subset.len() / n, min_time, clock, || {
         for t in reference_subset.chunks_exact(n) {
             black_box(
                 analyze(&Kinematics::new(&robot, black_box(t)).jacobian())
@@ -229,7 +275,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
             );
         }
     });
-    let stepper_step_single = stepper_rate(&robot, &thetas, min_time);
+    let stepper_step_single = stepper_rate(&robot, &thetas, min_time, clock);
     let fallbacks: u64 = thetas
         .chunks_exact(n)
         .map(|t| u64::from(kernel.failure_values(t).fallbacks))
@@ -246,6 +292,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         robot: robot.name().to_owned(),
         configurations: count,
         threads,
+        clock: if clock == Clock::Cpu { "cpu" } else { "wall" }.to_owned(),
         seed: a.input.is_none().then_some(a.seed),
         gamma: a.gamma,
         k_eval_single,
