@@ -48,6 +48,9 @@ pub struct DesignSearchArgs {
     /// Random starts per d7 for the best-K search.
     #[arg(long, default_value_t = 32)]
     pub starts: usize,
+    /// How many of the best starts (by K) per d7 the max-min refinement polishes.
+    #[arg(long, default_value_t = 64)]
+    pub refine: usize,
     /// ρ of ρK + I.
     #[arg(long, default_value = "1", value_parser = finite_f64)]
     pub rho: f64,
@@ -122,7 +125,7 @@ pub fn run(a: &DesignSearchArgs) -> Result<()> {
         rho: a.rho,
         seed: a.seed,
         max_steps: a.max_steps,
-        refine: 4,
+        refine: a.refine.max(1),
     };
     let rows = if want_k {
         Some(with_progress("best K per d7", a.threads, |c| {
@@ -170,6 +173,7 @@ pub fn run(a: &DesignSearchArgs) -> Result<()> {
             "best_k_per_d7": rows,
             "best_k_seconds": t_k,
             "starts": a.starts,
+            "refine": a.refine,
             "rho": a.rho,
         });
         return print_json(&v);
@@ -190,8 +194,8 @@ pub fn run(a: &DesignSearchArgs) -> Result<()> {
     }
     if let Some(rows) = &rows {
         println!(
-            "best K per d7 (a = {}, {} starts, rho = {})  ({t_k:.1} s)",
-            a.a, a.starts, a.rho
+            "best K per d7 (a = {}, {} starts, {} refined, rho = {})  ({t_k:.1} s)",
+            a.a, a.starts, a.refine, a.rho
         );
         println!(
             "    d7   K(stepper best)     I   rho*K+I best   K(refined)  theta of stepper best [deg]"
