@@ -69,6 +69,14 @@ def numpy_jacobians(thetas):
 CLOCK = time.perf_counter
 
 
+def stacked_k(jacobians, batch=10000):
+    """K of many Jacobians with numpy's stacked SVD, in batches (the peers' best use of numpy)."""
+    out = np.empty(len(jacobians))
+    for i in range(0, len(jacobians), batch):
+        out[i : i + batch] = failure_k(jacobians[i : i + batch])
+    return out
+
+
 def run_numpy(thetas, batch=10000):
     out = np.empty(len(thetas))
     start = CLOCK()
@@ -82,10 +90,11 @@ def run_rtb(thetas):
 
     links = [rtb.RevoluteDH(d=D[k], a=A[k], alpha=np.radians(ALPHA_DEG[k])) for k in range(N)]
     robot = rtb.DHRobot(links, name="table3")
-    out = np.empty(len(thetas))
+    jac = np.empty((len(thetas), 6, N))
     start = CLOCK()
     for i, q in enumerate(thetas):
-        out[i] = failure_k(robot.jacob0(q)[None])[0]
+        jac[i] = robot.jacob0(q)
+    out = stacked_k(jac)
     return out, CLOCK() - start
 
 
@@ -104,11 +113,11 @@ def run_pinocchio(thetas):
         placement = pin.SE3(rx, np.array([A[k], 0.0, D[k]]))
     frame = model.addFrame(pin.Frame("tool", parent, 0, placement, pin.FrameType.OP_FRAME))
     data = model.createData()
-    out = np.empty(len(thetas))
+    jac = np.empty((len(thetas), 6, N))
     start = CLOCK()
     for i, q in enumerate(thetas):
-        j = pin.computeFrameJacobian(model, data, q, frame, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
-        out[i] = failure_k(j[None])[0]
+        jac[i] = pin.computeFrameJacobian(model, data, q, frame, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+    out = stacked_k(jac)
     return out, CLOCK() - start
 
 
@@ -179,8 +188,8 @@ def main():
 
     rates = {
         "numpy (vectorised batch)": a.configurations / t_np,
-        "roboticstoolbox jacob0 + numpy SVD": m_rtb / t_rtb,
-        "pinocchio Jacobian + numpy SVD": m_pin / t_pin,
+        "roboticstoolbox jacob0 + numpy stacked SVD": m_rtb / t_rtb,
+        "pinocchio Jacobian + numpy stacked SVD": m_pin / t_pin,
     }
     peers = list(rates.items())
     ftarm_rows = [
