@@ -116,9 +116,12 @@ pub fn k_only(columns: &[Column]) -> f64 {
     let scale = trace(&g);
     let mut order = [0usize; MAX_JOINTS];
     let mut proxy = [0.0; MAX_JOINTS];
-    if let Some(base) = Ldlt::new(&g) {
+    let base = Ldlt::new(&g);
+    // λ₅(ᶠJᶠJᵀ) ≥ λ₆(G) ≥ 1/tr G⁻¹ (interlacing): the gap floor for the Temple bound.
+    let floor = base.as_ref().map_or(0.0, |b| 1.0 / b.trace_inverse());
+    if let Some(b) = &base {
         for f in 0..n {
-            proxy[f] = 1.0 - base.quadratic_inverse(&columns[f]);
+            proxy[f] = 1.0 - b.quadratic_inverse(&columns[f]);
         }
     }
     for (f, o) in order.iter_mut().enumerate().take(n) {
@@ -145,6 +148,13 @@ pub fn k_only(columns: &[Column]) -> f64 {
                 continue;
             }
         }
+        if let Some(b) = &base
+            && let Some(sigma) = inverse_power(b, &g, columns, f, proxy[f], floor)
+        {
+            k = k.min(sigma);
+            best_mu = best_mu.min(sigma * sigma);
+            continue;
+        }
         let t = Tridiagonal::<f64>::new(downdate(&g, &columns[f], 0.0));
         // Loose first: below DIRECT_RATIO·tr G the value comes from the refinement anyway.
         let mut mu = smallest_eigenvalue_within(&t, SEED_TOLERANCE);
@@ -165,6 +175,73 @@ pub fn k_only(columns: &[Column]) -> f64 {
         }
     }
     k
+}
+
+/// Temple-bound tolerance of [`inverse_power`]: relative on λ₆, and absolute on σ² (m² ·, so
+/// σ itself is within 1e-13 of the true value near a singularity).
+const TEMPLE_RELATIVE: f64 = 2e-12;
+const TEMPLE_ABSOLUTE: f64 = 1e-26;
+/// Most inverse-iteration steps before the tridiagonal path takes over.
+const POWER_STEPS: usize = 8;
+
+/// σ₆ of ᶠJ by inverse iteration with ᶠJᶠJᵀ⁻¹ = G⁻¹ + h hᵀ/(1 − j_fᵀh), h = G⁻¹j_f
+/// (Sherman–Morrison on the factorisation of G already at hand), started from h itself
+/// (the secular-equation eigenvector (G − λI)⁻¹j_f at λ ≈ 0). σ² is the Rayleigh quotient
+/// ‖ᶠJᵀx‖² from the unsquared columns, accepted once Temple's bound
+/// `ρ − λ₆ ≤ ‖r‖²/(λ₅ − ρ)`, with λ₅ ≥ `floor`, certifies it; `None` otherwise (the caller uses
+/// the tridiagonal path).
+fn inverse_power(
+    base: &Ldlt,
+    g: &Sym6,
+    columns: &[Column],
+    f: usize,
+    proxy: f64,
+    floor: f64,
+) -> Option<f64> {
+    if proxy.is_nan() || proxy <= 1e-12 {
+        return None;
+    }
+    let j = &columns[f];
+    let h = base.solve(j);
+    let normalize = |v: &mut [f64; 6]| {
+        let inv = 1.0 / v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        for x in v.iter_mut() {
+            *x *= inv;
+        }
+    };
+    let mut x = h;
+    normalize(&mut x);
+    for _ in 0..POWER_STEPS {
+        let hx: f64 = h.iter().zip(&x).map(|(a, b)| a * b).sum::<f64>() / proxy;
+        let mut y = base.solve(&x);
+        for (yi, hi) in y.iter_mut().zip(&h) {
+            *yi += hx * hi;
+        }
+        normalize(&mut y);
+        x = y;
+        let mut rho = 0.0;
+        for (k, c) in columns.iter().enumerate() {
+            if k != f {
+                let d: f64 = c.iter().zip(&x).map(|(a, b)| a * b).sum();
+                rho += d * d;
+            }
+        }
+        let gap = floor - rho;
+        if gap.is_nan() || gap <= 0.0 {
+            return None;
+        }
+        let jx: f64 = j.iter().zip(&x).map(|(a, b)| a * b).sum();
+        let mut r2 = 0.0;
+        for i in 0..6 {
+            let gx: f64 = g[i].iter().zip(&x).map(|(a, b)| a * b).sum();
+            let r = gx - j[i] * jx - rho * x[i];
+            r2 += r * r;
+        }
+        if r2 / gap <= TEMPLE_RELATIVE * rho + TEMPLE_ABSOLUTE {
+            return Some(rho.sqrt());
+        }
+    }
+    None
 }
 
 /// Laguerre tolerance where λ₆ only seeds the inverse iteration of the refinement.

@@ -66,6 +66,40 @@ impl Ldlt {
         Some(Self { w, inv })
     }
 
+    /// `A⁻¹ b`.
+    #[inline]
+    pub fn solve(&self, b: &[f64; 6]) -> [f64; 6] {
+        let mut y = [0.0; 6];
+        for i in 0..6 {
+            let mut s = b[i];
+            for ((w, inv), yk) in self.w[i][..i].iter().zip(&self.inv[..i]).zip(&y[..i]) {
+                s -= w * inv * yk;
+            }
+            y[i] = s;
+        }
+        let mut x = [0.0; 6];
+        for i in (0..6).rev() {
+            let mut s = y[i] * self.inv[i];
+            for k in i + 1..6 {
+                s -= self.w[k][i] * self.inv[i] * x[k];
+            }
+            x[i] = s;
+        }
+        x
+    }
+
+    /// tr A⁻¹ = Σ 1/λ_i, so 1/tr A⁻¹ ≤ λ_min(A).
+    #[inline]
+    pub fn trace_inverse(&self) -> f64 {
+        let mut t = 0.0;
+        for i in 0..6 {
+            let mut e = [0.0; 6];
+            e[i] = 1.0;
+            t += self.solve(&e)[i];
+        }
+        t
+    }
+
     /// `jᵀ A⁻¹ j = ‖D^{-1/2} L⁻¹ j‖²`.
     #[inline]
     pub fn quadratic_inverse(&self, j: &[f64; 6]) -> f64 {
