@@ -4,33 +4,6 @@
 
 use super::sym6::Sym6;
 
-/// Whether every LDLᵀ pivot of `a` is positive, i.e. whether `a` is positive definite (up to
-/// round-off of order ε‖a‖ in its smallest eigenvalue).
-#[inline]
-pub fn is_positive_definite(a: &Sym6) -> bool {
-    // l[i][k] holds L_ik · d_k for k < i (the "w" form), inv[k] = 1/d_k.
-    let mut w = [[0.0; 6]; 6];
-    let mut inv = [0.0; 6];
-    for j in 0..6 {
-        let mut d = a[j][j];
-        for k in 0..j {
-            d -= w[j][k] * w[j][k] * inv[k];
-        }
-        if d.is_nan() || d <= 0.0 {
-            return false;
-        }
-        inv[j] = 1.0 / d;
-        for i in j + 1..6 {
-            let mut s = a[i][j];
-            for k in 0..j {
-                s -= w[i][k] * w[j][k] * inv[k];
-            }
-            w[i][j] = s;
-        }
-    }
-    true
-}
-
 /// An LDLᵀ factorisation of a positive definite 6×6 matrix, for quadratic forms `jᵀA⁻¹j`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Ldlt {
@@ -80,8 +53,8 @@ impl Ldlt {
         let mut x = [0.0; 6];
         for i in (0..6).rev() {
             let mut s = y[i] * self.inv[i];
-            for k in i + 1..6 {
-                s -= self.w[k][i] * self.inv[i] * x[k];
+            for (row, xk) in self.w[i + 1..].iter().zip(&x[i + 1..]) {
+                s -= row[i] * self.inv[i] * xk;
             }
             x[i] = s;
         }

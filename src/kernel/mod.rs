@@ -12,13 +12,14 @@
 //!    tridiagonalisation, then Laguerre's iteration on the Sturm sequence from below, which
 //!    converges monotonically and cubically. All n failures (and J) go through it together,
 //!    one per SIMD lane ([`lanes`]) for [`failure::failure_values`] and the gradients.
-//! 4. **K alone** ([`failure::k_only`]) is a branch and bound: failures are visited in order of
-//!    det(ᶠJᶠJᵀ) = det G·(1 − j_fᵀG⁻¹j_f) (matrix determinant lemma) and skipped when
-//!    `G − j_f j_fᵀ − τI ≻ 0` for τ just above the best λ₆ so far (Haynsworth inertia: one
-//!    LDLᵀ of G − τI and a triangular solve per failure), so usually only the worst failure
-//!    gets an eigen-solve.
-//! 5. **Threshold** ([`threshold`]): K > γ ⇔ every G − j_f j_fᵀ − γ²I is positive definite,
-//!    one LDLᵀ each, stopping at the first failure that is not.
+//! 4. **K alone** ([`failure::k_only`]) is a branch and bound on one LDLᵀ of G: failures are
+//!    visited in order of det(ᶠJᶠJᵀ) = det G·(1 − j_fᵀG⁻¹j_f) (matrix determinant lemma) and
+//!    skipped when `G − j_f j_fᵀ − τI ≻ 0` for τ just above the best λ₆ so far (Haynsworth:
+//!    one LDLᵀ of G − τI and a triangular solve per failure). The survivors (1.2 per random
+//!    configuration) get inverse iteration through Sherman–Morrison on G's factors, certified
+//!    by Temple's bound with λ₅ ≥ λ₆(G) ≥ 1/tr G⁻¹; the tridiagonal path is its fallback.
+//! 5. **Threshold** ([`threshold`]): K > γ ⇔ every G − j_f j_fᵀ − γ²I ≻ 0 ⇔ G − γ²I ≻ 0 and
+//!    j_fᵀ(G − γ²I)⁻¹j_f < 1 for all f: one LDLᵀ and n triangular solves.
 //! 6. **Gradients** ([`gradients`]): u from inverse iteration, v = ᶠJᵀu/‖ᶠJᵀu‖, σ₁ of J from a
 //!    scalar tridiagonal of −G, and the O(n) contraction of eq. 13.
 //!
@@ -39,8 +40,10 @@
 //! - for the gradients, takes the singular vectors from the exact SVD when σ² <
 //!   [`gradients::VECTOR_RATIO`]·tr G, where v = ᶠJᵀu/σ would lose digits.
 //!
-//! [`FailureValues::fallbacks`] counts the fallbacks. The threshold test has no fallback: it
-//! may disagree with K > γ only where |K − γ| ≲ ε·tr G / γ. Ties between failures (and between
+//! In [`failure::k_only`] a value from inverse iteration is the Rayleigh quotient ‖ᶠJᵀx‖²
+//! itself, accepted only when Temple's bound puts it within 2e-12 (relative) or 1e-13 (on σ,
+//! absolute) of λ₆. [`FailureValues::fallbacks`] counts the SVD fallbacks. The threshold test
+//! has no fallback: it may disagree with K > γ only where |K² − γ²| ≲ ε·tr G. Ties between failures (and between
 //! σ₅ and σ₆) are resolved by round-off, as in the reference; ∇K there is a one-sided
 //! derivative (see [`crate::gradients`]).
 //!
