@@ -8,8 +8,10 @@
 //! - **global** (point-to-point tasks, Table IV's "global measure"): a position is fault
 //!   tolerant when the largest K over every configuration placing the tool at p_i exceeds γ —
 //!   K is ascended on the 4-dimensional position manifold from every IK solution with the
-//!   max-min bundle of [`super::manifold`]; a pose is fault tolerant when the largest K over
-//!   all of its self-motion loops exceeds γ ([`super::manifold::global_max_k`]);
+//!   max-min bundle of [`super::manifold`] (a multi-start search, so a lower bound that rises
+//!   with `position_starts`), and a position with a fault-tolerant sampled orientation counts
+//!   too; a pose is fault tolerant when the largest K over all of its self-motion loops
+//!   exceeds γ ([`super::manifold::global_max_k`]);
 //! - **local** (trajectory tasks, Table IV's "null motion ∇K"): the arm starts at the design
 //!   configuration and is moved along the straight path to the pose (or position) following
 //!   ∇K on its current manifold, then ascends to the local maximum
@@ -127,7 +129,8 @@ pub struct WorkspaceSummary {
     pub reach3: Estimate,
     /// Reachable 6D volume / (ball·π²) (paper: 49 %).
     pub reach6: Estimate,
-    /// Fault-tolerant 3D volume, global (paper: 78 %).
+    /// Fault-tolerant 3D volume, global (paper: 78 %): the position-manifold search or any
+    /// fault-tolerant sampled orientation.
     pub ft3_global: Option<Estimate>,
     /// Fault-tolerant 6D volume, global (paper: 10 %).
     pub ft6_global: Option<Estimate>,
@@ -168,7 +171,9 @@ pub fn summarize(samples: &[PositionSample], config: &WorkspaceConfig) -> Worksp
         positions: samples.len(),
         reach3: Estimate::of(&col(&|s| ind(s.reach3))),
         reach6: Estimate::of(&col(&|s| s.orient_reach)),
-        ft3_global: opt(config.global, &|s| ind(s.k3_global > g)),
+        ft3_global: opt(config.global, &|s| {
+            ind(s.k3_global > g || s.orient_ft_global > 0.0)
+        }),
         ft6_global: opt(config.global, &|s| s.orient_ft_global),
         ft3_local: opt(config.local, &|s| ind(s.k3_local > g)),
         ft6_local: opt(config.local, &|s| s.orient_ft_local),
