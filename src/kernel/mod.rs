@@ -42,10 +42,10 @@
 //!
 //! In [`failure::k_only`] a value from inverse iteration is the Rayleigh quotient ‖ᶠJᵀx‖²
 //! itself, accepted only when Temple's bound puts it within 2e-12 (relative) or 1e-13 (on σ,
-//! absolute) of λ₆. [`FailureValues::fallbacks`] counts the SVD fallbacks. The threshold test
-//! has no fallback: it may disagree with K > γ only where |K² − γ²| ≲ ε·tr G. Ties between failures (and between
-//! σ₅ and σ₆) are resolved by round-off, as in the reference; ∇K there is a one-sided
-//! derivative (see [`crate::gradients`]).
+//! absolute) of λ₆. [`FailureValues::fallbacks`] counts the SVD fallbacks. The threshold
+//! test has no fallback: it may disagree with K > γ only where |K² − γ²| ≲ ε·tr G. Ties
+//! between failures (and between σ₅ and σ₆) are resolved by round-off, as in the reference;
+//! ∇K there is a one-sided derivative (see [`crate::gradients`]).
 //!
 //! The fast path covers fσm, K, F, σ₁, σ₆, I and their gradients; σ₂…σ₅, σ_ave (eq. 6) and the
 //! bound of eq. 4 remain with [`crate::measures::analyze`].
