@@ -43,11 +43,14 @@ cleanup() {
 trap cleanup EXIT
 for _ in $(seq 50); do [ -e "/tmp/.X11-unix/X$DISPLAY_NUM" ] && break; sleep 0.1; done
 
-FRAMES="${FTARM_XVFB_FRAMES:-90}"
+FRAMES="${FTARM_XVFB_FRAMES:-150}"
+# Start on the Table III arm away from eq. 18 and run the self-motion (restarting whenever it
+# converges) so the run also reports the native steps/s while drawing.
+LINK="${FTARM_XVFB_LINK:-#robot=optimized&theta=0,40,100,300,300,250,90&play=1&repeat=1&speed=2000}"
 rm -f "$OUT/shot.png"
 DISPLAY=":$DISPLAY_NUM" WAYLAND_DISPLAY= XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp}" \
     FTARM_EXIT_AFTER_FRAMES="$FRAMES" RUST_BACKTRACE=1 \
-    "$BIN" "#robot=optimized" >"$OUT/app.log" 2>&1 &
+    "$BIN" "$LINK" >"$OUT/app.log" 2>&1 &
 APP_PID=$!
 
 # Wait for the first drawn frame, then take the screenshot while the app keeps drawing.

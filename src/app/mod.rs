@@ -287,8 +287,14 @@ impl FtApp {
             && self.frames >= n
         {
             println!(
-                "ftarm-app: drew {} frames with renderer {}, K = {:.4}",
-                self.frames, self.renderer, m.k
+                "ftarm-app: drew {} frames with renderer {}, K = {:.4}, self-motion {} steps \
+                 ({:.0} steps/s while drawing, {:.0} µs per step)",
+                self.frames,
+                self.renderer,
+                m.k,
+                self.selfmotion.total_steps(),
+                self.selfmotion.steps_per_second(),
+                self.selfmotion.step_micros()
             );
             ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
             self.exit_after = None;
