@@ -21,8 +21,8 @@ fn harness(app: FtApp) -> Harness<'static, FtApp> {
 
 fn optimized_at(theta_deg: &[f64]) -> FtApp {
     let robot = preset("optimized").expect("preset");
-    let theta = theta_deg.iter().map(|d| d.to_radians()).collect();
-    FtApp::with_model(ArmModel::with_theta(robot, theta).expect("valid θ"))
+    let theta: Vec<f64> = theta_deg.iter().map(|d| d.to_radians()).collect();
+    FtApp::with_model(ArmModel::with_theta(robot, &theta).expect("valid θ"))
 }
 
 #[test]

@@ -143,7 +143,7 @@ impl ArmRenderer {
                 module: &shader,
                 entry_point: Some("fs_mesh"),
                 compilation_options: wgpu::PipelineCompilationOptions::default(),
-                targets: &[blend.clone()],
+                targets: std::slice::from_ref(&blend),
             }),
             multiview_mask: None,
             cache: None,

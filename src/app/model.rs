@@ -23,11 +23,11 @@ impl ArmModel {
     pub fn new(robot: Robot) -> Self {
         let theta = robot.home().to_vec();
         let n = robot.dof();
-        Self::build(robot, theta, vec![false; n])
+        Self::build(robot, &theta, vec![false; n])
     }
 
-    fn build(robot: Robot, theta: Vec<f64>, locked: Vec<bool>) -> Self {
-        let theta = normalise(&robot, &theta);
+    fn build(robot: Robot, theta: &[f64], locked: Vec<bool>) -> Self {
+        let theta = normalise(&robot, theta);
         let kin = Kinematics::new(&robot, &theta);
         let measures = analyze(&kin.jacobian()).measures;
         Self {
@@ -40,8 +40,8 @@ impl ArmModel {
     }
 
     /// The robot at `theta` (rad) if it is valid for it (length, finite, inside the limits).
-    pub fn with_theta(robot: Robot, theta: Vec<f64>) -> crate::error::Result<Self> {
-        robot.check_theta(&theta, "theta")?;
+    pub fn with_theta(robot: Robot, theta: &[f64]) -> crate::error::Result<Self> {
+        robot.check_theta(theta, "theta")?;
         let n = robot.dof();
         Ok(Self::build(robot, theta, vec![false; n]))
     }
@@ -142,7 +142,7 @@ impl ArmModel {
         } else {
             vec![false; robot.dof()]
         };
-        *self = Self::build(robot, theta, locked);
+        *self = Self::build(robot, &theta, locked);
     }
 
     fn refresh(&mut self) {

@@ -183,7 +183,7 @@ pub fn decode(hash: &str) -> Result<Option<Link>, String> {
 /// Applies a link: the model it describes.
 pub fn to_model(link: Link) -> ArmModel {
     let mut model = match link.theta {
-        Some(t) => ArmModel::with_theta(link.robot.clone(), t)
+        Some(t) => ArmModel::with_theta(link.robot.clone(), &t)
             .unwrap_or_else(|_| ArmModel::new(link.robot)),
         None => ArmModel::new(link.robot),
     };

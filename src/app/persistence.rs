@@ -62,7 +62,7 @@ pub fn parse(text: &str) -> Result<Restored, String> {
         Robot::new(stored.robot.clone()).map_err(|e| format!("saved robot is invalid: {e}"))?;
     let theta: Vec<f64> = stored.theta_deg.iter().map(|d| d.to_radians()).collect();
     let mut model =
-        ArmModel::with_theta(robot, theta).map_err(|e| format!("saved θ is invalid: {e}"))?;
+        ArmModel::with_theta(robot, &theta).map_err(|e| format!("saved θ is invalid: {e}"))?;
     if stored.locked.len() != model.robot().dof() {
         return Err("saved lock flags do not match the robot".to_owned());
     }
