@@ -124,10 +124,12 @@ pub fn k_only(columns: &[Column]) -> f64 {
             proxy[f] = 1.0 - b.quadratic_inverse(&columns[f]);
         }
     }
+    // The likeliest worst failure first; the order of the rest matters little.
     for (f, o) in order.iter_mut().enumerate().take(n) {
         *o = f;
     }
-    order[..n].sort_unstable_by(|&a, &b| proxy[a].total_cmp(&proxy[b]));
+    let first = (0..n).fold(0, |m, f| if proxy[f] < proxy[m] { f } else { m });
+    order.swap(0, first);
     let margin = 2.0 * EIGEN_ERROR * f64::EPSILON * scale;
     let mut best_mu = f64::INFINITY;
     let mut shifted: Option<(f64, Option<Ldlt>)> = None;
@@ -211,14 +213,16 @@ fn inverse_power(
     };
     let mut x = h;
     normalize(&mut x);
-    for _ in 0..POWER_STEPS {
-        let hx: f64 = h.iter().zip(&x).map(|(a, b)| a * b).sum::<f64>() / proxy;
-        let mut y = base.solve(&x);
-        for (yi, hi) in y.iter_mut().zip(&h) {
-            *yi += hx * hi;
+    for step in 0..=POWER_STEPS {
+        if step > 0 {
+            let hx: f64 = h.iter().zip(&x).map(|(a, b)| a * b).sum::<f64>() / proxy;
+            let mut y = base.solve(&x);
+            for (yi, hi) in y.iter_mut().zip(&h) {
+                *yi += hx * hi;
+            }
+            normalize(&mut y);
+            x = y;
         }
-        normalize(&mut y);
-        x = y;
         let mut rho = 0.0;
         for (k, c) in columns.iter().enumerate() {
             if k != f {

@@ -64,13 +64,14 @@ impl Ldlt {
     /// tr A⁻¹ = Σ 1/λ_i, so 1/tr A⁻¹ ≤ λ_min(A).
     #[inline]
     pub fn trace_inverse(&self) -> f64 {
-        let mut t = 0.0;
-        for i in 0..6 {
-            let mut e = [0.0; 6];
-            e[i] = 1.0;
-            t += self.solve(&e)[i];
-        }
-        t
+        // e_iᵀA⁻¹e_i = ‖D^{-1/2}L⁻¹e_i‖²: forward substitutions only.
+        (0..6)
+            .map(|i| {
+                let mut e = [0.0; 6];
+                e[i] = 1.0;
+                self.quadratic_inverse(&e)
+            })
+            .sum()
     }
 
     /// `jᵀ A⁻¹ j = ‖D^{-1/2} L⁻¹ j‖²`.

@@ -13,7 +13,7 @@
 //!    converges monotonically and cubically. All n failures (and J) go through it together,
 //!    one per SIMD lane ([`lanes`]) for [`failure::failure_values`] and the gradients.
 //! 4. **K alone** ([`failure::k_only`]) is a branch and bound on one LDLᵀ of G: failures are
-//!    visited in order of det(ᶠJᶠJᵀ) = det G·(1 − j_fᵀG⁻¹j_f) (matrix determinant lemma) and
+//!    visited from the smallest det(ᶠJᶠJᵀ) = det G·(1 − j_fᵀG⁻¹j_f) (determinant lemma) and
 //!    skipped when `G − j_f j_fᵀ − τI ≻ 0` for τ just above the best λ₆ so far (Haynsworth:
 //!    one LDLᵀ of G − τI and a triangular solve per failure). The survivors (1.2 per random
 //!    configuration) get inverse iteration through Sherman–Morrison on G's factors, certified
