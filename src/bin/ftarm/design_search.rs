@@ -12,6 +12,7 @@ use ftarm::theta_list::parse_list;
 
 use crate::args::{finite_f64, print_json};
 use crate::progress::{at_least, cell_list, with_progress, write_file};
+use crate::svg::{Series, check_plot_path, line_chart, stack, write_svg};
 
 /// Which parts of §III to run.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -72,6 +73,9 @@ pub struct DesignSearchArgs {
     /// Write the best-K-per-d7 table to this CSV file.
     #[arg(long)]
     pub csv_k: Option<String>,
+    /// Draw σave against d7/a and the best K against d7 into this SVG file.
+    #[arg(long)]
+    pub plot: Option<String>,
 }
 
 /// Runs `ftarm design-search`.
@@ -98,6 +102,7 @@ pub fn run(a: &DesignSearchArgs) -> Result<()> {
     if a.rho < 0.0 {
         return Err(Error::invalid("--rho", "must be ≥ 0"));
     }
+    check_plot_path(a.plot.as_deref())?;
     let want_sigma = a.part != Part::K;
     let want_k = a.part != Part::Sigma;
     if want_sigma {
@@ -164,6 +169,52 @@ pub fn run(a: &DesignSearchArgs) -> Result<()> {
             );
         }
         write_file(path, &s)?;
+    }
+    if let Some(path) = &a.plot {
+        let mut parts = Vec::new();
+        if let Some(t) = &sigma {
+            let mut series: Vec<Series> = a_values
+                .iter()
+                .map(|&av| Series {
+                    name: format!("a = {av}"),
+                    points: t
+                        .rows
+                        .iter()
+                        .filter(|r| r.a == av)
+                        .map(|r| (r.fraction, r.mean))
+                        .collect(),
+                })
+                .collect();
+            series.push(Series {
+                name: "eq. 5".to_owned(),
+                points: vec![(0.0, t.eq5), (1.0, t.eq5)],
+            });
+            parts.push(line_chart(
+                "mean sigma_ave (eq. 6)",
+                "d7 / a",
+                "sigma_ave",
+                &series,
+            ));
+        }
+        if let Some(rows) = &rows {
+            let series = [
+                Series {
+                    name: "stepper best K".to_owned(),
+                    points: rows.iter().map(|r| (r.d7, r.stepper_best_k.k)).collect(),
+                },
+                Series {
+                    name: "refined K".to_owned(),
+                    points: rows.iter().map(|r| (r.d7, r.refined_best_k.k)).collect(),
+                },
+            ];
+            parts.push(line_chart(
+                &format!("best K, a = {}", a.a),
+                "d7 [m]",
+                "K",
+                &series,
+            ));
+        }
+        write_svg(path, &stack(&parts))?;
     }
     if a.json {
         let v = serde_json::json!({

@@ -9,6 +9,7 @@ mod measure;
 mod optimize;
 mod progress;
 mod selfmotion;
+mod svg;
 mod text;
 mod trajectory;
 mod workspace;

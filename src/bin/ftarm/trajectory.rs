@@ -9,6 +9,7 @@ use ftarm::error::{Error, Result};
 
 use crate::args::{finite_f64, print_json, robot_and_theta};
 use crate::progress::{at_least, cell_list, with_progress, write_file};
+use crate::svg::{Series, check_plot_path, line_chart, stack, write_svg};
 
 /// Axis of motion.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -69,6 +70,9 @@ pub struct TrajectoryArgs {
     /// Write every point to this CSV file.
     #[arg(long)]
     pub csv: Option<String>,
+    /// Draw K and ‖Δθ‖ against the offset (Fig. 4 / Fig. 7) into this SVG file.
+    #[arg(long)]
+    pub plot: Option<String>,
 }
 
 /// Runs `ftarm trajectory`.
@@ -88,6 +92,7 @@ pub fn run(a: &TrajectoryArgs) -> Result<()> {
         ));
     }
     at_least("--starts", a.starts, 1)?;
+    check_plot_path(a.plot.as_deref())?;
     let config = TrajectoryConfig {
         axis: match a.axis {
             Axis::X => 0,
@@ -129,6 +134,35 @@ pub fn run(a: &TrajectoryArgs) -> Result<()> {
             );
         }
         write_file(path, &s)?;
+    }
+    if let Some(path) = &a.plot {
+        let k = Series {
+            name: format!("K, {} axis", res.axis),
+            points: res
+                .points
+                .iter()
+                .map(|p| (p.offset, if p.reachable { p.k } else { f64::NAN }))
+                .collect(),
+        };
+        let d = Series {
+            name: format!("|dtheta|, {} axis", res.axis),
+            points: res
+                .points
+                .iter()
+                .map(|p| (p.offset, p.delta_theta.unwrap_or(f64::NAN)))
+                .collect(),
+        };
+        let title = format!("max K along the {} axis ({:?} mode)", res.axis, res.mode);
+        let svg = stack(&[
+            line_chart(&title, "distance from the design point [m]", "K", &[k]),
+            line_chart(
+                "change of configuration",
+                "distance from the design point [m]",
+                "|dtheta| [rad]",
+                &[d],
+            ),
+        ]);
+        write_svg(path, &svg)?;
     }
     let at_zero = res
         .points

@@ -9,6 +9,7 @@ use ftarm::error::{Error, Result};
 
 use crate::args::{finite_f64, print_json, robot_and_theta};
 use crate::progress::{at_least, with_progress, write_file};
+use crate::svg::{check_plot_path, heat_scatter, stack, write_svg};
 
 /// Which maximisation of K to use.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -63,6 +64,10 @@ pub struct WorkspaceArgs {
     /// Write every position (with its orientation-volume percentages, for slices) to this CSV.
     #[arg(long)]
     pub csv: Option<String>,
+    /// Draw the slice |z| < R_max/8 (x–y plane through the base) coloured by the reachable,
+    /// global and local fault-tolerant orientation-volume percentages into this SVG file.
+    #[arg(long)]
+    pub plot: Option<String>,
 }
 
 fn fmt(e: Option<Estimate>) -> String {
@@ -100,6 +105,7 @@ pub fn run(a: &WorkspaceArgs) -> Result<()> {
     {
         return Err(Error::invalid("--radius", "must lie in (0, 1000] m"));
     }
+    check_plot_path(a.plot.as_deref())?;
     let config = WorkspaceConfig {
         positions: a.positions,
         orientations: a.orientations,
@@ -137,6 +143,43 @@ pub fn run(a: &WorkspaceArgs) -> Result<()> {
             );
         }
         write_file(path, &s)?;
+    }
+    if let Some(path) = &a.plot {
+        let slab = res.radius / 8.0;
+        let slice: Vec<_> = res
+            .samples
+            .iter()
+            .filter(|p| p.position[2].abs() < slab)
+            .collect();
+        let pts = |f: &dyn Fn(&ftarm::analysis::workspace::PositionSample) -> f64| {
+            slice
+                .iter()
+                .map(|p| (p.position[0], p.position[1], 100.0 * f(p)))
+                .collect::<Vec<_>>()
+        };
+        let mut parts = vec![heat_scatter(
+            "reachable orientation volume, % of pi^2 (|z| < R/8)",
+            "x [m]",
+            "y [m]",
+            &pts(&|p| p.orient_reach),
+        )];
+        if config.global {
+            parts.push(heat_scatter(
+                "fault-tolerant orientation volume, global",
+                "x [m]",
+                "y [m]",
+                &pts(&|p| p.orient_ft_global),
+            ));
+        }
+        if config.local {
+            parts.push(heat_scatter(
+                "fault-tolerant orientation volume, local",
+                "x [m]",
+                "y [m]",
+                &pts(&|p| p.orient_ft_local),
+            ));
+        }
+        write_svg(path, &stack(&parts))?;
     }
     if a.json {
         let v = serde_json::json!({
