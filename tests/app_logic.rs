@@ -81,3 +81,14 @@ fn the_model_never_shows_nan_and_wraps_free_joints() {
     assert!((model.theta_deg()[0] - 40.0).abs() < 1e-9);
     assert_eq!(fmt_measure(f64::NAN), "—");
 }
+
+#[test]
+fn robot_file_names_are_tidy() {
+    use ftarm::app::file_io::file_name;
+    assert_eq!(
+        file_name("Optimized (Table III)"),
+        "optimized_table_iii.json"
+    );
+    assert_eq!(file_name("PA-10"), "pa_10.json");
+    assert_eq!(file_name("  "), "robot.json");
+}

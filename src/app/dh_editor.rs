@@ -234,7 +234,7 @@ impl DhDraft {
                         let mut edit =
                             TextEdit::singleline(&mut self.rows[r][c]).desired_width(52.0);
                         if c >= 4 {
-                            edit = edit.hint_text("none");
+                            edit = edit.hint_text("–");
                         }
                         if bad {
                             edit = edit.text_color(palette::WORST);

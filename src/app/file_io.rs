@@ -32,7 +32,13 @@ pub fn file_name(name: &str) -> String {
             }
         })
         .collect();
-    let slug = slug.trim_matches('_');
+    let mut squeezed = String::with_capacity(slug.len());
+    for c in slug.chars() {
+        if !(c == '_' && squeezed.ends_with('_')) {
+            squeezed.push(c);
+        }
+    }
+    let slug = squeezed.trim_matches('_');
     if slug.is_empty() {
         "robot.json".to_owned()
     } else {
@@ -97,11 +103,18 @@ impl FileIo {
         };
         input.set_type("file");
         input.set_accept(".json,application/json");
+        // Some browsers only open the picker for an input that is in the document.
+        let _ = input.set_attribute("style", "display:none");
+        if let Some(body) = document.body() {
+            let _ = body.append_child(&input);
+        }
         let pending = self.pending.clone();
         let ctx = ctx.clone();
         let input2 = input.clone();
         let on_change = Closure::once_into_js(move |_event: web_sys::Event| {
-            let Some(file) = input2.files().and_then(|f| f.get(0)) else {
+            let file = input2.files().and_then(|f| f.get(0));
+            input2.remove();
+            let Some(file) = file else {
                 return;
             };
             let name = file.name();

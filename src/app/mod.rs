@@ -271,6 +271,11 @@ impl FtApp {
             sliders: edits.slider_rects.iter().map(|r| rect_px(*r)).collect(),
             play: play_rect.map(rect_px),
             view: view_rect.map(rect_px),
+            files: self.robot_panel.button_rects().map(|r| r.map(rect_px)),
+            file_status: self.robot_panel.status().map(|r| match r {
+                Ok(s) => s.clone(),
+                Err(e) => format!("error: {e}"),
+            }),
             notice: self.notice.clone(),
             finish: self.selfmotion.finish().map(|f| f.message().to_owned()),
         };

@@ -35,6 +35,7 @@ pub struct RobotPanel {
     pub draft: DhDraft,
     files: FileIo,
     status: Option<Result<String, String>>,
+    button_rects: Option<[egui::Rect; 2]>,
 }
 
 /// What the robot panel asks the app to do.
@@ -53,12 +54,23 @@ impl RobotPanel {
             draft: DhDraft::from_spec(robot.spec()),
             files: FileIo::default(),
             status: None,
+            button_rects: None,
         }
     }
 
     /// Shows `robot` in the editor (after a preset switch or a load).
     pub fn sync(&mut self, robot: &Robot) {
         self.draft = DhDraft::from_spec(robot.spec());
+    }
+
+    /// Where the load and save buttons were drawn last frame.
+    pub fn button_rects(&self) -> Option<[egui::Rect; 2]> {
+        self.button_rects
+    }
+
+    /// The status line: what was loaded or saved, or why it failed.
+    pub fn status(&self) -> Option<&Result<String, String>> {
+        self.status.as_ref()
     }
 
     /// Sets the status line.
@@ -96,16 +108,19 @@ impl RobotPanel {
             }
         });
         ui.horizontal(|ui| {
-            if ui.button("Load JSON…").clicked() {
+            let load = ui.button("Load JSON…");
+            if load.clicked() {
                 self.files.open(ui.ctx());
             }
-            if ui.button("Save JSON…").clicked()
+            let save = ui.button("Save JSON…");
+            if save.clicked()
                 && let Some(s) = self
                     .files
                     .save(&file_name(robot.name()), &robot.spec().to_json())
             {
                 self.status = Some(s);
             }
+            self.button_rects = Some([load.rect, save.rect]);
         });
         ui.label(
             RichText::new(format!(

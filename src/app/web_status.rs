@@ -42,6 +42,10 @@ pub struct Status {
     pub play: Option<RectPx>,
     /// Screen rectangle of the 3D view.
     pub view: Option<RectPx>,
+    /// Screen rectangles of the "Load JSON…" and "Save JSON…" buttons.
+    pub files: Option<[RectPx; 2]>,
+    /// The robot panel's status line (`Ok` text or `Err` text).
+    pub file_status: Option<String>,
     /// Notice shown to the user (for example a discarded saved state).
     pub notice: Option<String>,
     /// The self-motion's finish message, once it has finished.

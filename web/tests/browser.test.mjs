@@ -3,6 +3,7 @@
 //  * loads dist/ from a local python http.server, waits for the app's status element;
 //  * checks the canvas shows the arm (not blank; red and green joints present);
 //  * drags joint 2's slider and sees θ2 and K change;
+//  * Save JSON downloads the robot, Load JSON (file picker) loads it back;
 //  * plays the self-motion for a few seconds and sees K rise;
 //  * fails on any console error, page error or panic;
 //  * benchmarks stepper steps/s while drawing (speed 2000 steps/frame) and prints the .wasm size.
@@ -11,7 +12,7 @@
 // Env: FTARM_BROWSER_MODES (default "webgl,webgpu,nographics"), FTARM_SHOTS=dir for screenshots.
 import { chromium } from "playwright-core";
 import { spawn } from "node:child_process";
-import { mkdtempSync, rmSync, statSync, writeFileSync, mkdirSync, existsSync } from "node:fs";
+import { mkdtempSync, rmSync, statSync, writeFileSync, readFileSync, mkdirSync, existsSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join, dirname } from "node:path";
 import { fileURLToPath } from "node:url";
@@ -75,6 +76,7 @@ async function runMode(mode, port) {
     headless: true,
     args: [...COMMON_FLAGS, ...MODE_FLAGS[mode]],
     viewport: { width: 1500, height: 950 },
+    acceptDownloads: true,
   });
   const result = { mode };
   try {
@@ -136,6 +138,29 @@ async function runMode(mode, port) {
     if (s2.steps <= 0) throw new Error("self-motion took no steps");
     if (!(s2.k > kStart + 1e-3)) throw new Error(`K did not rise: ${kStart} → ${s2.k}`);
     if (shots) writeFileSync(join(shots, `after-play-${mode}.png`), await page.screenshot());
+
+    // 3b. Save JSON downloads the robot; Load JSON reads a file back, a bad file is an error.
+    {
+      const [[lx, ly, lw, lh], [vx2, vy2, vw2, vh2]] = s1.files;
+      const dl = page.waitForEvent("download", { timeout: 15000 });
+      await page.mouse.click(vx2 + vw2 / 2, vy2 + vh2 / 2);
+      const d = await dl;
+      const text = readFileSync(await d.path(), "utf8");
+      const spec = JSON.parse(text);
+      if (spec.joints.length !== 7) throw new Error(`downloaded robot has ${spec.joints.length} joints`);
+      spec.name = "Loaded arm";
+      const file = join(profile, "loaded.json");
+      writeFileSync(file, JSON.stringify(spec));
+      const fc = page.waitForEvent("filechooser", { timeout: 15000 });
+      await page.mouse.click(lx + lw / 2, ly + lh / 2);
+      await (await fc).setFiles(file);
+      const sl = await waitFor(async () => {
+        await page.mouse.move(vx + vw / 2, vy + vh / 2 + Math.random() * 4);
+        const s = await status(page);
+        return s && s.robot === "Loaded arm" ? s : null;
+      }, "the loaded robot", 15000);
+      result.files = { downloaded: d.suggestedFilename(), loaded: sl.robot, status: sl.file_status };
+    }
 
     // 4. Benchmark: fresh page at speed 400 steps/frame, steps/s while drawing.
     await page.goto(`http://127.0.0.1:${port}/?bench#${START}&speed=2000&play=1&repeat=1`);
