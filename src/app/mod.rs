@@ -51,6 +51,7 @@ pub struct FtApp {
     exit_after: Option<u64>,
     status: Option<Status>,
     link_copied: Option<String>,
+    last_ui_ms: f64,
 }
 
 /// The robot shown on first start: the optimized arm of Table III at eq. 18.
@@ -81,6 +82,7 @@ impl FtApp {
             exit_after: None,
             status: None,
             link_copied: None,
+            last_ui_ms: 0.0,
         }
     }
 
@@ -194,6 +196,7 @@ impl FtApp {
 
     /// Draws the whole app into `ui` (the root ui of the window).
     pub fn show(&mut self, ui: &mut Ui) {
+        let t_start = web_time::Instant::now();
         self.frames += 1;
         let dt = f64::from(ui.input(|i| i.unstable_dt));
         self.selfmotion.on_frame(&mut self.model, dt);
@@ -265,6 +268,7 @@ impl FtApp {
             steps_per_s: self.selfmotion.steps_per_second(),
             step_us: self.selfmotion.step_micros(),
             frame_ms: dt * 1e3,
+            ui_ms: self.last_ui_ms,
             frames: self.frames,
             robot: self.model.robot().name().to_owned(),
             renderer: self.renderer.clone(),
@@ -281,6 +285,7 @@ impl FtApp {
         };
         web_status::publish(&status);
         self.status = Some(status);
+        self.last_ui_ms = t_start.elapsed().as_secs_f64() * 1e3;
         if self.exit_after.is_some() {
             // Smoke-test mode: keep drawing, report the first frame and exit after n.
             ui.ctx().request_repaint();

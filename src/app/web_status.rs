@@ -30,6 +30,8 @@ pub struct Status {
     pub step_us: f64,
     /// Duration of the last frame, milliseconds.
     pub frame_ms: f64,
+    /// Time the previous frame spent in the app's own code (stepping included), ms.
+    pub ui_ms: f64,
     /// Frames drawn.
     pub frames: u64,
     /// Robot name.
