@@ -5,6 +5,7 @@
 //  * drags joint 2's slider and sees θ2 and K change;
 //  * Save JSON downloads the robot, Load JSON (file picker) loads it back;
 //  * plays the self-motion for a few seconds and sees K rise;
+//  * a reload restores the saved state, a broken saved state gives defaults and a notice;
 //  * fails on any console error, page error or panic;
 //  * benchmarks stepper steps/s while drawing (speed 2000 steps/frame) and prints the .wasm size.
 //
@@ -179,6 +180,24 @@ async function runMode(mode, port) {
       running_at_end: b.running,
       k: [b0.k, b.k],
     };
+
+    // 5. Persistence: a reload without a hash restores the robot and θ; a broken saved state
+    //    falls back to the defaults with a notice.
+    await page.goto(`http://127.0.0.1:${port}/#robot=pa10&theta=0,30,0,-60,0,40,0`);
+    await frameAfter(page, 2);
+    await page.goto(`http://127.0.0.1:${port}/?reloaded`);
+    const r1 = await frameAfter(page, 2);
+    if (r1.robot !== "PA-10" || Math.abs(r1.theta_deg[1] - 30) > 1e-6) {
+      throw new Error(`state not restored after reload: ${r1.robot} ${r1.theta_deg}`);
+    }
+    const p2 = await context.newPage();
+    p2.on("console", (m) => { if (m.type() === "error") errors.push(`console.error: ${m.text()}`); });
+    p2.on("pageerror", (e) => errors.push(`page error: ${e.message}`));
+    await p2.addInitScript(() => localStorage.setItem("ftarm.app.v1", "{broken"));
+    await p2.goto(`http://127.0.0.1:${port}/?broken`);
+    const r2 = await frameAfter(p2, 2);
+    if (!(r2.notice || "").includes("Saved state discarded")) throw new Error(`no notice: ${r2.notice}`);
+    result.persistence = { restored: r1.robot, broken_notice: r2.notice.slice(0, 60) };
   } finally {
     await context.close();
     rmSync(profile, { recursive: true, force: true });
