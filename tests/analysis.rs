@@ -236,3 +236,56 @@ fn design_search_basics() {
     assert_eq!(t1.rows.len(), 4);
     assert!(t1.rows.iter().all(|r| r.se > 0.0 && r.mean > 0.5));
 }
+
+fn ftarm_cli(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_ftarm"))
+        .args(args)
+        .output()
+        .expect("run ftarm")
+}
+
+#[test]
+fn cli_rejects_bad_input_with_exit_code_2_naming_the_argument() {
+    for (args, name) in [
+        (&["workspace", "--positions", "0"][..], "--positions"),
+        (&["trajectory", "--step", "0"][..], "--step"),
+        (&["trajectory", "--plot", "fig.png"][..], "--plot"),
+        (&["optimize", "--starts", "0"][..], "--starts"),
+        (&["design-search", "--a-values", "1,-2"][..], "--a-values"),
+        (
+            &["optimize", "--threads", "0", "--starts", "2"][..],
+            "--threads",
+        ),
+    ] {
+        let out = ftarm_cli(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(name), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn cli_optimize_json_is_deterministic() {
+    let args = [
+        "optimize",
+        "--starts",
+        "3",
+        "--max-steps",
+        "50",
+        "--refine",
+        "1",
+        "--json",
+        "--seed",
+        "4",
+    ];
+    let a = ftarm_cli(&args);
+    assert_eq!(a.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&a.stdout).expect("json");
+    assert!(
+        v["refined_best_k"]["k"].as_f64().expect("k")
+            >= v["stepper_best_k"]["k"].as_f64().expect("k")
+    );
+    let b = ftarm_cli(&args);
+    let w: serde_json::Value = serde_json::from_slice(&b.stdout).expect("json");
+    assert_eq!(v["refined_best_k"], w["refined_best_k"]);
+}

@@ -9,7 +9,7 @@ use serde::Serialize;
 
 use super::optimize::{Candidate, OptimizeConfig, optimize};
 use super::sampling::uniform_config;
-use super::{Cancelled, Control, par_map, rng_for};
+use super::{AnalysisError, Control, par_map, rng_for};
 use crate::error::{Error, Result};
 use crate::kernel::Chain;
 use crate::measures::analyze;
@@ -103,7 +103,7 @@ pub fn sigma_ave_table(
     configs: usize,
     seed: u64,
     control: Control<'_>,
-) -> std::result::Result<SigmaAveTable, Cancelled> {
+) -> std::result::Result<SigmaAveTable, AnalysisError> {
     let mut robots: Vec<(f64, f64, Chain)> = Vec::new();
     for &a in a_values {
         for &f in fractions {
@@ -178,7 +178,7 @@ pub fn best_k_per_d7(
     d7s: &[f64],
     config: &OptimizeConfig,
     control: Control<'_>,
-) -> std::result::Result<Vec<D7Row>, Cancelled> {
+) -> std::result::Result<Vec<D7Row>, AnalysisError> {
     let mut rows = Vec::with_capacity(d7s.len());
     for (r, &d7) in d7s.iter().enumerate() {
         let robot = modified_arm(a, d7)?;

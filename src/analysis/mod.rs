@@ -70,27 +70,27 @@ impl Control<'_> {
     }
 }
 
-/// Why an analysis returned no result.
+/// Why an analysis returned no result: cancelled, or an invalid input.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub enum Cancelled {
+pub enum AnalysisError {
     /// The cancel flag was raised.
-    ByUser,
+    Cancelled,
     /// An input was invalid (for example a design-search length).
     Invalid(crate::error::Error),
 }
 
-impl std::fmt::Display for Cancelled {
+impl std::fmt::Display for AnalysisError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Self::ByUser => f.write_str("the analysis was cancelled"),
+            Self::Cancelled => f.write_str("the analysis was cancelled"),
             Self::Invalid(e) => write!(f, "{e}"),
         }
     }
 }
 
-impl std::error::Error for Cancelled {}
+impl std::error::Error for AnalysisError {}
 
-impl From<crate::error::Error> for Cancelled {
+impl From<crate::error::Error> for AnalysisError {
     fn from(e: crate::error::Error) -> Self {
         Self::Invalid(e)
     }
@@ -140,12 +140,12 @@ impl Arm {
 }
 
 /// `f(0) … f(count−1)` in parallel (rayon, native) or sequentially (wasm), in index order,
-/// reporting progress; `Err(Cancelled)` if the cancel flag was raised.
+/// reporting progress; `Err(AnalysisError::Cancelled)` if the cancel flag was raised.
 pub fn par_map<T: Send>(
     count: usize,
     control: Control<'_>,
     f: impl Fn(usize) -> T + Sync + Send,
-) -> Result<Vec<T>, Cancelled> {
+) -> Result<Vec<T>, AnalysisError> {
     let done = AtomicUsize::new(0);
     let one = |i: usize| {
         if control.cancelled() {
@@ -163,7 +163,7 @@ pub fn par_map<T: Send>(
     };
     #[cfg(target_arch = "wasm32")]
     let out: Option<Vec<T>> = (0..count).map(one).collect();
-    out.ok_or(Cancelled::ByUser)
+    out.ok_or(AnalysisError::Cancelled)
 }
 
 /// Mean and standard error of the mean of `xs` (0 for fewer than two values).

@@ -11,7 +11,7 @@ use serde::Serialize;
 
 use super::manifold::{AscentOptions, ascend_k};
 use super::sampling::{uniform_config, wrap_angle};
-use super::{Arm, Cancelled, Control, par_map, rng_for};
+use super::{AnalysisError, Arm, Control, par_map, rng_for};
 use crate::kinematics::Kinematics;
 use crate::measures::analyze;
 use crate::robot::Robot;
@@ -112,7 +112,7 @@ pub fn optimize(
     robot: &Robot,
     config: &OptimizeConfig,
     control: Control<'_>,
-) -> Result<OptimizeResult, Cancelled> {
+) -> Result<OptimizeResult, AnalysisError> {
     let arm = Arm::new(robot.clone());
     let count = config.starts.max(1);
     let stepper_config = StepperConfig {
@@ -141,7 +141,7 @@ pub fn optimize(
         }
     })?;
     if control.cancelled() {
-        return Err(Cancelled::ByUser);
+        return Err(AnalysisError::Cancelled);
     }
     let by = |key: fn(&Candidate) -> f64| {
         starts

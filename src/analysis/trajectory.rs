@@ -19,7 +19,7 @@ use serde::Serialize;
 use super::ik::{NewtonOptions, Task, end_frame, newton, solve_from_starts};
 use super::manifold::{AscentOptions, TraceOptions, ascend_k, loop_maxima};
 use super::sampling::{config_distance, wrap_angle};
-use super::{Arm, Cancelled, Control, par_map, rng_for};
+use super::{AnalysisError, Arm, Control, par_map, rng_for};
 use crate::frame::Frame;
 use crate::pose_error::rotation_vector;
 use crate::robot::Robot;
@@ -231,7 +231,7 @@ pub fn trajectory(
     design: &[f64],
     config: &TrajectoryConfig,
     control: Control<'_>,
-) -> Result<TrajectoryResult, Cancelled> {
+) -> Result<TrajectoryResult, AnalysisError> {
     robot.check_theta(design, "design configuration")?;
     let arm = Arm::new(robot.clone());
     let home = end_frame(robot, design);
@@ -308,11 +308,11 @@ pub fn trajectory(
             let mut done = 0;
             let start_task = Task::Pose(home);
             // Walk outwards from the point nearest the design point, both ways.
-            let mut walk = |indices: Vec<usize>, done: &mut usize| -> Result<(), Cancelled> {
+            let mut walk = |indices: Vec<usize>, done: &mut usize| -> Result<(), AnalysisError> {
                 let mut cur: Option<(Vec<f64>, Task)> = Some((design.to_vec(), start_task));
                 for i in indices {
                     if control.cancelled() {
-                        return Err(Cancelled::ByUser);
+                        return Err(AnalysisError::Cancelled);
                     }
                     let task = task_at(offs[i]);
                     if let Some((th, from)) = cur.take()

@@ -31,7 +31,7 @@ use super::ik::{Task, end_frame, solve_from_starts};
 use super::manifold::{AscentOptions, TraceOptions, ascend_k, global_max_k};
 use super::sampling::{haar_rotation, reach_bound, uniform_ball};
 use super::trajectory::{FollowOptions, follow_path};
-use super::{Arm, Cancelled, Control, mean_se, par_map, rng_for};
+use super::{AnalysisError, Arm, Control, mean_se, par_map, rng_for};
 use crate::frame::Frame;
 use crate::robot::Robot;
 
@@ -276,7 +276,7 @@ pub fn workspace(
     design: &[f64],
     config: &WorkspaceConfig,
     control: Control<'_>,
-) -> Result<WorkspaceResult, Cancelled> {
+) -> Result<WorkspaceResult, AnalysisError> {
     robot.check_theta(design, "design configuration")?;
     let arm = Arm::new(robot.clone());
     let radius = config.radius.unwrap_or_else(|| reach_bound(robot));

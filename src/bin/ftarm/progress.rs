@@ -5,7 +5,7 @@ use std::sync::atomic::AtomicBool;
 
 use indicatif::{ProgressBar, ProgressStyle};
 
-use ftarm::analysis::{Cancelled, Control};
+use ftarm::analysis::{AnalysisError, Control};
 use ftarm::error::{Error, Result};
 
 /// Runs `f` with a progress bar labelled `label` on a rayon pool of `threads` threads
@@ -13,7 +13,7 @@ use ftarm::error::{Error, Result};
 pub fn with_progress<T: Send>(
     label: &str,
     threads: Option<usize>,
-    f: impl FnOnce(Control<'_>) -> std::result::Result<T, Cancelled> + Send,
+    f: impl FnOnce(Control<'_>) -> std::result::Result<T, AnalysisError> + Send,
 ) -> Result<T> {
     let mut builder = rayon::ThreadPoolBuilder::new();
     if let Some(t) = threads {
@@ -46,8 +46,8 @@ pub fn with_progress<T: Send>(
     });
     bar.finish_and_clear();
     out.map_err(|e| match e {
-        Cancelled::Invalid(e) => e,
-        Cancelled::ByUser => Error::invalid(label, "cancelled"),
+        AnalysisError::Invalid(e) => e,
+        AnalysisError::Cancelled => Error::invalid(label, "cancelled"),
     })
 }
 
