@@ -173,3 +173,96 @@ fn a_good_dh_entry_changes_the_robot_and_keeps_theta() {
     assert_eq!(app.model().theta_deg(), theta);
     assert!(!app.robot_panel().draft.has_errors());
 }
+
+#[test]
+fn sliders_respect_joint_limits() {
+    let mut spec = preset("pa10").expect("preset").spec().clone();
+    spec.joints[0].limits_deg = Some([-90.0, 90.0]);
+    let robot = ftarm::robot::Robot::new(spec).expect("valid");
+    let mut h = harness(FtApp::with_model(ArmModel::new(robot)));
+    h.get_by_label(&slider_name(0)).set_value_accesskit(120.0);
+    h.run_steps(2);
+    assert!((h.state().model().theta_deg()[0] - 90.0).abs() < 1e-9);
+    // A joint without limits gets ±360°.
+    h.get_by_label(&slider_name(1)).set_value_accesskit(500.0);
+    h.run_steps(2);
+    assert!((h.state().model().theta_deg()[1] - 360.0).abs() < 1e-9);
+}
+
+#[test]
+fn the_convention_switch_rebuilds_the_robot() {
+    let mut h = harness(FtApp::default());
+    assert_eq!(h.state().model().robot().convention().name(), "standard");
+    h.get_by_label("modified").click();
+    h.run_steps(2);
+    let app = h.state();
+    assert_eq!(app.model().robot().convention().name(), "modified");
+    assert!(!app.robot_panel().draft.has_errors());
+    assert!(app.model().measures().k.is_finite());
+}
+
+#[test]
+fn locking_a_joint_of_a_7_joint_arm_leaves_no_self_motion() {
+    let start = [0.0, 40.0, 100.0, 300.0, 300.0, 250.0, 90.0];
+    let mut h = harness(optimized_at(&start));
+    h.get_by_label(&ftarm::app::joint_panel::lock_name(3))
+        .click();
+    h.run_steps(1);
+    assert!(h.state().model().locked()[3]);
+    h.get_by_label(selfmotion_panel::PLAY).click();
+    h.run_steps(10);
+    // Six free joints of a 7-joint arm leave no nullspace: the stepper says so and stops.
+    let app = h.state();
+    assert_eq!(app.selfmotion().total_steps(), 0);
+    assert_eq!(
+        app.selfmotion().finish(),
+        Some(ftarm::stepper::Finish::NoSelfMotion)
+    );
+    assert!((app.model().theta_deg()[3] - 300.0).abs() < 1e-9);
+    assert!(
+        !h.query_all_by_label_contains("no nullspace")
+            .collect::<Vec<_>>()
+            .is_empty(),
+        "the finish message is not shown"
+    );
+}
+
+#[test]
+fn a_locked_joint_stays_put_while_the_others_self_move() {
+    // An 8-joint arm keeps a 1-D self-motion with one joint locked.
+    let mut spec = preset("optimized").expect("preset").spec().clone();
+    spec.joints.insert(
+        0,
+        ftarm::robot_spec::JointSpec {
+            alpha_deg: 0.0,
+            a: 1.0,
+            d: 0.5,
+            theta_offset_deg: 0.0,
+            limits_deg: None,
+        },
+    );
+    spec.home_deg = Some(vec![30.0, 0.0, 40.0, 100.0, 300.0, 300.0, 250.0, 90.0]);
+    let robot = ftarm::robot::Robot::new(spec).expect("valid");
+    let mut h = harness(FtApp::with_model(ArmModel::new(robot)));
+    h.get_by_label(&ftarm::app::joint_panel::lock_name(4))
+        .click();
+    h.run_steps(1);
+    h.get_by_label(selfmotion_panel::PLAY).click();
+    h.run_steps(10);
+    let app = h.state();
+    let theta = app.model().theta_deg();
+    assert!(
+        app.selfmotion().total_steps() > 0,
+        "{:?}",
+        app.selfmotion().finish()
+    );
+    assert_eq!(app.model().locked_indices(), vec![4]);
+    assert!(
+        (theta[4] - 300.0).abs() < 1e-9,
+        "a locked joint moved: {theta:?}"
+    );
+    assert!(
+        (theta[2] - 40.0).abs() > 1e-6,
+        "joint 3 did not move: {theta:?}"
+    );
+}
