@@ -321,3 +321,22 @@ fn lane_sin_cos_matches_the_standard_library() {
     assert!(s.0[6].is_nan() && c.0[6].is_nan());
     assert!((s.0[5] - 1e6_f64.sin()).abs() < 1e-15);
 }
+
+#[test]
+fn parallel_batches_equal_sequential_ones() {
+    use ftarm::kernel::batch::{count_exceeding_parallel, k_batch, k_batch_parallel};
+    let robot = preset("optimized").expect("preset");
+    let kernel = FaultKernel::new(&robot);
+    let mut rng = SmallRng::seed_from_u64(9);
+    let count = 1500;
+    let thetas: Vec<f64> = (0..count * 7)
+        .map(|_| rng.random_range(-std::f64::consts::PI..std::f64::consts::PI))
+        .collect();
+    let mut seq = vec![0.0; count];
+    let mut par = vec![0.0; count];
+    k_batch(&kernel, &thetas, &mut seq);
+    k_batch_parallel(&kernel, &thetas, &mut par);
+    assert_eq!(seq, par);
+    let above = seq.iter().filter(|&&k| k > 0.05).count();
+    assert_eq!(count_exceeding_parallel(&kernel, &thetas, 0.05), above);
+}
