@@ -5,7 +5,7 @@
 #
 # Usage: tests/native_xvfb.sh            (builds target/release/ftarm-app if missing)
 #        FTARM_APP_BIN=path tests/native_xvfb.sh
-# Writes target/xvfb/shot.png and target/xvfb/app.log.
+# Writes target/xvfb/shot-<backend>.png and target/xvfb/app-<backend>.log.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
@@ -32,8 +32,11 @@ if [ ! -x "$BIN" ]; then
     cargo build --release --bin ftarm-app
 fi
 
+# Each wgpu backend in turn (lavapipe Vulkan, llvmpipe GL); FTARM_XVFB_BACKENDS overrides.
+run_one() (
+BACKEND="$1"
 DISPLAY_NUM=$(( 90 + RANDOM % 400 ))
-Xvfb ":$DISPLAY_NUM" -screen 0 1600x1000x24 -nolisten tcp >"$OUT/xvfb.log" 2>&1 &
+Xvfb ":$DISPLAY_NUM" -screen 0 1600x1000x24 -nolisten tcp >"$OUT/xvfb-$BACKEND.log" 2>&1 &
 XVFB_PID=$!
 APP_PID=""
 cleanup() {
@@ -47,22 +50,22 @@ FRAMES="${FTARM_XVFB_FRAMES:-150}"
 # Start on the Table III arm away from eq. 18 and run the self-motion (restarting whenever it
 # converges) so the run also reports the native steps/s while drawing.
 LINK="${FTARM_XVFB_LINK:-#robot=optimized&theta=0,40,100,300,300,250,90&play=1&repeat=1&speed=2000}"
-rm -f "$OUT/shot.png"
-DISPLAY=":$DISPLAY_NUM" WAYLAND_DISPLAY= XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp}" \
+rm -f "$OUT/shot-$BACKEND.png"
+WGPU_BACKEND="$BACKEND" DISPLAY=":$DISPLAY_NUM" WAYLAND_DISPLAY= XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp}" \
     FTARM_EXIT_AFTER_FRAMES="$FRAMES" RUST_BACKTRACE=1 \
-    "$BIN" "$LINK" >"$OUT/app.log" 2>&1 &
+    "$BIN" "$LINK" >"$OUT/app-$BACKEND.log" 2>&1 &
 APP_PID=$!
 
 # Wait for the first drawn frame, then take the screenshot while the app keeps drawing.
 ok=0
 for _ in $(seq 600); do
-    if grep -q "ftarm-app: first frame" "$OUT/app.log"; then ok=1; break; fi
+    if grep -q "ftarm-app: first frame" "$OUT/app-$BACKEND.log"; then ok=1; break; fi
     kill -0 "$APP_PID" 2>/dev/null || break
     sleep 0.1
 done
 if [ "$ok" = 1 ]; then
     sleep 1.5
-    DISPLAY=":$DISPLAY_NUM" import -window root "$OUT/shot.png" || true
+    DISPLAY=":$DISPLAY_NUM" import -window root "$OUT/shot-$BACKEND.png" || true
 fi
 rc=0
 for _ in $(seq 1200); do kill -0 "$APP_PID" 2>/dev/null || break; sleep 0.1; done
@@ -72,15 +75,23 @@ else
     wait "$APP_PID" || rc=$?
 fi
 APP_PID=""
-cat "$OUT/app.log" >&2
+cat "$OUT/app-$BACKEND.log" >&2
 
-fail() { log "FAIL: $*"; exit 1; }
+fail() { log "FAIL ($BACKEND): $*"; exit 1; }
 [ "$rc" = 0 ] || fail "ftarm-app exited with status $rc"
-grep -q "ftarm-app: drew $FRAMES frames with renderer wgpu" "$OUT/app.log" || fail "no wgpu frames reported"
-if grep -Eiq "panicked|\bERROR\b|validation error" "$OUT/app.log"; then fail "errors in the app's output"; fi
-[ -s "$OUT/shot.png" ] || fail "no screenshot"
-colours=$(identify -format '%k' "$OUT/shot.png")
-sd=$(convert "$OUT/shot.png" -colorspace gray -format '%[fx:standard_deviation]' info:)
-log "screenshot $OUT/shot.png: $colours colours, grey std-dev $sd"
+grep -q "ftarm-app: drew $FRAMES frames with renderer wgpu:$BACKEND" "$OUT/app-$BACKEND.log" || fail "no wgpu frames reported"
+if grep -Eiq "panicked|\bERROR\b|validation error" "$OUT/app-$BACKEND.log"; then fail "errors in the app's output"; fi
+[ -s "$OUT/shot-$BACKEND.png" ] || fail "no screenshot"
+colours=$(identify -format '%k' "$OUT/shot-$BACKEND.png")
+sd=$(convert "$OUT/shot-$BACKEND.png" -colorspace gray -format '%[fx:standard_deviation]' info:)
+log "screenshot $OUT/shot-$BACKEND.png: $colours colours, grey std-dev $sd"
 [ "$colours" -gt 200 ] || fail "screenshot looks blank ($colours colours)"
-log "PASS: $(grep 'drew' "$OUT/app.log")"
+log "PASS ($BACKEND): $(grep 'drew' "$OUT/app-$BACKEND.log")"
+cleanup
+trap - EXIT
+)
+
+for backend in ${FTARM_XVFB_BACKENDS:-vulkan gl}; do
+    run_one "$backend"
+done
+log "all backends passed"
