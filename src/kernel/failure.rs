@@ -96,7 +96,8 @@ pub fn failure_values_from_gram(columns: &[Column], g: &Sym6, scale: f64) -> Fai
 /// smallest found so far by more than twice this cannot be the worst one.
 const EIGEN_ERROR: f64 = 32.0;
 
-/// K alone (eq. 3) by branch and bound; the value equals [`failure_values`]`.k`.
+/// K alone (eq. 3) by branch and bound; the value equals [`failure_values`]`.k` (NaN for
+/// non-finite columns).
 ///
 /// With `G = LDLᵀ`, the matrix determinant lemma gives det(ᶠJᶠJᵀ) = det G·(1 − j_fᵀG⁻¹j_f),
 /// a cheap proxy for fσm (for n = 7 it is det G·n_f², n the unit null vector of J); failures
@@ -169,6 +170,9 @@ pub fn k_only(columns: &[Column]) -> f64 {
             refined_sigma(&t, mu, columns, f, scale)
                 .unwrap_or_else(|| svd_without(columns, Some(f)).sigma_min6())
         };
+        if sigma.is_nan() {
+            return f64::NAN;
+        }
         k = k.min(sigma);
         // τ must not undercut the best λ₆: the refined σ² = ‖ᶠJᵀu‖² is an upper bound of it.
         let lambda = mu.max(sigma * sigma);
