@@ -32,11 +32,11 @@ fn moving_a_slider_changes_theta_and_the_k_readout() {
     let label0 = k_text(h.state().model().measures());
     assert!(!h.query_all_by_label(&label0).collect::<Vec<_>>().is_empty());
 
-    h.get_by_label(&slider_name(1)).set_value_accesskit(40.0);
+    h.get_by_label(&slider_name(2)).set_value_accesskit(100.0);
     h.run_steps(2);
 
     let theta = h.state().model().theta_deg();
-    assert!((theta[1] - 40.0).abs() < 1e-9, "θ2 = {}", theta[1]);
+    assert!((theta[2] - 100.0).abs() < 1e-9, "θ3 = {}", theta[2]);
     let k1 = h.state().model().measures().k;
     assert!((k1 - k0).abs() > 1e-4, "K did not change: {k0} → {k1}");
     let label1 = k_text(h.state().model().measures());

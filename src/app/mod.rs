@@ -54,16 +54,24 @@ pub struct FtApp {
     last_ui_ms: f64,
 }
 
-/// The robot shown on first start: the optimized arm of Table III at eq. 18.
+/// The robot shown on first start: the optimized arm of Table III.
 pub fn default_robot() -> Robot {
     preset("optimized")
         .or_else(|| preset("pa10"))
         .expect("the built-in presets are valid")
 }
 
+/// The configuration shown on first start (degrees): away from eq. 18, so that pressing play
+/// shows K climbing (0.056 → 0.300); the Table III preset button goes to eq. 18 itself.
+pub const DEFAULT_START_DEG: [f64; 7] = [0.0, -140.0, 150.0, -60.0, -170.0, 40.0, -100.0];
+
 impl Default for FtApp {
     fn default() -> Self {
-        Self::with_model(ArmModel::new(default_robot()))
+        let robot = default_robot();
+        let theta: Vec<f64> = DEFAULT_START_DEG.iter().map(|d| d.to_radians()).collect();
+        let model = ArmModel::with_theta(robot.clone(), &theta)
+            .unwrap_or_else(|_| ArmModel::new(robot));
+        Self::with_model(model)
     }
 }
 

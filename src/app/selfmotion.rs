@@ -68,7 +68,7 @@ impl Default for SelfMotion {
     fn default() -> Self {
         Self {
             rho: 1.0,
-            steps_per_frame: 40,
+            steps_per_frame: 2,
             takeover: TakeOver::Pause,
             repeat: false,
             stepper: None,
