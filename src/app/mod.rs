@@ -69,8 +69,8 @@ impl Default for FtApp {
     fn default() -> Self {
         let robot = default_robot();
         let theta: Vec<f64> = DEFAULT_START_DEG.iter().map(|d| d.to_radians()).collect();
-        let model = ArmModel::with_theta(robot.clone(), &theta)
-            .unwrap_or_else(|_| ArmModel::new(robot));
+        let model =
+            ArmModel::with_theta(robot.clone(), &theta).unwrap_or_else(|_| ArmModel::new(robot));
         Self::with_model(model)
     }
 }
