@@ -151,7 +151,7 @@ impl ArmView {
                 .layout(egui::Layout::left_to_right(egui::Align::Center)),
         );
         // The view is always dark: keep the overlay readable in the light theme too.
-        child.visuals_mut().override_text_color = Some(Color32::from_gray(210));
+        child.style_mut().visuals = egui::Visuals::dark();
         if child
             .button("Reset view")
             .on_hover_text("or double-click the view")
