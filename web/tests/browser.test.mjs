@@ -3,7 +3,7 @@
 //  * loads dist/ from a local python http.server, waits for the app's status element;
 //  * checks the canvas shows the arm (not blank; red and green joints present);
 //  * drags joint 2's slider and sees θ2 and K change;
-//  * Save JSON downloads the robot, Load JSON (file picker) loads it back;
+//  * Load JSON (file picker) loads a robot file, Save JSON downloads it back;
 //  * plays the self-motion for a few seconds and sees K rise;
 //  * a reload restores the saved state, a broken saved state gives defaults and a notice;
 //  * fails on any console error, page error or panic;
@@ -140,27 +140,48 @@ async function runMode(mode, port) {
     if (!(s2.k > kStart + 1e-3)) throw new Error(`K did not rise: ${kStart} → ${s2.k}`);
     if (shots) writeFileSync(join(shots, `after-play-${mode}.png`), await page.screenshot());
 
-    // 3b. Save JSON downloads the robot; Load JSON reads a file back, a bad file is an error.
+    // 3b. Load JSON (file picker) loads a robot file; Save JSON downloads the robot.
     {
-      const [[lx, ly, lw, lh], [vx2, vy2, vw2, vh2]] = s1.files;
-      const dl = page.waitForEvent("download", { timeout: 15000 });
-      await page.mouse.click(vx2 + vw2 / 2, vy2 + vh2 / 2);
-      const d = await dl;
-      const text = readFileSync(await d.path(), "utf8");
-      const spec = JSON.parse(text);
-      if (spec.joints.length !== 7) throw new Error(`downloaded robot has ${spec.joints.length} joints`);
+      const spec = JSON.parse(readFileSync(join(dist, "assets", "robots", "modified.json"), "utf8"));
       spec.name = "Loaded arm";
       const file = join(profile, "loaded.json");
       writeFileSync(file, JSON.stringify(spec));
-      const fc = page.waitForEvent("filechooser", { timeout: 15000 });
-      await page.mouse.click(lx + lw / 2, ly + lh / 2);
-      await (await fc).setFiles(file);
+      // egui acts on a click in its next frame; with a software renderer a frame can take a
+      // second, so give the picker a few tries.
+      let chooser = null;
+      for (let attempt = 0; attempt < 3 && !chooser; attempt++) {
+        await page.mouse.move(vx + vw / 2, vy + vh / 2);
+        await sleep(300);
+        const [lx, ly, lw, lh] = (await status(page)).files[0];
+        const fc = page.waitForEvent("filechooser", { timeout: 8000 }).catch(() => null);
+        await page.mouse.click(lx + lw / 2, ly + lh / 2);
+        chooser = await fc;
+      }
+      if (!chooser) {
+        if (shots) writeFileSync(join(shots, `no-picker-${mode}.png`), await page.screenshot());
+        throw new Error(`Load JSON at ${(await status(page)).files[0]} did not open a file picker`);
+      }
+      await chooser.setFiles(file);
       const sl = await waitFor(async () => {
         await page.mouse.move(vx + vw / 2, vy + vh / 2 + Math.random() * 4);
         const s = await status(page);
         return s && s.robot === "Loaded arm" ? s : null;
       }, "the loaded robot", 15000);
-      result.files = { downloaded: d.suggestedFilename(), loaded: sl.robot, status: sl.file_status };
+      let download = null;
+      for (let attempt = 0; attempt < 3 && !download; attempt++) {
+        await page.mouse.move(vx + vw / 2, vy + vh / 2);
+        await sleep(300);
+        const [vx2, vy2, vw2, vh2] = (await status(page)).files[1];
+        const dl = page.waitForEvent("download", { timeout: 8000 }).catch(() => null);
+        await page.mouse.click(vx2 + vw2 / 2, vy2 + vh2 / 2);
+        download = await dl;
+      }
+      if (!download) throw new Error("Save JSON did not download");
+      const saved = JSON.parse(readFileSync(await download.path(), "utf8"));
+      if (saved.name !== "Loaded arm" || saved.joints.length !== 7) {
+        throw new Error(`downloaded ${saved.name} with ${saved.joints.length} joints`);
+      }
+      result.files = { loaded: sl.robot, status: sl.file_status, downloaded: download.suggestedFilename() };
     }
 
     // 4. Benchmark: fresh page at speed 400 steps/frame, steps/s while drawing.
