@@ -1,5 +1,6 @@
 //! Robots shipped with ftarm (`assets/robots/`), addressable by name wherever a robot file is.
 
+#[cfg(not(target_arch = "wasm32"))]
 use crate::error::{Error, Result};
 use crate::robot::Robot;
 

@@ -16,13 +16,16 @@
 //! reason when the free joints have no nullspace or the arm is singular (σ₆ of the free
 //! joints' Jacobian below [`SINGULAR_SIGMA`]).
 
+use std::sync::OnceLock;
+
 use nalgebra::{DVector, Dyn, OMatrix, U6};
 
 use crate::error::{Error, Result};
 use crate::frame::Frame;
-use crate::gradients::{failure_gradient, gradients};
+use crate::gradients::failure_gradient;
+use crate::kernel::{FastAnalysis, FaultKernel};
 use crate::kinematics::{Jacobian, Kinematics};
-use crate::linalg::damped_pinv::damped_solve;
+use crate::linalg::damped_pinv::{damped_solve, normal_solve};
 use crate::linalg::svd::Svd6;
 use crate::measures::{FaultAnalysis, FaultMeasures, analyze};
 use crate::pose_error::{error_norms, pose_error};
@@ -36,6 +39,8 @@ const NEWTON_TARGET: f64 = 1e-13;
 const NEWTON_ITERATIONS: usize = 12;
 /// Ascent directions shorter than this count as zero.
 const DIRECTION_EPS: f64 = 1e-12;
+/// σ₆ of the free joints' Jacobian above which Newton uses the undamped normal equations.
+pub const FAST_SOLVE_SIGMA: f64 = 1e-2;
 /// σ₆ of the free joints' Jacobian below which the stepper stops as singular.
 pub const SINGULAR_SIGMA: f64 = 1e-7;
 
@@ -121,29 +126,40 @@ pub enum StepOutcome {
     Finished(Finish),
 }
 
-/// A configuration with its kinematics and measures.
+/// A configuration with its kinematics and measures: the objective and gradients from the
+/// fast kernel ([`crate::kernel`]), the full reference analysis only when asked for.
 #[derive(Debug, Clone)]
 struct Evaluated {
     theta: Vec<f64>,
     kin: Kinematics,
     jacobian: Jacobian,
-    analysis: FaultAnalysis,
+    fast: FastAnalysis,
+    reference: OnceLock<FaultAnalysis>,
     objective: f64,
 }
 
 impl Evaluated {
-    fn new(robot: &Robot, theta: Vec<f64>, rho: f64) -> Self {
-        let kin = Kinematics::new(robot, &theta);
+    fn new(kernel: &FaultKernel, kin: Kinematics, theta: Vec<f64>, rho: f64) -> Self {
         let jacobian = kin.jacobian();
-        let analysis = analyze(&jacobian);
-        let objective = rho * analysis.measures.k + analysis.measures.isotropy;
+        let fast = kernel.analyze(&theta);
+        let objective = rho * fast.failures.k + fast.isotropy;
         Self {
             theta,
             kin,
             jacobian,
-            analysis,
+            fast,
+            reference: OnceLock::new(),
             objective,
         }
+    }
+
+    fn at(kernel: &FaultKernel, robot: &Robot, theta: Vec<f64>, rho: f64) -> Self {
+        let kin = Kinematics::new(robot, &theta);
+        Self::new(kernel, kin, theta, rho)
+    }
+
+    fn analysis(&self) -> &FaultAnalysis {
+        self.reference.get_or_init(|| analyze(&self.jacobian))
     }
 }
 
@@ -160,6 +176,7 @@ pub struct RunSummary {
 #[derive(Debug, Clone)]
 pub struct Stepper {
     robot: Robot,
+    kernel: FaultKernel,
     config: StepperConfig,
     free: Vec<usize>,
     target: Frame,
@@ -217,8 +234,10 @@ impl Stepper {
             ));
         }
         let free: Vec<usize> = (0..n).filter(|i| !locked.contains(i)).collect();
-        let current = Evaluated::new(&robot, theta, config.rho);
+        let kernel = FaultKernel::new(&robot);
+        let current = Evaluated::at(&kernel, &robot, theta, config.rho);
         Ok(Self {
+            kernel,
             target: current.kin.end_effector,
             step_length: config.initial_step,
             robot,
@@ -238,9 +257,10 @@ impl Stepper {
         &self.current.theta
     }
 
-    /// Measures at the current configuration.
+    /// Measures at the current configuration (the reference analysis of
+    /// [`crate::measures::analyze`], computed on first use after each step).
     pub fn measures(&self) -> &FaultMeasures {
-        &self.current.analysis.measures
+        &self.current.analysis().measures
     }
 
     /// ρK + I at the current configuration.
@@ -278,28 +298,29 @@ impl Stepper {
     /// projected gradient of the worst failure's ρ·fσm + I.
     fn directions(&self, free_svd: &Svd6) -> Vec<DVector<f64>> {
         let cur = &self.current;
-        let m = &cur.analysis.measures;
+        let n = cur.theta.len();
+        let fv = &cur.fast.failures;
+        let (grad_k, grad_i) = (&cur.fast.grad_k[..n], &cur.fast.grad_i[..n]);
         let rho = self.config.rho;
-        let grads = gradients(&cur.kin, &cur.analysis);
         let restrict = |g_k: &[f64]| {
             DVector::from_iterator(
                 self.free.len(),
-                self.free.iter().map(|&i| rho * g_k[i] + grads.grad_i[i]),
+                self.free.iter().map(|&i| rho * g_k[i] + grad_i[i]),
             )
         };
-        let d_worst = project_nullspace(free_svd, &restrict(&grads.grad_k));
+        let d_worst = project_nullspace(free_svd, &restrict(grad_k));
         let mut out = Vec::with_capacity(2);
-        let runner_up = m
-            .sigma_fail
+        let runner_up = fv
+            .sigma_fail()
             .iter()
             .enumerate()
-            .filter(|&(f, _)| f != m.worst)
+            .filter(|&(f, _)| f != fv.worst)
             .min_by(|a, b| a.1.total_cmp(b.1));
         if let Some((second, &s2)) = runner_up
             && rho > 0.0
         {
-            let slope = grads.grad_k.iter().map(|g| g * g).sum::<f64>().sqrt();
-            if s2 - m.k <= 2.0 * self.step_length * slope {
+            let slope = grad_k.iter().map(|g| g * g).sum::<f64>().sqrt();
+            if s2 - fv.k <= 2.0 * self.step_length * slope {
                 let g2 = failure_gradient(&cur.kin, &cur.jacobian, second);
                 let d_second = project_nullspace(free_svd, &restrict(&g2));
                 let diff = &d_worst - &d_second;
@@ -320,11 +341,14 @@ impl Stepper {
     }
 
     /// Moves the free joints by `delta` and restores the held pose; `None` if Newton fails.
-    fn corrected(&self, delta: &DVector<f64>) -> Option<Evaluated> {
+    /// `well_conditioned` (σ₆ of the free joints ≥ [`FAST_SOLVE_SIGMA`] at the current θ)
+    /// allows the undamped normal-equations solve; otherwise the damped SVD solve is used.
+    fn corrected(&self, delta: &DVector<f64>, well_conditioned: bool) -> Option<Evaluated> {
         let mut theta = self.current.theta.clone();
         for (c, &i) in self.free.iter().enumerate() {
             theta[i] += delta[c];
         }
+        let mut converged = None;
         for _ in 0..NEWTON_ITERATIONS {
             let kin = Kinematics::new(&self.robot, &theta);
             let e = pose_error(&self.target, &kin.end_effector);
@@ -333,19 +357,35 @@ impl Stepper {
                 return None;
             }
             if ep <= NEWTON_TARGET && eo <= NEWTON_TARGET {
+                converged = Some((kin, ep.max(eo)));
                 break;
             }
-            let dx = damped_solve(&select_columns(&kin.jacobian(), &self.free), &e);
+            let jf = select_columns(&kin.jacobian(), &self.free);
+            let dx = if well_conditioned {
+                normal_solve(&jf, &e).unwrap_or_else(|| damped_solve(&jf, &e))
+            } else {
+                damped_solve(&jf, &e)
+            };
             for (c, &i) in self.free.iter().enumerate() {
                 theta[i] += dx[c];
             }
         }
-        if theta.iter().any(|t| !t.is_finite()) || !self.robot.within_limits(&theta) {
+        let (kin, err) = match converged {
+            Some(found) => found,
+            None => {
+                let kin = Kinematics::new(&self.robot, &theta);
+                let (ep, eo) = error_norms(&pose_error(&self.target, &kin.end_effector));
+                (kin, ep.max(eo))
+            }
+        };
+        if err > POSE_TOLERANCE
+            || theta.iter().any(|t| !t.is_finite())
+            || !self.robot.within_limits(&theta)
+        {
             return None;
         }
-        let eval = Evaluated::new(&self.robot, theta, self.config.rho);
-        let (ep, eo) = error_norms(&pose_error(&self.target, &eval.kin.end_effector));
-        (ep <= POSE_TOLERANCE && eo <= POSE_TOLERANCE && eval.objective.is_finite()).then_some(eval)
+        let eval = Evaluated::new(&self.kernel, kin, theta, self.config.rho);
+        eval.objective.is_finite().then_some(eval)
     }
 
     /// One step of eq. 8 with step control; see the module docs.
@@ -376,13 +416,14 @@ impl Stepper {
         if candidates.is_empty() {
             return StepOutcome::Finished(Finish::Stationary);
         }
+        let well_conditioned = free_svd.sigma[5] >= FAST_SOLVE_SIGMA;
         let initial = self.step_length;
         for d in candidates {
             let unit = &d / d.norm();
             self.step_length = initial;
             while self.step_length >= self.config.min_step {
                 let delta = &unit * self.step_length;
-                match self.corrected(&delta) {
+                match self.corrected(&delta, well_conditioned) {
                     Some(next) if next.objective >= self.current.objective => {
                         return self.accept(next, delta.norm());
                     }
