@@ -18,7 +18,8 @@ cargo test --all-targets
 
 if [[ -f web/test.sh ]]; then
   step "web build, browser tests and native Xvfb test (web/test.sh)"
-  bash web/test.sh
+  # The native Xvfb check reuses the debug ftarm-app that `cargo test --all-targets` built.
+  FTARM_APP_BIN="${FTARM_APP_BIN:-$PWD/target/debug/ftarm-app}" bash web/test.sh
 fi
 
 step "all tests passed"

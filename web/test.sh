@@ -3,6 +3,7 @@
 #   1. web/build.sh        — toolchain (if missing) + wasm build into dist/
 #   2. web/tests/          — chromium + playwright-core: canvas, slider, self-motion, no
 #                            console errors; prints steps/s while drawing and the .wasm size
+#   2b. web/tests/soak.mjs — 1-minute browser soak (FTARM_SOAK_SECONDS)
 #   3. tests/native_xvfb.sh — the native binary under Xvfb renders frames through wgpu
 # Usage: web/test.sh   (FTARM_SKIP_BUILD=1 reuses dist/; FTARM_BROWSER_MODES=webgl to skip WebGPU)
 set -euo pipefail
@@ -28,9 +29,18 @@ t=$(date +%s)
 node web/tests/browser.test.mjs
 log "browser test: $(( $(date +%s) - t )) s"
 
+# Browser soak (issue 6): random drags, play/pause, locks, presets, bad file loads; no console
+# errors, frames keep coming, the JS heap stays bounded. FTARM_SOAK_SECONDS=600 for the long run.
 t=$(date +%s)
-if [ ! -x target/release/ftarm-app ] || [ "${FTARM_REBUILD_NATIVE:-1}" = 1 ]; then
-    cargo build --release --bin ftarm-app
+FTARM_SOAK_SECONDS="${FTARM_SOAK_SECONDS:-60}" node web/tests/soak.mjs
+log "browser soak: $(( $(date +%s) - t )) s"
+
+t=$(date +%s)
+# FTARM_APP_BIN (e.g. the debug binary `cargo test` already built) skips the release build.
+if [ -z "${FTARM_APP_BIN:-}" ]; then
+    if [ ! -x target/release/ftarm-app ] || [ "${FTARM_REBUILD_NATIVE:-1}" = 1 ]; then
+        cargo build --release --bin ftarm-app
+    fi
 fi
 tests/native_xvfb.sh
 log "native Xvfb test: $(( $(date +%s) - t )) s"

@@ -18,6 +18,8 @@ pub struct JointEdits {
     pub dragging: bool,
     /// Where each joint's slider is on screen.
     pub slider_rects: Vec<egui::Rect>,
+    /// Where each joint's lock toggle is on screen.
+    pub lock_rects: Vec<egui::Rect>,
 }
 
 /// Accessible name of joint `i`'s (0-based) slider.
@@ -56,6 +58,7 @@ pub fn show(ui: &mut Ui, model: &mut ArmModel, running: bool) -> JointEdits {
                     "free (click to lock this joint)"
                 })
                 .accessible_name(lock_name(i));
+            edits.lock_rects.push(lock_resp.rect);
             if lock_resp.changed() {
                 model.set_locked(i, lock);
                 edits.locks_changed = true;

@@ -283,6 +283,13 @@ impl FtApp {
             sliders: edits.slider_rects.iter().map(|r| rect_px(*r)).collect(),
             play: play_rect.map(rect_px),
             view: view_rect.map(rect_px),
+            locks: edits.lock_rects.iter().map(|r| rect_px(*r)).collect(),
+            presets: self
+                .robot_panel
+                .preset_rects()
+                .iter()
+                .map(|r| rect_px(*r))
+                .collect(),
             files: self.robot_panel.button_rects().map(|r| r.map(rect_px)),
             file_status: self.robot_panel.status().map(|r| match r {
                 Ok(s) => s.clone(),

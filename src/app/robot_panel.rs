@@ -36,6 +36,7 @@ pub struct RobotPanel {
     files: FileIo,
     status: Option<Result<String, String>>,
     button_rects: Option<[egui::Rect; 2]>,
+    preset_rects: Vec<egui::Rect>,
 }
 
 /// What the robot panel asks the app to do.
@@ -55,6 +56,7 @@ impl RobotPanel {
             files: FileIo::default(),
             status: None,
             button_rects: None,
+            preset_rects: Vec::new(),
         }
     }
 
@@ -66,6 +68,11 @@ impl RobotPanel {
     /// Where the load and save buttons were drawn last frame.
     pub fn button_rects(&self) -> Option<[egui::Rect; 2]> {
         self.button_rects
+    }
+
+    /// Screen rectangles of the preset buttons (for the browser soak test).
+    pub fn preset_rects(&self) -> &[egui::Rect] {
+        &self.preset_rects
     }
 
     /// The status line: what was loaded or saved, or why it failed.
@@ -95,11 +102,12 @@ impl RobotPanel {
             }
         }
         let current = preset_key_of(robot);
+        self.preset_rects.clear();
         ui.horizontal_wrapped(|ui| {
             for p in PRESETS {
-                if ui
-                    .selectable_label(current == Some(p.key), preset_label(p.key))
-                    .clicked()
+                let resp = ui.selectable_label(current == Some(p.key), preset_label(p.key));
+                self.preset_rects.push(resp.rect);
+                if resp.clicked()
                     && let Some(r) = crate::presets::preset(p.key)
                 {
                     self.status = None;

@@ -44,6 +44,10 @@ pub struct Status {
     pub play: Option<RectPx>,
     /// Screen rectangle of the 3D view.
     pub view: Option<RectPx>,
+    /// Screen rectangles of the joints' lock toggles.
+    pub locks: Vec<RectPx>,
+    /// Screen rectangles of the preset buttons.
+    pub presets: Vec<RectPx>,
     /// Screen rectangles of the "Load JSON…" and "Save JSON…" buttons.
     pub files: Option<[RectPx; 2]>,
     /// The robot panel's status line (`Ok` text or `Err` text).

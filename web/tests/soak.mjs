@@ -90,7 +90,7 @@ async function main() {
       const actions = ["drag", "drag", "play"];
       if (s.locks?.length) actions.push("lock");
       if (s.presets?.length) actions.push("preset");
-      if (s.load_json) actions.push("badfile");
+      if (s.files) actions.push("badfile");
       if (s.analysis_start) actions.push("analysis");
       const act = pick(actions);
       counts[act] = (counts[act] || 0) + 1;
@@ -107,7 +107,7 @@ async function main() {
       } else if (act === "preset") {
         await page.mouse.click(...center(pick(s.presets)));
       } else if (act === "badfile") {
-        await page.mouse.click(...center(s.load_json));
+        await page.mouse.click(...center(s.files[0]));
         await sleep(300);
       } else if (act === "analysis") {
         await page.mouse.click(...center(s.analysis_start));
