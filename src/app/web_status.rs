@@ -1,5 +1,5 @@
 //! Machine-readable status for browser tests: a hidden DOM element `#ftarm-status` whose
-//! text is JSON `{k, worst_joint, theta_deg, steps, running, …}` (see `web/README-app.md`).
+//! text is JSON `{k, worst_joint, theta_deg, steps, running, …}` (see README.md, "Status element for tests").
 
 use serde::Serialize;
 
