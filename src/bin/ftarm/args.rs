@@ -50,3 +50,14 @@ pub fn print_json(value: &impl serde::Serialize) -> Result<()> {
     println!("{text}");
     Ok(())
 }
+
+/// Options every sampling analysis shares: its seed and its worker threads.
+#[derive(Debug, Clone, clap::Args)]
+pub struct RunOptions {
+    /// Seed of the random samples (results do not depend on --threads).
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+}

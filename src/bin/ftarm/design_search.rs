@@ -10,7 +10,7 @@ use ftarm::analysis::optimize::OptimizeConfig;
 use ftarm::error::{Error, Result};
 use ftarm::theta_list::parse_list;
 
-use crate::args::{finite_f64, print_json};
+use crate::args::{RunOptions, finite_f64, print_json};
 use crate::progress::{at_least, cell_list, with_progress, write_file};
 use crate::svg::{Series, check_plot_path, line_chart, stack, write_svg};
 
@@ -58,12 +58,9 @@ pub struct DesignSearchArgs {
     /// Most stepper steps per start.
     #[arg(long, default_value_t = 3000)]
     pub max_steps: usize,
-    /// Seed.
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
-    /// Worker threads (default: all cores).
-    #[arg(long)]
-    pub threads: Option<usize>,
+    /// Seed and worker threads.
+    #[command(flatten)]
+    pub run: RunOptions,
     /// Print a JSON summary on stdout.
     #[arg(long)]
     pub json: bool,
@@ -114,8 +111,8 @@ pub fn run(a: &DesignSearchArgs) -> Result<()> {
     let fractions: Vec<f64> = (0..=10).map(|i| f64::from(i) / 10.0).collect();
     let t0 = std::time::Instant::now();
     let sigma = if want_sigma {
-        Some(with_progress("sigma_ave", a.threads, |c| {
-            sigma_ave_table(&a_values, &fractions, a.configs, a.seed, c)
+        Some(with_progress("sigma_ave", a.run.threads, |c| {
+            sigma_ave_table(&a_values, &fractions, a.configs, a.run.seed, c)
         })?)
     } else {
         None
@@ -128,12 +125,12 @@ pub fn run(a: &DesignSearchArgs) -> Result<()> {
     let config = OptimizeConfig {
         starts: a.starts,
         rho: a.rho,
-        seed: a.seed,
+        seed: a.run.seed,
         max_steps: a.max_steps,
         refine: a.refine.max(1),
     };
     let rows = if want_k {
-        Some(with_progress("best K per d7", a.threads, |c| {
+        Some(with_progress("best K per d7", a.run.threads, |c| {
             best_k_per_d7(a.a, &d7s, &config, c)
         })?)
     } else {
@@ -218,7 +215,7 @@ pub fn run(a: &DesignSearchArgs) -> Result<()> {
     }
     if a.json {
         let v = serde_json::json!({
-            "seed": a.seed,
+            "seed": a.run.seed,
             "sigma_ave": sigma,
             "sigma_seconds": t_sigma,
             "best_k_per_d7": rows,

@@ -9,7 +9,7 @@ use ftarm::analysis::optimize::{Candidate, OptimizeConfig, optimize};
 use ftarm::error::Result;
 use ftarm::presets::load_robot;
 
-use crate::args::{finite_f64, print_json};
+use crate::args::{RunOptions, finite_f64, print_json};
 use crate::progress::{at_least, cell_list, with_progress, write_file};
 
 /// Arguments of `ftarm optimize`.
@@ -30,12 +30,9 @@ pub struct OptimizeArgs {
     /// How many of the best starts (by K) the max-min refinement polishes.
     #[arg(long, default_value_t = 4)]
     pub refine: usize,
-    /// Seed of the random starts.
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
-    /// Worker threads (default: all cores).
-    #[arg(long)]
-    pub threads: Option<usize>,
+    /// Seed and worker threads.
+    #[command(flatten)]
+    pub run: RunOptions,
     /// Print a JSON summary on stdout.
     #[arg(long)]
     pub json: bool,
@@ -70,12 +67,12 @@ pub fn run(a: &OptimizeArgs) -> Result<()> {
     let config = OptimizeConfig {
         starts: a.starts,
         rho: a.rho,
-        seed: a.seed,
+        seed: a.run.seed,
         max_steps: a.max_steps,
         refine: a.refine.max(1),
     };
     let t0 = std::time::Instant::now();
-    let res = with_progress("optimize", a.threads, |c| optimize(&robot, &config, c))?;
+    let res = with_progress("optimize", a.run.threads, |c| optimize(&robot, &config, c))?;
     let secs = t0.elapsed().as_secs_f64();
     if let Some(path) = &a.csv {
         let mut s =
@@ -101,7 +98,7 @@ pub fn run(a: &OptimizeArgs) -> Result<()> {
             "robot": robot.name(),
             "rho": res.rho,
             "starts": a.starts,
-            "seed": a.seed,
+            "seed": a.run.seed,
             "seconds": secs,
             "stepper_best_k": res.stepper_best_k,
             "stepper_best_objective": res.stepper_best_objective,

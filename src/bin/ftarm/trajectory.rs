@@ -7,7 +7,7 @@ use clap::{Args, ValueEnum};
 use ftarm::analysis::trajectory::{Mode, TrajectoryConfig, trajectory};
 use ftarm::error::{Error, Result};
 
-use crate::args::{finite_f64, print_json, robot_and_theta};
+use crate::args::{RunOptions, finite_f64, print_json, robot_and_theta};
 use crate::progress::{at_least, cell_list, with_progress, write_file};
 use crate::svg::{Series, check_plot_path, line_chart, stack, write_svg};
 
@@ -58,12 +58,9 @@ pub struct TrajectoryArgs {
     /// Random IK starts per point (global mode).
     #[arg(long, default_value_t = 24)]
     pub starts: usize,
-    /// Seed.
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
-    /// Worker threads (default: all cores).
-    #[arg(long)]
-    pub threads: Option<usize>,
+    /// Seed and worker threads.
+    #[command(flatten)]
+    pub run: RunOptions,
     /// Print a JSON summary (with every point) on stdout.
     #[arg(long)]
     pub json: bool,
@@ -107,11 +104,11 @@ pub fn run(a: &TrajectoryArgs) -> Result<()> {
             TrajectoryMode::Local => Mode::Local,
         },
         starts: a.starts,
-        seed: a.seed,
+        seed: a.run.seed,
         ..TrajectoryConfig::default()
     };
     let t0 = std::time::Instant::now();
-    let res = with_progress("trajectory", a.threads, |c| {
+    let res = with_progress("trajectory", a.run.threads, |c| {
         trajectory(&robot, &design, &config, c)
     })?;
     let secs = t0.elapsed().as_secs_f64();
@@ -178,7 +175,7 @@ pub fn run(a: &TrajectoryArgs) -> Result<()> {
     if a.json {
         let v = serde_json::json!({
             "robot": robot.name(),
-            "seed": a.seed,
+            "seed": a.run.seed,
             "seconds": secs,
             "axis": res.axis,
             "mode": res.mode,

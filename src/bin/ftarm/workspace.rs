@@ -7,7 +7,7 @@ use clap::{Args, ValueEnum};
 use ftarm::analysis::workspace::{Estimate, WorkspaceConfig, WorkspaceSummary, workspace};
 use ftarm::error::{Error, Result};
 
-use crate::args::{finite_f64, print_json, robot_and_theta};
+use crate::args::{RunOptions, finite_f64, print_json, robot_and_theta};
 use crate::progress::{at_least, with_progress, write_file};
 use crate::svg::{check_plot_path, heat_scatter, stack, write_svg};
 
@@ -52,12 +52,9 @@ pub struct WorkspaceArgs {
     /// R_max in metres (default: Σ√(a²+d²) + |tool|, 5.1 m for Table III).
     #[arg(long, value_parser = finite_f64)]
     pub radius: Option<f64>,
-    /// Seed.
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
-    /// Worker threads (default: all cores).
-    #[arg(long)]
-    pub threads: Option<usize>,
+    /// Seed and worker threads.
+    #[command(flatten)]
+    pub run: RunOptions,
     /// Print a JSON summary on stdout.
     #[arg(long)]
     pub json: bool,
@@ -115,11 +112,11 @@ pub fn run(a: &WorkspaceArgs) -> Result<()> {
         radius: a.radius,
         global: a.mode != WorkspaceMode::Local,
         local: a.mode != WorkspaceMode::Global,
-        seed: a.seed,
+        seed: a.run.seed,
         ..WorkspaceConfig::default()
     };
     let t0 = std::time::Instant::now();
-    let res = with_progress("workspace", a.threads, |c| {
+    let res = with_progress("workspace", a.run.threads, |c| {
         workspace(&robot, &design, &config, c)
     })?;
     let secs = t0.elapsed().as_secs_f64();
@@ -184,7 +181,7 @@ pub fn run(a: &WorkspaceArgs) -> Result<()> {
     if a.json {
         let v = serde_json::json!({
             "robot": robot.name(),
-            "seed": a.seed,
+            "seed": a.run.seed,
             "radius_m": res.radius,
             "threshold": res.threshold,
             "positions": a.positions,
