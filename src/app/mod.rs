@@ -13,6 +13,7 @@ pub mod dh_editor;
 pub mod failure_chart;
 pub mod file_io;
 pub mod joint_panel;
+pub mod kernel_bench;
 pub mod model;
 pub mod palette;
 pub mod permalink;
@@ -48,6 +49,7 @@ pub struct FtApp {
     gpu: bool,
     notice: Option<String>,
     frames: u64,
+    kernel_bench: Option<kernel_bench::KernelBench>,
     exit_after: Option<u64>,
     status: Option<Status>,
     link_copied: Option<String>,
@@ -87,6 +89,7 @@ impl FtApp {
             gpu: false,
             notice: None,
             frames: 0,
+            kernel_bench: None,
             exit_after: None,
             status: None,
             link_copied: None,
@@ -206,6 +209,9 @@ impl FtApp {
     pub fn show(&mut self, ui: &mut Ui) {
         let t_start = web_time::Instant::now();
         self.frames += 1;
+        if self.frames == 3 && kernel_bench::requested() {
+            self.kernel_bench = Some(kernel_bench::run(self.model.robot()));
+        }
         let dt = f64::from(ui.input(|i| i.unstable_dt));
         self.selfmotion.on_frame(&mut self.model, dt);
         if self.selfmotion.is_running() {
@@ -296,6 +302,7 @@ impl FtApp {
                 Err(e) => format!("error: {e}"),
             }),
             notice: self.notice.clone(),
+            kernel_bench: self.kernel_bench,
             finish: self.selfmotion.finish().map(|f| f.message().to_owned()),
         };
         web_status::publish(&status);

@@ -52,6 +52,8 @@ pub struct Status {
     pub files: Option<[RectPx; 2]>,
     /// The robot panel's status line (`Ok` text or `Err` text).
     pub file_status: Option<String>,
+    /// Kernel throughput, when the page asked for it with `?kernelbench`.
+    pub kernel_bench: Option<crate::app::kernel_bench::KernelBench>,
     /// Notice shown to the user (for example a discarded saved state).
     pub notice: Option<String>,
     /// The self-motion's finish message, once it has finished.

@@ -185,7 +185,7 @@ async function runMode(mode, port) {
     }
 
     // 4. Benchmark: fresh page at speed 400 steps/frame, steps/s while drawing.
-    await page.goto(`http://127.0.0.1:${port}/?bench#${START}&speed=2000&play=1&repeat=1`);
+    await page.goto(`http://127.0.0.1:${port}/?bench&kernelbench#${START}&speed=2000&play=1&repeat=1`);
     const b0 = await frameAfter(page, 2);
     const tA = Date.now(), a = await status(page);
     await sleep(3000);
@@ -200,7 +200,9 @@ async function runMode(mode, port) {
       fps: (b.frames - a.frames) / secs,
       running_at_end: b.running,
       k: [b0.k, b.k],
+      kernel: b.kernel_bench,
     };
+    if (!b.kernel_bench || !(b.kernel_bench.k_per_s > 0)) throw new Error("no kernel benchmark in the status");
 
     // 5. Persistence: a reload without a hash restores the robot and θ; a broken saved state
     //    falls back to the defaults with a notice.
@@ -246,7 +248,9 @@ async function main() {
         console.log(`PASS ${mode} (${((Date.now() - t0) / 1000).toFixed(1)} s): ${JSON.stringify(r)}`);
         if (r.bench) console.log(`BENCH ${mode}: ${r.bench.steps_per_s.toFixed(0)} steps/s while drawing at ` +
           `${r.bench.fps.toFixed(1)} fps (meter ${r.bench.meter_steps_per_s.toFixed(0)}); one step ` +
-          `${r.bench.step_us.toFixed(0)} µs = ${r.bench.stepping_only_steps_per_s.toFixed(0)} steps/s of stepping alone`);
+          `${r.bench.step_us.toFixed(0)} µs = ${r.bench.stepping_only_steps_per_s.toFixed(0)} steps/s of stepping alone; ` +
+          `kernel in wasm: ${(1e6 / r.bench.kernel.k_per_s).toFixed(2)} µs per K, ` +
+          `${(1e6 / r.bench.kernel.threshold_per_s).toFixed(2)} µs per K > 0.2 test`);
       } catch (e) {
         failed = true;
         console.log(`FAIL ${mode} (${((Date.now() - t0) / 1000).toFixed(1)} s): ${e.stack || e}`);
