@@ -23,6 +23,8 @@ pub mod report;
 pub mod robot;
 pub mod robot_spec;
 pub mod stepper;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod text_file;
 pub mod theta_list;
 
 #[cfg(feature = "app")]

@@ -49,29 +49,12 @@ pub fn load_robot(name_or_path: &str) -> Result<Robot> {
     if let Some(r) = preset(name_or_path) {
         return Ok(r);
     }
-    let path = std::path::Path::new(name_or_path);
-    if !path.exists() {
+    if !std::path::Path::new(name_or_path).exists() {
         return Err(Error::invalid(
             format!("--robot '{name_or_path}'"),
             format!("not a preset ({}) and no such file", preset_names()),
         ));
     }
-    let meta = std::fs::metadata(path).map_err(|e| Error::Io {
-        path: name_or_path.to_owned(),
-        why: e.to_string(),
-    })?;
-    if meta.len() > crate::robot_spec::MAX_FILE_BYTES as u64 {
-        return Err(Error::invalid(
-            name_or_path,
-            format!(
-                "file is {} bytes; robot files are limited to 1 MiB",
-                meta.len()
-            ),
-        ));
-    }
-    let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
-        path: name_or_path.to_owned(),
-        why: e.to_string(),
-    })?;
+    let text = crate::text_file::read_limited(name_or_path, "robot")?;
     Robot::from_json(&text, name_or_path)
 }

@@ -136,10 +136,18 @@ struct Evaluated {
     fast: FastAnalysis,
     reference: OnceLock<FaultAnalysis>,
     objective: f64,
+    /// `(m, rad)` error from the held pose.
+    pose_error: (f64, f64),
 }
 
 impl Evaluated {
-    fn new(kernel: &FaultKernel, kin: Kinematics, theta: Vec<f64>, rho: f64) -> Self {
+    fn new(
+        kernel: &FaultKernel,
+        kin: Kinematics,
+        theta: Vec<f64>,
+        rho: f64,
+        pose_error: (f64, f64),
+    ) -> Self {
         let jacobian = kin.jacobian();
         let fast = kernel.analyze(&theta);
         let objective = rho * fast.failures.k + fast.isotropy;
@@ -150,12 +158,14 @@ impl Evaluated {
             fast,
             reference: OnceLock::new(),
             objective,
+            pose_error,
         }
     }
 
-    fn at(kernel: &FaultKernel, robot: &Robot, theta: Vec<f64>, rho: f64) -> Self {
+    /// The start configuration: it defines the held pose, so its pose error is zero.
+    fn start(kernel: &FaultKernel, robot: &Robot, theta: Vec<f64>, rho: f64) -> Self {
         let kin = Kinematics::new(robot, &theta);
-        Self::new(kernel, kin, theta, rho)
+        Self::new(kernel, kin, theta, rho, (0.0, 0.0))
     }
 
     fn analysis(&self) -> &FaultAnalysis {
@@ -235,7 +245,7 @@ impl Stepper {
         }
         let free: Vec<usize> = (0..n).filter(|i| !locked.contains(i)).collect();
         let kernel = FaultKernel::new(&robot);
-        let current = Evaluated::at(&kernel, &robot, theta, config.rho);
+        let current = Evaluated::start(&kernel, &robot, theta, config.rho);
         Ok(Self {
             kernel,
             target: current.kin.end_effector,
@@ -357,7 +367,7 @@ impl Stepper {
                 return None;
             }
             if ep <= NEWTON_TARGET && eo <= NEWTON_TARGET {
-                converged = Some((kin, ep.max(eo)));
+                converged = Some((kin, (ep, eo)));
                 break;
             }
             let jf = select_columns(&kin.jacobian(), &self.free);
@@ -374,17 +384,18 @@ impl Stepper {
             Some(found) => found,
             None => {
                 let kin = Kinematics::new(&self.robot, &theta);
-                let (ep, eo) = error_norms(&pose_error(&self.target, &kin.end_effector));
-                (kin, ep.max(eo))
+                let err = error_norms(&pose_error(&self.target, &kin.end_effector));
+                (kin, err)
             }
         };
-        if err > POSE_TOLERANCE
+        if err.0 > POSE_TOLERANCE
+            || err.1 > POSE_TOLERANCE
             || theta.iter().any(|t| !t.is_finite())
             || !self.robot.within_limits(&theta)
         {
             return None;
         }
-        let eval = Evaluated::new(&self.kernel, kin, theta, self.config.rho);
+        let eval = Evaluated::new(&self.kernel, kin, theta, self.config.rho, err);
         eval.objective.is_finite().then_some(eval)
     }
 
@@ -436,7 +447,7 @@ impl Stepper {
 
     fn accept(&mut self, next: Evaluated, length: f64) -> StepOutcome {
         let gain = next.objective - self.current.objective;
-        let (ep, eo) = error_norms(&pose_error(&self.target, &next.kin.end_effector));
+        let (ep, eo) = next.pose_error;
         self.max_position_error = self.max_position_error.max(ep);
         self.max_orientation_error = self.max_orientation_error.max(eo);
         self.current = next;

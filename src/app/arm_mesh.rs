@@ -159,12 +159,7 @@ pub fn build(model: &ArmModel, frames: bool) -> Scene {
     let ee = v3(&kin.end_effector.translation);
     cyl.push(link(last, ee));
     // Joints along their axes, coloured by fσm.
-    let max = m
-        .sigma_fail
-        .iter()
-        .copied()
-        .filter(|x| x.is_finite())
-        .fold(0.0_f64, f64::max);
+    let max = palette::best_failure(m);
     let mut placed: Vec<(Vec3, Vec3)> = Vec::new();
     for (k, (axis, point)) in kin.axes.iter().zip(&kin.axis_points).enumerate() {
         let a = v3(axis).normalize_or_zero();

@@ -11,12 +11,7 @@ use crate::measures::FaultMeasures;
 /// Draws the bar chart of fσm.
 pub fn show(ui: &mut Ui, m: &FaultMeasures, height: f32) {
     let n = m.sigma_fail.len();
-    let max = m
-        .sigma_fail
-        .iter()
-        .copied()
-        .filter(|x| x.is_finite())
-        .fold(0.0_f64, f64::max);
+    let max = palette::best_failure(m);
     let bars: Vec<Bar> = m
         .sigma_fail
         .iter()

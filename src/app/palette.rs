@@ -3,6 +3,8 @@
 
 use egui::Color32;
 
+use crate::measures::FaultMeasures;
+
 /// The worst joint F.
 pub const WORST: Color32 = Color32::from_rgb(230, 60, 50);
 /// The best joint.
@@ -19,6 +21,16 @@ pub const BASE: [f32; 3] = [0.30, 0.31, 0.34];
 pub const K_LINE: Color32 = Color32::from_rgb(240, 170, 40);
 /// The eq. 4 bound line of the chart.
 pub const BOUND_LINE: Color32 = Color32::from_rgb(120, 170, 255);
+
+/// The largest finite fσm (the best failure), 0 when there is none: the green end of
+/// [`rank`].
+pub fn best_failure(m: &FaultMeasures) -> f64 {
+    m.sigma_fail
+        .iter()
+        .copied()
+        .filter(|x| x.is_finite())
+        .fold(0.0_f64, f64::max)
+}
 
 /// Position of `value` between the worst (`min`) and best (`max`) failure, in 0..=1.
 /// When every failure is alike, all are bad (0) if they are ≈ 0 (a singular arm, K = 0)

@@ -24,19 +24,12 @@ pub fn robot_and_theta(robot: &str, theta_deg: Option<&str>) -> Result<(Robot, V
     let robot = load_robot(robot)?;
     let theta = match theta_deg {
         Some(text) => {
-            let deg = parse_list(text, "--theta-deg")?;
-            if deg.len() != robot.dof() {
-                return Err(Error::invalid(
-                    "--theta-deg",
-                    format!(
-                        "expected {} joint angles for robot '{}', got {}",
-                        robot.dof(),
-                        robot.name(),
-                        deg.len()
-                    ),
-                ));
-            }
-            deg.iter().map(|d| d.to_radians()).collect()
+            let theta: Vec<f64> = parse_list(text, "--theta-deg")?
+                .iter()
+                .map(|d| d.to_radians())
+                .collect();
+            robot.check_theta(&theta, "--theta-deg")?;
+            theta
         }
         None => robot.home().to_vec(),
     };

@@ -2,11 +2,11 @@
 
 use clap::Args;
 
-use ftarm::error::{Error, Result};
+use ftarm::error::Result;
 use ftarm::kinematics::Jacobian;
 use ftarm::matrix_file::parse_matrix;
 use ftarm::report::MeasureReport;
-use ftarm::robot_spec::MAX_FILE_BYTES;
+use ftarm::text_file::read_limited;
 
 use crate::args::{print_json, robot_and_theta};
 use crate::text::measure_text;
@@ -44,18 +44,7 @@ pub fn run(a: &MeasureArgs) -> Result<()> {
 
 /// Reads and parses the `--matrix` file (at most 1 MiB).
 pub fn read_matrix(path: &str) -> Result<Jacobian> {
-    let io = |e: std::io::Error| Error::Io {
-        path: path.to_owned(),
-        why: e.to_string(),
-    };
-    let len = std::fs::metadata(path).map_err(io)?.len();
-    if len > MAX_FILE_BYTES as u64 {
-        return Err(Error::invalid(
-            path,
-            format!("file is {len} bytes; matrix files are limited to 1 MiB"),
-        ));
-    }
-    let text = std::fs::read_to_string(path).map_err(io)?;
+    let text = read_limited(path, "matrix")?;
     parse_matrix(&text, path)
 }
 
