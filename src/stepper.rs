@@ -18,18 +18,20 @@
 
 use std::sync::OnceLock;
 
-use nalgebra::{DVector, Dyn, OMatrix, U6};
+use nalgebra::{Dyn, OMatrix, U6};
 
 use crate::error::{Error, Result};
 use crate::frame::Frame;
-use crate::gradients::failure_gradient;
-use crate::kernel::{FastAnalysis, FaultKernel};
-use crate::kinematics::{Jacobian, Kinematics};
-use crate::linalg::damped_pinv::{damped_solve, normal_solve};
+use crate::kernel::chain::{Chain, ChainEval, Column};
+use crate::kernel::gradients::analyze_with_runner_up;
+use crate::kernel::{FastAnalysis, RunnerUp};
+use crate::kinematics::Jacobian;
+use crate::linalg::damped_pinv::damped_solve;
+use crate::linalg::nullspace::{GramSolver, project_svd};
 use crate::linalg::svd::Svd6;
 use crate::measures::{FaultAnalysis, FaultMeasures, analyze};
 use crate::pose_error::{error_norms, pose_error};
-use crate::robot::Robot;
+use crate::robot::{MAX_JOINTS, Robot};
 
 /// Largest pose error (m and rad) an accepted step may leave.
 pub const POSE_TOLERANCE: f64 = 1e-10;
@@ -39,7 +41,8 @@ const NEWTON_TARGET: f64 = 1e-13;
 const NEWTON_ITERATIONS: usize = 12;
 /// Ascent directions shorter than this count as zero.
 const DIRECTION_EPS: f64 = 1e-12;
-/// σ₆ of the free joints' Jacobian above which Newton uses the undamped normal equations.
+/// σ₆ of the free joints' Jacobian above which Newton uses the undamped normal equations and
+/// the nullspace projection uses the Gram matrix ([`GramSolver`]) instead of an SVD.
 pub const FAST_SOLVE_SIGMA: f64 = 1e-2;
 /// σ₆ of the free joints' Jacobian below which the stepper stops as singular.
 pub const SINGULAR_SIGMA: f64 = 1e-7;
@@ -126,14 +129,19 @@ pub enum StepOutcome {
     Finished(Finish),
 }
 
-/// A configuration with its kinematics and measures: the objective and gradients from the
-/// fast kernel ([`crate::kernel`]), the full reference analysis only when asked for.
+/// A joint-space vector on the stack; entries past the joints in use are zero.
+type JointVec = [f64; MAX_JOINTS];
+
+/// A configuration with its FK and Jacobian ([`ChainEval`]) and its measures: the objective
+/// and gradients from the fast kernel ([`crate::kernel`]), the full reference analysis only
+/// when asked for.
 #[derive(Debug, Clone)]
 struct Evaluated {
-    theta: Vec<f64>,
-    kin: Kinematics,
-    jacobian: Jacobian,
+    /// θ (entries `n..` zero).
+    theta: JointVec,
+    eval: ChainEval,
     fast: FastAnalysis,
+    runner_up: Option<RunnerUp>,
     reference: OnceLock<FaultAnalysis>,
     objective: f64,
     /// `(m, rad)` error from the held pose.
@@ -141,36 +149,106 @@ struct Evaluated {
 }
 
 impl Evaluated {
-    fn new(
-        kernel: &FaultKernel,
-        kin: Kinematics,
-        theta: Vec<f64>,
-        rho: f64,
-        pose_error: (f64, f64),
-    ) -> Self {
-        let jacobian = kin.jacobian();
-        let fast = kernel.analyze(&theta);
-        let objective = rho * fast.failures.k + fast.isotropy;
+    /// The start configuration: it defines the held pose, so its pose error is zero.
+    fn start(chain: &Chain, theta: &[f64], rho: f64) -> Self {
+        let mut th = [0.0; MAX_JOINTS];
+        th[..theta.len()].copy_from_slice(theta);
+        let eval = chain.evaluate(theta);
+        let (fast, runner_up) = analyze_with_runner_up(&eval);
         Self {
-            theta,
-            kin,
-            jacobian,
+            theta: th,
+            objective: rho * fast.failures.k + fast.isotropy,
+            eval,
             fast,
+            runner_up,
             reference: OnceLock::new(),
-            objective,
-            pose_error,
+            pose_error: (0.0, 0.0),
         }
     }
 
-    /// The start configuration: it defines the held pose, so its pose error is zero.
-    fn start(kernel: &FaultKernel, robot: &Robot, theta: Vec<f64>, rho: f64) -> Self {
-        let kin = Kinematics::new(robot, &theta);
-        Self::new(kernel, kin, theta, rho, (0.0, 0.0))
+    /// Analyses `self.eval` (already evaluated at `self.theta`) and stores the results.
+    fn analyze(&mut self, rho: f64, pose_error: (f64, f64)) {
+        let (fast, runner_up) = analyze_with_runner_up(&self.eval);
+        self.objective = rho * fast.failures.k + fast.isotropy;
+        self.fast = fast;
+        self.runner_up = runner_up;
+        self.reference = OnceLock::new();
+        self.pose_error = pose_error;
     }
 
     fn analysis(&self) -> &FaultAnalysis {
-        self.reference.get_or_init(|| analyze(&self.jacobian))
+        self.reference.get_or_init(|| {
+            let e = &self.eval;
+            analyze(&Jacobian::from_fn(e.n, |r, c| e.columns[c][r]))
+        })
     }
+}
+
+/// The joints the stepper may move.
+#[derive(Debug, Clone)]
+struct FreeJoints {
+    /// 0-based indices, increasing.
+    index: Vec<usize>,
+    /// Whether every joint is free (no copy of the columns needed).
+    all: bool,
+}
+
+impl FreeJoints {
+    fn len(&self) -> usize {
+        self.index.len()
+    }
+
+    /// Calls `f` with the free joints' Jacobian columns at `eval`.
+    #[inline]
+    fn with_columns<R>(&self, eval: &ChainEval, f: impl FnOnce(&[Column]) -> R) -> R {
+        if self.all {
+            f(&eval.columns[..eval.n])
+        } else {
+            let mut buf = [[0.0; 6]; MAX_JOINTS];
+            for (b, &i) in buf.iter_mut().zip(&self.index) {
+                *b = eval.columns[i];
+            }
+            f(&buf[..self.index.len()])
+        }
+    }
+
+    /// `g` restricted to the free joints: `ρ·g_k[i] + g_i[i]` for each free i.
+    fn restrict(&self, rho: f64, g_k: &[f64], g_i: &[f64]) -> JointVec {
+        let mut out = [0.0; MAX_JOINTS];
+        for (o, &i) in out.iter_mut().zip(&self.index) {
+            *o = rho * g_k[i] + g_i[i];
+        }
+        out
+    }
+}
+
+/// The free joints' Jacobian as a matrix (the SVD paths).
+fn free_matrix(columns: &[Column]) -> OMatrix<f64, U6, Dyn> {
+    OMatrix::<f64, U6, Dyn>::from_fn(columns.len(), |r, c| columns[c][r])
+}
+
+/// `(I − J⁺J)` on the free joints at the current configuration: from the factored Gram
+/// matrix when σ₆ is well away from zero, else from the SVD.
+#[expect(
+    clippy::large_enum_variant,
+    reason = "the Gram variant is the hot path; boxing it would allocate every step"
+)]
+enum Projector<'a> {
+    Gram(GramSolver<'a>),
+    Svd(Svd6),
+}
+
+impl Projector<'_> {
+    fn project(&self, g: &[f64], out: &mut [f64]) {
+        match self {
+            Self::Gram(solver) => solver.project(g, out),
+            Self::Svd(svd) => project_svd(svd, g, out),
+        }
+    }
+}
+
+fn norm(x: &[f64]) -> f64 {
+    x.iter().map(|v| v * v).sum::<f64>().sqrt()
 }
 
 /// Summary of a [`Stepper::run`].
@@ -186,11 +264,13 @@ pub struct RunSummary {
 #[derive(Debug, Clone)]
 pub struct Stepper {
     robot: Robot,
-    kernel: FaultKernel,
+    chain: Chain,
     config: StepperConfig,
-    free: Vec<usize>,
+    free: FreeJoints,
     target: Frame,
-    current: Evaluated,
+    current: Box<Evaluated>,
+    /// Where line-search candidates are built; swapped with `current` on acceptance.
+    scratch: Box<Evaluated>,
     step_length: f64,
     steps: usize,
     no_progress: usize,
@@ -199,27 +279,13 @@ pub struct Stepper {
     max_orientation_error: f64,
 }
 
-fn select_columns(j: &Jacobian, cols: &[usize]) -> OMatrix<f64, U6, Dyn> {
-    OMatrix::<f64, U6, Dyn>::from_fn(cols.len(), |r, c| j[(r, cols[c])])
-}
-
-/// Removes from `g` its component in the row space of `svd`'s matrix: `(I − J⁺J) g`.
-fn project_nullspace(svd: &Svd6, g: &DVector<f64>) -> DVector<f64> {
-    let tol = svd.sigma.first().copied().unwrap_or(0.0) * 1e-12;
-    let mut d = g.clone();
-    for (i, &s) in svd.sigma.iter().enumerate() {
-        if s > tol {
-            let v = svd.v.column(i);
-            let c = v.dot(g);
-            d.axpy(-c, &v, 1.0);
-        }
-    }
-    d
-}
-
 impl Stepper {
     /// A stepper at `theta` (rad) that holds the current end-effector pose; `locked` lists
     /// 0-based joints that must not move.
+    #[expect(
+        clippy::needless_pass_by_value,
+        reason = "the public signature predates the stack-allocated state"
+    )]
     pub fn new(
         robot: Robot,
         theta: Vec<f64>,
@@ -243,12 +309,17 @@ impl Stepper {
                 format!("must be a finite number ≥ 0, got {}", config.rho),
             ));
         }
-        let free: Vec<usize> = (0..n).filter(|i| !locked.contains(i)).collect();
-        let kernel = FaultKernel::new(&robot);
-        let current = Evaluated::start(&kernel, &robot, theta, config.rho);
+        let index: Vec<usize> = (0..n).filter(|i| !locked.contains(i)).collect();
+        let free = FreeJoints {
+            all: index.len() == n,
+            index,
+        };
+        let chain = Chain::new(&robot);
+        let current = Box::new(Evaluated::start(&chain, &theta, config.rho));
         Ok(Self {
-            kernel,
-            target: current.kin.end_effector,
+            chain,
+            target: current.eval.end_effector(),
+            scratch: current.clone(),
             step_length: config.initial_step,
             robot,
             config,
@@ -264,7 +335,7 @@ impl Stepper {
 
     /// Current configuration (rad).
     pub fn theta(&self) -> &[f64] {
-        &self.current.theta
+        &self.current.theta[..self.chain.dof()]
     }
 
     /// Measures at the current configuration (the reference analysis of
@@ -303,100 +374,132 @@ impl Stepper {
         &self.robot
     }
 
-    /// Candidate ascent directions on the free joints (step 1 of the module docs): the
-    /// max-min direction first when a runner-up failure is within one step of K, then the
-    /// projected gradient of the worst failure's ρ·fσm + I.
-    fn directions(&self, free_svd: &Svd6) -> Vec<DVector<f64>> {
-        let cur = &self.current;
-        let n = cur.theta.len();
+    /// Candidate ascent directions on the free joints (step 1 of the module docs), at most
+    /// two, written to `out`; returns how many: the max-min direction first when a runner-up
+    /// failure is within one step of K, then the projected gradient of the worst failure's
+    /// ρ·fσm + I.
+    fn directions(&self, projector: &Projector<'_>, out: &mut [JointVec; 2]) -> usize {
+        let cur = &*self.current;
+        let n = self.chain.dof();
+        let m = self.free.len();
         let fv = &cur.fast.failures;
         let (grad_k, grad_i) = (&cur.fast.grad_k[..n], &cur.fast.grad_i[..n]);
         let rho = self.config.rho;
-        let restrict = |g_k: &[f64]| {
-            DVector::from_iterator(
-                self.free.len(),
-                self.free.iter().map(|&i| rho * g_k[i] + grad_i[i]),
-            )
-        };
-        let d_worst = project_nullspace(free_svd, &restrict(grad_k));
-        let mut out = Vec::with_capacity(2);
-        let runner_up = fv
-            .sigma_fail()
-            .iter()
-            .enumerate()
-            .filter(|&(f, _)| f != fv.worst)
-            .min_by(|a, b| a.1.total_cmp(b.1));
-        if let Some((second, &s2)) = runner_up
+        let mut d_worst = [0.0; MAX_JOINTS];
+        projector.project(
+            &self.free.restrict(rho, grad_k, grad_i)[..m],
+            &mut d_worst[..m],
+        );
+        let mut count = 0;
+        if let Some(second) = &cur.runner_up
             && rho > 0.0
         {
-            let slope = grad_k.iter().map(|g| g * g).sum::<f64>().sqrt();
-            if s2 - fv.k <= 2.0 * self.step_length * slope {
-                let g2 = failure_gradient(&cur.kin, &cur.jacobian, second);
-                let d_second = project_nullspace(free_svd, &restrict(&g2));
-                let diff = &d_worst - &d_second;
-                let dd = diff.norm_squared();
+            let slope = norm(grad_k);
+            if second.sigma - fv.k <= 2.0 * self.step_length * slope {
+                let g2 = second.gradient(&cur.eval);
+                let mut d_second = [0.0; MAX_JOINTS];
+                projector.project(
+                    &self.free.restrict(rho, &g2[..n], grad_i)[..m],
+                    &mut d_second[..m],
+                );
+                let mut diff = [0.0; MAX_JOINTS];
+                for c in 0..m {
+                    diff[c] = d_worst[c] - d_second[c];
+                }
+                let dd = diff[..m].iter().map(|x| x * x).sum::<f64>();
                 if dd > 0.0 {
-                    let t = (d_worst.dot(&diff) / dd).clamp(0.0, 1.0);
-                    let combined = &d_worst - diff * t;
-                    if combined.norm() > DIRECTION_EPS {
-                        out.push(combined);
+                    let dot = d_worst[..m]
+                        .iter()
+                        .zip(&diff)
+                        .map(|(a, b)| a * b)
+                        .sum::<f64>();
+                    let t = (dot / dd).clamp(0.0, 1.0);
+                    let combined = &mut out[count];
+                    *combined = [0.0; MAX_JOINTS];
+                    for c in 0..m {
+                        combined[c] = d_worst[c] - diff[c] * t;
+                    }
+                    if norm(&combined[..m]) > DIRECTION_EPS {
+                        count += 1;
                     }
                 }
             }
         }
-        if d_worst.norm() > DIRECTION_EPS || !d_worst.norm().is_finite() {
-            out.push(d_worst);
+        let nw = norm(&d_worst[..m]);
+        if nw > DIRECTION_EPS || !nw.is_finite() {
+            out[count] = d_worst;
+            count += 1;
         }
-        out
+        count
     }
 
-    /// Moves the free joints by `delta` and restores the held pose; `None` if Newton fails.
-    /// `well_conditioned` (σ₆ of the free joints ≥ [`FAST_SOLVE_SIGMA`] at the current θ)
-    /// allows the undamped normal-equations solve; otherwise the damped SVD solve is used.
-    fn corrected(&self, delta: &DVector<f64>, well_conditioned: bool) -> Option<Evaluated> {
-        let mut theta = self.current.theta.clone();
-        for (c, &i) in self.free.iter().enumerate() {
-            theta[i] += delta[c];
+    /// Moves the free joints by `delta` from the current configuration and restores the held
+    /// pose, building the candidate in `self.scratch`; false if Newton fails, the pose error
+    /// stays above [`POSE_TOLERANCE`], a joint limit is violated or the objective is not
+    /// finite. `well_conditioned` (σ₆ of the free joints ≥ [`FAST_SOLVE_SIGMA`] at the
+    /// current θ) allows the undamped normal-equations solve; otherwise the damped SVD solve
+    /// is used.
+    fn corrected(&mut self, delta: &[f64], well_conditioned: bool) -> bool {
+        let Self {
+            chain,
+            free,
+            target,
+            current,
+            scratch,
+            robot,
+            config,
+            ..
+        } = self;
+        let n = chain.dof();
+        let next = &mut **scratch;
+        next.theta = current.theta;
+        for (d, &i) in delta.iter().zip(&free.index) {
+            next.theta[i] += d;
         }
         let mut converged = None;
         for _ in 0..NEWTON_ITERATIONS {
-            let kin = Kinematics::new(&self.robot, &theta);
-            let e = pose_error(&self.target, &kin.end_effector);
+            chain.evaluate_into(&next.theta[..n], &mut next.eval);
+            let e = pose_error(target, &next.eval.end_effector());
             let (ep, eo) = error_norms(&e);
             if !(ep.is_finite() && eo.is_finite()) {
-                return None;
+                return false;
             }
             if ep <= NEWTON_TARGET && eo <= NEWTON_TARGET {
-                converged = Some((kin, (ep, eo)));
+                converged = Some((ep, eo));
                 break;
             }
-            let jf = select_columns(&kin.jacobian(), &self.free);
-            let dx = if well_conditioned {
-                normal_solve(&jf, &e).unwrap_or_else(|| damped_solve(&jf, &e))
-            } else {
-                damped_solve(&jf, &e)
-            };
-            for (c, &i) in self.free.iter().enumerate() {
-                theta[i] += dx[c];
+            let e: [f64; 6] = e.into();
+            let mut dx = [0.0; MAX_JOINTS];
+            free.with_columns(&next.eval, |cols| {
+                let m = cols.len();
+                let fast = well_conditioned
+                    && GramSolver::new(cols).is_some_and(|s| s.solve_min_norm(&e, &mut dx[..m]));
+                if !fast {
+                    let x = damped_solve(&free_matrix(cols), &e.into());
+                    dx[..m].copy_from_slice(x.as_slice());
+                }
+            });
+            for (d, &i) in dx.iter().zip(&free.index) {
+                next.theta[i] += d;
             }
         }
-        let (kin, err) = match converged {
+        let err = match converged {
             Some(found) => found,
             None => {
-                let kin = Kinematics::new(&self.robot, &theta);
-                let err = error_norms(&pose_error(&self.target, &kin.end_effector));
-                (kin, err)
+                chain.evaluate_into(&next.theta[..n], &mut next.eval);
+                error_norms(&pose_error(target, &next.eval.end_effector()))
             }
         };
+        let theta = &next.theta[..n];
         if err.0 > POSE_TOLERANCE
             || err.1 > POSE_TOLERANCE
             || theta.iter().any(|t| !t.is_finite())
-            || !self.robot.within_limits(&theta)
+            || !robot.within_limits(theta)
         {
-            return None;
+            return false;
         }
-        let eval = Evaluated::new(&self.kernel, kin, theta, self.config.rho, err);
-        eval.objective.is_finite().then_some(eval)
+        next.analyze(config.rho, err);
+        next.objective.is_finite()
     }
 
     /// One step of eq. 8 with step control; see the module docs.
@@ -412,45 +515,82 @@ impl Stepper {
     }
 
     fn try_step(&mut self) -> StepOutcome {
-        let free_j = select_columns(&self.current.jacobian, &self.free);
-        let free_svd = Svd6::new(&free_j);
-        if free_svd.sigma.len() < 6 || free_svd.sigma[5] < SINGULAR_SIGMA {
+        let cur = &*self.current;
+        // σ₆ of the free joints: the kernel's σ₆ of J when every joint is free, else an SVD
+        // of the free columns (which then also serves the projection).
+        let (sigma6, svd) = if self.free.all {
+            (cur.fast.sigma_min, None)
+        } else {
+            let svd = self
+                .free
+                .with_columns(&cur.eval, |cols| Svd6::new(&free_matrix(cols)));
+            let s6 = if svd.sigma.len() < 6 {
+                0.0
+            } else {
+                svd.sigma[5]
+            };
+            (s6, Some(svd))
+        };
+        if sigma6.is_nan() || sigma6 < SINGULAR_SIGMA {
             return StepOutcome::Finished(Finish::Singular);
         }
         if self.free.len() <= 6 {
             return StepOutcome::Finished(Finish::NoSelfMotion);
         }
-        let candidates = self.directions(&free_svd);
-        if candidates.iter().any(|d| !d.norm().is_finite()) {
+        let well_conditioned = sigma6 >= FAST_SOLVE_SIGMA;
+        let mut candidates = [[0.0; MAX_JOINTS]; 2];
+        let count = self.free.with_columns(&cur.eval, |cols| {
+            let gram = if well_conditioned {
+                GramSolver::new(cols)
+            } else {
+                None
+            };
+            let projector = match (gram, svd) {
+                (Some(g), _) => Projector::Gram(g),
+                (None, Some(svd)) => Projector::Svd(svd),
+                (None, None) => Projector::Svd(Svd6::new(&free_matrix(cols))),
+            };
+            self.directions(&projector, &mut candidates)
+        });
+        let m = self.free.len();
+        let candidates = &candidates[..count];
+        if candidates.iter().any(|d| !norm(&d[..m]).is_finite()) {
             return StepOutcome::Finished(Finish::Singular);
         }
         if candidates.is_empty() {
             return StepOutcome::Finished(Finish::Stationary);
         }
-        let well_conditioned = free_svd.sigma[5] >= FAST_SOLVE_SIGMA;
         let initial = self.step_length;
         for d in candidates {
-            let unit = &d / d.norm();
+            let nd = norm(&d[..m]);
+            let mut unit = [0.0; MAX_JOINTS];
+            for c in 0..m {
+                unit[c] = d[c] / nd;
+            }
             self.step_length = initial;
             while self.step_length >= self.config.min_step {
-                let delta = &unit * self.step_length;
-                match self.corrected(&delta, well_conditioned) {
-                    Some(next) if next.objective >= self.current.objective => {
-                        return self.accept(next, delta.norm());
-                    }
-                    _ => self.step_length *= 0.5,
+                let mut delta = [0.0; MAX_JOINTS];
+                for c in 0..m {
+                    delta[c] = unit[c] * self.step_length;
                 }
+                if self.corrected(&delta[..m], well_conditioned)
+                    && self.scratch.objective >= self.current.objective
+                {
+                    return self.accept(norm(&delta[..m]));
+                }
+                self.step_length *= 0.5;
             }
         }
         StepOutcome::Finished(Finish::StepTooSmall)
     }
 
-    fn accept(&mut self, next: Evaluated, length: f64) -> StepOutcome {
-        let gain = next.objective - self.current.objective;
-        let (ep, eo) = next.pose_error;
+    /// Makes the candidate in `self.scratch` the current configuration.
+    fn accept(&mut self, length: f64) -> StepOutcome {
+        std::mem::swap(&mut self.current, &mut self.scratch);
+        let gain = self.current.objective - self.scratch.objective;
+        let (ep, eo) = self.current.pose_error;
         self.max_position_error = self.max_position_error.max(ep);
         self.max_orientation_error = self.max_orientation_error.max(eo);
-        self.current = next;
         self.steps += 1;
         self.step_length = (self.step_length * 1.5).min(self.config.max_step);
         if gain <= self.config.ftol * self.current.objective.abs().max(1.0) {

@@ -4,8 +4,9 @@
 //! conventions.
 
 use ftarm::dh::Convention;
-use ftarm::gradients::gradients;
+use ftarm::gradients::{failure_gradient, gradients};
 use ftarm::kernel::FaultKernel;
+use ftarm::kernel::gradients::analyze_with_runner_up;
 use ftarm::kinematics::Kinematics;
 use ftarm::measures::analyze;
 use ftarm::presets::preset;
@@ -339,4 +340,84 @@ fn parallel_batches_equal_sequential_ones() {
     assert_eq!(seq, par);
     let above = seq.iter().filter(|&&k| k > 0.05).count();
     assert_eq!(count_exceeding_parallel(&kernel, &thetas, 0.05), above);
+}
+
+/// The runner-up failure f′ (the stepper's kink partner) and ∇(f′σm) equal the reference's
+/// second-smallest fσm and `gradients::failure_gradient`; the analysis equals `analyze`.
+#[test]
+fn runner_up_and_its_gradient_match_the_reference() {
+    let mut rng = SmallRng::seed_from_u64(7);
+    let mut robots: Vec<Robot> = ["pa10", "modified", "optimized"]
+        .iter()
+        .map(|k| preset(k).expect("preset"))
+        .collect();
+    for convention in [Convention::Standard, Convention::Modified] {
+        for _ in 0..5 {
+            robots.push(random_robot(&mut rng, 8, convention));
+        }
+    }
+    let mut checked = 0;
+    for robot in &robots {
+        let kernel = FaultKernel::new(robot);
+        let n = robot.dof();
+        for _ in 0..300 {
+            let theta = random_theta(&mut rng, n);
+            let eval = kernel.evaluate(&theta);
+            let (fast, runner_up) = analyze_with_runner_up(&eval);
+            assert_eq!(fast, kernel.analyze(&theta));
+            let second = runner_up.expect("n > 6 has a runner-up");
+            assert_ne!(second.failure, fast.failures.worst);
+            assert_eq!(second.sigma, fast.failures.sigma_fail[second.failure]);
+            let kin = Kinematics::new(robot, &theta);
+            let j = kin.jacobian();
+            let m = analyze(&j).measures;
+            let mut sorted = m.sigma_fail.clone();
+            sorted.sort_by(f64::total_cmp);
+            assert!(
+                close(second.sigma, sorted[1]),
+                "f′σm {} vs {}",
+                second.sigma,
+                sorted[1]
+            );
+            // The gradient is defined where f′ is unique and its σ₆ simple and nonzero.
+            let mut fsvd = ftarm::measures::failure_svd(&j, second.failure).sigma;
+            fsvd.truncate(6);
+            if sorted[2] - sorted[1] < 1e-6
+                || sorted[1] - sorted[0] < 1e-6
+                || sorted[1] < 1e-6
+                || fsvd[4] - fsvd[5] < 1e-6
+            {
+                continue;
+            }
+            let reference = failure_gradient(&kin, &j, second.failure);
+            let g = second.gradient(&eval);
+            assert_gradient_close("∇f′σm", &g[..n], &reference, &theta);
+            assert!(g[n..].iter().all(|&x| x == 0.0));
+            checked += 1;
+        }
+    }
+    assert!(checked > 2000, "only {checked} configurations checked");
+}
+
+/// The kernel's FK gives the same end-effector frame as the reference kinematics.
+#[test]
+fn chain_end_effector_matches_the_reference_kinematics() {
+    let mut rng = SmallRng::seed_from_u64(8);
+    for convention in [Convention::Standard, Convention::Modified] {
+        for _ in 0..20 {
+            let robot = random_robot(&mut rng, 7, convention);
+            let kernel = FaultKernel::new(&robot);
+            for _ in 0..50 {
+                let theta = random_theta(&mut rng, 7);
+                let fast = kernel.evaluate(&theta).end_effector();
+                let exact = Kinematics::new(&robot, &theta).end_effector;
+                let dr = (fast.rotation - exact.rotation).abs().max();
+                let dp = (fast.translation - exact.translation).abs().max();
+                assert!(
+                    dr <= 1e-14 && dp <= 1e-13,
+                    "ΔR {dr:e} Δp {dp:e} at {theta:?}"
+                );
+            }
+        }
+    }
 }

@@ -1,14 +1,18 @@
-//! Allocation-free DH forward kinematics and the 6×n geometric Jacobian (eq. 1) on fixed-size
-//! arrays, with the same frame conventions as [`crate::kinematics::Kinematics`].
+//! Allocation-free DH forward kinematics (end-effector pose included) and the 6×n geometric
+//! Jacobian (eq. 1) on fixed-size arrays, with the same frame conventions as
+//! [`crate::kinematics::Kinematics`].
 //!
 //! The n `sin_cos` are evaluated eight at a time ([`super::sincos`]); each joint then costs a
 //! closed-form update of the running frame: for the
 //! standard convention `R ← R·Rz(θ)·Rx(α)`, `p ← p + a·x′ + d·z` (x′ the new x axis, z the
 //! old z axis); for the modified convention `R ← R·Rx(α)·Rz(θ)`, `p ← p + a·x + d·z′`.
 
+use nalgebra::{Matrix3, Vector3};
+
 use super::lanes::{F8, LANES};
 use super::sincos::sin_cos;
 use crate::dh::Convention;
+use crate::frame::Frame;
 use crate::robot::{MAX_JOINTS, Robot};
 
 /// A 3-vector.
@@ -48,6 +52,9 @@ pub struct ChainEval {
     pub columns: [Column; MAX_JOINTS],
     /// End-effector position (the tool point) in the base frame.
     pub end: Vec3,
+    /// End-effector orientation: the x, y and z axes of frame n in the base frame (the
+    /// columns of its rotation matrix).
+    pub rotation: [Vec3; 3],
 }
 
 impl Default for ChainEval {
@@ -58,6 +65,19 @@ impl Default for ChainEval {
             levers: [[0.0; 3]; MAX_JOINTS],
             columns: [[0.0; 6]; MAX_JOINTS],
             end: [0.0; 3],
+            rotation: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+        }
+    }
+}
+
+impl ChainEval {
+    /// The end-effector frame: orientation of frame n, origin at the tool point (as
+    /// [`crate::kinematics::Kinematics::end_effector`]).
+    pub fn end_effector(&self) -> Frame {
+        let [x, y, z] = self.rotation;
+        Frame {
+            rotation: Matrix3::new(x[0], y[0], z[0], x[1], y[1], z[1], x[2], y[2], z[2]),
+            translation: Vector3::from(self.end),
         }
     }
 }
@@ -170,6 +190,7 @@ impl Chain {
             p[2] + x[2] * tl[0] + y[2] * tl[1] + z[2] * tl[2],
         ];
         out.end = end;
+        out.rotation = [x, y, z];
         for (k, point) in points[..n].iter().enumerate() {
             let lever = [end[0] - point[0], end[1] - point[1], end[2] - point[2]];
             let zk = out.axes[k];

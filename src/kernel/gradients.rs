@@ -182,6 +182,66 @@ fn largest_triplet(g: &Sym6, columns: &[Column], scale: f64) -> Option<Triplet> 
 
 /// Measures and gradients at an evaluated configuration.
 pub fn analyze_with_gradients(eval: &ChainEval) -> FastAnalysis {
+    analyze_jobs(eval).0
+}
+
+/// The runner-up failure f′ of an analysis (the smallest fσm other than F's; ties go to the
+/// lowest index), with what ∇(f′σm) needs: the eq. 8 stepper's max-min direction near a kink.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunnerUp {
+    /// f′, 0-based.
+    pub failure: usize,
+    /// f′σm.
+    pub sigma: f64,
+    u: [f64; 6],
+    vector_ok: bool,
+}
+
+impl RunnerUp {
+    /// ∇(f′σm) (eq. 13) at `eval`, the configuration this came from: from the kernel's u when
+    /// it is certified, else from the exact SVD of ᶠJ (as the reference
+    /// [`crate::gradients::failure_gradient`]). Entries `n..` are zero.
+    pub fn gradient(&self, eval: &ChainEval) -> [f64; MAX_JOINTS] {
+        let n = eval.n;
+        let columns = &eval.columns[..n];
+        let skip = Some(self.failure);
+        let mut out = [0.0; MAX_JOINTS];
+        let found = if self.vector_ok {
+            Some((self.u, right_vector(columns, skip, &self.u)))
+        } else {
+            triplet(&svd_without(columns, skip), TASK_DIM - 1, n, skip).map(|(_, u, v)| (u, v))
+        };
+        if let Some((u, v)) = found {
+            contract(eval, &u, &v[..n], &mut out[..n]);
+        }
+        out
+    }
+}
+
+/// As [`analyze_with_gradients`], with the runner-up failure (`None` when n ≤ 6).
+pub fn analyze_with_runner_up(eval: &ChainEval) -> (FastAnalysis, Option<RunnerUp>) {
+    let (out, jobs) = analyze_jobs(eval);
+    let n = eval.n;
+    let runner_up = jobs.filter(|_| n > TASK_DIM).and_then(|jobs| {
+        let fv = &out.failures;
+        let (failure, &sigma) = fv
+            .sigma_fail()
+            .iter()
+            .enumerate()
+            .filter(|&(f, _)| f != fv.worst)
+            .min_by(|a, b| a.1.total_cmp(b.1))?;
+        Some(RunnerUp {
+            failure,
+            sigma,
+            u: jobs.u[failure],
+            vector_ok: jobs.vector_ok[failure],
+        })
+    });
+    (out, runner_up)
+}
+
+/// The analysis and, once the eigen-solves ran, their per-job results.
+fn analyze_jobs(eval: &ChainEval) -> (FastAnalysis, Option<Jobs>) {
     let n = eval.n;
     let columns = &eval.columns[..n];
     let mut out = FastAnalysis {
@@ -201,7 +261,7 @@ pub fn analyze_with_gradients(eval: &ChainEval) -> FastAnalysis {
     let g = gram(columns);
     let scale = trace(&g);
     if n < TASK_DIM || scale.is_nan() || scale <= 0.0 {
-        return out;
+        return (out, None);
     }
     let jobs = run_jobs(columns, &g, scale);
     if n > TASK_DIM {
@@ -222,10 +282,10 @@ pub fn analyze_with_gradients(eval: &ChainEval) -> FastAnalysis {
         largest_triplet(&g, columns, scale),
         smallest_triplet(&jobs, n, columns),
     ) else {
-        return out;
+        return (out, Some(jobs));
     };
     if s1.is_nan() || s1 <= 0.0 {
-        return out;
+        return (out, Some(jobs));
     }
     out.sigma_max = s1;
     out.sigma_min = s6;
@@ -237,5 +297,5 @@ pub fn analyze_with_gradients(eval: &ChainEval) -> FastAnalysis {
     for i in 0..n {
         out.grad_i[i] = (s1 * d6[i] - s6 * d1[i]) / (s1 * s1);
     }
-    out
+    (out, Some(jobs))
 }
