@@ -7,6 +7,7 @@
 use nalgebra::{Matrix6, Matrix6xX};
 use serde::Serialize;
 
+use super::job::Job;
 use super::optimize::{Candidate, OptimizeConfig, optimize};
 use super::sampling::uniform_config;
 use super::{AnalysisError, Control, par_map, rng_for};
@@ -93,10 +94,132 @@ pub struct SigmaAveTable {
     pub closest: usize,
 }
 
-/// Configurations per parallel chunk (fixed, so sums are reduced in the same order).
-const CHUNK: usize = 1024;
+/// Configurations per unit of work (fixed, so sums are reduced in the same order however the
+/// table is computed).
+pub const CHUNK: usize = 128;
 
-/// Step 1: mean σave for every (a, d7 = fraction·a) over `configs` uniform configurations.
+/// Step 1 as a resumable [`Job`]: one unit is [`CHUNK`] configurations, each evaluated on every
+/// robot of the table, so every row refines together and [`SigmaAveJob::table`] is a valid
+/// (coarser) table at any time.
+#[derive(Debug)]
+pub struct SigmaAveJob {
+    robots: Vec<(f64, f64, Chain)>,
+    base: Robot,
+    configs: usize,
+    seed: u64,
+    /// Per robot: Σ σave and Σ σave² over the configurations done.
+    sums: Vec<(f64, f64)>,
+    chunks_done: usize,
+}
+
+impl SigmaAveJob {
+    /// The table for every (a, d7 = fraction·a) over `configs` uniform configurations.
+    pub fn new(
+        a_values: &[f64],
+        fractions: &[f64],
+        configs: usize,
+        seed: u64,
+    ) -> std::result::Result<Self, AnalysisError> {
+        let mut robots: Vec<(f64, f64, Chain)> = Vec::new();
+        for &a in a_values {
+            for &f in fractions {
+                robots.push((a, f, Chain::new(&modified_arm(a, f * a)?)));
+            }
+        }
+        Ok(Self {
+            sums: vec![(0.0, 0.0); robots.len()],
+            robots,
+            base: modified_arm(2.0, 1.0)?,
+            configs,
+            seed,
+            chunks_done: 0,
+        })
+    }
+
+    /// Σ σave and Σ σave² of every robot over the configurations of chunk `c`.
+    fn chunk_sums(&self, c: usize) -> Vec<(f64, f64)> {
+        let mut sums = vec![(0.0_f64, 0.0_f64); self.robots.len()];
+        for i in c * CHUNK..((c + 1) * CHUNK).min(self.configs) {
+            let mut rng = rng_for(self.seed, 0x51A7, i as u64);
+            let theta = uniform_config(&self.base, &mut rng);
+            for (s, (_, _, chain)) in sums.iter_mut().zip(&self.robots) {
+                let x = sigma_ave_at(chain, &theta);
+                s.0 += x;
+                s.1 += x * x;
+            }
+        }
+        sums
+    }
+
+    fn add(&mut self, sums: &[(f64, f64)]) {
+        for (t, s) in self.sums.iter_mut().zip(sums) {
+            t.0 += s.0;
+            t.1 += s.1;
+        }
+        self.chunks_done += 1;
+    }
+
+    /// Configurations evaluated so far.
+    pub fn configs_done(&self) -> usize {
+        (self.chunks_done * CHUNK).min(self.configs)
+    }
+
+    /// The table over the configurations done so far.
+    pub fn table(&self) -> SigmaAveTable {
+        let eq5 = eq5_sigma_ave();
+        let n = self.configs_done();
+        let nf = n.max(1) as f64;
+        let rows: Vec<SigmaAveRow> = self
+            .robots
+            .iter()
+            .zip(&self.sums)
+            .map(|(&(a, f, _), &(s, s2))| {
+                let mean = s / nf;
+                let var = ((s2 / nf - mean * mean) * nf / (nf - 1.0).max(1.0)).max(0.0);
+                SigmaAveRow {
+                    a,
+                    fraction: f,
+                    d7: f * a,
+                    mean,
+                    se: (var / nf).sqrt(),
+                    distance: (mean - eq5).abs(),
+                }
+            })
+            .collect();
+        let closest = rows
+            .iter()
+            .enumerate()
+            .min_by(|x, y| x.1.distance.total_cmp(&y.1.distance))
+            .map_or(0, |(i, _)| i);
+        SigmaAveTable {
+            configs: n,
+            eq5,
+            rows,
+            closest,
+        }
+    }
+}
+
+impl Job for SigmaAveJob {
+    fn total(&self) -> usize {
+        self.configs.div_ceil(CHUNK)
+    }
+
+    fn done(&self) -> usize {
+        self.chunks_done
+    }
+
+    fn step(&mut self) -> bool {
+        if self.chunks_done < self.total() {
+            let s = self.chunk_sums(self.chunks_done);
+            self.add(&s);
+        }
+        !self.finished()
+    }
+}
+
+/// Step 1: mean σave for every (a, d7 = fraction·a) over `configs` uniform configurations,
+/// the chunks of a [`SigmaAveJob`] computed in parallel and summed in order.
 pub fn sigma_ave_table(
     a_values: &[f64],
     fractions: &[f64],
@@ -104,59 +227,12 @@ pub fn sigma_ave_table(
     seed: u64,
     control: Control<'_>,
 ) -> std::result::Result<SigmaAveTable, AnalysisError> {
-    let mut robots: Vec<(f64, f64, Chain)> = Vec::new();
-    for &a in a_values {
-        for &f in fractions {
-            robots.push((a, f, Chain::new(&modified_arm(a, f * a)?)));
-        }
+    let mut job = SigmaAveJob::new(a_values, fractions, configs, seed)?;
+    let partial = par_map(job.total(), control, |c| job.chunk_sums(c))?;
+    for p in &partial {
+        job.add(p);
     }
-    let base = modified_arm(2.0, 1.0)?;
-    let chunks = configs.div_ceil(CHUNK);
-    let partial = par_map(chunks, control, |c| {
-        let mut sums = vec![(0.0_f64, 0.0_f64); robots.len()];
-        for i in c * CHUNK..((c + 1) * CHUNK).min(configs) {
-            let mut rng = rng_for(seed, 0x51A7, i as u64);
-            let theta = uniform_config(&base, &mut rng);
-            for (s, (_, _, chain)) in sums.iter_mut().zip(&robots) {
-                let x = sigma_ave_at(chain, &theta);
-                s.0 += x;
-                s.1 += x * x;
-            }
-        }
-        sums
-    })?;
-    let eq5 = eq5_sigma_ave();
-    let nf = configs.max(1) as f64;
-    let rows: Vec<SigmaAveRow> = robots
-        .iter()
-        .enumerate()
-        .map(|(r, &(a, f, _))| {
-            let (s, s2) = partial
-                .iter()
-                .fold((0.0, 0.0), |acc, p| (acc.0 + p[r].0, acc.1 + p[r].1));
-            let mean = s / nf;
-            let var = ((s2 / nf - mean * mean) * nf / (nf - 1.0).max(1.0)).max(0.0);
-            SigmaAveRow {
-                a,
-                fraction: f,
-                d7: f * a,
-                mean,
-                se: (var / nf).sqrt(),
-                distance: (mean - eq5).abs(),
-            }
-        })
-        .collect();
-    let closest = rows
-        .iter()
-        .enumerate()
-        .min_by(|x, y| x.1.distance.total_cmp(&y.1.distance))
-        .map_or(0, |(i, _)| i);
-    Ok(SigmaAveTable {
-        configs,
-        eq5,
-        rows,
-        closest,
-    })
+    Ok(job.table())
 }
 
 /// One row of step 2.

@@ -18,9 +18,11 @@
 
 pub mod design_search;
 pub mod ik;
+pub mod job;
 pub mod manifold;
 pub mod optimize;
 pub mod sampling;
+pub mod slice;
 pub mod trajectory;
 pub mod workspace;
 

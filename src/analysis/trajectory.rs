@@ -17,6 +17,7 @@ use nalgebra::{Rotation3, Vector3};
 use serde::Serialize;
 
 use super::ik::{NewtonOptions, Task, end_frame, newton, solve_from_starts};
+use super::job::{Job, coarse_to_fine, run_to_end};
 use super::manifold::{AscentOptions, TraceOptions, ascend_k, loop_maxima};
 use super::sampling::{config_distance, wrap_angle};
 use super::{AnalysisError, Arm, Control, par_map, rng_for};
@@ -225,143 +226,260 @@ fn pick(maxima: &[(f64, Vec<f64>)], prev: Option<&[f64]>) -> Option<Vec<f64>> {
     }
 }
 
-/// Runs the trajectory from `design` (rad) of `robot`; see the module docs.
+/// The trajectory as a resumable [`Job`]: one point per unit. Global mode computes the
+/// points in coarse-to-fine order of offset (each point is independent) and picks among tied
+/// loop maxima once all are known; local mode walks outwards from the design point, first
+/// towards larger offsets, then towards smaller ones.
+#[derive(Debug)]
+pub struct TrajectoryJob {
+    arm: Arm,
+    design: Vec<f64>,
+    config: TrajectoryConfig,
+    home: Frame,
+    dir: Vector3<f64>,
+    offs: Vec<f64>,
+    points: Vec<TrajectoryPoint>,
+    thetas: Vec<Option<Vec<f64>>>,
+    computed: Vec<bool>,
+    /// Global mode: the loop maxima of each computed point.
+    maxima: Vec<Vec<(f64, Vec<f64>)>>,
+    /// The order of the units.
+    order: Vec<usize>,
+    /// Local mode: the configuration and task the walk is at.
+    cur: Option<(Vec<f64>, Task)>,
+    done: usize,
+    finalized: bool,
+}
+
+impl TrajectoryJob {
+    /// Prepares the trajectory from `design` (rad) of `robot`.
+    pub fn new(
+        robot: &Robot,
+        design: &[f64],
+        config: &TrajectoryConfig,
+    ) -> Result<Self, AnalysisError> {
+        robot.check_theta(design, "design configuration")?;
+        let arm = Arm::new(robot.clone());
+        let home = end_frame(robot, design);
+        let offs = offsets(config);
+        let mut dir = Vector3::zeros();
+        dir[config.axis.min(2)] = 1.0;
+        let points = offs
+            .iter()
+            .map(|&o| {
+                let p = home.translation + dir * o;
+                TrajectoryPoint {
+                    offset: o,
+                    position: [p.x, p.y, p.z],
+                    reachable: false,
+                    k: 0.0,
+                    delta_theta: None,
+                    theta_deg: Vec::new(),
+                    solutions: 0,
+                }
+            })
+            .collect();
+        let n = offs.len();
+        let zero = nearest_zero(&offs);
+        let order = match config.mode {
+            Mode::Global => coarse_to_fine(n),
+            Mode::Local => (zero..n).chain((0..zero).rev()).collect(),
+        };
+        Ok(Self {
+            arm,
+            design: design.to_vec(),
+            config: config.clone(),
+            home,
+            dir,
+            offs,
+            points,
+            thetas: vec![None; n],
+            computed: vec![false; n],
+            maxima: vec![Vec::new(); n],
+            order,
+            cur: Some((design.to_vec(), Task::Pose(home))),
+            done: 0,
+            finalized: false,
+        })
+    }
+
+    fn task_at(&self, i: usize) -> Task {
+        Task::Pose(Frame {
+            rotation: self.home.rotation,
+            translation: self.home.translation + self.dir * self.offs[i],
+        })
+    }
+
+    /// Global mode, point `i`: the IK solutions found and the maxima of K on their loops.
+    fn point_maxima(&self, i: usize) -> (usize, Vec<(f64, Vec<f64>)>) {
+        let task = self.task_at(i);
+        let mut rng = rng_for(self.config.seed, 0x7A0 + self.config.axis as u64, i as u64);
+        let sols = solve_from_starts(
+            &self.arm,
+            &task,
+            &[self.design.clone()],
+            self.config.starts,
+            &mut rng,
+            1e-3,
+        );
+        let maxima = loop_maxima(&self.arm, &task, &sols, TraceOptions::default(), None);
+        (sols.len(), maxima)
+    }
+
+    fn record_global(&mut self, i: usize, (nsol, maxima): (usize, Vec<(f64, Vec<f64>)>)) {
+        let p = &mut self.points[i];
+        p.solutions = nsol;
+        p.reachable = !maxima.is_empty();
+        p.k = maxima.iter().map(|m| m.0).fold(0.0, f64::max);
+        self.maxima[i] = maxima;
+        self.computed[i] = true;
+    }
+
+    /// Local mode: the next point of the walk.
+    fn walk_to(&mut self, i: usize) {
+        let zero = nearest_zero(&self.offs);
+        if i + 1 == zero {
+            // The walk turns back to the design point for the smaller offsets.
+            self.cur = Some((self.design.clone(), Task::Pose(self.home)));
+        }
+        let task = self.task_at(i);
+        if let Some((th, from)) = self.cur.take()
+            && let Some((th2, k)) = follow_path(&self.arm, &th, &from, &task, self.config.follow)
+        {
+            self.points[i].reachable = true;
+            self.points[i].k = k;
+            self.thetas[i] = Some(th2.clone());
+            self.cur = Some((th2, task));
+        }
+        self.computed[i] = true;
+    }
+
+    /// Picks the configurations (global mode), fills θ and ‖Δθ‖ once every point is done.
+    fn finalize(&mut self) {
+        if self.finalized {
+            return;
+        }
+        self.finalized = true;
+        let n = self.offs.len();
+        if self.config.mode == Mode::Global {
+            // Several loops often share the largest K (the arm's symmetries); of those within
+            // TIE of the best, take the one nearest the previous point's choice, walking out
+            // from the design point, so ‖Δθ‖ shows real manifold jumps only.
+            let zero = nearest_zero(&self.offs);
+            let mut prev: Option<Vec<f64>> = Some(self.design.clone());
+            for i in zero..n {
+                prev = pick(&self.maxima[i], prev.as_deref());
+                self.thetas[i].clone_from(&prev);
+            }
+            prev = self.thetas.get(zero).cloned().flatten();
+            for i in (0..zero).rev() {
+                prev = pick(&self.maxima[i], prev.as_deref());
+                self.thetas[i].clone_from(&prev);
+            }
+            for i in 0..n {
+                if let Some(th) = &self.thetas[i] {
+                    self.points[i].reachable = true;
+                    self.points[i].k = self.arm.k(th);
+                }
+            }
+        }
+        let points = &mut self.points;
+        for (p, th) in points.iter_mut().zip(&self.thetas) {
+            if let Some(th) = th {
+                p.theta_deg = th.iter().map(|t| wrap_angle(*t).to_degrees()).collect();
+            }
+        }
+        // Δθ between neighbours: towards the design point, so local mode measures its own
+        // path.
+        let zero_off = points
+            .iter()
+            .map(|p| p.offset.abs())
+            .fold(f64::INFINITY, f64::min);
+        for i in 0..n {
+            let o = points[i].offset;
+            if o.abs() <= zero_off {
+                continue;
+            }
+            let j = if o > 0.0 {
+                i.checked_sub(1)
+            } else {
+                Some(i + 1)
+            };
+            if let Some(j) = j.filter(|&j| j < n)
+                && let (Some(a), Some(b)) = (&self.thetas[i], &self.thetas[j])
+            {
+                points[i].delta_theta = Some(config_distance(a, b));
+            }
+        }
+    }
+
+    /// The points computed so far, in increasing offset (all of them, with θ and ‖Δθ‖, once
+    /// the job is finished; before that, K of the best loop found at each computed point).
+    pub fn result(&self) -> TrajectoryResult {
+        TrajectoryResult {
+            axis: ['x', 'y', 'z'][self.config.axis.min(2)],
+            mode: self.config.mode,
+            design_k: self.arm.k(&self.design),
+            points: self
+                .points
+                .iter()
+                .zip(&self.computed)
+                .filter(|(_, c)| **c)
+                .map(|(p, _)| p.clone())
+                .collect(),
+        }
+    }
+}
+
+impl Job for TrajectoryJob {
+    fn total(&self) -> usize {
+        self.offs.len()
+    }
+
+    fn done(&self) -> usize {
+        self.done
+    }
+
+    fn step(&mut self) -> bool {
+        if let Some(&i) = self.order.get(self.done) {
+            match self.config.mode {
+                Mode::Global => {
+                    let r = self.point_maxima(i);
+                    self.record_global(i, r);
+                }
+                Mode::Local => self.walk_to(i),
+            }
+            self.done += 1;
+        }
+        if self.done >= self.offs.len() {
+            self.finalize();
+            false
+        } else {
+            true
+        }
+    }
+}
+
+/// Runs the trajectory from `design` (rad) of `robot`; see the module docs. Global mode
+/// computes the points in parallel ([`par_map`]); the result is the same as stepping a
+/// [`TrajectoryJob`] to the end.
 pub fn trajectory(
     robot: &Robot,
     design: &[f64],
     config: &TrajectoryConfig,
     control: Control<'_>,
 ) -> Result<TrajectoryResult, AnalysisError> {
-    robot.check_theta(design, "design configuration")?;
-    let arm = Arm::new(robot.clone());
-    let home = end_frame(robot, design);
-    let offs = offsets(config);
-    let mut dir = Vector3::zeros();
-    dir[config.axis.min(2)] = 1.0;
-    let task_at = |o: f64| {
-        Task::Pose(Frame {
-            rotation: home.rotation,
-            translation: home.translation + dir * o,
-        })
-    };
-    let mut points: Vec<TrajectoryPoint> = offs
-        .iter()
-        .map(|&o| {
-            let p = home.translation + dir * o;
-            TrajectoryPoint {
-                offset: o,
-                position: [p.x, p.y, p.z],
-                reachable: false,
-                k: 0.0,
-                delta_theta: None,
-                theta_deg: Vec::new(),
-                solutions: 0,
-            }
-        })
-        .collect();
-    let mut thetas: Vec<Option<Vec<f64>>> = vec![None; offs.len()];
+    let mut job = TrajectoryJob::new(robot, design, config)?;
     match config.mode {
         Mode::Global => {
-            let res = par_map(offs.len(), control, |i| {
-                let task = task_at(offs[i]);
-                let mut rng = rng_for(config.seed, 0x7A0 + config.axis as u64, i as u64);
-                let sols = solve_from_starts(
-                    &arm,
-                    &task,
-                    &[design.to_vec()],
-                    config.starts,
-                    &mut rng,
-                    1e-3,
-                );
-                let maxima = loop_maxima(&arm, &task, &sols, TraceOptions::default(), None);
-                (sols.len(), maxima)
-            })?;
-            let mut maxima: Vec<Vec<(f64, Vec<f64>)>> = Vec::with_capacity(res.len());
-            for (i, (nsol, m)) in res.into_iter().enumerate() {
-                points[i].solutions = nsol;
-                maxima.push(m);
+            let res = par_map(job.total(), control, |i| job.point_maxima(i))?;
+            for (i, r) in res.into_iter().enumerate() {
+                job.record_global(i, r);
             }
-            // Several loops often share the largest K (the arm's symmetries); of those within
-            // TIE of the best, take the one nearest the previous point's choice, walking out
-            // from the design point, so ‖Δθ‖ shows real manifold jumps only.
-            let zero = nearest_zero(&offs);
-            let mut prev: Option<Vec<f64>> = Some(design.to_vec());
-            for i in zero..offs.len() {
-                prev = pick(&maxima[i], prev.as_deref());
-                thetas[i].clone_from(&prev);
-            }
-            prev = thetas[zero].clone();
-            for i in (0..zero).rev() {
-                prev = pick(&maxima[i], prev.as_deref());
-                thetas[i].clone_from(&prev);
-            }
-            for i in 0..offs.len() {
-                if let Some(th) = &thetas[i] {
-                    points[i].reachable = true;
-                    points[i].k = arm.k(th);
-                }
-            }
+            job.done = job.total();
+            job.finalize();
         }
-        Mode::Local => {
-            let zero = nearest_zero(&offs);
-            let total = offs.len();
-            let mut done = 0;
-            let start_task = Task::Pose(home);
-            // Walk outwards from the point nearest the design point, both ways.
-            let mut walk = |indices: Vec<usize>, done: &mut usize| -> Result<(), AnalysisError> {
-                let mut cur: Option<(Vec<f64>, Task)> = Some((design.to_vec(), start_task));
-                for i in indices {
-                    if control.cancelled() {
-                        return Err(AnalysisError::Cancelled);
-                    }
-                    let task = task_at(offs[i]);
-                    if let Some((th, from)) = cur.take()
-                        && let Some((th2, k)) = follow_path(&arm, &th, &from, &task, config.follow)
-                    {
-                        points[i].reachable = true;
-                        points[i].k = k;
-                        thetas[i] = Some(th2.clone());
-                        cur = Some((th2, task));
-                    }
-                    *done += 1;
-                    (control.progress)(*done, total);
-                }
-                Ok(())
-            };
-            walk((zero..offs.len()).collect(), &mut done)?;
-            walk((0..zero).rev().collect(), &mut done)?;
-        }
+        Mode::Local => run_to_end(&mut job, control)?,
     }
-    for i in 0..points.len() {
-        if let Some(th) = &thetas[i] {
-            points[i].theta_deg = th.iter().map(|t| wrap_angle(*t).to_degrees()).collect();
-        }
-    }
-    // Δθ between neighbours: towards the design point, so local mode measures its own path.
-    let zero_off = points
-        .iter()
-        .map(|p| p.offset.abs())
-        .fold(f64::INFINITY, f64::min);
-    for i in 0..points.len() {
-        let o = points[i].offset;
-        if o.abs() <= zero_off {
-            continue;
-        }
-        let j = if o > 0.0 {
-            i.checked_sub(1)
-        } else {
-            Some(i + 1)
-        };
-        if let Some(j) = j.filter(|&j| j < points.len())
-            && let (Some(a), Some(b)) = (&thetas[i], &thetas[j])
-        {
-            points[i].delta_theta = Some(config_distance(a, b));
-        }
-    }
-    Ok(TrajectoryResult {
-        axis: ['x', 'y', 'z'][config.axis.min(2)],
-        mode: config.mode,
-        design_k: arm.k(design),
-        points,
-    })
+    Ok(job.result())
 }

@@ -182,6 +182,52 @@ pub fn summarize(samples: &[PositionSample], config: &WorkspaceConfig) -> Worksp
     }
 }
 
+/// What was found for one pose.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PoseOutcome {
+    /// Pose IK succeeded (or the local path reached it).
+    pub reachable: bool,
+    /// Fault tolerant in the global mode: the largest K over its self-motion loops > γ.
+    pub ft_global: bool,
+    /// Fault tolerant in the local mode: K after following the path from the design > γ.
+    pub ft_local: bool,
+}
+
+/// Evaluates the pose `task` (6D): IK from `seeds` and `config.ik_starts` random starts drawn
+/// from `rng`; the local mode follows the straight path from the design configuration (end
+/// pose `home`); the global mode traces every self-motion loop found.
+pub fn pose_outcome(
+    arm: &Arm,
+    design: &[f64],
+    home: &Frame,
+    task: &Task,
+    seeds: &[Vec<f64>],
+    config: &WorkspaceConfig,
+    rng: &mut impl rand::Rng,
+) -> PoseOutcome {
+    let g = config.threshold;
+    let mut out = PoseOutcome {
+        reachable: false,
+        ft_global: false,
+        ft_local: false,
+    };
+    let mut sols = solve_from_starts(arm, task, seeds, config.ik_starts, rng, 1e-3);
+    if config.local
+        && let Some((th, k)) = follow_path(arm, design, &Task::Pose(*home), task, config.follow)
+    {
+        out.ft_local = k > g;
+        sols.insert(0, th);
+    }
+    if sols.is_empty() {
+        return out;
+    }
+    out.reachable = true;
+    out.ft_global = config.global
+        && global_max_k(arm, task, &sols, TraceOptions::default(), Some(g))
+            .is_some_and(|(k, _)| k > g);
+    out
+}
+
 /// Evaluates position `i`.
 fn sample(
     arm: &Arm,
@@ -231,32 +277,17 @@ fn sample(
     }
     let m = config.orientations.max(1);
     let (mut reach, mut ftg, mut ftl) = (0_usize, 0_usize, 0_usize);
+    let seeds: Vec<Vec<f64>> = sols3.iter().take(2).cloned().collect();
     for _ in 0..m {
         let q = haar_rotation(&mut rng_pose);
         let task = Task::Pose(Frame {
             rotation: q,
             translation: p,
         });
-        let seeds: Vec<Vec<f64>> = sols3.iter().take(2).cloned().collect();
-        let mut sols = solve_from_starts(arm, &task, &seeds, config.ik_starts, &mut rng, 1e-3);
-        if config.local
-            && let Some((th, k)) = follow_path(arm, design, &Task::Pose(home), &task, config.follow)
-        {
-            if k > g {
-                ftl += 1;
-            }
-            sols.insert(0, th);
-        }
-        if sols.is_empty() {
-            continue;
-        }
-        reach += 1;
-        if config.global
-            && global_max_k(arm, &task, &sols, TraceOptions::default(), Some(g))
-                .is_some_and(|(k, _)| k > g)
-        {
-            ftg += 1;
-        }
+        let o = pose_outcome(arm, design, &home, &task, &seeds, config, &mut rng);
+        reach += usize::from(o.reachable);
+        ftg += usize::from(o.ft_global);
+        ftl += usize::from(o.ft_local);
     }
     let frac = |c: usize| c as f64 / m as f64;
     PositionSample {
