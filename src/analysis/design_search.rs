@@ -4,6 +4,8 @@
 //!    to 100 % of a in 10 % steps, next to σave of eq. 5's Jacobian;
 //! 2. for a = 2 and d7 = 0 … 2, the best K and ρK + I found by [`super::optimize`].
 
+use std::fmt::Write as _;
+
 use nalgebra::{Matrix6, Matrix6xX};
 use serde::Serialize;
 
@@ -92,6 +94,21 @@ pub struct SigmaAveTable {
     pub rows: Vec<SigmaAveRow>,
     /// Index of the row closest to eq. 5.
     pub closest: usize,
+}
+
+impl SigmaAveTable {
+    /// The rows as CSV: a, d7/a, d7, mean σave, its standard error, |mean − σave(eq. 5)|.
+    pub fn to_csv(&self) -> String {
+        let mut s = String::from("a,fraction,d7,mean_sigma_ave,se,abs_diff_eq5\n");
+        for r in &self.rows {
+            let _ = writeln!(
+                s,
+                "{},{},{},{:.6},{:.6},{:.6}",
+                r.a, r.fraction, r.d7, r.mean, r.se, r.distance
+            );
+        }
+        s
+    }
 }
 
 /// Configurations per unit of work (fixed, so sums are reduced in the same order however the

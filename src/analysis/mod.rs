@@ -181,3 +181,12 @@ pub fn mean_se(xs: &[f64]) -> (f64, f64) {
     let var = xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1) as f64;
     (mean, (var / n as f64).sqrt())
 }
+
+/// Numbers joined for one CSV cell (`;`-separated, so the cell stays one CSV field), 4
+/// decimals.
+pub fn cell_list(xs: &[f64]) -> String {
+    xs.iter()
+        .map(|x| format!("{x:.4}"))
+        .collect::<Vec<_>>()
+        .join(";")
+}

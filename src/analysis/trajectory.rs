@@ -13,6 +13,8 @@
 //!
 //! ‖Δθ‖ uses joint differences wrapped to (−π, π].
 
+use std::fmt::Write as _;
+
 use nalgebra::{Rotation3, Vector3};
 use serde::Serialize;
 
@@ -193,6 +195,31 @@ pub struct TrajectoryResult {
     pub design_k: f64,
     /// Points in increasing offset.
     pub points: Vec<TrajectoryPoint>,
+}
+
+impl TrajectoryResult {
+    /// Every point as CSV: offset, position, reachable, K, ‖Δθ‖ (empty at the first point
+    /// and where unknown), IK solutions found and θ in degrees (`;`-separated).
+    pub fn to_csv(&self) -> String {
+        let mut s = String::from("offset,x,y,z,reachable,k,delta_theta,solutions,theta_deg\n");
+        for p in &self.points {
+            let _ = writeln!(
+                s,
+                "{:.4},{:.5},{:.5},{:.5},{},{:.6},{},{},{}",
+                p.offset,
+                p.position[0],
+                p.position[1],
+                p.position[2],
+                u8::from(p.reachable),
+                p.k,
+                p.delta_theta
+                    .map_or_else(String::new, |d| format!("{d:.6}")),
+                p.solutions,
+                super::cell_list(&p.theta_deg)
+            );
+        }
+        s
+    }
 }
 
 /// The offsets of `config`: multiples of `step` from `from` to `to` (0 is always included

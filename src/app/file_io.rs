@@ -20,6 +20,41 @@ pub struct FileIo {
     pending: Option<Loaded>,
 }
 
+/// The kinds of text file the app writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TextKind {
+    /// A robot file.
+    RobotJson,
+    /// Analysis results.
+    Csv,
+}
+
+impl TextKind {
+    /// File name extension.
+    pub fn extension(self) -> &'static str {
+        match self {
+            Self::RobotJson => "json",
+            Self::Csv => "csv",
+        }
+    }
+
+    /// Name of the file dialog's filter.
+    pub fn filter_name(self) -> &'static str {
+        match self {
+            Self::RobotJson => "robot JSON",
+            Self::Csv => "CSV",
+        }
+    }
+
+    /// MIME type of a download.
+    pub fn mime(self) -> &'static str {
+        match self {
+            Self::RobotJson => "application/json",
+            Self::Csv => "text/csv",
+        }
+    }
+}
+
 /// A file name for a robot called `name`.
 pub fn file_name(name: &str) -> String {
     let slug: String = name
@@ -74,16 +109,23 @@ impl FileIo {
 
     /// Asks where to save `text` and writes it; returns a status message.
     pub fn save(&mut self, suggested: &str, text: &str) -> Option<Result<String, String>> {
-        let path = rfd::FileDialog::new()
-            .add_filter("robot JSON", &["json"])
-            .set_file_name(suggested)
-            .save_file()?;
-        Some(
-            std::fs::write(&path, text)
-                .map(|()| format!("saved {}", path.display()))
-                .map_err(|e| format!("cannot write {}: {e}", path.display())),
-        )
+        save_text(TextKind::RobotJson, suggested, text)
     }
+}
+
+/// Asks where to save `text` (a file of `kind`) and writes it; `None` if the user cancelled,
+/// else a status message.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn save_text(kind: TextKind, suggested: &str, text: &str) -> Option<Result<String, String>> {
+    let path = rfd::FileDialog::new()
+        .add_filter(kind.filter_name(), &[kind.extension()])
+        .set_file_name(suggested)
+        .save_file()?;
+    Some(
+        std::fs::write(&path, text)
+            .map(|()| format!("saved {}", path.display()))
+            .map_err(|e| format!("cannot write {}: {e}", path.display())),
+    )
 }
 
 #[cfg(target_arch = "wasm32")]
@@ -147,12 +189,19 @@ impl FileIo {
 
     /// Offers `text` as a download called `suggested`; returns a status message.
     pub fn save(&mut self, suggested: &str, text: &str) -> Option<Result<String, String>> {
-        Some(download(suggested, text).map(|()| format!("downloaded {suggested}")))
+        save_text(TextKind::RobotJson, suggested, text)
     }
 }
 
+/// Offers `text` (a file of `kind`) as a download called `suggested`; returns a status
+/// message.
 #[cfg(target_arch = "wasm32")]
-fn download(name: &str, text: &str) -> Result<(), String> {
+pub fn save_text(kind: TextKind, suggested: &str, text: &str) -> Option<Result<String, String>> {
+    Some(download(kind, suggested, text).map(|()| format!("downloaded {suggested}")))
+}
+
+#[cfg(target_arch = "wasm32")]
+fn download(kind: TextKind, name: &str, text: &str) -> Result<(), String> {
     use wasm_bindgen::JsCast as _;
     let err = |e: wasm_bindgen::JsValue| format!("download failed: {e:?}");
     let document = web_sys::window()
@@ -160,7 +209,7 @@ fn download(name: &str, text: &str) -> Result<(), String> {
         .ok_or("no document")?;
     let parts = js_sys::Array::of1(&wasm_bindgen::JsValue::from_str(text));
     let props = web_sys::BlobPropertyBag::new();
-    props.set_type("application/json");
+    props.set_type(kind.mime());
     let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &props).map_err(err)?;
     let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(err)?;
     let a = document

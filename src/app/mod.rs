@@ -5,6 +5,9 @@
 //! [`FtApp::show`] draws everything into a [`egui::Ui`]; it needs no GPU, so the
 //! `egui_kittest` tests drive it headless while [`eframe::App::ui`] adds the wgpu 3D view.
 
+pub mod analysis_panel;
+pub mod analysis_runner;
+pub mod analysis_views;
 pub mod arm_mesh;
 pub mod arm_renderer;
 pub mod arm_view;
@@ -26,6 +29,7 @@ pub mod web_status;
 
 use egui::{RichText, Ui};
 
+use self::analysis_panel::AnalysisPanel;
 use self::arm_view::ArmView;
 use self::model::ArmModel;
 use self::persistence::Stored;
@@ -45,6 +49,8 @@ pub struct FtApp {
     selfmotion: SelfMotion,
     view: ArmView,
     robot_panel: RobotPanel,
+    analyses: AnalysisPanel,
+    analyses_button: Option<egui::Rect>,
     renderer: String,
     gpu: bool,
     notice: Option<String>,
@@ -82,6 +88,8 @@ impl FtApp {
     pub fn with_model(model: ArmModel) -> Self {
         Self {
             robot_panel: RobotPanel::new(model.robot()),
+            analyses: AnalysisPanel::default(),
+            analyses_button: None,
             model,
             selfmotion: SelfMotion::default(),
             view: ArmView::default(),
@@ -195,6 +203,16 @@ impl FtApp {
         &self.robot_panel
     }
 
+    /// The Analyses window.
+    pub fn analyses(&self) -> &AnalysisPanel {
+        &self.analyses
+    }
+
+    /// The Analyses window, mutably.
+    pub fn analyses_mut(&mut self) -> &mut AnalysisPanel {
+        &mut self.analyses
+    }
+
     /// The notice shown at the top, if any.
     pub fn notice(&self) -> Option<&str> {
         self.notice.as_deref()
@@ -217,6 +235,7 @@ impl FtApp {
         if self.selfmotion.is_running() {
             ui.ctx().request_repaint();
         }
+        self.analyses.on_frame(ui.ctx());
         let mut edits = joint_panel::JointEdits::default();
         let mut play_rect = None;
         egui::Panel::top("top_bar").show(ui, |ui| self.top_bar(ui));
@@ -271,6 +290,10 @@ impl FtApp {
                 view_rect = Some(ui.available_rect_before_wrap());
                 self.view.show(ui, &self.model, self.gpu);
             });
+        if self.analyses.open {
+            self.analyses.show(ui.ctx(), &self.model);
+        }
+        let analysis_rects = self.analyses.rects();
         let m = self.model.measures();
         let status = Status {
             k: finite(m.k),
@@ -304,6 +327,18 @@ impl FtApp {
             notice: self.notice.clone(),
             kernel_bench: self.kernel_bench,
             finish: self.selfmotion.finish().map(|f| f.message().to_owned()),
+            analysis_open: self.analyses_button.map(rect_px),
+            analysis_start: analysis_rects.start.map(rect_px),
+            analysis_cancel: analysis_rects.cancel.map(rect_px),
+            analysis: self.analyses.state().map(|state| {
+                let (done, total) = self.analyses.progress();
+                web_status::AnalysisStatus {
+                    kind: self.analyses.run_kind().map_or("", |k| k.name()).to_owned(),
+                    state: state.name().to_owned(),
+                    done,
+                    total,
+                }
+            }),
         };
         web_status::publish(&status);
         self.status = Some(status);
@@ -349,6 +384,14 @@ impl FtApp {
                 ui.ctx().copy_text(url.clone());
                 self.link_copied = Some(url);
             }
+            let analyses = ui
+                .selectable_label(self.analyses.open, "Analyses")
+                .on_hover_text("trajectories, workspace slices and the σave table (§III–IV)")
+                .accessible_name(analysis_panel::OPEN);
+            if analyses.clicked() {
+                self.analyses.open = !self.analyses.open;
+            }
+            self.analyses_button = Some(analyses.rect);
             if let Some(url) = &self.link_copied {
                 ui.label(RichText::new(format!("copied: {url}")).small());
             }

@@ -58,6 +58,27 @@ pub struct Status {
     pub notice: Option<String>,
     /// The self-motion's finish message, once it has finished.
     pub finish: Option<String>,
+    /// Screen rectangle of the top bar's "Analyses" button.
+    pub analysis_open: Option<RectPx>,
+    /// Screen rectangle of the Analyses window's run button (when the window is open).
+    pub analysis_start: Option<RectPx>,
+    /// Screen rectangle of its cancel button (while a run is going).
+    pub analysis_cancel: Option<RectPx>,
+    /// The last analysis run, if any.
+    pub analysis: Option<AnalysisStatus>,
+}
+
+/// Where the last analysis run stands.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct AnalysisStatus {
+    /// "trajectory", "slice" or "sigma_ave".
+    pub kind: String,
+    /// "running", "finished" or "cancelled".
+    pub state: String,
+    /// Units done.
+    pub done: usize,
+    /// Units in all.
+    pub total: usize,
 }
 
 /// A rectangle as [`RectPx`].

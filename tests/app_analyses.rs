@@ -1,0 +1,206 @@
+//! Headless UI tests of the Analyses window (egui_kittest): it runs the core's analyses on
+//! the current robot and configuration, natively on a background thread or time-sliced per
+//! frame as in the browser, shows progress, cancels, and reports bad parameters by name.
+#![cfg(feature = "app")]
+
+use std::time::{Duration, Instant};
+
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+use ftarm::analysis::Control;
+use ftarm::analysis::design_search::sigma_ave_table;
+use ftarm::analysis::slice::{SliceConfig, SliceQuantity};
+use ftarm::analysis::trajectory::{TrajectoryConfig, trajectory};
+use ftarm::app::FtApp;
+use ftarm::app::analysis_panel::{CANCEL, Kind, OPEN, START};
+use ftarm::app::analysis_runner::{AnyJob, Outcome, RunState, Spec};
+use ftarm::app::model::ArmModel;
+use ftarm::presets::preset;
+
+/// The Table III arm at eq. 18 (its home).
+fn at_design() -> FtApp {
+    let robot = preset("optimized").expect("preset");
+    FtApp::with_model(ArmModel::new(robot))
+}
+
+fn harness(app: FtApp) -> Harness<'static, FtApp> {
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1500.0, 1000.0))
+        .build_ui_state(|ui, app: &mut FtApp| app.show(ui), app);
+    h.run_steps(2);
+    h
+}
+
+/// Opens the window and presses Run.
+fn open_and_run(h: &mut Harness<'static, FtApp>) {
+    if !h.state().analyses().open {
+        h.get_by_label(OPEN).click();
+        h.run_steps(2);
+    }
+    h.get_by_label(START).click();
+    h.run_steps(1);
+}
+
+/// Draws frames until the run is no longer running (at most `limit`).
+fn run_until_done(h: &mut Harness<'static, FtApp>, limit: Duration) -> RunState {
+    let t0 = Instant::now();
+    loop {
+        h.run_steps(1);
+        let s = h.state().analyses().state().expect("a run");
+        if s != RunState::Running {
+            h.run_steps(2);
+            return s;
+        }
+        assert!(
+            t0.elapsed() < limit,
+            "analysis still running after {limit:?}"
+        );
+        std::thread::sleep(Duration::from_millis(5));
+    }
+}
+
+#[test]
+fn quick_trajectory_on_a_thread_equals_the_core_and_starts_at_eq18_k() {
+    let mut h = harness(at_design());
+    assert_eq!(h.state().analyses().kind(), Kind::Trajectory);
+    open_and_run(&mut h);
+    assert_eq!(
+        run_until_done(&mut h, Duration::from_secs(120)),
+        RunState::Finished
+    );
+    let Some(Outcome::Trajectory(t)) = h.state().analyses().outcome() else {
+        panic!("no trajectory outcome");
+    };
+    // Quick mode: −6 … 3 m in 0.25 m steps, 6 IK starts.
+    assert_eq!(t.points.len(), 37);
+    assert!(
+        (t.design_k - 0.366_752).abs() < 5e-6,
+        "design K {}",
+        t.design_k
+    );
+    let robot = preset("optimized").expect("preset");
+    let cfg = TrajectoryConfig {
+        step: 0.25,
+        starts: 6,
+        ..TrajectoryConfig::default()
+    };
+    let core = trajectory(&robot, robot.home(), &cfg, Control::silent()).expect("core");
+    assert_eq!(t, core);
+    let (done, total) = h.state().analyses().progress();
+    assert_eq!((done, total), (37, 37));
+    let status = h.state().status().expect("status");
+    let a = status.analysis.as_ref().expect("analysis status");
+    assert_eq!(
+        (a.kind.as_str(), a.state.as_str()),
+        ("trajectory", "finished")
+    );
+    assert!(status.analysis_start.is_some() && status.analysis_cancel.is_none());
+}
+
+#[test]
+fn time_sliced_sigma_ave_table_matches_the_core() {
+    let mut app = at_design();
+    app.analyses_mut().set_threaded(false);
+    app.analyses_mut().set_kind(Kind::SigmaAve);
+    let mut h = harness(app);
+    open_and_run(&mut h);
+    assert_eq!(
+        run_until_done(&mut h, Duration::from_secs(120)),
+        RunState::Finished
+    );
+    let Some(Outcome::SigmaAve(t)) = h.state().analyses().outcome() else {
+        panic!("no σave outcome");
+    };
+    let fractions: Vec<f64> = (0..=10).map(|i| f64::from(i) / 10.0).collect();
+    let core =
+        sigma_ave_table(&[1.0, 2.0, 3.0], &fractions, 2048, 1, Control::silent()).expect("core");
+    assert_eq!(t, core);
+    assert_eq!(t.rows.len(), 33);
+    assert!((t.eq5 - 1.527_02).abs() < 5e-6);
+    assert!(t.to_csv().lines().count() == 34);
+}
+
+#[test]
+fn a_slice_can_be_cancelled_and_keeps_its_partial_result() {
+    let mut app = at_design();
+    app.analyses_mut().set_kind(Kind::Slice);
+    let mut h = harness(app);
+    open_and_run(&mut h);
+    h.run_steps(3);
+    assert_eq!(h.state().analyses().state(), Some(RunState::Running));
+    let status = h.state().status().expect("status");
+    assert!(
+        status.analysis_cancel.is_some(),
+        "no cancel button published"
+    );
+    h.get_by_label(CANCEL).click();
+    let state = run_until_done(&mut h, Duration::from_secs(30));
+    assert_eq!(state, RunState::Cancelled);
+    let (done, total) = h.state().analyses().progress();
+    assert!(done < total, "{done} of {total}");
+    let Some(Outcome::Slice(s)) = h.state().analyses().outcome() else {
+        panic!("no slice outcome");
+    };
+    let evaluated: usize = s.cells.iter().map(|c| c.evaluated).sum();
+    assert_eq!(evaluated, done);
+    // The partial slice still draws, and the UI keeps running.
+    let frames = h.state().status().expect("status").frames;
+    h.run_steps(3);
+    assert!(h.state().status().expect("status").frames > frames);
+    assert!(
+        s.filled(SliceQuantity::Reachable)
+            .iter()
+            .any(Option::is_some)
+            || done == 0
+    );
+}
+
+#[test]
+fn a_finished_time_sliced_slice_draws_and_exports() {
+    let mut app = at_design();
+    {
+        let a = app.analyses_mut();
+        a.set_threaded(false);
+        a.set_kind(Kind::Slice);
+        let c = a.slice_config_mut();
+        c.resolution = 4;
+        c.orientations = 1;
+        c.ik_starts = 2;
+    }
+    let mut h = harness(app);
+    open_and_run(&mut h);
+    assert_eq!(
+        run_until_done(&mut h, Duration::from_secs(120)),
+        RunState::Finished
+    );
+    let Some(o @ Outcome::Slice(_)) = h.state().analyses().outcome() else {
+        panic!("no slice outcome");
+    };
+    let csv = o.to_csv();
+    assert!(csv.starts_with("x,z,"), "{csv}");
+    assert_eq!(csv.lines().count(), 17);
+    assert!(o.file_name().ends_with(".csv"));
+    assert!(
+        h.query_by_label_contains("mean over").is_some(),
+        "the slice summary is shown"
+    );
+}
+
+#[test]
+fn bad_parameters_are_refused_by_name() {
+    // The window's fields are range-limited; the job itself names what is wrong.
+    let robot = preset("optimized").expect("preset");
+    let bad = SliceConfig {
+        orientations: 0,
+        ..SliceConfig::default()
+    };
+    let e = AnyJob::new(&Spec::Slice(bad), &robot, robot.home()).expect_err("refused");
+    assert!(e.to_string().contains("orientations"), "{e}");
+    let e = AnyJob::new(
+        &Spec::Trajectory(TrajectoryConfig::default()),
+        &robot,
+        &[0.0; 3],
+    )
+    .expect_err("refused");
+    assert!(e.to_string().contains("design configuration"), "{e}");
+}
