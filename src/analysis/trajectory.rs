@@ -344,7 +344,7 @@ impl TrajectoryJob {
         let sols = solve_from_starts(
             &self.arm,
             &task,
-            &[self.design.clone()],
+            std::slice::from_ref(&self.design),
             self.config.starts,
             &mut rng,
             1e-3,
@@ -422,8 +422,9 @@ impl TrajectoryJob {
             .iter()
             .map(|p| p.offset.abs())
             .fold(f64::INFINITY, f64::min);
-        for i in 0..n {
-            let o = points[i].offset;
+        let thetas = &self.thetas;
+        for (i, p) in points.iter_mut().enumerate() {
+            let o = p.offset;
             if o.abs() <= zero_off {
                 continue;
             }
@@ -433,9 +434,9 @@ impl TrajectoryJob {
                 Some(i + 1)
             };
             if let Some(j) = j.filter(|&j| j < n)
-                && let (Some(a), Some(b)) = (&self.thetas[i], &self.thetas[j])
+                && let (Some(a), Some(b)) = (&thetas[i], &thetas[j])
             {
-                points[i].delta_theta = Some(config_distance(a, b));
+                p.delta_theta = Some(config_distance(a, b));
             }
         }
     }
