@@ -189,3 +189,197 @@ fn bad_input_exits_2_with_a_message_naming_it() {
         "line 2, entry 3: 'x' is not a number",
     );
 }
+
+/// Decodes a PNG file and returns (width, height, RGBA pixels).
+fn read_png(path: &std::path::Path) -> (u32, u32, Vec<u8>) {
+    let bytes = std::fs::read(path).expect("plot written");
+    assert!(
+        bytes.starts_with(b"\x89PNG\r\n\x1a\n"),
+        "{}: no PNG signature",
+        path.display()
+    );
+    let mut reader = png::Decoder::new(std::io::Cursor::new(bytes))
+        .read_info()
+        .expect("PNG header");
+    let mut buf = vec![0; reader.output_buffer_size().expect("size")];
+    let info = reader.next_frame(&mut buf).expect("PNG decodes");
+    assert_eq!(
+        (info.color_type, info.bit_depth),
+        (png::ColorType::Rgba, png::BitDepth::Eight)
+    );
+    buf.truncate(info.buffer_size());
+    (info.width, info.height, buf)
+}
+
+/// `--plot FILE.png` for `args`: a 2× rendering of `panels` stacked 720 × 420 panels with
+/// axes, curves and legible (dark) text, not a blank image.
+fn plots_png(args: &[&str], name: &str, panels: u32) {
+    let dir = std::env::temp_dir().join(format!("ftarm-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let path = dir.join(name);
+    let _ = std::fs::remove_file(&path);
+    let mut all = args.to_vec();
+    let p = path.to_string_lossy().into_owned();
+    all.extend(["--threads", "1", "--plot", &p]);
+    let out = ftarm(&all);
+    assert!(
+        out.status.success(),
+        "{all:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let (w, h, rgba) = read_png(&path);
+    assert_eq!((w, h), (1440, 840 * panels), "{name}");
+    let pixels: Vec<[u8; 4]> = rgba
+        .chunks_exact(4)
+        .map(|c| [c[0], c[1], c[2], c[3]])
+        .collect();
+    assert!(pixels.iter().all(|p| p[3] == 255), "{name}: opaque");
+    let white = pixels.iter().filter(|p| p[..3] == [255, 255, 255]).count();
+    assert!(white > pixels.len() / 2, "{name}: white background");
+    let distinct: std::collections::HashSet<_> = pixels.iter().collect();
+    assert!(
+        distinct.len() > 20,
+        "{name}: {} distinct colours",
+        distinct.len()
+    );
+    // Text and axes: near-black pixels, in the title row of every panel (centred, y < 48).
+    for panel in 0..panels as usize {
+        let dark = (panel * 840 + 10..panel * 840 + 48)
+            .flat_map(|y| (300..1100).map(move |x| y * 1440 + x))
+            .filter(|&i| pixels[i][..3].iter().all(|&c| c < 90))
+            .count();
+        assert!(
+            dark > 100,
+            "{name}: panel {panel} title: {dark} dark pixels"
+        );
+    }
+}
+
+#[test]
+fn plot_png_trajectory() {
+    let args = [
+        "trajectory",
+        "--from",
+        "-0.5",
+        "--to",
+        "0.5",
+        "--step",
+        "0.25",
+        "--starts",
+        "1",
+    ];
+    plots_png(&args, "trajectory.png", 2);
+}
+
+#[test]
+fn plot_png_design_search() {
+    let args = [
+        "design-search",
+        "--configs",
+        "20",
+        "--a-values",
+        "1,2",
+        "--d7-step",
+        "0.5",
+        "--d7-max",
+        "1",
+        "--starts",
+        "1",
+        "--refine",
+        "1",
+        "--max-steps",
+        "20",
+    ];
+    plots_png(&args, "design.png", 2);
+    let sigma_only = [
+        "design-search",
+        "--part",
+        "sigma",
+        "--configs",
+        "20",
+        "--a-values",
+        "1",
+        "--d7-step",
+        "0.5",
+    ];
+    plots_png(&sigma_only, "sigma.PNG", 1);
+}
+
+#[test]
+fn plot_png_workspace() {
+    let args = [
+        "workspace",
+        "--positions",
+        "40",
+        "--orientations",
+        "1",
+        "--ik-starts",
+        "1",
+        "--position-starts",
+        "1",
+    ];
+    plots_png(&args, "workspace.png", 3);
+}
+
+#[test]
+fn plot_svg_still_writes_the_svg_document() {
+    let dir = std::env::temp_dir().join(format!("ftarm-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let path = dir.join("trajectory.svg");
+    let p = path.to_string_lossy().into_owned();
+    let out = ftarm(&[
+        "trajectory",
+        "--from",
+        "0",
+        "--to",
+        "0.5",
+        "--step",
+        "0.25",
+        "--starts",
+        "1",
+        "--plot",
+        &p,
+    ]);
+    assert!(out.status.success());
+    let svg = std::fs::read_to_string(&path).expect("svg");
+    assert!(svg.starts_with("<svg xmlns=\"http://www.w3.org/2000/svg\""));
+    assert!(svg.contains("max K along the x axis") && svg.trim_end().ends_with("</svg>"));
+}
+
+#[test]
+fn bad_plot_paths_exit_2_naming_the_path() {
+    let tiny = ["--from", "0", "--to", "0", "--step", "1", "--starts", "1"];
+    let with = |plot: &str| {
+        let mut a = vec!["trajectory"];
+        a.extend(tiny);
+        a.extend(["--plot", plot]);
+        a.into_iter().map(str::to_owned).collect::<Vec<_>>()
+    };
+    let run = |plot: &str, needle: &str| {
+        let args = with(plot);
+        fails_with(&args.iter().map(String::as_str).collect::<Vec<_>>(), needle);
+    };
+    run(
+        "fig.gif",
+        "--plot: 'fig.gif': unknown plot format; use a file name ending in .svg or .png",
+    );
+    run("fig", "unknown plot format");
+    run(
+        "/nonexistent/dir/fig.png",
+        "--plot: cannot write '/nonexistent/dir/fig.png': '/nonexistent/dir' is not an existing folder",
+    );
+    // A folder where the file should go: found only when writing, after the run.
+    let dir = std::env::temp_dir().join(format!("ftarm-cli-{}", std::process::id()));
+    let taken = dir.join("taken.png");
+    std::fs::create_dir_all(&taken).expect("dir");
+    let t = taken.to_string_lossy().into_owned();
+    let args = with(&t);
+    let out = ftarm(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains(&format!("--plot: cannot write '{t}'")),
+        "{err}"
+    );
+    assert!(!err.contains("panicked"), "{err}");
+}

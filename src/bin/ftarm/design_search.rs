@@ -12,7 +12,7 @@ use ftarm::theta_list::parse_list;
 
 use crate::args::{RunOptions, finite_f64, print_json};
 use crate::progress::{at_least, cell_list, with_progress, write_file};
-use crate::svg::{Series, check_plot_path, line_chart, stack, write_svg};
+use crate::svg::{Series, check_plot_path, line_chart, stack, write_plot};
 
 /// Which parts of §III to run.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -70,7 +70,8 @@ pub struct DesignSearchArgs {
     /// Write the best-K-per-d7 table to this CSV file.
     #[arg(long)]
     pub csv_k: Option<String>,
-    /// Draw σave against d7/a and the best K against d7 into this SVG file.
+    /// Draw σave against d7/a and the best K against d7 into this file (SVG, or PNG at twice
+    /// the size, by its extension).
     #[arg(long)]
     pub plot: Option<String>,
 }
@@ -211,7 +212,7 @@ pub fn run(a: &DesignSearchArgs) -> Result<()> {
                 &series,
             ));
         }
-        write_svg(path, &stack(&parts))?;
+        write_plot(path, &stack(&parts))?;
     }
     if a.json {
         let v = serde_json::json!({

@@ -8,6 +8,7 @@ mod fuzz;
 mod measure;
 mod optimize;
 mod progress;
+mod raster;
 mod selfmotion;
 mod svg;
 mod text;

@@ -1,5 +1,6 @@
 //! Minimal SVG charts for `--plot` (no plotting dependency): line charts for Figs. 4 and 7 and
-//! the design search, and a coloured scatter for workspace slices (Figs. 5, 6, 8).
+//! the design search, and a coloured scatter for workspace slices (Figs. 5, 6, 8). The SVG is
+//! the one source of every figure: `--plot FILE.png` rasterises it (see `raster.rs`).
 
 use std::fmt::Write as _;
 
@@ -55,12 +56,6 @@ fn frame(s: &mut String, title: &str, xlabel: &str, ylabel: &str, x: (f64, f64),
         (L + W - R) / 2.0,
         escape(title)
     );
-    let _ = writeln!(
-        s,
-        r#"<rect x="{L}" y="{T}" width="{}" height="{}" fill="none" stroke="black"/>"#,
-        W - L - R,
-        H - T - B
-    );
     for i in 0..=5 {
         let f = f64::from(i) / 5.0;
         let px = L + f * (W - L - R);
@@ -83,6 +78,13 @@ fn frame(s: &mut String, title: &str, xlabel: &str, ylabel: &str, x: (f64, f64),
             py + 4.0
         );
     }
+    // The frame after the grid, so the light grid lines at the ends do not cover its edges.
+    let _ = writeln!(
+        s,
+        r#"<rect x="{L}" y="{T}" width="{}" height="{}" fill="none" stroke="black"/>"#,
+        W - L - R,
+        H - T - B
+    );
     let _ = writeln!(
         s,
         r#"<text x="{}" y="{}" text-anchor="middle">{}</text>"#,
@@ -174,15 +176,38 @@ pub fn heat_scatter(title: &str, xlabel: &str, ylabel: &str, points: &[(f64, f64
     s
 }
 
-/// Writes `svg` to `path`, which must end in `.svg`.
-pub fn write_svg(path: &str, svg: &str) -> Result<()> {
-    if !path.to_ascii_lowercase().ends_with(".svg") {
-        return Err(Error::invalid(
+/// Output formats of `--plot`, chosen by the file name's extension.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Format {
+    Svg,
+    Png,
+}
+
+fn format_of(path: &str) -> Result<Format> {
+    let lower = path.to_ascii_lowercase();
+    if lower.ends_with(".svg") {
+        Ok(Format::Svg)
+    } else if lower.ends_with(".png") {
+        Ok(Format::Png)
+    } else {
+        Err(Error::invalid(
             "--plot",
-            format!("'{path}': only SVG output is supported; use a file name ending in .svg"),
-        ));
+            format!("'{path}': unknown plot format; use a file name ending in .svg or .png"),
+        ))
     }
-    crate::progress::write_file(path, svg)
+}
+
+fn cannot_write(path: &str, why: impl std::fmt::Display) -> Error {
+    Error::invalid("--plot", format!("cannot write '{path}': {why}"))
+}
+
+/// Writes the figure `svg` to `path`: as is for `.svg`, rasterised at twice its size for `.png`.
+pub fn write_plot(path: &str, svg: &str) -> Result<()> {
+    let bytes = match format_of(path)? {
+        Format::Svg => svg.as_bytes().to_vec(),
+        Format::Png => crate::raster::svg_to_png(svg).map_err(|e| cannot_write(path, e))?,
+    };
+    std::fs::write(path, bytes).map_err(|e| cannot_write(path, e))
 }
 
 /// Stacks SVG documents vertically into one.
@@ -199,12 +224,17 @@ pub fn stack(parts: &[String]) -> String {
     s
 }
 
-/// Fails early (exit code 2) when `--plot` does not name an SVG file.
+/// Fails early (exit code 2, before any computation) when `--plot` names neither an SVG nor a
+/// PNG file, or a file in a folder that does not exist.
 pub fn check_plot_path(path: Option<&str>) -> Result<()> {
-    match path {
-        Some(p) if !p.to_ascii_lowercase().ends_with(".svg") => Err(Error::invalid(
-            "--plot",
-            format!("'{p}': only SVG output is supported; use a file name ending in .svg"),
+    let Some(p) = path else {
+        return Ok(());
+    };
+    format_of(p)?;
+    match std::path::Path::new(p).parent() {
+        Some(dir) if !dir.as_os_str().is_empty() && !dir.is_dir() => Err(cannot_write(
+            p,
+            format!("'{}' is not an existing folder", dir.display()),
         )),
         _ => Ok(()),
     }

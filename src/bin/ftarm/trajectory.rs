@@ -9,7 +9,7 @@ use ftarm::error::{Error, Result};
 
 use crate::args::{RunOptions, finite_f64, print_json, robot_and_theta};
 use crate::progress::{at_least, cell_list, with_progress, write_file};
-use crate::svg::{Series, check_plot_path, line_chart, stack, write_svg};
+use crate::svg::{Series, check_plot_path, line_chart, stack, write_plot};
 
 /// Axis of motion.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -67,7 +67,8 @@ pub struct TrajectoryArgs {
     /// Write every point to this CSV file.
     #[arg(long)]
     pub csv: Option<String>,
-    /// Draw K and ‖Δθ‖ against the offset (Fig. 4 / Fig. 7) into this SVG file.
+    /// Draw K and ‖Δθ‖ against the offset (Fig. 4 / Fig. 7) into this file (SVG, or PNG at
+    /// twice the size, by its extension).
     #[arg(long)]
     pub plot: Option<String>,
 }
@@ -159,7 +160,7 @@ pub fn run(a: &TrajectoryArgs) -> Result<()> {
                 &[d],
             ),
         ]);
-        write_svg(path, &svg)?;
+        write_plot(path, &svg)?;
     }
     let at_zero = res
         .points

@@ -9,7 +9,7 @@ use ftarm::error::{Error, Result};
 
 use crate::args::{RunOptions, finite_f64, print_json, robot_and_theta};
 use crate::progress::{at_least, with_progress, write_file};
-use crate::svg::{check_plot_path, heat_scatter, stack, write_svg};
+use crate::svg::{check_plot_path, heat_scatter, stack, write_plot};
 
 /// Which maximisation of K to use.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -62,7 +62,8 @@ pub struct WorkspaceArgs {
     #[arg(long)]
     pub csv: Option<String>,
     /// Draw the slice |z| < R_max/8 (x–y plane through the base) coloured by the reachable,
-    /// global and local fault-tolerant orientation-volume percentages into this SVG file.
+    /// global and local fault-tolerant orientation-volume percentages into this file (SVG, or
+    /// PNG at twice the size, by its extension).
     #[arg(long)]
     pub plot: Option<String>,
 }
@@ -176,7 +177,7 @@ pub fn run(a: &WorkspaceArgs) -> Result<()> {
                 &pts(&|p| p.orient_ft_local),
             ));
         }
-        write_svg(path, &stack(&parts))?;
+        write_plot(path, &stack(&parts))?;
     }
     if a.json {
         let v = serde_json::json!({
