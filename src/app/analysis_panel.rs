@@ -23,8 +23,11 @@ pub const START: &str = "analysis start";
 pub const CANCEL: &str = "analysis cancel";
 /// Accessible name of the CSV export button.
 pub const EXPORT: &str = "analysis export";
-/// Time-sliced runs (the browser) do units for this long per frame, ms.
+/// Time-sliced runs (the browser) do units for at least this long per frame, ms …
 pub const FRAME_BUDGET_MS: f64 = 12.0;
+/// … and for up to half the last frame's duration, at most this long: a slow (software)
+/// renderer then still gives the analysis a fair share without stalling the UI.
+pub const MAX_FRAME_BUDGET_MS: f64 = 60.0;
 
 /// Which analysis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -261,24 +264,30 @@ impl AnalysisPanel {
         }
     }
 
-    /// Advances a time-sliced run; called every frame, window open or not.
-    pub fn on_frame(&mut self, ctx: &egui::Context) {
+    /// Advances a time-sliced run; called every frame, window open or not, with the last
+    /// frame's duration in seconds.
+    pub fn on_frame(&mut self, ctx: &egui::Context, frame_dt: f64) {
         if let Some(r) = &mut self.run {
-            r.runner.on_frame(FRAME_BUDGET_MS);
+            let budget = (0.5 * frame_dt * 1e3).clamp(FRAME_BUDGET_MS, MAX_FRAME_BUDGET_MS);
+            r.runner.on_frame(if budget.is_finite() {
+                budget
+            } else {
+                FRAME_BUDGET_MS
+            });
             if r.runner.state() == RunState::Running {
                 ctx.request_repaint();
             }
         }
     }
 
-    /// Draws the window (when open).
-    pub fn show(&mut self, ctx: &egui::Context, model: &ArmModel) {
+    /// Draws the window (when open), first placed over `area` (the 3D view).
+    pub fn show(&mut self, ctx: &egui::Context, model: &ArmModel, area: egui::Rect) {
         self.rects = PanelRects::default();
         let mut open = self.open;
         egui::Window::new("Analyses")
             .open(&mut open)
-            .default_size([520.0, 620.0])
-            .default_pos([430.0, 60.0])
+            .default_size([(area.width() - 20.0).clamp(320.0, 540.0), 620.0])
+            .default_pos(area.min + egui::vec2(10.0, 10.0))
             .vscroll(true)
             .show(ctx, |ui| self.contents(ui, model));
         self.open = open;

@@ -58,7 +58,11 @@ pub fn trajectory(ui: &mut Ui, t: &TrajectoryResult) {
                     .color(palette::K_LINE)
                     .width(2.0),
             );
-            p.points(Points::new("K", PlotPoints::from(reach)).radius(2.0));
+            p.points(
+                Points::new("max K", PlotPoints::from(reach))
+                    .color(palette::K_LINE)
+                    .radius(2.0),
+            );
             if !lost.is_empty() {
                 p.points(
                     Points::new("unreachable", PlotPoints::from(lost))

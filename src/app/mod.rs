@@ -235,7 +235,7 @@ impl FtApp {
         if self.selfmotion.is_running() {
             ui.ctx().request_repaint();
         }
-        self.analyses.on_frame(ui.ctx());
+        self.analyses.on_frame(ui.ctx(), dt);
         let mut edits = joint_panel::JointEdits::default();
         let mut play_rect = None;
         egui::Panel::top("top_bar").show(ui, |ui| self.top_bar(ui));
@@ -291,7 +291,8 @@ impl FtApp {
                 self.view.show(ui, &self.model, self.gpu);
             });
         if self.analyses.open {
-            self.analyses.show(ui.ctx(), &self.model);
+            let area = view_rect.unwrap_or_else(|| ui.max_rect());
+            self.analyses.show(ui.ctx(), &self.model, area);
         }
         let analysis_rects = self.analyses.rects();
         let m = self.model.measures();

@@ -24,6 +24,7 @@ const here = dirname(fileURLToPath(import.meta.url));
 const dist = join(here, "..", "..", "dist");
 const modes = (process.env.FTARM_BROWSER_MODES || "webgl,webgpu,nographics").split(",").filter(Boolean);
 const shots = process.env.FTARM_SHOTS || "";
+const centre = ([x, y, w, h]) => [x + w / 2, y + h / 2];
 const START = "robot=optimized&theta=0,40,100,300,300,250,90";
 
 const COMMON_FLAGS = [
@@ -139,6 +140,56 @@ async function runMode(mode, port) {
     if (s2.steps <= 0) throw new Error("self-motion took no steps");
     if (!(s2.k > kStart + 1e-3)) throw new Error(`K did not rise: ${kStart} → ${s2.k}`);
     if (shots) writeFileSync(join(shots, `after-play-${mode}.png`), await page.screenshot());
+
+    // 3a. Analyses: open the window, run the quick trajectory (Fig. 4) time-sliced between
+    // frames; the UI keeps drawing while it runs and the run finishes with every point.
+    {
+      await page.mouse.click(px + pw / 2, py + ph / 2); // pause the self-motion
+      let sa = await status(page);
+      for (let attempt = 0; attempt < 3 && !sa.analysis_start; attempt++) {
+        await page.mouse.click(...centre(sa.analysis_open));
+        sa = await waitFor(async () => {
+          await page.mouse.move(vx + vw / 2, vy + vh / 2 + Math.random() * 4);
+          const s = await status(page);
+          return s && s.analysis_start ? s : null;
+        }, "the Analyses window", 8000).catch(async () => status(page));
+      }
+      if (!sa.analysis_start) throw new Error("the Analyses window did not open");
+      // egui sizes a new window in an invisible first pass: retry the click until it runs.
+      const tRun = Date.now();
+      const framesRun = sa.frames;
+      let running = null;
+      for (let attempt = 0; attempt < 3 && !running; attempt++) {
+        await sleep(300);
+        const [rx, ry, rw, rh] = (await status(page)).analysis_start;
+        await page.mouse.click(rx + rw / 2, ry + rh / 2);
+        running = await waitFor(async () => {
+          await page.mouse.move(vx + vw / 2, vy + vh / 2 + Math.random() * 4);
+          const s = await status(page);
+          return s && s.analysis ? s : null;
+        }, "the analysis to start", 8000).catch(() => null);
+      }
+      if (!running) throw new Error("Run in the Analyses window started nothing");
+      const done = await waitFor(async () => {
+        const s = await status(page);
+        return s && s.analysis && s.analysis.state !== "running" ? s : null;
+      }, "the analysis to finish", 180000);
+      const secs = (Date.now() - tRun) / 1000;
+      result.analysis = {
+        kind: done.analysis.kind, state: done.analysis.state, units: done.analysis.total,
+        seconds: secs, frames_while_running: done.frames - framesRun,
+        fps_while_running: (done.frames - framesRun) / secs,
+        saw_running: running.analysis.state === "running",
+      };
+      if (done.analysis.state !== "finished" || done.analysis.done !== done.analysis.total) {
+        throw new Error(`analysis ended ${JSON.stringify(done.analysis)}`);
+      }
+      if (done.frames - framesRun < 5) throw new Error(`UI drew only ${done.frames - framesRun} frames during the analysis`);
+      if (shots) writeFileSync(join(shots, `analysis-${mode}.png`), await page.screenshot());
+      // Close the window again so the rest of the test sees the usual layout.
+      await page.mouse.click(...centre(done.analysis_open));
+      await sleep(500);
+    }
 
     // 3b. Load JSON (file picker) loads a robot file; Save JSON downloads the robot.
     {

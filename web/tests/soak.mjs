@@ -91,7 +91,7 @@ async function main() {
       if (s.locks?.length) actions.push("lock");
       if (s.presets?.length) actions.push("preset");
       if (s.files) actions.push("badfile");
-      if (s.analysis_start) actions.push("analysis");
+      if (s.analysis_start || s.analysis_open) actions.push("analysis");
       const act = pick(actions);
       counts[act] = (counts[act] || 0) + 1;
       if (act === "drag" && s.sliders.length) {
@@ -110,10 +110,26 @@ async function main() {
         await page.mouse.click(...center(s.files[0]));
         await sleep(300);
       } else if (act === "analysis") {
-        await page.mouse.click(...center(s.analysis_start));
+        let sa = s;
+        if (!sa.analysis_start) {
+          // Open the Analyses window first (egui acts on the click in a later frame).
+          await page.mouse.click(...center(sa.analysis_open));
+          for (let i = 0; i < 40 && !sa.analysis_start; i++) {
+            await sleep(100);
+            await page.mouse.move(700 + 10 * rand(), 400);
+            sa = await status(page);
+          }
+        }
+        if (sa.analysis_start) {
+          await page.mouse.click(...center(sa.analysis_start));
+          counts.analysis_started = (counts.analysis_started || 0) + 1;
+        }
         await sleep(500 + 1500 * rand());
         const s2 = await status(page);
-        if (s2.analysis_cancel) await page.mouse.click(...center(s2.analysis_cancel));
+        if (s2.analysis_cancel) {
+          await page.mouse.click(...center(s2.analysis_cancel));
+          counts.analysis_cancelled = (counts.analysis_cancelled || 0) + 1;
+        }
       }
       // Responsiveness: a frame must be drawn within 2 s of every action.
       const before = (await status(page)).frames;
