@@ -21,6 +21,11 @@ pub fn rotation_vector(r: &Matrix3<f64>) -> Vector3<f64> {
     ) * 0.5;
     let sin = s.norm();
     let cos = (r.trace() - 1.0) * 0.5;
+    if sin < 1e-7 && cos > 0.0 {
+        // θ = asin(sin θ) = sin θ·(1 + O(sin²θ)), so θ²/6 needs no atan2 (the case of every
+        // converged Newton iterate of the stepper).
+        return s * (1.0 + sin * sin / 6.0);
+    }
     let angle = sin.atan2(cos);
     if angle < 1e-6 {
         // θ/sin θ = 1 + θ²/6 + …

@@ -24,7 +24,7 @@ use crate::error::{Error, Result};
 use crate::frame::Frame;
 use crate::kernel::chain::{Chain, ChainEval, Column};
 use crate::kernel::gradients::analyze_with_runner_up;
-use crate::kernel::{FastAnalysis, RunnerUp};
+use crate::kernel::{FastAnalysis, Probes, RunnerUp};
 use crate::kinematics::Jacobian;
 use crate::linalg::damped_pinv::damped_solve;
 use crate::linalg::nullspace::{GramSolver, project_svd};
@@ -39,6 +39,10 @@ pub const POSE_TOLERANCE: f64 = 1e-10;
 const NEWTON_TARGET: f64 = 1e-13;
 /// Most Newton iterations per step.
 const NEWTON_ITERATIONS: usize = 12;
+/// A line-search candidate is rejected unanalysed when an upper bound of its ρK + I is below
+/// the current value by more than this (relative to `(1 + ρ)(1 + |ρK + I|)`), far above the
+/// kernel's error in K and I (≲ 1e-10 relative).
+const REJECT_MARGIN: f64 = 1e-9;
 /// Ascent directions shorter than this count as zero.
 const DIRECTION_EPS: f64 = 1e-12;
 /// σ₆ of the free joints' Jacobian above which Newton uses the undamped normal equations and
@@ -142,6 +146,8 @@ struct Evaluated {
     eval: ChainEval,
     fast: FastAnalysis,
     runner_up: Option<RunnerUp>,
+    /// Bound ρK + I at the line-search candidates around this configuration.
+    probes: Option<Probes>,
     reference: OnceLock<FaultAnalysis>,
     objective: f64,
     /// `(m, rad)` error from the held pose.
@@ -154,13 +160,14 @@ impl Evaluated {
         let mut th = [0.0; MAX_JOINTS];
         th[..theta.len()].copy_from_slice(theta);
         let eval = chain.evaluate(theta);
-        let (fast, runner_up) = analyze_with_runner_up(&eval);
+        let (fast, runner_up, probes) = analyze_with_runner_up(&eval);
         Self {
             theta: th,
             objective: rho * fast.failures.k + fast.isotropy,
             eval,
             fast,
             runner_up,
+            probes,
             reference: OnceLock::new(),
             pose_error: (0.0, 0.0),
         }
@@ -168,10 +175,11 @@ impl Evaluated {
 
     /// Analyses `self.eval` (already evaluated at `self.theta`) and stores the results.
     fn analyze(&mut self, rho: f64, pose_error: (f64, f64)) {
-        let (fast, runner_up) = analyze_with_runner_up(&self.eval);
+        let (fast, runner_up, probes) = analyze_with_runner_up(&self.eval);
         self.objective = rho * fast.failures.k + fast.isotropy;
         self.fast = fast;
         self.runner_up = runner_up;
+        self.probes = probes;
         self.reference = OnceLock::new();
         self.pose_error = pose_error;
     }
@@ -497,6 +505,16 @@ impl Stepper {
             || !robot.within_limits(theta)
         {
             return false;
+        }
+        // A candidate whose objective is provably below the current one is rejected without
+        // its analysis: the same decision the analysis would lead to (the margin covers the
+        // kernel's error), at a fraction of the cost.
+        if let Some(probes) = &current.probes {
+            let bound = probes.objective_upper_bound(&next.eval.columns[..n], config.rho);
+            let margin = REJECT_MARGIN * (1.0 + config.rho) * (1.0 + current.objective.abs());
+            if bound + margin < current.objective {
+                return false;
+            }
         }
         next.analyze(config.rho, err);
         next.objective.is_finite()

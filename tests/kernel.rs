@@ -363,7 +363,7 @@ fn runner_up_and_its_gradient_match_the_reference() {
         for _ in 0..300 {
             let theta = random_theta(&mut rng, n);
             let eval = kernel.evaluate(&theta);
-            let (fast, runner_up) = analyze_with_runner_up(&eval);
+            let (fast, runner_up, _) = analyze_with_runner_up(&eval);
             assert_eq!(fast, kernel.analyze(&theta));
             let second = runner_up.expect("n > 6 has a runner-up");
             assert_ne!(second.failure, fast.failures.worst);
@@ -420,4 +420,64 @@ fn chain_end_effector_matches_the_reference_kinematics() {
             }
         }
     }
+}
+
+/// The probes' bound on ρK + I holds at nearby configurations (it may only be larger than the
+/// kernel's value, by no less than the kernel's own error), and is tight at the probes' own
+/// configuration: the stepper's line search rejects on it without an analysis.
+#[test]
+fn probe_bound_is_an_upper_bound_of_the_objective_nearby() {
+    let mut rng = SmallRng::seed_from_u64(9);
+    let mut robots: Vec<Robot> = ["pa10", "modified", "optimized"]
+        .iter()
+        .map(|k| preset(k).expect("preset"))
+        .collect();
+    for convention in [Convention::Standard, Convention::Modified] {
+        for _ in 0..4 {
+            robots.push(random_robot(&mut rng, 8, convention));
+        }
+    }
+    let (mut tight, mut proved_lower) = (0, 0);
+    for robot in &robots {
+        let kernel = FaultKernel::new(robot);
+        let n = robot.dof();
+        for _ in 0..200 {
+            let theta = random_theta(&mut rng, n);
+            let rho = [0.0, 1.0, 5.0][rng.random_range(0..3)];
+            let eval = kernel.evaluate(&theta);
+            let (fast, _, probes) = analyze_with_runner_up(&eval);
+            let Some(probes) = probes else { continue };
+            let objective = |a: &ftarm::kernel::FastAnalysis| rho * a.failures.k + a.isotropy;
+            let here = probes.objective_upper_bound(&eval.columns[..n], rho);
+            let at = objective(&fast);
+            assert!(
+                here >= at - 1e-12 * (1.0 + rho),
+                "bound {here} < {at} at the probes"
+            );
+            tight += usize::from(here - at <= 1e-9 * (1.0 + rho));
+            for h in [1e-4, 1e-3, 1e-2, 0.05, 0.1] {
+                let mut t2 = theta.clone();
+                for t in &mut t2 {
+                    *t += h * rng.random_range(-1.0..1.0);
+                }
+                let e2 = kernel.evaluate(&t2);
+                let bound = probes.objective_upper_bound(&e2.columns[..n], rho);
+                let value = objective(&kernel.analyze(&t2));
+                // The exact objective is ≤ bound; the kernel's is within 1e-10 of it.
+                assert!(
+                    bound >= value - 1e-10 * (1.0 + rho) * (1.0 + value.abs()),
+                    "{}: bound {bound} < objective {value} (h = {h}) at {t2:?}",
+                    robot.name()
+                );
+                proved_lower += usize::from(bound < at);
+            }
+        }
+    }
+    eprintln!(
+        "tight at the probes: {tight}; nearby bounds below the start objective: {proved_lower}"
+    );
+    assert!(
+        tight > 1500,
+        "the bound is tight at the probes' configuration only {tight} times"
+    );
 }

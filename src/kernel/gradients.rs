@@ -8,7 +8,7 @@ use super::extreme_eigen::{count_below_of, inverse_iteration_of, smallest_eigenv
 use super::failure::FailureValues;
 use super::fallback::{svd_without, triplet};
 use super::lanes::LANES;
-use super::smallest_singular::{GAP_RATIO, NO_SKIP, smallest_singular};
+use super::smallest_singular::{GAP_RATIO, NO_SKIP, smallest_singular_of};
 use super::sym6::{Sym6, downdate_lanes, gram, trace};
 use super::tridiagonal::Tridiagonal;
 use crate::measures::TASK_DIM;
@@ -35,6 +35,8 @@ pub struct FastAnalysis {
 }
 
 type Triplet = (f64, [f64; 6], [f64; MAX_JOINTS]);
+/// `(u₁, u₆)` of J.
+type Extremes = ([f64; 6], [f64; 6]);
 
 /// `g_i = Σ_k w_k · uᵀ (∂j_k/∂θ_i)` for all i (eq. 13 contracted; see
 /// [`crate::jacobian_derivative::contract`] for the derivation).
@@ -93,6 +95,8 @@ struct Jobs {
     u: [[f64; 6]; MAX_JOINTS + 1],
     vector_ok: [bool; MAX_JOINTS + 1],
     fallbacks: u32,
+    /// The tridiagonal reduction of G (job n's lane), reused for σ₁.
+    gram_tridiagonal: Tridiagonal<f64>,
 }
 
 /// σ₆ and u₆ of every ᶠJ (jobs `0..n`, only when n > 6) and of J (job n), eight per lane pass.
@@ -103,6 +107,7 @@ fn run_jobs(columns: &[Column], g: &Sym6, scale: f64) -> Jobs {
         u: [[0.0; 6]; MAX_JOINTS + 1],
         vector_ok: [false; MAX_JOINTS + 1],
         fallbacks: 0,
+        gram_tridiagonal: Tridiagonal::default(),
     };
     let first = if n > TASK_DIM { 0 } else { n };
     for c0 in (first..=n).step_by(LANES) {
@@ -115,9 +120,13 @@ fn run_jobs(columns: &[Column], g: &Sym6, scale: f64) -> Jobs {
                 skip[l] = c0 + l;
             }
         }
-        let lanes = smallest_singular(downdate_lanes(g, &js[..count]), columns, &skip, scale, true);
+        let t = Tridiagonal::new(downdate_lanes(g, &js[..count]));
+        let lanes = smallest_singular_of(&t, columns, &skip, scale, true);
         for l in 0..count {
             let job = c0 + l;
+            if job == n {
+                out.gram_tridiagonal = t.lane(l);
+            }
             let skip_col = (job < n).then_some(job);
             let sigma = lanes.sigma.0[l];
             if lanes.uncertain_value[l] {
@@ -148,16 +157,10 @@ fn smallest_triplet(jobs: &Jobs, job: usize, columns: &[Column]) -> Option<Tripl
     }
 }
 
-/// (σ₁, u₁, v₁) of J: λ_max(G) = −λ_min(−G) on one tridiagonalisation, u₁ by inverse iteration,
-/// σ₁ = ‖Jᵀu₁‖; the exact SVD when σ₁ ≈ σ₂.
-fn largest_triplet(g: &Sym6, columns: &[Column], scale: f64) -> Option<Triplet> {
-    let mut neg = *g;
-    for row in &mut neg {
-        for x in row.iter_mut() {
-            *x = -*x;
-        }
-    }
-    let t = Tridiagonal::<f64>::new(neg);
+/// (σ₁, u₁, v₁) of J from the tridiagonal reduction `gram` of G (the J lane of [`run_jobs`]):
+/// λ_max(G) = −λ_min(−T), u₁ by inverse iteration, σ₁ = ‖Jᵀu₁‖; the exact SVD when σ₁ ≈ σ₂.
+fn largest_triplet(gram: &Tridiagonal<f64>, columns: &[Column], scale: f64) -> Option<Triplet> {
+    let t = gram.negated();
     let mu = smallest_eigenvalue_of(&t);
     let mut u = t.back_transform(&inverse_iteration_of(&t, mu));
     let norm = u.iter().map(|x| x * x).sum::<f64>().sqrt();
@@ -218,30 +221,100 @@ impl RunnerUp {
     }
 }
 
-/// As [`analyze_with_gradients`], with the runner-up failure (`None` when n ≤ 6).
-pub fn analyze_with_runner_up(eval: &ChainEval) -> (FastAnalysis, Option<RunnerUp>) {
-    let (out, jobs) = analyze_jobs(eval);
+/// Unit vectors from an analysis that bound the objective ρK + I at nearby configurations
+/// ([`Probes::objective_upper_bound`]): each failure's u₆, and u₆ and u₁ of J.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Probes {
+    n: usize,
+    failures: [[f64; 6]; MAX_JOINTS],
+    smallest: [f64; 6],
+    largest: [f64; 6],
+}
+
+/// ‖Mᵀu‖/‖u‖ for the matrix M with these columns.
+fn transposed_norm(columns: &[Column], u: &[f64; 6]) -> f64 {
+    let mut s = 0.0;
+    for c in columns {
+        let d = c[0] * u[0] + c[1] * u[1] + c[2] * u[2] + c[3] * u[3] + c[4] * u[4] + c[5] * u[5];
+        s += d * d;
+    }
+    (s / (u[0] * u[0] + u[1] * u[1] + u[2] * u[2] + u[3] * u[3] + u[4] * u[4] + u[5] * u[5])).sqrt()
+}
+
+impl Probes {
+    /// An upper bound of ρK + I (ρ ≥ 0) for the Jacobian with these `columns` (n of them, the
+    /// robot the probes came from), from the Courant–Fischer characterisations
+    /// σ₆(M) = min_u ‖Mᵀu‖/‖u‖ and σ₁(M) = max_u ‖Mᵀu‖/‖u‖ (M with ≥ 6 columns):
+    /// K ≤ min_f ‖ᶠJᵀu_f‖, σ₆ ≤ ‖Jᵀu₆‖, σ₁ ≥ ‖Jᵀu₁‖. Close to the probes' configuration (one
+    /// stepper step away) it is tight to second order in the step. Not finite, or +∞, where
+    /// it proves nothing.
+    pub fn objective_upper_bound(&self, columns: &[Column], rho: f64) -> f64 {
+        let n = self.n;
+        debug_assert_eq!(columns.len(), n, "columns of another robot");
+        // ‖ᶠJᵀu_f‖ summed without column f (subtracting it would cancel when fσm is tiny).
+        let mut k_bound = f64::INFINITY;
+        for (f, u) in self.failures[..n].iter().enumerate() {
+            let mut kept = 0.0;
+            for (k, c) in columns.iter().enumerate() {
+                if k != f {
+                    let d = c[0] * u[0]
+                        + c[1] * u[1]
+                        + c[2] * u[2]
+                        + c[3] * u[3]
+                        + c[4] * u[4]
+                        + c[5] * u[5];
+                    kept += d * d;
+                }
+            }
+            let norm2 =
+                u[0] * u[0] + u[1] * u[1] + u[2] * u[2] + u[3] * u[3] + u[4] * u[4] + u[5] * u[5];
+            k_bound = k_bound.min((kept / norm2).sqrt());
+        }
+        let s6 = transposed_norm(columns, &self.smallest);
+        let s1 = transposed_norm(columns, &self.largest);
+        rho * k_bound + s6 / s1
+    }
+}
+
+/// As [`analyze_with_gradients`], with the runner-up failure and the probes of
+/// [`Probes::objective_upper_bound`] (both `None` when n ≤ 6).
+pub fn analyze_with_runner_up(
+    eval: &ChainEval,
+) -> (FastAnalysis, Option<RunnerUp>, Option<Probes>) {
+    let (out, jobs, extremes) = analyze_jobs(eval);
     let n = eval.n;
-    let runner_up = jobs.filter(|_| n > TASK_DIM).and_then(|jobs| {
-        let fv = &out.failures;
-        let (failure, &sigma) = fv
-            .sigma_fail()
-            .iter()
-            .enumerate()
-            .filter(|&(f, _)| f != fv.worst)
-            .min_by(|a, b| a.1.total_cmp(b.1))?;
-        Some(RunnerUp {
+    let Some(jobs) = jobs.filter(|_| n > TASK_DIM) else {
+        return (out, None, None);
+    };
+    let fv = &out.failures;
+    let runner_up = fv
+        .sigma_fail()
+        .iter()
+        .enumerate()
+        .filter(|&(f, _)| f != fv.worst)
+        .min_by(|a, b| a.1.total_cmp(b.1))
+        .map(|(failure, &sigma)| RunnerUp {
             failure,
             sigma,
             u: jobs.u[failure],
             vector_ok: jobs.vector_ok[failure],
-        })
+        });
+    let probes = extremes.map(|(largest, smallest)| {
+        let mut failures = [[0.0; 6]; MAX_JOINTS];
+        failures[..n].copy_from_slice(&jobs.u[..n]);
+        Probes {
+            n,
+            failures,
+            smallest,
+            largest,
+        }
     });
-    (out, runner_up)
+    (out, runner_up, probes)
 }
 
-/// The analysis and, once the eigen-solves ran, their per-job results.
-fn analyze_jobs(eval: &ChainEval) -> (FastAnalysis, Option<Jobs>) {
+/// The analysis; once the eigen-solves ran, their per-job results; once σ₁ and σ₆ of J are
+/// known, their left singular vectors `(u₁, u₆)`.
+fn analyze_jobs(eval: &ChainEval) -> (FastAnalysis, Option<Jobs>, Option<Extremes>) {
     let n = eval.n;
     let columns = &eval.columns[..n];
     let mut out = FastAnalysis {
@@ -261,7 +334,7 @@ fn analyze_jobs(eval: &ChainEval) -> (FastAnalysis, Option<Jobs>) {
     let g = gram(columns);
     let scale = trace(&g);
     if n < TASK_DIM || scale.is_nan() || scale <= 0.0 {
-        return (out, None);
+        return (out, None, None);
     }
     let jobs = run_jobs(columns, &g, scale);
     if n > TASK_DIM {
@@ -279,13 +352,13 @@ fn analyze_jobs(eval: &ChainEval) -> (FastAnalysis, Option<Jobs>) {
         }
     }
     let (Some((s1, u1, v1)), Some((s6, u6, v6))) = (
-        largest_triplet(&g, columns, scale),
+        largest_triplet(&jobs.gram_tridiagonal, columns, scale),
         smallest_triplet(&jobs, n, columns),
     ) else {
-        return (out, Some(jobs));
+        return (out, Some(jobs), None);
     };
     if s1.is_nan() || s1 <= 0.0 {
-        return (out, Some(jobs));
+        return (out, Some(jobs), None);
     }
     out.sigma_max = s1;
     out.sigma_min = s6;
@@ -297,5 +370,5 @@ fn analyze_jobs(eval: &ChainEval) -> (FastAnalysis, Option<Jobs>) {
     for i in 0..n {
         out.grad_i[i] = (s1 * d6[i] - s6 * d1[i]) / (s1 * s1);
     }
-    (out, Some(jobs))
+    (out, Some(jobs), Some((u1, u6)))
 }

@@ -68,4 +68,4 @@ pub mod tridiagonal;
 pub use chain::{Chain, ChainEval};
 pub use failure::FailureValues;
 pub use fault_kernel::FaultKernel;
-pub use gradients::{FastAnalysis, RunnerUp};
+pub use gradients::{FastAnalysis, Probes, RunnerUp};

@@ -64,8 +64,20 @@ pub fn smallest_singular(
     scale: f64,
     want_vectors: bool,
 ) -> Smallest {
-    let t = Tridiagonal::new(a);
-    let mu = smallest_eigenvalue(&t);
+    smallest_singular_of(&Tridiagonal::new(a), columns, skip, scale, want_vectors)
+}
+
+/// As [`smallest_singular`], from the lanes' tridiagonal reduction `t` (kept by callers that
+/// need more of it, such as σ₁ of J).
+#[inline(always)]
+pub fn smallest_singular_of(
+    t: &Tridiagonal,
+    columns: &[Column],
+    skip: &[usize; LANES],
+    scale: f64,
+    want_vectors: bool,
+) -> Smallest {
+    let mu = smallest_eigenvalue(t);
     let sc = F8::splat(scale);
     let nonfinite: M8 = mu.0.map(|m| !m.is_finite());
     let direct = not(mu.lt(F8::splat(DIRECT_RATIO) * sc));
@@ -79,8 +91,8 @@ pub fn smallest_singular(
             uncertain_vector: [true; LANES],
         };
     }
-    let close_pair = two_below(&t, mu + F8::splat(GAP_RATIO) * sc);
-    let x = inverse_iteration(&t, mu);
+    let close_pair = two_below(t, mu + F8::splat(GAP_RATIO) * sc);
+    let x = inverse_iteration(t, mu);
     let mut u = t.back_transform(&x);
     let mut norm2 = F8::splat(0.0);
     for v in &u {

@@ -7,7 +7,7 @@ use super::lanes::{F8, Lane};
 pub type Sym6x8 = [[F8; 6]; 6];
 
 /// `T = Qᵀ A Q` (symmetric tridiagonal) and `Q = H₀H₁H₂H₃`, `H_k = I − β_k v_k v_kᵀ`.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Tridiagonal<L = F8> {
     /// Diagonal of T.
     pub diag: [L; 6],
@@ -98,6 +98,20 @@ impl<L: Lane> Tridiagonal<L> {
             }
         }
         y
+    }
+}
+
+impl<L: Lane + std::ops::Neg<Output = L>> Tridiagonal<L> {
+    /// The reduction of −A from that of A: −T with the same Q (a Householder reduction of −A
+    /// produces exactly this, every step being odd in A), so the largest eigenpair of A is
+    /// the smallest of the result.
+    #[must_use]
+    pub fn negated(&self) -> Self {
+        Self {
+            diag: self.diag.map(|x| -x),
+            off: self.off.map(|x| -x),
+            ..*self
+        }
     }
 }
 
