@@ -249,12 +249,24 @@ fn cli_rejects_bad_input_with_exit_code_2_naming_the_argument() {
     for (args, name) in [
         (&["workspace", "--positions", "0"][..], "--positions"),
         (&["trajectory", "--step", "0"][..], "--step"),
-        (&["trajectory", "--plot", "fig.png"][..], "--plot"),
+        (&["trajectory", "--plot", "fig.gif"][..], "--plot"),
         (&["optimize", "--starts", "0"][..], "--starts"),
         (&["design-search", "--a-values", "1,-2"][..], "--a-values"),
         (
             &["optimize", "--threads", "0", "--starts", "2"][..],
             "--threads",
+        ),
+        (
+            &[
+                "trajectory",
+                "--from",
+                "0",
+                "--to",
+                "0",
+                "--csv",
+                "/nonexistent/t.csv",
+            ][..],
+            "--csv: cannot write '/nonexistent/t.csv'",
         ),
     ] {
         let out = ftarm_cli(args);

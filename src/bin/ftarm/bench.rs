@@ -283,10 +283,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
 
     if let Some(path) = &a.k_out {
         let text: String = ks.iter().map(|k| format!("{k:.17e}\n")).collect();
-        std::fs::write(path, text).map_err(|e| Error::Io {
-            path: path.clone(),
-            why: e.to_string(),
-        })?;
+        crate::progress::write_file("--k-out", path, &text)?;
     }
     let report = BenchReport {
         robot: robot.name().to_owned(),

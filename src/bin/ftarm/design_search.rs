@@ -11,7 +11,9 @@ use ftarm::error::{Error, Result};
 use ftarm::theta_list::parse_list;
 
 use crate::args::{RunOptions, finite_f64, print_json};
-use crate::progress::{at_least, cell_list, with_progress, write_file};
+use ftarm::analysis::cell_list;
+
+use crate::progress::{at_least, with_progress, write_file};
 use crate::svg::{Series, check_plot_path, line_chart, stack, write_plot};
 
 /// Which parts of §III to run.
@@ -139,15 +141,7 @@ pub fn run(a: &DesignSearchArgs) -> Result<()> {
     };
     let t_k = t0.elapsed().as_secs_f64() - t_sigma;
     if let (Some(path), Some(t)) = (&a.csv, &sigma) {
-        let mut s = String::from("a,fraction,d7,mean_sigma_ave,se,abs_diff_eq5\n");
-        for r in &t.rows {
-            let _ = writeln!(
-                s,
-                "{},{},{},{:.6},{:.6},{:.6}",
-                r.a, r.fraction, r.d7, r.mean, r.se, r.distance
-            );
-        }
-        write_file(path, &s)?;
+        write_file("--csv", path, &t.to_csv())?;
     }
     if let (Some(path), Some(rows)) = (&a.csv_k, &rows) {
         let mut s = String::from(
@@ -166,7 +160,7 @@ pub fn run(a: &DesignSearchArgs) -> Result<()> {
                 cell_list(&r.refined_best_k.theta_deg)
             );
         }
-        write_file(path, &s)?;
+        write_file("--csv-k", path, &s)?;
     }
     if let Some(path) = &a.plot {
         let mut parts = Vec::new();

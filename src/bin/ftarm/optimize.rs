@@ -10,7 +10,9 @@ use ftarm::error::Result;
 use ftarm::presets::load_robot;
 
 use crate::args::{RunOptions, finite_f64, print_json};
-use crate::progress::{at_least, cell_list, with_progress, write_file};
+use ftarm::analysis::cell_list;
+
+use crate::progress::{at_least, with_progress, write_file};
 
 /// Arguments of `ftarm optimize`.
 #[derive(Debug, Args)]
@@ -91,7 +93,7 @@ pub fn run(a: &OptimizeArgs) -> Result<()> {
                 cell_list(&st.end.theta_deg)
             );
         }
-        write_file(path, &s)?;
+        write_file("--csv", path, &s)?;
     }
     if a.json {
         let v = serde_json::json!({

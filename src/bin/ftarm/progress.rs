@@ -51,20 +51,10 @@ pub fn with_progress<T: Send>(
     })
 }
 
-/// Writes `text` to `path` (for `--csv`).
-pub fn write_file(path: &str, text: &str) -> Result<()> {
-    std::fs::write(path, text).map_err(|e| Error::Io {
-        path: path.to_owned(),
-        why: e.to_string(),
-    })
-}
-
-/// Joins numbers for a CSV cell list (`;`-separated, so the cell stays one CSV field).
-pub fn cell_list(xs: &[f64]) -> String {
-    xs.iter()
-        .map(|x| format!("{x:.4}"))
-        .collect::<Vec<_>>()
-        .join(";")
+/// Writes `text` to `path`, the value of option `option` (`--csv` …); a failure names both.
+pub fn write_file(option: &str, path: &str, text: &str) -> Result<()> {
+    std::fs::write(path, text)
+        .map_err(|e| Error::invalid(option, format!("cannot write '{path}': {e}")))
 }
 
 /// Checks that a count option is at least `min`.

@@ -1,14 +1,12 @@
 //! `ftarm trajectory`: §IV.B–C, Figs. 4 and 7 (see [`ftarm::analysis::trajectory`]).
 
-use std::fmt::Write as _;
-
 use clap::{Args, ValueEnum};
 
 use ftarm::analysis::trajectory::{Mode, TrajectoryConfig, trajectory};
 use ftarm::error::{Error, Result};
 
 use crate::args::{RunOptions, finite_f64, print_json, robot_and_theta};
-use crate::progress::{at_least, cell_list, with_progress, write_file};
+use crate::progress::{at_least, with_progress, write_file};
 use crate::svg::{Series, check_plot_path, line_chart, stack, write_plot};
 
 /// Axis of motion.
@@ -114,24 +112,7 @@ pub fn run(a: &TrajectoryArgs) -> Result<()> {
     })?;
     let secs = t0.elapsed().as_secs_f64();
     if let Some(path) = &a.csv {
-        let mut s = String::from("offset,x,y,z,reachable,k,delta_theta,solutions,theta_deg\n");
-        for p in &res.points {
-            let _ = writeln!(
-                s,
-                "{:.4},{:.5},{:.5},{:.5},{},{:.6},{},{},{}",
-                p.offset,
-                p.position[0],
-                p.position[1],
-                p.position[2],
-                u8::from(p.reachable),
-                p.k,
-                p.delta_theta
-                    .map_or_else(String::new, |d| format!("{d:.6}")),
-                p.solutions,
-                cell_list(&p.theta_deg)
-            );
-        }
-        write_file(path, &s)?;
+        write_file("--csv", path, &res.to_csv())?;
     }
     if let Some(path) = &a.plot {
         let k = Series {

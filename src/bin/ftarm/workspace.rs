@@ -140,7 +140,7 @@ pub fn run(a: &WorkspaceArgs) -> Result<()> {
                 100.0 * p.orient_ft_local
             );
         }
-        write_file(path, &s)?;
+        write_file("--csv", path, &s)?;
     }
     if let Some(path) = &a.plot {
         let slab = res.radius / 8.0;
