@@ -114,7 +114,7 @@ pub fn slice(ui: &mut Ui, s: &SliceResult, quantity: SliceQuantity) {
         quantity.label()
     ));
     let filled = s.filled(quantity);
-    let side = ui.available_width().clamp(160.0, 440.0) - 40.0;
+    let side = ui.available_width().clamp(160.0, 400.0) - 40.0;
     let (rect, response) = ui.allocate_exact_size(vec2(side + 40.0, side + 28.0), Sense::hover());
     let plot = Rect::from_min_size(rect.min + vec2(36.0, 4.0), vec2(side, side));
     let painter = ui.painter_at(rect);
