@@ -7,11 +7,16 @@ use std::time::Duration;
 
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
 use ftarm::gradients::gradients;
-use ftarm::kernel::FaultKernel;
+use ftarm::kernel::gradients::analyze_with_runner_up;
+use ftarm::kernel::{ChainEval, FaultKernel};
 use ftarm::kinematics::Kinematics;
+use ftarm::linalg::nullspace::GramSolver;
+use ftarm::linalg::svd::Svd6;
 use ftarm::measures::analyze;
+use ftarm::pose_error::{error_norms, pose_error};
 use ftarm::presets::preset;
-use ftarm::stepper::{Stepper, StepperConfig};
+use ftarm::stepper::{StepOutcome, Stepper, StepperConfig};
+use nalgebra::{Dyn, OMatrix, U6};
 use rand::rngs::SmallRng;
 use rand::{Rng, SeedableRng};
 
@@ -110,7 +115,157 @@ fn kernel_benches(c: &mut Criterion) {
             BatchSize::SmallInput,
         );
     });
+    // What `ftarm bench` times: up to 5 steps from each of 200 random configurations.
+    let fresh: Vec<Stepper> = thetas[..200]
+        .iter()
+        .filter_map(|t| Stepper::new(robot.clone(), t.clone(), &[], StepperConfig::default()).ok())
+        .collect();
+    let steps: usize = {
+        let mut st = fresh.clone();
+        st.iter_mut()
+            .map(|s| {
+                (0..5)
+                    .take_while(|_| matches!(s.step(), StepOutcome::Moved { .. }))
+                    .count()
+                    + 1
+            })
+            .map(|c| c.min(5))
+            .sum()
+    };
+    s.throughput(Throughput::Elements(steps as u64));
+    s.bench_function("bench_steps_per_step", |b| {
+        b.iter_batched(
+            || fresh.clone(),
+            |mut st| {
+                for stepper in &mut st {
+                    for _ in 0..5 {
+                        if matches!(black_box(stepper.step()), StepOutcome::Finished(_)) {
+                            break;
+                        }
+                    }
+                }
+            },
+            BatchSize::LargeInput,
+        );
+    });
+    // Steady state: up to 60 steps from each of 50 random configurations (more rejected
+    // line-search candidates per step than in the first five).
+    let long: Vec<Stepper> = fresh[..50].to_vec();
+    let long_steps: usize = {
+        let mut st = long.clone();
+        st.iter_mut()
+            .map(|s| {
+                ((0..60)
+                    .take_while(|_| matches!(s.step(), StepOutcome::Moved { .. }))
+                    .count()
+                    + 1)
+                .min(60)
+            })
+            .sum()
+    };
+    s.throughput(Throughput::Elements(long_steps as u64));
+    s.bench_function("run_60_steps_per_step", |b| {
+        b.iter_batched(
+            || long.clone(),
+            |mut st| {
+                for stepper in &mut st {
+                    for _ in 0..60 {
+                        if matches!(black_box(stepper.step()), StepOutcome::Finished(_)) {
+                            break;
+                        }
+                    }
+                }
+            },
+            BatchSize::LargeInput,
+        );
+    });
     s.finish();
+
+    // The parts of one step (per call), for the breakdown in docs/benchmarks.md.
+    let mut p = c.benchmark_group("stepper_parts");
+    p.throughput(Throughput::Elements(CONFIGURATIONS as u64));
+    p.measurement_time(Duration::from_secs(2));
+    p.sample_size(20);
+    let chain = kernel.chain();
+    let evals: Vec<ChainEval> = thetas.iter().map(|t| chain.evaluate(t)).collect();
+    let target = evals[0].end_effector();
+    p.bench_function("fk_and_jacobian", |b| {
+        let mut out = ChainEval::default();
+        b.iter(|| {
+            for t in &thetas {
+                chain.evaluate_into(black_box(t), &mut out);
+                black_box(&out);
+            }
+        });
+    });
+    p.bench_function("pose_error", |b| {
+        b.iter(|| {
+            for e in &evals {
+                black_box(error_norms(&pose_error(
+                    &target,
+                    &black_box(e).end_effector(),
+                )));
+            }
+        });
+    });
+    let e6 = [1e-4, -2e-4, 3e-4, 1e-4, 2e-4, -1e-4];
+    p.bench_function("newton_solve_gram", |b| {
+        b.iter(|| {
+            for e in &evals {
+                let mut x = [0.0; 7];
+                if let Some(s) = GramSolver::new(&black_box(e).columns[..7]) {
+                    black_box(s.solve_min_norm(&e6, &mut x));
+                }
+                black_box(x);
+            }
+        });
+    });
+    let g = [0.3, -0.2, 0.5, 0.1, -0.4, 0.2, 0.6];
+    p.bench_function("nullspace_projection_gram", |b| {
+        b.iter(|| {
+            for e in &evals {
+                let mut x = [0.0; 7];
+                if let Some(s) = GramSolver::new(&black_box(e).columns[..7]) {
+                    s.project(&g, &mut x);
+                }
+                black_box(x);
+            }
+        });
+    });
+    p.bench_function("svd_6x7_old_projection", |b| {
+        b.iter(|| {
+            for e in &evals {
+                let cols = &black_box(e).columns[..7];
+                black_box(Svd6::new(&OMatrix::<f64, U6, Dyn>::from_fn(7, |r, c| {
+                    cols[c][r]
+                })));
+            }
+        });
+    });
+    p.bench_function("analysis_with_runner_up", |b| {
+        b.iter(|| {
+            for e in &evals {
+                black_box(analyze_with_runner_up(black_box(e)));
+            }
+        });
+    });
+    let analysed: Vec<_> = evals.iter().map(analyze_with_runner_up).collect();
+    p.bench_function("objective_upper_bound", |b| {
+        b.iter(|| {
+            for (i, e) in evals.iter().enumerate() {
+                let probes = analysed[(i + 1) % analysed.len()].2.as_ref();
+                black_box(probes.map(|p| p.objective_upper_bound(&black_box(e).columns[..7], 1.0)));
+            }
+        });
+    });
+    p.bench_function("runner_up_gradient", |b| {
+        b.iter(|| {
+            for (e, a) in evals.iter().zip(&analysed) {
+                black_box(a.1.map(|r| r.gradient(black_box(e))));
+            }
+        });
+    });
+    p.finish();
 }
 
 criterion_group!(benches, kernel_benches);

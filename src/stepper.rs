@@ -447,7 +447,14 @@ impl Stepper {
     /// finite. `well_conditioned` (σ₆ of the free joints ≥ [`FAST_SOLVE_SIGMA`] at the
     /// current θ) allows the undamped normal-equations solve; otherwise the damped SVD solve
     /// is used.
-    fn corrected(&mut self, delta: &[f64], well_conditioned: bool) -> bool {
+    /// `farther`: the probes of an analysed (and rejected) candidate farther along the same
+    /// ray, with this candidate's fraction of its distance, to tighten the rejection bound.
+    fn corrected(
+        &mut self,
+        delta: &[f64],
+        well_conditioned: bool,
+        farther: Option<(&Probes, f64)>,
+    ) -> bool {
         let Self {
             chain,
             free,
@@ -510,9 +517,15 @@ impl Stepper {
         // its analysis: the same decision the analysis would lead to (the margin covers the
         // kernel's error), at a fraction of the cost.
         if let Some(probes) = &current.probes {
-            let bound = probes.objective_upper_bound(&next.eval.columns[..n], config.rho);
+            let columns = &next.eval.columns[..n];
             let margin = REJECT_MARGIN * (1.0 + config.rho) * (1.0 + current.objective.abs());
-            if bound + margin < current.objective {
+            let proved = |p: &Probes| {
+                p.objective_upper_bound(columns, config.rho) + margin < current.objective
+            };
+            if proved(probes)
+                || farther
+                    .is_some_and(|(far, t)| proved(far) || proved(&probes.interpolated(far, t)))
+            {
                 return false;
             }
         }
@@ -586,15 +599,21 @@ impl Stepper {
                 unit[c] = d[c] / nd;
             }
             self.step_length = initial;
+            // Probes and step length of the last analysed, rejected candidate on this ray.
+            let mut farther: Option<(Probes, f64)> = None;
             while self.step_length >= self.config.min_step {
                 let mut delta = [0.0; MAX_JOINTS];
                 for c in 0..m {
                     delta[c] = unit[c] * self.step_length;
                 }
-                if self.corrected(&delta[..m], well_conditioned)
-                    && self.scratch.objective >= self.current.objective
-                {
-                    return self.accept(norm(&delta[..m]));
+                let far = farther.as_ref().map(|(p, h)| (p, self.step_length / h));
+                if self.corrected(&delta[..m], well_conditioned, far) {
+                    if self.scratch.objective >= self.current.objective {
+                        return self.accept(norm(&delta[..m]));
+                    }
+                    if let Some(p) = self.scratch.probes {
+                        farther = Some((p, self.step_length));
+                    }
                 }
                 self.step_length *= 0.5;
             }

@@ -470,6 +470,22 @@ fn probe_bound_is_an_upper_bound_of_the_objective_nearby() {
                     robot.name()
                 );
                 proved_lower += usize::from(bound < at);
+                // Probes blended with the far end's (the line search's retry at half the step)
+                // bound the objective at the midpoint too.
+                let (_, _, far) = analyze_with_runner_up(&e2);
+                if let Some(far) = far {
+                    let mid: Vec<f64> = theta.iter().zip(&t2).map(|(a, b)| 0.5 * (a + b)).collect();
+                    let em = kernel.evaluate(&mid);
+                    let value = objective(&kernel.analyze(&mid));
+                    let bound = probes
+                        .interpolated(&far, 0.5)
+                        .objective_upper_bound(&em.columns[..n], rho);
+                    assert!(
+                        bound >= value - 1e-10 * (1.0 + rho) * (1.0 + value.abs()),
+                        "{}: blended bound {bound} < objective {value} (h = {h})",
+                        robot.name()
+                    );
+                }
             }
         }
     }

@@ -241,7 +241,32 @@ fn transposed_norm(columns: &[Column], u: &[f64; 6]) -> f64 {
     (s / (u[0] * u[0] + u[1] * u[1] + u[2] * u[2] + u[3] * u[3] + u[4] * u[4] + u[5] * u[5])).sqrt()
 }
 
+/// `(1 − t)·a + t·b` with b's sign matched to a's (singular vectors have no sign).
+fn blend(a: &[f64; 6], b: &[f64; 6], t: f64) -> [f64; 6] {
+    let dot: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
+    let t = if dot < 0.0 { -t } else { t };
+    let mut out = [0.0; 6];
+    for ((o, x), y) in out.iter_mut().zip(a).zip(b) {
+        *o = (1.0 - t.abs()) * x + t * y;
+    }
+    out
+}
+
 impl Probes {
+    /// Probes between these (weight 1 − t) and `other`'s (weight t), from two configurations
+    /// on one line-search ray: at a candidate a fraction t of the way to `other`'s
+    /// configuration they are closer to its singular vectors than either end's.
+    #[must_use]
+    pub fn interpolated(&self, other: &Self, t: f64) -> Self {
+        let mut out = *self;
+        for (o, b) in out.failures[..self.n].iter_mut().zip(&other.failures) {
+            *o = blend(o, b, t);
+        }
+        out.smallest = blend(&self.smallest, &other.smallest, t);
+        out.largest = blend(&self.largest, &other.largest, t);
+        out
+    }
+
     /// An upper bound of ρK + I (ρ ≥ 0) for the Jacobian with these `columns` (n of them, the
     /// robot the probes came from), from the Courant–Fischer characterisations
     /// σ₆(M) = min_u ‖Mᵀu‖/‖u‖ and σ₁(M) = max_u ‖Mᵀu‖/‖u‖ (M with ≥ 6 columns):
