@@ -15,6 +15,26 @@
 //! or when `patience` steps in a row each gain less than `ftol` (relative). It stops with a
 //! reason when the free joints have no nullspace or the arm is singular (σ₆ of the free
 //! joints' Jacobian below [`SINGULAR_SIGMA`]).
+//!
+//! # Cost
+//!
+//! A step works on the stack (no heap allocation unless a fallback runs), about 5 µs natively
+//! on the Table III arm (docs/benchmarks.md):
+//! - FK, J and the end-effector pose come from the kernel's chain ([`Chain`]); the accepted
+//!   configuration's last Newton evaluation is the one the kernel analyses.
+//! - The projection `(I − J⁺J)` and Newton's `J⁺e` use one LDLᵀ of the free joints' Gram
+//!   matrix ([`GramSolver`], the projection applied twice) while σ₆ ≥ [`FAST_SOLVE_SIGMA`];
+//!   below that the SVD path ([`project_svd`], damped solve) runs as before. With locked
+//!   joints σ₆ of the free columns still comes from their SVD (the kernel's σ₆ is the whole
+//!   arm's).
+//! - σ₆ of J, the runner-up failure and its gradient come from the kernel's analysis
+//!   ([`analyze_with_runner_up`], [`RunnerUp`]).
+//! - A line-search candidate whose ρK + I is provably below the current value is rejected
+//!   without its analysis: the current configuration's singular vectors bound it from above
+//!   ([`Probes`], Courant–Fischer), and on a retry so do the rejected farther candidate's and
+//!   their blend. Rejection on the bound needs a margin of [`REJECT_MARGIN`] beyond the
+//!   kernel's error, so every decision equals the one the analysis would make: the
+//!   trajectory is the same.
 
 use std::sync::OnceLock;
 
@@ -42,7 +62,7 @@ const NEWTON_ITERATIONS: usize = 12;
 /// A line-search candidate is rejected unanalysed when an upper bound of its ρK + I is below
 /// the current value by more than this (relative to `(1 + ρ)(1 + |ρK + I|)`), far above the
 /// kernel's error in K and I (≲ 1e-10 relative).
-const REJECT_MARGIN: f64 = 1e-9;
+pub const REJECT_MARGIN: f64 = 1e-9;
 /// Ascent directions shorter than this count as zero.
 const DIRECTION_EPS: f64 = 1e-12;
 /// σ₆ of the free joints' Jacobian above which Newton uses the undamped normal equations and
