@@ -301,3 +301,50 @@ fn cli_optimize_json_is_deterministic() {
     let w: serde_json::Value = serde_json::from_slice(&b.stdout).expect("json");
     assert_eq!(v["refined_best_k"], w["refined_best_k"]);
 }
+
+#[test]
+fn cli_slice_reports_the_core_slice() {
+    use ftarm::analysis::slice::{Plane, SliceConfig, SliceQuantity, slice};
+    let out = ftarm_cli(&[
+        "slice",
+        "--plane",
+        "xy",
+        "--resolution",
+        "6",
+        "--orientations",
+        "2",
+        "--ik-starts",
+        "2",
+        "--seed",
+        "11",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+    let r = robot("optimized");
+    let cfg = SliceConfig {
+        plane: Plane::Xy,
+        resolution: 6,
+        orientations: 2,
+        ik_starts: 2,
+        seed: 11,
+        ..SliceConfig::default()
+    };
+    let core = slice(&r, r.home(), &cfg, Control::silent()).expect("slice");
+    assert_eq!(v["cells_inside"], 32);
+    for (key, q) in [
+        ("mean_reach_pct", SliceQuantity::Reachable),
+        ("mean_ft_global_pct", SliceQuantity::FaultTolerantGlobal),
+        ("mean_ft_local_pct", SliceQuantity::FaultTolerantLocal),
+    ] {
+        let got = v[key].as_f64().expect(key);
+        assert!((got - core.mean(q).0).abs() < 1e-12, "{key}: {got}");
+    }
+    let bad = ftarm_cli(&["slice", "--resolution", "1"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--resolution"));
+}

@@ -135,7 +135,7 @@ fn slice_job_equals_the_parallel_slice_and_fills_coarse_to_fine() {
     assert_eq!(n, inside);
     assert!(reach > 10.0, "reachable share {reach}");
     let csv = whole.to_csv();
-    assert!(csv.starts_with("x,z,x,y,z,inside,orientations,"));
+    assert!(csv.starts_with("u_x,v_z,x,y,z,inside,orientations,"));
     assert_eq!(csv.lines().count(), 37);
 }
 

@@ -177,7 +177,7 @@ fn a_finished_time_sliced_slice_draws_and_exports() {
         panic!("no slice outcome");
     };
     let csv = o.to_csv();
-    assert!(csv.starts_with("x,z,"), "{csv}");
+    assert!(csv.starts_with("u_x,v_z,"), "{csv}");
     assert_eq!(csv.lines().count(), 17);
     assert!(o.file_name().ends_with(".csv"));
     assert!(

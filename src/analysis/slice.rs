@@ -295,7 +295,7 @@ impl SliceResult {
     pub fn to_csv(&self) -> String {
         let (a, b, _) = self.plane.axes();
         let mut s = format!(
-            "{},{},x,y,z,inside,orientations,reach_pct,ft_global_pct,ft_local_pct\n",
+            "u_{},v_{},x,y,z,inside,orientations,reach_pct,ft_global_pct,ft_local_pct\n",
             Plane::axis_name(a),
             Plane::axis_name(b)
         );

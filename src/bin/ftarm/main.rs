@@ -10,6 +10,7 @@ mod optimize;
 mod progress;
 mod raster;
 mod selfmotion;
+mod slice;
 mod svg;
 mod text;
 mod trajectory;
@@ -43,6 +44,8 @@ enum Command {
     DesignSearch(design_search::DesignSearchArgs),
     /// §IV.A, Table IV: Monte Carlo reachable and fault-tolerant workspace volumes.
     Workspace(workspace::WorkspaceArgs),
+    /// Figs. 5, 6, 8: reachable and fault-tolerant orientation volume on a grid over a plane.
+    Slice(slice::SliceArgs),
     /// §IV.B-C, Figs. 4 and 7: max K along a line through the design point.
     Trajectory(trajectory::TrajectoryArgs),
 }
@@ -57,6 +60,7 @@ fn main() -> ExitCode {
         Command::Optimize(a) => optimize::run(a),
         Command::DesignSearch(a) => design_search::run(a),
         Command::Workspace(a) => workspace::run(a),
+        Command::Slice(a) => slice::run(a),
         Command::Trajectory(a) => trajectory::run(a),
     };
     match result {

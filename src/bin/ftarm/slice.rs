@@ -1,0 +1,195 @@
+//! `ftarm slice`: a workspace slice on a grid (Figs. 5, 6, 8; see
+//! [`ftarm::analysis::slice`]) — the same computation as the app's Analyses window.
+
+use clap::{Args, ValueEnum};
+
+use ftarm::analysis::slice::{Plane, SliceConfig, SliceQuantity, slice};
+use ftarm::error::{Error, Result};
+
+use crate::args::{RunOptions, finite_f64, print_json, robot_and_theta};
+use crate::progress::{with_progress, write_file};
+use crate::svg::{check_plot_path, heat_scatter, stack, write_plot};
+use crate::workspace::WorkspaceMode;
+
+/// The plane of the slice.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum PlaneArg {
+    /// x–y at z = offset.
+    Xy,
+    /// x–z at y = offset.
+    Xz,
+    /// y–z at x = offset.
+    Yz,
+}
+
+/// Arguments of `ftarm slice`.
+#[derive(Debug, Args)]
+pub struct SliceArgs {
+    /// Robot JSON file or preset (pa10, modified, optimized).
+    #[arg(long, default_value = "optimized")]
+    pub robot: String,
+    /// Design configuration in degrees (default: the robot's home, eq. 18 for "optimized").
+    #[arg(long, allow_hyphen_values = true)]
+    pub theta_deg: Option<String>,
+    /// The plane.
+    #[arg(long, value_enum, default_value = "xz")]
+    pub plane: PlaneArg,
+    /// Its offset along the normal axis, m.
+    #[arg(long, default_value = "0", allow_hyphen_values = true, value_parser = finite_f64)]
+    pub offset: f64,
+    /// Cells per side of the grid over [−R_max, R_max]² (2–256).
+    #[arg(long, default_value_t = 24)]
+    pub resolution: usize,
+    /// Orientations M per cell, Haar-uniform (1–1024).
+    #[arg(long, default_value_t = 8)]
+    pub orientations: usize,
+    /// Random IK starts per pose.
+    #[arg(long, default_value_t = 6)]
+    pub ik_starts: usize,
+    /// γ: a pose is fault tolerant when K > γ.
+    #[arg(long, default_value = "0.2", value_parser = finite_f64)]
+    pub threshold: f64,
+    /// Which maximisation of K.
+    #[arg(long, value_enum, default_value = "both")]
+    pub mode: WorkspaceMode,
+    /// Seed and worker threads.
+    #[command(flatten)]
+    pub run: RunOptions,
+    /// Print a JSON summary on stdout.
+    #[arg(long)]
+    pub json: bool,
+    /// Write every cell to this CSV.
+    #[arg(long)]
+    pub csv: Option<String>,
+    /// Draw the slice's heatmaps into this file (SVG, or PNG at twice the size).
+    #[arg(long)]
+    pub plot: Option<String>,
+}
+
+/// Runs `ftarm slice`.
+pub fn run(a: &SliceArgs) -> Result<()> {
+    let (robot, design) = robot_and_theta(&a.robot, a.theta_deg.as_deref())?;
+    if a.ik_starts == 0 {
+        return Err(Error::invalid("--ik-starts", "must be at least 1"));
+    }
+    check_plot_path(a.plot.as_deref())?;
+    let config = SliceConfig {
+        plane: match a.plane {
+            PlaneArg::Xy => Plane::Xy,
+            PlaneArg::Xz => Plane::Xz,
+            PlaneArg::Yz => Plane::Yz,
+        },
+        offset: a.offset,
+        resolution: a.resolution,
+        orientations: a.orientations,
+        ik_starts: a.ik_starts,
+        threshold: a.threshold,
+        global: a.mode != WorkspaceMode::Local,
+        local: a.mode != WorkspaceMode::Global,
+        seed: a.run.seed,
+        ..SliceConfig::default()
+    };
+    // Named like the CLI options.
+    config.check().map_err(|e| match e {
+        Error::Invalid { what, why } => Error::Invalid {
+            what: format!("--{what}"),
+            why,
+        },
+        other => other,
+    })?;
+    let t0 = std::time::Instant::now();
+    let res = with_progress("slice", a.run.threads, |c| {
+        slice(&robot, &design, &config, c)
+    })?;
+    let secs = t0.elapsed().as_secs_f64();
+    if let Some(path) = &a.csv {
+        write_file("--csv", path, &res.to_csv())?;
+    }
+    let quantities: Vec<SliceQuantity> = SliceQuantity::ALL
+        .into_iter()
+        .filter(|q| match q {
+            SliceQuantity::Reachable => true,
+            SliceQuantity::FaultTolerantGlobal => config.global,
+            SliceQuantity::FaultTolerantLocal => config.local,
+        })
+        .collect();
+    let (u, v, normal) = config.plane.axes();
+    let (un, vn, nn) = (
+        Plane::axis_name(u),
+        Plane::axis_name(v),
+        Plane::axis_name(normal),
+    );
+    if let Some(path) = &a.plot {
+        let parts: Vec<String> = quantities
+            .iter()
+            .map(|&q| {
+                let pts: Vec<(f64, f64, f64)> = res
+                    .cells
+                    .iter()
+                    .filter_map(|c| c.percent(q).map(|p| (c.u, c.v, p)))
+                    .collect();
+                heat_scatter(
+                    &format!(
+                        "{} orientation volume, % ({nn} = {:+.2} m)",
+                        q.label(),
+                        res.offset
+                    ),
+                    &format!("{un} [m]"),
+                    &format!("{vn} [m]"),
+                    &pts,
+                )
+            })
+            .collect();
+        write_plot(path, &stack(&parts))?;
+    }
+    let means: Vec<(SliceQuantity, f64, usize)> = quantities
+        .iter()
+        .map(|&q| {
+            let (m, n) = res.mean(q);
+            (q, m, n)
+        })
+        .collect();
+    if a.json {
+        let mean = |q: SliceQuantity| {
+            means
+                .iter()
+                .find(|m| m.0 == q)
+                .map(|m| serde_json::json!(m.1))
+        };
+        let v = serde_json::json!({
+            "robot": robot.name(),
+            "seed": a.run.seed,
+            "plane": res.plane,
+            "offset_m": res.offset,
+            "radius_m": res.radius,
+            "resolution": res.resolution,
+            "orientations": res.orientations,
+            "threshold": res.threshold,
+            "cells_inside": res.cells.iter().filter(|c| c.inside).count(),
+            "mean_reach_pct": mean(SliceQuantity::Reachable),
+            "mean_ft_global_pct": mean(SliceQuantity::FaultTolerantGlobal),
+            "mean_ft_local_pct": mean(SliceQuantity::FaultTolerantLocal),
+            "seconds": secs,
+        });
+        return print_json(&v);
+    }
+    println!(
+        "robot {}  {} plane at {nn} = {:+.2} m  R_max {:.3} m  K > {}  {}×{} cells × M = {} \
+         orientations  ({secs:.1} s)",
+        robot.name(),
+        res.plane.label(),
+        res.offset,
+        res.radius,
+        res.threshold,
+        res.resolution,
+        res.resolution,
+        res.orientations
+    );
+    for (q, m, n) in &means {
+        println!(
+            "mean over {n} cells inside the ball: {m:6.2} % {}",
+            q.label()
+        );
+    }
+    Ok(())
+}
