@@ -272,6 +272,8 @@ pub struct TrajectoryJob {
     maxima: Vec<Vec<(f64, Vec<f64>)>>,
     /// The order of the units.
     order: Vec<usize>,
+    /// Index of the point nearest the design point.
+    zero: usize,
     /// Local mode: the configuration and task the walk is at.
     cur: Option<(Vec<f64>, Task)>,
     done: usize,
@@ -324,6 +326,7 @@ impl TrajectoryJob {
             computed: vec![false; n],
             maxima: vec![Vec::new(); n],
             order,
+            zero,
             cur: Some((design.to_vec(), Task::Pose(home))),
             done: 0,
             finalized: false,
@@ -364,8 +367,7 @@ impl TrajectoryJob {
 
     /// Local mode: the next point of the walk.
     fn walk_to(&mut self, i: usize) {
-        let zero = nearest_zero(&self.offs);
-        if i + 1 == zero {
+        if i + 1 == self.zero {
             // The walk turns back to the design point for the smaller offsets.
             self.cur = Some((self.design.clone(), Task::Pose(self.home)));
         }
@@ -392,7 +394,7 @@ impl TrajectoryJob {
             // Several loops often share the largest K (the arm's symmetries); of those within
             // TIE of the best, take the one nearest the previous point's choice, walking out
             // from the design point, so ‖Δθ‖ shows real manifold jumps only.
-            let zero = nearest_zero(&self.offs);
+            let zero = self.zero;
             let mut prev: Option<Vec<f64>> = Some(self.design.clone());
             for i in zero..n {
                 prev = pick(&self.maxima[i], prev.as_deref());

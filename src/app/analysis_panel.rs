@@ -446,12 +446,12 @@ impl AnalysisPanel {
                     self.cancel();
                 }
             }
-            let outcome = self.outcome();
+            // The result is copied out of the runner only when it is exported.
             if ui
-                .add_enabled(outcome.is_some(), egui::Button::new("Export CSV…"))
+                .add_enabled(self.run.is_some(), egui::Button::new("Export CSV…"))
                 .accessible_name(EXPORT)
                 .clicked()
-                && let Some(o) = outcome
+                && let Some(o) = self.outcome()
             {
                 self.export = save_text(TextKind::Csv, &o.file_name(), &o.to_csv());
             }

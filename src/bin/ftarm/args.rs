@@ -36,6 +36,24 @@ pub fn robot_and_theta(robot: &str, theta_deg: Option<&str>) -> Result<(Robot, V
     Ok((robot, theta))
 }
 
+/// The robot and design configuration of an analysis (`--robot`, `--theta-deg`).
+#[derive(Debug, Clone, clap::Args)]
+pub struct DesignArgs {
+    /// Robot JSON file or preset (pa10, modified, optimized).
+    #[arg(long, default_value = "optimized")]
+    pub robot: String,
+    /// Design configuration in degrees (default: the robot's home, eq. 18 for "optimized").
+    #[arg(long, allow_hyphen_values = true)]
+    pub theta_deg: Option<String>,
+}
+
+impl DesignArgs {
+    /// The robot and the design configuration (rad), see [`robot_and_theta`].
+    pub fn load(&self) -> Result<(Robot, Vec<f64>)> {
+        robot_and_theta(&self.robot, self.theta_deg.as_deref())
+    }
+}
+
 /// Pretty JSON on stdout.
 pub fn print_json(value: &impl serde::Serialize) -> Result<()> {
     let text = serde_json::to_string_pretty(value)

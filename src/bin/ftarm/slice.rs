@@ -6,7 +6,7 @@ use clap::{Args, ValueEnum};
 use ftarm::analysis::slice::{Plane, SliceConfig, SliceQuantity, slice};
 use ftarm::error::{Error, Result};
 
-use crate::args::{RunOptions, finite_f64, print_json, robot_and_theta};
+use crate::args::{DesignArgs, RunOptions, finite_f64, print_json};
 use crate::progress::{with_progress, write_file};
 use crate::svg::{check_plot_path, heat_scatter, stack, write_plot};
 use crate::workspace::WorkspaceMode;
@@ -25,12 +25,9 @@ pub enum PlaneArg {
 /// Arguments of `ftarm slice`.
 #[derive(Debug, Args)]
 pub struct SliceArgs {
-    /// Robot JSON file or preset (pa10, modified, optimized).
-    #[arg(long, default_value = "optimized")]
-    pub robot: String,
-    /// Design configuration in degrees (default: the robot's home, eq. 18 for "optimized").
-    #[arg(long, allow_hyphen_values = true)]
-    pub theta_deg: Option<String>,
+    /// Robot and design configuration.
+    #[command(flatten)]
+    pub design: DesignArgs,
     /// The plane.
     #[arg(long, value_enum, default_value = "xz")]
     pub plane: PlaneArg,
@@ -68,7 +65,7 @@ pub struct SliceArgs {
 
 /// Runs `ftarm slice`.
 pub fn run(a: &SliceArgs) -> Result<()> {
-    let (robot, design) = robot_and_theta(&a.robot, a.theta_deg.as_deref())?;
+    let (robot, design) = a.design.load()?;
     if a.ik_starts == 0 {
         return Err(Error::invalid("--ik-starts", "must be at least 1"));
     }

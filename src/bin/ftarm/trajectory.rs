@@ -5,7 +5,7 @@ use clap::{Args, ValueEnum};
 use ftarm::analysis::trajectory::{Mode, TrajectoryConfig, trajectory};
 use ftarm::error::{Error, Result};
 
-use crate::args::{RunOptions, finite_f64, print_json, robot_and_theta};
+use crate::args::{DesignArgs, RunOptions, finite_f64, print_json};
 use crate::progress::{at_least, with_progress, write_file};
 use crate::svg::{Series, check_plot_path, line_chart, stack, write_plot};
 
@@ -32,12 +32,9 @@ pub enum TrajectoryMode {
 /// Arguments of `ftarm trajectory`.
 #[derive(Debug, Args)]
 pub struct TrajectoryArgs {
-    /// Robot JSON file or preset (pa10, modified, optimized).
-    #[arg(long, default_value = "optimized")]
-    pub robot: String,
-    /// Design configuration in degrees (default: the robot's home, eq. 18 for "optimized").
-    #[arg(long, allow_hyphen_values = true)]
-    pub theta_deg: Option<String>,
+    /// Robot and design configuration.
+    #[command(flatten)]
+    pub design: DesignArgs,
     /// Axis of motion.
     #[arg(long, value_enum, default_value = "x")]
     pub axis: Axis,
@@ -73,7 +70,7 @@ pub struct TrajectoryArgs {
 
 /// Runs `ftarm trajectory`.
 pub fn run(a: &TrajectoryArgs) -> Result<()> {
-    let (robot, design) = robot_and_theta(&a.robot, a.theta_deg.as_deref())?;
+    let (robot, design) = a.design.load()?;
     if a.step <= 0.0 {
         return Err(Error::invalid("--step", "must be > 0"));
     }

@@ -7,7 +7,7 @@ use clap::{Args, ValueEnum};
 use ftarm::analysis::workspace::{Estimate, WorkspaceConfig, WorkspaceSummary, workspace};
 use ftarm::error::{Error, Result};
 
-use crate::args::{RunOptions, finite_f64, print_json, robot_and_theta};
+use crate::args::{DesignArgs, RunOptions, finite_f64, print_json};
 use crate::progress::{at_least, with_progress, write_file};
 use crate::svg::{check_plot_path, heat_scatter, stack, write_plot};
 
@@ -25,12 +25,9 @@ pub enum WorkspaceMode {
 /// Arguments of `ftarm workspace`.
 #[derive(Debug, Args)]
 pub struct WorkspaceArgs {
-    /// Robot JSON file or preset (pa10, modified, optimized).
-    #[arg(long, default_value = "optimized")]
-    pub robot: String,
-    /// Design configuration in degrees (default: the robot's home, eq. 18 for "optimized").
-    #[arg(long, allow_hyphen_values = true)]
-    pub theta_deg: Option<String>,
+    /// Robot and design configuration.
+    #[command(flatten)]
+    pub design: DesignArgs,
     /// γ: a pose is fault tolerant when K > γ.
     #[arg(long, default_value = "0.2", value_parser = finite_f64)]
     pub threshold: f64,
@@ -90,7 +87,7 @@ fn print_summary(s: &WorkspaceSummary) {
 
 /// Runs `ftarm workspace`.
 pub fn run(a: &WorkspaceArgs) -> Result<()> {
-    let (robot, design) = robot_and_theta(&a.robot, a.theta_deg.as_deref())?;
+    let (robot, design) = a.design.load()?;
     at_least("--positions", a.positions, 1)?;
     at_least("--orientations", a.orientations, 1)?;
     at_least("--ik-starts", a.ik_starts, 1)?;
@@ -155,28 +152,29 @@ pub fn run(a: &WorkspaceArgs) -> Result<()> {
                 .map(|p| (p.position[0], p.position[1], 100.0 * f(p)))
                 .collect::<Vec<_>>()
         };
-        let mut parts = vec![heat_scatter(
-            "reachable orientation volume, % of pi^2 (|z| < R/8)",
-            "x [m]",
-            "y [m]",
-            &pts(&|p| p.orient_reach),
-        )];
-        if config.global {
-            parts.push(heat_scatter(
+        type Field = fn(&ftarm::analysis::workspace::PositionSample) -> f64;
+        let panels: [(bool, &str, Field); 3] = [
+            (
+                true,
+                "reachable orientation volume, % of pi^2 (|z| < R/8)",
+                |p| p.orient_reach,
+            ),
+            (
+                config.global,
                 "fault-tolerant orientation volume, global",
-                "x [m]",
-                "y [m]",
-                &pts(&|p| p.orient_ft_global),
-            ));
-        }
-        if config.local {
-            parts.push(heat_scatter(
+                |p| p.orient_ft_global,
+            ),
+            (
+                config.local,
                 "fault-tolerant orientation volume, local",
-                "x [m]",
-                "y [m]",
-                &pts(&|p| p.orient_ft_local),
-            ));
-        }
+                |p| p.orient_ft_local,
+            ),
+        ];
+        let parts: Vec<String> = panels
+            .iter()
+            .filter(|(on, _, _)| *on)
+            .map(|(_, title, f)| heat_scatter(title, "x [m]", "y [m]", &pts(f)))
+            .collect();
         write_plot(path, &stack(&parts))?;
     }
     if a.json {
