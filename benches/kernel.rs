@@ -8,7 +8,7 @@ use std::time::Duration;
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
 use ftarm::gradients::gradients;
 use ftarm::kernel::gradients::analyze_with_runner_up;
-use ftarm::kernel::{ChainEval, FaultKernel};
+use ftarm::kernel::{ChainEval, FaultKernel, analyze_ascent};
 use ftarm::kinematics::Kinematics;
 use ftarm::linalg::nullspace::GramSolver;
 use ftarm::linalg::svd::Svd6;
@@ -246,6 +246,13 @@ fn kernel_benches(c: &mut Criterion) {
         b.iter(|| {
             for e in &evals {
                 black_box(analyze_with_runner_up(black_box(e)));
+            }
+        });
+    });
+    p.bench_function("ascent_analysis", |b| {
+        b.iter(|| {
+            for e in &evals {
+                black_box(analyze_ascent(black_box(e)));
             }
         });
     });

@@ -43,8 +43,7 @@ use nalgebra::{Dyn, OMatrix, U6};
 use crate::error::{Error, Result};
 use crate::frame::Frame;
 use crate::kernel::chain::{Chain, ChainEval, Column};
-use crate::kernel::gradients::analyze_with_runner_up;
-use crate::kernel::{FastAnalysis, Probes, RunnerUp};
+use crate::kernel::{AscentAnalysis, Probes, analyze_ascent};
 use crate::kinematics::Jacobian;
 use crate::linalg::damped_pinv::damped_solve;
 use crate::linalg::nullspace::{GramSolver, project_svd};
@@ -164,10 +163,9 @@ struct Evaluated {
     /// θ (entries `n..` zero).
     theta: JointVec,
     eval: ChainEval,
-    fast: FastAnalysis,
-    runner_up: Option<RunnerUp>,
-    /// Bound ρK + I at the line-search candidates around this configuration.
-    probes: Option<Probes>,
+    /// K, I, their gradients, the runner-up failure and the probes that bound ρK + I at
+    /// the line-search candidates around this configuration.
+    ascent: AscentAnalysis,
     reference: OnceLock<FaultAnalysis>,
     objective: f64,
     /// `(m, rad)` error from the held pose.
@@ -180,14 +178,12 @@ impl Evaluated {
         let mut th = [0.0; MAX_JOINTS];
         th[..theta.len()].copy_from_slice(theta);
         let eval = chain.evaluate(theta);
-        let (fast, runner_up, probes) = analyze_with_runner_up(&eval);
+        let ascent = analyze_ascent(&eval);
         Self {
             theta: th,
-            objective: rho * fast.failures.k + fast.isotropy,
+            objective: rho * ascent.k + ascent.isotropy,
             eval,
-            fast,
-            runner_up,
-            probes,
+            ascent,
             reference: OnceLock::new(),
             pose_error: (0.0, 0.0),
         }
@@ -195,11 +191,8 @@ impl Evaluated {
 
     /// Analyses `self.eval` (already evaluated at `self.theta`) and stores the results.
     fn analyze(&mut self, rho: f64, pose_error: (f64, f64)) {
-        let (fast, runner_up, probes) = analyze_with_runner_up(&self.eval);
-        self.objective = rho * fast.failures.k + fast.isotropy;
-        self.fast = fast;
-        self.runner_up = runner_up;
-        self.probes = probes;
+        self.ascent = analyze_ascent(&self.eval);
+        self.objective = rho * self.ascent.k + self.ascent.isotropy;
         self.reference = OnceLock::new();
         self.pose_error = pose_error;
     }
@@ -410,8 +403,8 @@ impl Stepper {
         let cur = &*self.current;
         let n = self.chain.dof();
         let m = self.free.len();
-        let fv = &cur.fast.failures;
-        let (grad_k, grad_i) = (&cur.fast.grad_k[..n], &cur.fast.grad_i[..n]);
+        let a = &cur.ascent;
+        let (grad_k, grad_i) = (&a.grad_k[..n], &a.grad_i[..n]);
         let rho = self.config.rho;
         let mut d_worst = [0.0; MAX_JOINTS];
         projector.project(
@@ -419,11 +412,11 @@ impl Stepper {
             &mut d_worst[..m],
         );
         let mut count = 0;
-        if let Some(second) = &cur.runner_up
+        if let Some(second) = &a.runner_up
             && rho > 0.0
         {
             let slope = norm(grad_k);
-            if second.sigma - fv.k <= 2.0 * self.step_length * slope {
+            if second.sigma - a.k <= 2.0 * self.step_length * slope {
                 let g2 = second.gradient(&cur.eval);
                 let mut d_second = [0.0; MAX_JOINTS];
                 projector.project(
@@ -536,7 +529,7 @@ impl Stepper {
         // A candidate whose objective is provably below the current one is rejected without
         // its analysis: the same decision the analysis would lead to (the margin covers the
         // kernel's error), at a fraction of the cost.
-        if let Some(probes) = &current.probes {
+        if let Some(probes) = &current.ascent.probes {
             let columns = &next.eval.columns[..n];
             let margin = REJECT_MARGIN * (1.0 + config.rho) * (1.0 + current.objective.abs());
             let proved = |p: &Probes| {
@@ -570,7 +563,7 @@ impl Stepper {
         // σ₆ of the free joints: the kernel's σ₆ of J when every joint is free, else an SVD
         // of the free columns (which then also serves the projection).
         let (sigma6, svd) = if self.free.all {
-            (cur.fast.sigma_min, None)
+            (cur.ascent.sigma_min, None)
         } else {
             let svd = self
                 .free
@@ -631,7 +624,7 @@ impl Stepper {
                     if self.scratch.objective >= self.current.objective {
                         return self.accept(norm(&delta[..m]));
                     }
-                    if let Some(p) = self.scratch.probes {
+                    if let Some(p) = self.scratch.ascent.probes {
                         farther = Some((p, self.step_length));
                     }
                 }

@@ -5,8 +5,8 @@
 
 use ftarm::dh::Convention;
 use ftarm::gradients::{failure_gradient, gradients};
-use ftarm::kernel::FaultKernel;
 use ftarm::kernel::gradients::analyze_with_runner_up;
+use ftarm::kernel::{FaultKernel, analyze_ascent};
 use ftarm::kinematics::Kinematics;
 use ftarm::measures::analyze;
 use ftarm::presets::preset;
@@ -399,6 +399,98 @@ fn runner_up_and_its_gradient_match_the_reference() {
     assert!(checked > 2000, "only {checked} configurations checked");
 }
 
+/// The stepper's analysis (branch and bound for the two smallest fσm, secular iteration)
+/// equals the lane analysis: K, F, the runner-up, σ₁, σ₆ and I to the kernel's tolerance, and
+/// ∇K, ∇I to 1e-5 (its vectors are certified to 1e-6 in angle) where they are defined.
+#[test]
+fn ascent_analysis_matches_the_lane_analysis() {
+    let mut rng = SmallRng::seed_from_u64(10);
+    let mut robots: Vec<Robot> = ["pa10", "modified", "optimized"]
+        .iter()
+        .map(|k| preset(k).expect("preset"))
+        .collect();
+    for convention in [Convention::Standard, Convention::Modified] {
+        for n in [6, 7, 7, 8, 9] {
+            robots.push(random_robot(&mut rng, n, convention));
+        }
+    }
+    let (mut values, mut gradients_checked) = (0, 0);
+    for robot in &robots {
+        let kernel = FaultKernel::new(robot);
+        let n = robot.dof();
+        for _ in 0..400 {
+            let theta = random_theta(&mut rng, n);
+            let eval = kernel.evaluate(&theta);
+            let (full, runner_up, _) = analyze_with_runner_up(&eval);
+            let a = analyze_ascent(&eval);
+            let name = robot.name();
+            assert!(
+                close(a.k, full.failures.k),
+                "{name}: K {} vs {}",
+                a.k,
+                full.failures.k
+            );
+            assert!(close(a.sigma_max, full.sigma_max), "{name}: σ1");
+            assert!(close(a.sigma_min, full.sigma_min), "{name}: σ6");
+            assert!(close(a.isotropy, full.isotropy), "{name}: I");
+            let sorted = {
+                let mut s = full.failures.sigma_fail().to_vec();
+                s.sort_by(f64::total_cmp);
+                s
+            };
+            match (a.runner_up, runner_up) {
+                (Some(mine), Some(lane)) => {
+                    assert!(close(mine.sigma, lane.sigma), "{name}: f′σm");
+                    assert!(
+                        mine.failure == lane.failure || sorted[2] - sorted[1] < 1e-9,
+                        "{name}: f′ {} vs {}",
+                        mine.failure,
+                        lane.failure
+                    );
+                }
+                (None, None) => assert!(n <= 6),
+                other => panic!("{name}: runner-up {other:?}"),
+            }
+            if n > 6 {
+                assert!(
+                    a.worst == full.failures.worst || sorted[1] - sorted[0] < 1e-9,
+                    "{name}: F {} vs {}",
+                    a.worst,
+                    full.failures.worst
+                );
+            }
+            values += 1;
+            let analysis = analyze(&Kinematics::new(robot, &theta).jacobian());
+            let sv = &analysis.svd.sigma;
+            if n <= 6
+                || sorted[1] - sorted[0] < 1e-6
+                || sorted[0] < 1e-6
+                || sv[0] - sv[1] < 1e-6
+                || sv[4] - sv[5] < 1e-6
+                || sv[5] < 1e-6
+            {
+                continue;
+            }
+            let close_gradient = |what: &str, mine: &[f64], lane: &[f64]| {
+                let norm = lane.iter().map(|g| g * g).sum::<f64>().sqrt().max(1.0);
+                for (i, (x, y)) in mine.iter().zip(lane).enumerate() {
+                    assert!(
+                        (x - y).abs() <= 1e-5 * norm,
+                        "{name}: {what}[{i}] {x:e} vs {y:e} at {theta:?}"
+                    );
+                }
+            };
+            close_gradient("∇K", &a.grad_k, &full.grad_k);
+            close_gradient("∇I", &a.grad_i, &full.grad_i);
+            gradients_checked += 1;
+        }
+    }
+    assert!(
+        values >= 5000 && gradients_checked > 2500,
+        "{values} / {gradients_checked}"
+    );
+}
+
 /// The kernel's FK gives the same end-effector frame as the reference kinematics.
 #[test]
 fn chain_end_effector_matches_the_reference_kinematics() {
@@ -424,9 +516,23 @@ fn chain_end_effector_matches_the_reference_kinematics() {
 
 /// The probes' bound on ρK + I holds at nearby configurations (it may only be larger than the
 /// kernel's value, by no less than the kernel's own error), and is tight at the probes' own
-/// configuration: the stepper's line search rejects on it without an analysis.
+/// configuration: the stepper's line search rejects on it without an analysis. Both analyses'
+/// probes: the lane path's and the stepper's (`analyze_ascent`, which keeps fewer failures).
 #[test]
 fn probe_bound_is_an_upper_bound_of_the_objective_nearby() {
+    for ascent in [false, true] {
+        probe_bound_holds(ascent);
+    }
+}
+
+fn probe_bound_holds(ascent: bool) {
+    let probes_of = |eval: &ftarm::kernel::ChainEval| {
+        if ascent {
+            analyze_ascent(eval).probes
+        } else {
+            analyze_with_runner_up(eval).2
+        }
+    };
     let mut rng = SmallRng::seed_from_u64(9);
     let mut robots: Vec<Robot> = ["pa10", "modified", "optimized"]
         .iter()
@@ -445,8 +551,10 @@ fn probe_bound_is_an_upper_bound_of_the_objective_nearby() {
             let theta = random_theta(&mut rng, n);
             let rho = [0.0, 1.0, 5.0][rng.random_range(0..3)];
             let eval = kernel.evaluate(&theta);
-            let (fast, _, probes) = analyze_with_runner_up(&eval);
-            let Some(probes) = probes else { continue };
+            let fast = kernel.analyze(&theta);
+            let Some(probes) = probes_of(&eval) else {
+                continue;
+            };
             let objective = |a: &ftarm::kernel::FastAnalysis| rho * a.failures.k + a.isotropy;
             let here = probes.objective_upper_bound(&eval.columns[..n], rho);
             let at = objective(&fast);
@@ -472,8 +580,7 @@ fn probe_bound_is_an_upper_bound_of_the_objective_nearby() {
                 proved_lower += usize::from(bound < at);
                 // Probes blended with the far end's (the line search's retry at half the step)
                 // bound the objective at the midpoint too.
-                let (_, _, far) = analyze_with_runner_up(&e2);
-                if let Some(far) = far {
+                if let Some(far) = probes_of(&e2) {
                     let mid: Vec<f64> = theta.iter().zip(&t2).map(|(a, b)| 0.5 * (a + b)).collect();
                     let em = kernel.evaluate(&mid);
                     let value = objective(&kernel.analyze(&mid));

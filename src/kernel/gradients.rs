@@ -71,7 +71,11 @@ pub fn contract(eval: &ChainEval, u: &[f64; 6], w: &[f64], out: &mut [f64]) {
 }
 
 /// v = Mᵀu/‖Mᵀu‖ expanded to n entries (0 at `skip`).
-fn right_vector(columns: &[Column], skip: Option<usize>, u: &[f64; 6]) -> [f64; MAX_JOINTS] {
+pub(super) fn right_vector(
+    columns: &[Column],
+    skip: Option<usize>,
+    u: &[f64; 6],
+) -> [f64; MAX_JOINTS] {
     let mut v = [0.0; MAX_JOINTS];
     let mut norm2 = 0.0;
     for (k, c) in columns.iter().enumerate() {
@@ -159,7 +163,11 @@ fn smallest_triplet(jobs: &Jobs, job: usize, columns: &[Column]) -> Option<Tripl
 
 /// (σ₁, u₁, v₁) of J from the tridiagonal reduction `gram` of G (the J lane of [`run_jobs`]):
 /// λ_max(G) = −λ_min(−T), u₁ by inverse iteration, σ₁ = ‖Jᵀu₁‖; the exact SVD when σ₁ ≈ σ₂.
-fn largest_triplet(gram: &Tridiagonal<f64>, columns: &[Column], scale: f64) -> Option<Triplet> {
+pub(super) fn largest_triplet(
+    gram: &Tridiagonal<f64>,
+    columns: &[Column],
+    scale: f64,
+) -> Option<Triplet> {
     let t = gram.negated();
     let mu = smallest_eigenvalue_of(&t);
     let mut u = t.back_transform(&inverse_iteration_of(&t, mu));
@@ -201,6 +209,16 @@ pub struct RunnerUp {
 }
 
 impl RunnerUp {
+    /// f′ with f′σm = `sigma` and its u₆ (`vector_ok`: certified for the gradient).
+    pub(super) fn new(failure: usize, sigma: f64, u: [f64; 6], vector_ok: bool) -> Self {
+        Self {
+            failure,
+            sigma,
+            u,
+            vector_ok,
+        }
+    }
+
     /// ∇(f′σm) (eq. 13) at `eval`, the configuration this came from: from the kernel's u when
     /// it is certified, else from the exact SVD of ᶠJ (as the reference
     /// [`crate::gradients::failure_gradient`]). Entries `n..` are zero.
@@ -221,12 +239,19 @@ impl RunnerUp {
     }
 }
 
+/// How many failures' vectors [`Probes`] keep: the smallest fσm's, which are the ones that
+/// can bound K at a nearby configuration.
+pub const PROBE_FAILURES: usize = 4;
+
 /// Unit vectors from an analysis that bound the objective ρK + I at nearby configurations
-/// ([`Probes::objective_upper_bound`]): each failure's u₆, and u₆ and u₁ of J.
+/// ([`Probes::objective_upper_bound`]): u₆ of up to [`PROBE_FAILURES`] failures with the
+/// smallest fσm, and u₆ and u₁ of J.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Probes {
     n: usize,
-    failures: [[f64; 6]; MAX_JOINTS],
+    count: usize,
+    /// `(f, u₆ of ᶠJ)`.
+    failures: [(usize, [f64; 6]); PROBE_FAILURES],
     smallest: [f64; 6],
     largest: [f64; 6],
 }
@@ -253,14 +278,38 @@ fn blend(a: &[f64; 6], b: &[f64; 6], t: f64) -> [f64; 6] {
 }
 
 impl Probes {
+    /// Probes from `(f, u₆ of ᶠJ)` pairs (the first [`PROBE_FAILURES`] are kept), and u₆ and
+    /// u₁ of J.
+    pub(super) fn new(
+        n: usize,
+        failures: impl IntoIterator<Item = (usize, [f64; 6])>,
+        smallest: [f64; 6],
+        largest: [f64; 6],
+    ) -> Self {
+        let mut out = Self {
+            n,
+            count: 0,
+            failures: [(0, [0.0; 6]); PROBE_FAILURES],
+            smallest,
+            largest,
+        };
+        for (slot, pair) in out.failures.iter_mut().zip(failures) {
+            *slot = pair;
+            out.count += 1;
+        }
+        out
+    }
+
     /// Probes between these (weight 1 − t) and `other`'s (weight t), from two configurations
     /// on one line-search ray: at a candidate a fraction t of the way to `other`'s
     /// configuration they are closer to its singular vectors than either end's.
     #[must_use]
     pub fn interpolated(&self, other: &Self, t: f64) -> Self {
         let mut out = *self;
-        for (o, b) in out.failures[..self.n].iter_mut().zip(&other.failures) {
-            *o = blend(o, b, t);
+        for (f, u) in &mut out.failures[..self.count] {
+            if let Some((_, b)) = other.failures[..other.count].iter().find(|(g, _)| g == f) {
+                *u = blend(u, b, t);
+            }
         }
         out.smallest = blend(&self.smallest, &other.smallest, t);
         out.largest = blend(&self.largest, &other.largest, t);
@@ -278,7 +327,7 @@ impl Probes {
         debug_assert_eq!(columns.len(), n, "columns of another robot");
         // ‖ᶠJᵀu_f‖ summed without column f (subtracting it would cancel when fσm is tiny).
         let mut k_bound = f64::INFINITY;
-        for (f, u) in self.failures[..n].iter().enumerate() {
+        for &(f, ref u) in &self.failures[..self.count] {
             let mut kept = 0.0;
             for (k, c) in columns.iter().enumerate() {
                 if k != f {
@@ -325,14 +374,17 @@ pub fn analyze_with_runner_up(
             vector_ok: jobs.vector_ok[failure],
         });
     let probes = extremes.map(|(largest, smallest)| {
-        let mut failures = [[0.0; 6]; MAX_JOINTS];
-        failures[..n].copy_from_slice(&jobs.u[..n]);
-        Probes {
+        let mut order = [0usize; MAX_JOINTS];
+        for (f, o) in order[..n].iter_mut().enumerate() {
+            *o = f;
+        }
+        order[..n].sort_unstable_by(|&a, &b| fv.sigma_fail[a].total_cmp(&fv.sigma_fail[b]));
+        Probes::new(
             n,
-            failures,
+            order[..n].iter().map(|&f| (f, jobs.u[f])),
             smallest,
             largest,
-        }
+        )
     });
     (out, runner_up, probes)
 }

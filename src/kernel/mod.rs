@@ -50,6 +50,7 @@
 //! The fast path covers fσm, K, F, σ₁, σ₆, I and their gradients; σ₂…σ₅, σ_ave (eq. 6) and the
 //! bound of eq. 4 remain with [`crate::measures::analyze`].
 
+pub mod ascent;
 pub mod batch;
 pub mod chain;
 pub mod extreme_eigen;
@@ -65,6 +66,7 @@ pub mod sym6;
 pub mod threshold;
 pub mod tridiagonal;
 
+pub use ascent::{AscentAnalysis, analyze_ascent};
 pub use chain::{Chain, ChainEval};
 pub use failure::FailureValues;
 pub use fault_kernel::FaultKernel;
