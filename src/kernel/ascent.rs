@@ -24,10 +24,13 @@
 //! [`VECTOR_SINE`] in angle, so the gradients agree to about that relative to ‖∂J/∂θ‖.
 
 use super::chain::{ChainEval, Column};
-use super::extreme_eigen::{count_below_of, inverse_iteration_of, smallest_eigenvalue_of};
+use super::extreme_eigen::{
+    count_below_of, extreme_eigenvalues_of, inverse_iteration_of, smallest_eigenvalue_of,
+};
 use super::fallback::{svd_without, triplet};
 use super::gradients::{
-    FastAnalysis, Probes, RunnerUp, analyze_with_runner_up, contract, largest_triplet, right_vector,
+    FastAnalysis, Probes, RunnerUp, analyze_with_runner_up, contract, largest_triplet_at,
+    right_vector,
 };
 use super::ldlt::Ldlt;
 use super::smallest_singular::{DIRECT_RATIO, GAP_RATIO};
@@ -116,7 +119,17 @@ fn smallest_from_tridiagonal(
     skip: Option<usize>,
     scale: f64,
 ) -> Smallest {
-    let mu = smallest_eigenvalue_of(t);
+    smallest_at(t, smallest_eigenvalue_of(t), columns, skip, scale)
+}
+
+/// As [`smallest_from_tridiagonal`] with `mu` = λ_min(t) already computed.
+fn smallest_at(
+    t: &Tridiagonal<f64>,
+    mu: f64,
+    columns: &[Column],
+    skip: Option<usize>,
+    scale: f64,
+) -> Smallest {
     if mu.is_finite() && count_below_of(t, mu + GAP_RATIO * scale) < 2 {
         let mut u = t.back_transform(&inverse_iteration_of(t, mu));
         let norm = u.iter().map(|x| x * x).sum::<f64>().sqrt();
@@ -206,7 +219,12 @@ fn secular(
         if gap.is_nan() || gap <= 0.0 {
             return None;
         }
-        if residual2(rho_squared) <= (VECTOR_SINE * gap) * (VECTOR_SINE * gap) {
+        let r2_squared = residual2(rho_squared);
+        let temple =
+            |r2: f64, gap: f64, rho: f64| r2 / gap <= TEMPLE_RELATIVE * rho + TEMPLE_ABSOLUTE;
+        if r2_squared <= (VECTOR_SINE * gap) * (VECTOR_SINE * gap)
+            && temple(r2_squared, gap, rho_squared)
+        {
             // The value from the unsquared columns, certified by Temple's bound.
             let rho = {
                 let s = transposed_norm(columns, Some(f), &x);
@@ -214,16 +232,15 @@ fn secular(
             };
             let gap = floor - rho;
             let r2 = residual2(rho);
-            if !(gap > 0.0 && r2 / gap <= TEMPLE_RELATIVE * rho + TEMPLE_ABSOLUTE) {
-                return None;
+            if gap > 0.0 && temple(r2, gap, rho) {
+                return Some(Smallest {
+                    sigma: rho.sqrt(),
+                    lambda: rho,
+                    lower: rho - r2 / gap,
+                    u: x,
+                    vector_ok: rho >= ASCENT_VECTOR_RATIO * scale,
+                });
             }
-            return Some(Smallest {
-                sigma: rho.sqrt(),
-                lambda: rho,
-                lower: rho - r2 / gap,
-                u: x,
-                vector_ok: rho >= ASCENT_VECTOR_RATIO * scale,
-            });
         }
         let mut shifted = *g;
         for (i, row) in shifted.iter_mut().enumerate() {
@@ -336,7 +353,8 @@ pub fn analyze_ascent(eval: &ChainEval) -> AscentAnalysis {
     };
     // J: σ₆ and σ₁ from one tridiagonal reduction of G.
     let t = Tridiagonal::<f64>::new(g);
-    let smallest = smallest_from_tridiagonal(&t, columns, None, scale);
+    let (lambda_min, lambda_max) = extreme_eigenvalues_of(&t);
+    let smallest = smallest_at(&t, lambda_min, columns, None, scale);
     let floor = smallest.lower - 2.0 * EIGEN_ERROR * f64::EPSILON * scale;
     let mut also = [None; MAX_JOINTS];
     let [(worst, first), (second_f, second)] =
@@ -357,7 +375,7 @@ pub fn analyze_ascent(eval: &ChainEval) -> AscentAnalysis {
         contract(eval, &u, &v[..n], &mut out.grad_k[..n]);
     }
     let (Some((s1, u1, v1)), Some((s6, u6, v6))) = (
-        largest_triplet(&t, columns, scale),
+        largest_triplet_at(&t.negated(), -lambda_max, columns, scale),
         vectors(&smallest, columns, None),
     ) else {
         return out;

@@ -235,35 +235,89 @@ pub fn smallest_eigenvalue_of(t: &Tridiagonal<f64>) -> f64 {
 /// tolerance suffices where μ only seeds inverse iteration (the refined path).
 pub fn smallest_eigenvalue_within(t: &Tridiagonal<f64>, tolerance: f64) -> f64 {
     let pm = pivmin_of(t);
-    let mut mu = 0.0;
-    let mut cur = terms_of(t, mu, pm);
-    if cur.0 > 0 {
-        let e: [f64; 5] = t.off.map(f64::abs);
-        mu = (0..6)
-            .map(|k| {
-                t.diag[k] - if k > 0 { e[k - 1] } else { 0.0 } - if k < 5 { e[k] } else { 0.0 }
-            })
-            .fold(f64::INFINITY, f64::min);
-        mu -= f64::EPSILON * mu.abs();
-        cur = terms_of(t, mu, pm);
-        if cur.0 > 0 || !mu.is_finite() {
-            return mu;
+    let mut state = Laguerre::start(t, 0.0, pm);
+    while !state.done {
+        state.step(t, pm, tolerance);
+    }
+    state.mu
+}
+
+/// `(λ_min, λ_max)` of one tridiagonal: [`smallest_eigenvalue_of`] of T and of −T, the two
+/// Laguerre iterations interleaved (they are independent, so their latency chains overlap),
+/// the one for λ_max started from the upper bound min(‖T‖_F, Gershgorin) instead of
+/// Gershgorin's alone.
+pub fn extreme_eigenvalues_of(t: &Tridiagonal<f64>) -> (f64, f64) {
+    let negated = t.negated();
+    let pm = pivmin_of(t);
+    let frobenius =
+        (t.diag.iter().map(|d| d * d).sum::<f64>() + 2.0 * t.off2.iter().sum::<f64>()).sqrt();
+    let upper = frobenius.min(-gershgorin_lower_of(&negated));
+    let mut low = Laguerre::start(t, 0.0, pm);
+    let mut high = Laguerre::start(&negated, -upper * (1.0 + f64::EPSILON), pm);
+    while !(low.done && high.done) {
+        if !low.done {
+            low.step(t, pm, CONVERGED);
+        }
+        if !high.done {
+            high.step(&negated, pm, CONVERGED);
         }
     }
-    for _ in 0..MAX_STEPS {
+    (low.mu, -high.mu)
+}
+
+/// Gershgorin lower bound of one tridiagonal's spectrum.
+fn gershgorin_lower_of(t: &Tridiagonal<f64>) -> f64 {
+    let e: [f64; 5] = t.off.map(f64::abs);
+    (0..6)
+        .map(|k| t.diag[k] - if k > 0 { e[k - 1] } else { 0.0 } - if k < 5 { e[k] } else { 0.0 })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Laguerre's iteration for λ_min of one tridiagonal from below (see the module docs).
+#[derive(Debug, Clone, Copy)]
+struct Laguerre {
+    mu: f64,
+    /// Sturm data at μ.
+    cur: (u32, f64, f64),
+    steps: usize,
+    done: bool,
+}
+
+impl Laguerre {
+    /// From `mu0` if no eigenvalue lies below it, else from Gershgorin's lower bound.
+    #[inline(always)]
+    fn start(t: &Tridiagonal<f64>, mu0: f64, pm: f64) -> Self {
+        let mut mu = mu0;
+        let mut cur = terms_of(t, mu, pm);
+        if cur.0 > 0 || !mu.is_finite() {
+            mu = gershgorin_lower_of(t);
+            mu -= f64::EPSILON * mu.abs();
+            cur = terms_of(t, mu, pm);
+        }
+        Self {
+            mu,
+            cur,
+            steps: 0,
+            done: cur.0 > 0 || !mu.is_finite(),
+        }
+    }
+
+    /// One Laguerre step; sets `done` once converged (or when no step is possible).
+    #[inline(always)]
+    fn step(&mut self, t: &Tridiagonal<f64>, pm: f64, tolerance: f64) {
+        let cur = self.cur;
         let disc = (5.0 * (6.0 * cur.2 - cur.1 * cur.1)).max(0.0);
         let step = 6.0 / (cur.1 + disc.sqrt());
         if !(step > 0.0 && step.is_finite()) {
-            break;
+            self.done = true;
+            return;
         }
-        let next = terms_of(t, mu + step, pm);
-        mu += step;
-        if next.0 > 0 || step <= tolerance * mu.abs() {
-            break;
-        }
-        cur = next;
+        let next = terms_of(t, self.mu + step, pm);
+        self.mu += step;
+        self.cur = next;
+        self.steps += 1;
+        self.done = next.0 > 0 || step <= tolerance * self.mu.abs() || self.steps >= MAX_STEPS;
     }
-    mu
 }
 
 /// Unit eigenvector of one tridiagonal at `mu` (the scalar form of [`inverse_iteration`]).

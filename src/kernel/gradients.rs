@@ -169,10 +169,19 @@ pub(super) fn largest_triplet(
     scale: f64,
 ) -> Option<Triplet> {
     let t = gram.negated();
-    let mu = smallest_eigenvalue_of(&t);
-    let mut u = t.back_transform(&inverse_iteration_of(&t, mu));
+    largest_triplet_at(&t, smallest_eigenvalue_of(&t), columns, scale)
+}
+
+/// As [`largest_triplet`], with `t` = −T and `mu` = λ_min(−T) = −λ_max(G) already computed.
+pub(super) fn largest_triplet_at(
+    t: &Tridiagonal<f64>,
+    mu: f64,
+    columns: &[Column],
+    scale: f64,
+) -> Option<Triplet> {
+    let mut u = t.back_transform(&inverse_iteration_of(t, mu));
     let norm = u.iter().map(|x| x * x).sum::<f64>().sqrt();
-    if !(norm > 0.0 && norm.is_finite()) || count_below_of(&t, mu + GAP_RATIO * scale) >= 2 {
+    if !(norm > 0.0 && norm.is_finite()) || count_below_of(t, mu + GAP_RATIO * scale) >= 2 {
         return triplet(&svd_without(columns, None), 0, columns.len(), None);
     }
     for x in &mut u {
