@@ -265,6 +265,26 @@ pub fn extreme_eigenvalues_of(t: &Tridiagonal<f64>) -> (f64, f64) {
     (low.mu, -high.mu)
 }
 
+/// λ_min(−T) = −λ_max(T) by Laguerre's iteration on `negated` = −T, started from
+/// −min(‖T‖_F, Gershgorin's upper bound) (the Frobenius norm is within a few per cent of
+/// λ_max when it dominates, as for a Gram matrix JJᵀ).
+pub fn smallest_of_negated(negated: &Tridiagonal<f64>) -> f64 {
+    let pm = pivmin_of(negated);
+    let mut state = Laguerre::start(negated, -upper_bound_of_negated(negated), pm);
+    while !state.done {
+        state.step(negated, pm, CONVERGED);
+    }
+    state.mu
+}
+
+/// min(‖T‖_F, Gershgorin's upper bound) ≥ λ_max(T), from −T, slightly enlarged.
+fn upper_bound_of_negated(negated: &Tridiagonal<f64>) -> f64 {
+    let frobenius = (negated.diag.iter().map(|d| d * d).sum::<f64>()
+        + 2.0 * negated.off2.iter().sum::<f64>())
+    .sqrt();
+    frobenius.min(-gershgorin_lower_of(negated)) * (1.0 + f64::EPSILON)
+}
+
 /// Gershgorin lower bound of one tridiagonal's spectrum.
 fn gershgorin_lower_of(t: &Tridiagonal<f64>) -> f64 {
     let e: [f64; 5] = t.off.map(f64::abs);

@@ -4,7 +4,7 @@
 //! [`crate::jacobian_derivative::contract`] on fixed-size arrays.
 
 use super::chain::{ChainEval, Column};
-use super::extreme_eigen::{count_below_of, inverse_iteration_of, smallest_eigenvalue_of};
+use super::extreme_eigen::{count_below_of, inverse_iteration_of, smallest_of_negated};
 use super::failure::FailureValues;
 use super::fallback::{svd_without, triplet};
 use super::lanes::LANES;
@@ -169,7 +169,7 @@ pub(super) fn largest_triplet(
     scale: f64,
 ) -> Option<Triplet> {
     let t = gram.negated();
-    largest_triplet_at(&t, smallest_eigenvalue_of(&t), columns, scale)
+    largest_triplet_at(&t, smallest_of_negated(&t), columns, scale)
 }
 
 /// As [`largest_triplet`], with `t` = −T and `mu` = λ_min(−T) = −λ_max(G) already computed.
