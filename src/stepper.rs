@@ -27,14 +27,15 @@
 //!   below that the SVD path ([`project_svd`], damped solve) runs as before. With locked
 //!   joints σ₆ of the free columns still comes from their SVD (the kernel's σ₆ is the whole
 //!   arm's).
-//! - σ₆ of J, the runner-up failure and its gradient come from the kernel's analysis
-//!   ([`analyze_with_runner_up`], [`RunnerUp`]).
+//! - K, ∇K, I, ∇I, σ₆ of J, the runner-up failure and the probes come from
+//!   [`analyze_ascent`]: a branch and bound that solves only the failures that can be the two
+//!   smallest, with vectors certified to 1e-6 in angle (a step direction needs no more; the
+//!   values are certified to the kernel's usual tolerance).
 //! - A line-search candidate whose ρK + I is provably below the current value is rejected
 //!   without its analysis: the current configuration's singular vectors bound it from above
 //!   ([`Probes`], Courant–Fischer), and on a retry so do the rejected farther candidate's and
 //!   their blend. Rejection on the bound needs a margin of [`REJECT_MARGIN`] beyond the
-//!   kernel's error, so every decision equals the one the analysis would make: the
-//!   trajectory is the same.
+//!   kernel's error, so every decision equals the one the analysis would make.
 
 use std::sync::OnceLock;
 

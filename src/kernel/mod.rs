@@ -22,6 +22,10 @@
 //!    j_fᵀ(G − γ²I)⁻¹j_f < 1 for all f: one LDLᵀ and n triangular solves.
 //! 6. **Gradients** ([`gradients`]): u from inverse iteration, v = ᶠJᵀu/‖ᶠJᵀu‖, σ₁ of J from a
 //!    scalar tridiagonal of −G, and the O(n) contraction of eq. 13.
+//! 7. **One stepper step's analysis** ([`ascent`]): K, F, the runner-up failure, I and their
+//!    gradients without every fσm — the two smallest failures by the branch and bound of 4,
+//!    each solved by a secular iteration `x = (G − ρI)⁻¹j_f` certified by Temple's and the
+//!    Davis–Kahan bounds.
 //!
 //! # What the fast path trades, and where it falls back
 //!
