@@ -133,54 +133,51 @@ impl Chain {
         let n = self.n;
         debug_assert_eq!(theta.len(), n, "theta has the wrong length");
         out.n = n;
-        // Columns of the running rotation R and its origin p.
+        // Columns of the running rotation R and its origin p. The origins p_k are kept in
+        // `out.levers` until the end effector is known (no scratch arrays to zero).
         let (mut x, mut y, mut z) = ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]);
         let mut p = [0.0; 3];
-        let mut points = [[0.0; 3]; MAX_JOINTS];
         let standard = self.convention == Convention::Standard;
-        let mut sines = [0.0; MAX_JOINTS];
-        let mut cosines = [0.0; MAX_JOINTS];
         for k0 in (0..n).step_by(LANES) {
+            let m = LANES.min(n - k0);
             let mut angles = F8::splat(0.0);
-            for l in 0..LANES.min(n - k0) {
+            for l in 0..m {
                 angles.0[l] = theta[k0 + l] + self.rows[k0 + l].offset;
             }
-            let (s, c) = sin_cos(angles);
-            let m = LANES.min(n - k0);
-            sines[k0..k0 + m].copy_from_slice(&s.0[..m]);
-            cosines[k0..k0 + m].copy_from_slice(&c.0[..m]);
-        }
-        for (k, row) in self.rows[..n].iter().enumerate() {
-            let (st, ct) = (sines[k], cosines[k]);
-            let (sa, ca) = (row.sin_alpha, row.cos_alpha);
-            if standard {
-                out.axes[k] = z;
-                points[k] = p;
-                // R·Rz(θ): x′ = c x + s y, y′ = −s x + c y; then ·Rx(α) on (y′, z).
-                let xn = axpby(ct, &x, st, &y);
-                let yr = axpby(-st, &x, ct, &y);
-                let yn = axpby(ca, &yr, sa, &z);
-                let zn = axpby(-sa, &yr, ca, &z);
-                p = [
-                    p[0] + row.a * xn[0] + row.d * z[0],
-                    p[1] + row.a * xn[1] + row.d * z[1],
-                    p[2] + row.a * xn[2] + row.d * z[2],
-                ];
-                (x, y, z) = (xn, yn, zn);
-            } else {
-                // R·Rx(α) on (y, z), then ·Rz(θ) on (x, y″).
-                let yr = axpby(ca, &y, sa, &z);
-                let zn = axpby(-sa, &y, ca, &z);
-                p = [
-                    p[0] + row.a * x[0] + row.d * zn[0],
-                    p[1] + row.a * x[1] + row.d * zn[1],
-                    p[2] + row.a * x[2] + row.d * zn[2],
-                ];
-                let xn = axpby(ct, &x, st, &yr);
-                let yn = axpby(-st, &x, ct, &yr);
-                (x, y, z) = (xn, yn, zn);
-                out.axes[k] = z;
-                points[k] = p;
+            let (sines, cosines) = sin_cos(angles);
+            for (l, row) in self.rows[k0..k0 + m].iter().enumerate() {
+                let k = k0 + l;
+                let (st, ct) = (sines.0[l], cosines.0[l]);
+                let (sa, ca) = (row.sin_alpha, row.cos_alpha);
+                if standard {
+                    out.axes[k] = z;
+                    out.levers[k] = p;
+                    // R·Rz(θ): x′ = c x + s y, y′ = −s x + c y; then ·Rx(α) on (y′, z).
+                    let xn = axpby(ct, &x, st, &y);
+                    let yr = axpby(-st, &x, ct, &y);
+                    let yn = axpby(ca, &yr, sa, &z);
+                    let zn = axpby(-sa, &yr, ca, &z);
+                    p = [
+                        p[0] + row.a * xn[0] + row.d * z[0],
+                        p[1] + row.a * xn[1] + row.d * z[1],
+                        p[2] + row.a * xn[2] + row.d * z[2],
+                    ];
+                    (x, y, z) = (xn, yn, zn);
+                } else {
+                    // R·Rx(α) on (y, z), then ·Rz(θ) on (x, y″).
+                    let yr = axpby(ca, &y, sa, &z);
+                    let zn = axpby(-sa, &y, ca, &z);
+                    p = [
+                        p[0] + row.a * x[0] + row.d * zn[0],
+                        p[1] + row.a * x[1] + row.d * zn[1],
+                        p[2] + row.a * x[2] + row.d * zn[2],
+                    ];
+                    let xn = axpby(ct, &x, st, &yr);
+                    let yn = axpby(-st, &x, ct, &yr);
+                    (x, y, z) = (xn, yn, zn);
+                    out.axes[k] = z;
+                    out.levers[k] = p;
+                }
             }
         }
         let tl = &self.tool;
@@ -191,7 +188,8 @@ impl Chain {
         ];
         out.end = end;
         out.rotation = [x, y, z];
-        for (k, point) in points[..n].iter().enumerate() {
+        for k in 0..n {
+            let point = out.levers[k];
             let lever = [end[0] - point[0], end[1] - point[1], end[2] - point[2]];
             let zk = out.axes[k];
             let lin = cross(&zk, &lever);
