@@ -16,20 +16,15 @@ use ftarm::measures::analyze;
 use ftarm::pose_error::{error_norms, pose_error};
 use ftarm::presets::preset;
 use ftarm::stepper::{StepOutcome, Stepper, StepperConfig};
+use ftarm::workload::{self, random_configurations};
 use nalgebra::{Dyn, OMatrix, U6};
-use rand::rngs::SmallRng;
-use rand::{Rng, SeedableRng};
 
 const CONFIGURATIONS: usize = 1000;
 
 fn configurations() -> Vec<Vec<f64>> {
-    let mut rng = SmallRng::seed_from_u64(1);
-    (0..CONFIGURATIONS)
-        .map(|_| {
-            (0..7)
-                .map(|_| rng.random_range(-std::f64::consts::PI..std::f64::consts::PI))
-                .collect()
-        })
+    random_configurations(7, CONFIGURATIONS, 1)
+        .chunks_exact(7)
+        .map(<[f64]>::to_vec)
         .collect()
 }
 
@@ -115,36 +110,14 @@ fn kernel_benches(c: &mut Criterion) {
             BatchSize::SmallInput,
         );
     });
-    // What `ftarm bench` times: up to 5 steps from each of 200 random configurations.
-    let fresh: Vec<Stepper> = thetas[..200]
-        .iter()
-        .filter_map(|t| Stepper::new(robot.clone(), t.clone(), &[], StepperConfig::default()).ok())
-        .collect();
-    let steps: usize = {
-        let mut st = fresh.clone();
-        st.iter_mut()
-            .map(|s| {
-                (0..5)
-                    .take_while(|_| matches!(s.step(), StepOutcome::Moved { .. }))
-                    .count()
-                    + 1
-            })
-            .map(|c| c.min(5))
-            .sum()
-    };
+    // What `ftarm bench` and the app's `?kernelbench` time (`ftarm::workload::stepper_steps`).
+    let fresh = workload::steppers(&robot, &random_configurations(7, CONFIGURATIONS, 1));
+    let steps = workload::run_steps(&mut fresh.clone());
     s.throughput(Throughput::Elements(steps as u64));
     s.bench_function("bench_steps_per_step", |b| {
         b.iter_batched(
             || fresh.clone(),
-            |mut st| {
-                for stepper in &mut st {
-                    for _ in 0..5 {
-                        if matches!(black_box(stepper.step()), StepOutcome::Finished(_)) {
-                            break;
-                        }
-                    }
-                }
-            },
+            |mut st| workload::run_steps(&mut st),
             BatchSize::LargeInput,
         );
     });

@@ -26,6 +26,7 @@ pub mod stepper;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod text_file;
 pub mod theta_list;
+pub mod workload;
 
 #[cfg(feature = "app")]
 pub mod app;

@@ -1,47 +1,102 @@
-//! In-app throughput of the fast kernel ([`crate::kernel`]): how many K evaluations (eq. 3)
-//! and K > 0.2 threshold tests per second this build runs, on seeded uniform random
-//! configurations of the current robot. The web build runs it once when the page URL has
-//! `?kernelbench` and publishes the figures in the status element, so that the browser test
-//! can report wasm throughput next to native `ftarm bench`.
+//! In-app throughput of the fast kernel ([`crate::kernel`]) and the stepper: how many K
+//! evaluations (eq. 3), K > 0.2 threshold tests and eq. 8 stepper steps per second this build
+//! runs, on the seeded uniform random configurations of `ftarm bench`
+//! ([`crate::workload`], seed 1) of the current robot. The web build runs it once when the
+//! page URL has `?kernelbench` and publishes the figures in the status element, so that the
+//! browser test can report wasm throughput next to native `ftarm bench --configurations 20000`.
 
-use rand::rngs::SmallRng;
-use rand::{Rng, SeedableRng};
+use std::hint::black_box;
+
 use serde::Serialize;
 use web_time::Instant;
 
 use crate::kernel::FaultKernel;
+use crate::kernel::batch::k_batch;
 use crate::robot::Robot;
+use crate::workload;
 
-/// Evaluations per measurement.
+/// Configurations per K and K > 0.2 pass (the stepper uses the first [`workload::STARTS`]).
 const CONFIGURATIONS: usize = 20_000;
+/// Seed of the configurations (`ftarm bench`'s default).
+const SEED: u64 = 1;
+/// Untimed warm-up per figure, seconds: the browser first runs baseline (Liftoff) code and
+/// swaps in optimised code while it runs; on a fresh page the first passes of K take up to 3×
+/// longer, for about 0.3 s.
+const WARM_UP_S: f64 = 0.5;
+/// Least time spent timing each figure after the warm-up, seconds.
+const MIN_TIME_S: f64 = 0.25;
 
-/// Measured kernel throughput, operations per second.
+/// Measured throughput, operations per second.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct KernelBench {
     /// K evaluations per second (one thread).
     pub k_per_s: f64,
     /// K > 0.2 tests per second (one thread).
     pub threshold_per_s: f64,
+    /// Stepper steps per second on [`workload::stepper_steps`] (one thread).
+    pub stepper_step_per_s: f64,
     /// Configurations timed.
     pub configurations: usize,
 }
 
-/// Times the kernel on `robot` (takes a few tens of milliseconds).
+/// `(operations, seconds)` of `work`.
+fn timed(work: impl FnOnce() -> usize) -> (usize, f64) {
+    let t0 = Instant::now();
+    let ops = work();
+    (ops, t0.elapsed().as_secs_f64())
+}
+
+/// Operations per second of `pass` (which returns its operations and the seconds it timed):
+/// passes for [`WARM_UP_S`] untimed, then until [`MIN_TIME_S`] has been timed.
+fn rate(mut pass: impl FnMut() -> (usize, f64)) -> f64 {
+    let warm_up = Instant::now();
+    while warm_up.elapsed().as_secs_f64() < WARM_UP_S {
+        pass();
+    }
+    let (mut ops, mut secs) = (0, 0.0);
+    while ops == 0 || secs < MIN_TIME_S {
+        let (o, s) = pass();
+        if o == 0 {
+            return 0.0;
+        }
+        ops += o;
+        secs += s;
+    }
+    ops as f64 / secs.max(1e-9)
+}
+
+/// Times the kernel and the stepper on `robot` (blocks for about 2.5 s).
 pub fn run(robot: &Robot) -> KernelBench {
     let kernel = FaultKernel::new(robot);
     let n = robot.dof();
-    let mut rng = SmallRng::seed_from_u64(1);
-    let thetas: Vec<f64> = (0..CONFIGURATIONS * n)
-        .map(|_| rng.random_range(-std::f64::consts::PI..std::f64::consts::PI))
-        .collect();
-    let per_second = |f: &dyn Fn(&[f64]) -> bool| {
-        let t0 = Instant::now();
-        std::hint::black_box(thetas.chunks_exact(n).filter(|t| f(t)).count());
-        CONFIGURATIONS as f64 / t0.elapsed().as_secs_f64().max(1e-9)
-    };
+    let thetas = workload::random_configurations(n, CONFIGURATIONS, SEED);
+    let mut ks = vec![0.0; CONFIGURATIONS];
+    let k_per_s = rate(|| {
+        timed(|| {
+            k_batch(&kernel, black_box(&thetas), &mut ks);
+            CONFIGURATIONS
+        })
+    });
+    let threshold_per_s = rate(|| {
+        timed(|| {
+            black_box(
+                thetas
+                    .chunks_exact(n)
+                    .filter(|t| kernel.k_exceeds(black_box(t), 0.2))
+                    .count(),
+            );
+            CONFIGURATIONS
+        })
+    });
+    let stepper_step_per_s = rate(|| {
+        let mut steppers = workload::steppers(robot, &thetas);
+        timed(|| workload::run_steps(&mut steppers))
+    });
+    black_box(&ks);
     KernelBench {
-        k_per_s: per_second(&|t| kernel.k(t) > 0.0),
-        threshold_per_s: per_second(&|t| kernel.k_exceeds(t, 0.2)),
+        k_per_s,
+        threshold_per_s,
+        stepper_step_per_s,
         configurations: CONFIGURATIONS,
     }
 }

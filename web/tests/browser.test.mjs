@@ -7,10 +7,13 @@
 //  * plays the self-motion for a few seconds and sees K rise;
 //  * a reload restores the saved state, a broken saved state gives defaults and a notice;
 //  * fails on any console error, page error or panic;
-//  * benchmarks stepper steps/s while drawing (speed 2000 steps/frame) and prints the .wasm size.
+//  * benchmarks stepper steps/s while drawing (speed 2000 steps/frame) and prints the .wasm size;
+//  * prints `?kernelbench`: µs per K, per K > 0.2 test and per stepper step on `ftarm bench`'s
+//    workload (src/workload/), to compare with native `ftarm bench --configurations 20000`.
 //
 //  * without WebGL2/WebGPU the page shows a clear message (mode "nographics").
-// Env: FTARM_BROWSER_MODES (default "webgl,webgpu,nographics"), FTARM_SHOTS=dir for screenshots.
+// Env: FTARM_BROWSER_MODES (default "webgl,webgpu,nographics"), FTARM_SHOTS=dir for screenshots,
+// FTARM_DIST=dir to test another build than dist/.
 import { chromium } from "playwright-core";
 import { spawn } from "node:child_process";
 import { mkdtempSync, rmSync, statSync, writeFileSync, readFileSync, mkdirSync, existsSync } from "node:fs";
@@ -21,7 +24,7 @@ import { createServer } from "node:net";
 import { decodePng, imageStats } from "./png.mjs";
 
 const here = dirname(fileURLToPath(import.meta.url));
-const dist = join(here, "..", "..", "dist");
+const dist = process.env.FTARM_DIST || join(here, "..", "..", "dist");
 const modes = (process.env.FTARM_BROWSER_MODES || "webgl,webgpu,nographics").split(",").filter(Boolean);
 const shots = process.env.FTARM_SHOTS || "";
 const centre = ([x, y, w, h]) => [x + w / 2, y + h / 2];
@@ -235,9 +238,13 @@ async function runMode(mode, port) {
       result.files = { loaded: sl.robot, status: sl.file_status, downloaded: download.suggestedFilename() };
     }
 
-    // 4. Benchmark: fresh page at speed 400 steps/frame, steps/s while drawing.
+    // 4. Benchmark: fresh page at speed 2000 steps/frame, steps/s while drawing; timed after the
+    //    kernel benchmark (which blocks frame 3 for about 2.5 s) has finished.
     await page.goto(`http://127.0.0.1:${port}/?bench&kernelbench#${START}&speed=2000&play=1&repeat=1`);
-    const b0 = await frameAfter(page, 2);
+    const b0 = await waitFor(async () => {
+      const s = await status(page);
+      return s && s.kernel_bench && s.frames >= 5 ? s : null;
+    }, "the kernel benchmark");
     const tA = Date.now(), a = await status(page);
     await sleep(3000);
     const b = await status(page), tB = Date.now();
@@ -253,7 +260,11 @@ async function runMode(mode, port) {
       k: [b0.k, b.k],
       kernel: b.kernel_bench,
     };
-    if (!b.kernel_bench || !(b.kernel_bench.k_per_s > 0)) throw new Error("no kernel benchmark in the status");
+    for (const key of ["k_per_s", "threshold_per_s", "stepper_step_per_s"]) {
+      if (!b.kernel_bench || !(b.kernel_bench[key] > 0)) {
+        throw new Error(`no kernel benchmark ${key} in the status: ${JSON.stringify(b.kernel_bench)}`);
+      }
+    }
 
     // 5. Persistence: a reload without a hash restores the robot and θ; a broken saved state
     //    falls back to the defaults with a notice.
@@ -297,11 +308,13 @@ async function main() {
       try {
         const r = await runMode(mode, port);
         console.log(`PASS ${mode} (${((Date.now() - t0) / 1000).toFixed(1)} s): ${JSON.stringify(r)}`);
-        if (r.bench) console.log(`BENCH ${mode}: ${r.bench.steps_per_s.toFixed(0)} steps/s while drawing at ` +
+        if (r.bench) console.log(`BENCH ${mode} (${r.renderer}): ${r.bench.steps_per_s.toFixed(0)} steps/s while drawing at ` +
           `${r.bench.fps.toFixed(1)} fps (meter ${r.bench.meter_steps_per_s.toFixed(0)}); one step ` +
           `${r.bench.step_us.toFixed(0)} µs = ${r.bench.stepping_only_steps_per_s.toFixed(0)} steps/s of stepping alone; ` +
           `kernel in wasm: ${(1e6 / r.bench.kernel.k_per_s).toFixed(2)} µs per K, ` +
-          `${(1e6 / r.bench.kernel.threshold_per_s).toFixed(2)} µs per K > 0.2 test`);
+          `${(1e6 / r.bench.kernel.threshold_per_s).toFixed(2)} µs per K > 0.2 test, ` +
+          `${(1e6 / r.bench.kernel.stepper_step_per_s).toFixed(2)} µs per stepper step ` +
+          `(ftarm bench's workload: ≤ 5 steps from each of 200 seeded starts)`);
       } catch (e) {
         failed = true;
         console.log(`FAIL ${mode} (${((Date.now() - t0) / 1000).toFixed(1)} s): ${e.stack || e}`);

@@ -5,8 +5,6 @@ use std::hint::black_box;
 use std::time::{Duration, Instant};
 
 use clap::Args;
-use rand::rngs::SmallRng;
-use rand::{Rng, SeedableRng};
 use serde::Serialize;
 
 use ftarm::error::{Error, Result};
@@ -16,7 +14,7 @@ use ftarm::kinematics::Kinematics;
 use ftarm::measures::analyze;
 use ftarm::presets::load_robot;
 use ftarm::robot::Robot;
-use ftarm::stepper::{StepOutcome, Stepper, StepperConfig};
+use ftarm::workload;
 
 use crate::args::{finite_f64, print_json};
 
@@ -164,45 +162,22 @@ fn read_configurations(path: &str, n: usize) -> Result<Vec<f64>> {
     Ok(out)
 }
 
-fn random_configurations(n: usize, count: usize, seed: u64) -> Vec<f64> {
-    let mut rng = SmallRng::seed_from_u64(seed);
-    (0..n * count)
-        .map(|_| rng.random_range(-std::f64::consts::PI..std::f64::consts::PI))
-        .collect()
-}
-
-/// Steps per second of [`Stepper::step`] from up to 200 of the configurations, at most 5 steps
-/// each (the steppers are built outside the timed region).
+/// Steps per second of [`Stepper::step`](ftarm::stepper::Stepper::step) on the shared
+/// stepper workload ([`workload::stepper_steps`]); the steppers are built outside the timed
+/// region.
 fn stepper_rate(robot: &Robot, thetas: &[f64], min_time: Duration, clock: Clock) -> f64 {
-    let n = robot.dof();
-    let fresh = || -> Vec<Stepper> {
-        thetas
-            .chunks_exact(n)
-            .take(200)
-            .filter_map(|t| {
-                Stepper::new(robot.clone(), t.to_vec(), &[], StepperConfig::default()).ok()
-            })
-            .collect()
-    };
     let origin = Instant::now();
     let mut steps = 0usize;
     let mut spent = 0.0;
     while spent < min_time.as_secs_f64() || steps == 0 {
-        let mut steppers = fresh();
-        let before = steps;
+        let mut steppers = workload::steppers(robot, thetas);
         let t0 = clock.now(origin);
-        for stepper in &mut steppers {
-            for _ in 0..5 {
-                steps += 1;
-                if matches!(black_box(stepper.step()), StepOutcome::Finished(_)) {
-                    break;
-                }
-            }
-        }
+        let taken = workload::run_steps(&mut steppers);
         spent += clock.now(origin) - t0;
-        if steps == before {
+        if taken == 0 {
             return 0.0;
         }
+        steps += taken;
     }
     steps as f64 / spent.max(1e-9)
 }
@@ -223,7 +198,7 @@ pub fn run(a: &BenchArgs) -> Result<()> {
                     "must be in 1..=10000000",
                 ));
             }
-            random_configurations(n, a.configurations, a.seed)
+            workload::random_configurations(n, a.configurations, a.seed)
         }
     };
     let count = thetas.len() / n;
