@@ -7,15 +7,25 @@
 #   * wasm-bindgen-cli at exactly the wasm-bindgen version of Cargo.lock.
 # The wasm build uses its own target dir (target-wasm/) and the same environment every time:
 # changing any variable rebuilds std and every dependency (~10 CPU-minutes).
+# It targets wasm SIMD (-C target-feature=+simd128; Chrome 91, Firefox 89, Safari 16.4 and
+# later): K 1.13-1.29x, K > 0.2 1.4-1.5x, stepper steps 1.04-1.14x faster than baseline
+# wasm32 in headless Chromium (docs/benchmarks.md).
 #
 # Usage: web/build.sh            (release build into dist/)
 #        FTARM_WASM_KEEP_NAMES=1 web/build.sh   (keep the name section for readable traces)
+#        FTARM_WASM_SIMD=0 web/build.sh   (baseline wasm32 without SIMD, for older browsers;
+#                                          its own target dir, target-wasm-nosimd/)
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 DIST="$ROOT/dist"
 TARGET_DIR="$ROOT/target-wasm"
+WASM_RUSTFLAGS="-C target-feature=+simd128"
+if [ "${FTARM_WASM_SIMD:-1}" = 0 ]; then
+    TARGET_DIR="$ROOT/target-wasm-nosimd"
+    WASM_RUSTFLAGS=""
+fi
 BIN=ftarm-app
 OUT_NAME=ftarm_app
 
@@ -66,11 +76,11 @@ fi
 # 3. The wasm build, always in the same environment.
 LINKER_ENV=()
 [ -e /usr/bin/rust-lld ] || LINKER_ENV=(CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_LINKER=/usr/bin/wasm-ld-22)
-log "cargo build (wasm32, release, build-std) into $TARGET_DIR"
+log "cargo build (wasm32, release, build-std, RUSTFLAGS='$WASM_RUSTFLAGS') into $TARGET_DIR"
 t0=$(date +%s)
 env -u RUSTFLAGS -u CARGO_BUILD_RUSTFLAGS -u CARGO_ENCODED_RUSTFLAGS -u RUSTC_WRAPPER \
     -u CARGO_BUILD_TARGET -u CARGO_TARGET_DIR -u CARGO_PROFILE_RELEASE_DEBUG \
-    RUSTC_BOOTSTRAP=1 RUSTC=/usr/bin/rustc RUSTDOC=/usr/bin/rustdoc \
+    RUSTC_BOOTSTRAP=1 RUSTC=/usr/bin/rustc RUSTDOC=/usr/bin/rustdoc RUSTFLAGS="$WASM_RUSTFLAGS" \
     CARGO_TARGET_DIR="$TARGET_DIR" CARGO_INCREMENTAL=0 "${LINKER_ENV[@]}" \
     /usr/bin/cargo build -Zbuild-std=std,panic_abort --target wasm32-unknown-unknown \
         --release --bin "$BIN" --no-default-features --features app
