@@ -27,6 +27,7 @@ use super::chain::{ChainEval, Column};
 use super::extreme_eigen::{
     count_below_of, extreme_eigenvalues_of, inverse_iteration_of, smallest_eigenvalue_of,
 };
+use super::failure::{EIGEN_ERROR, Pruner, TEMPLE_ABSOLUTE, TEMPLE_RELATIVE};
 use super::fallback::{svd_without, triplet};
 use super::gradients::{
     FastAnalysis, Probes, RunnerUp, analyze_with_runner_up, contract, largest_triplet_at,
@@ -46,16 +47,8 @@ pub const VECTOR_SINE: f64 = 1e-6;
 /// the vectors come from the exact SVD. (The full path's [`super::gradients::VECTOR_RATIO`]
 /// is 1e-8, for gradients to ≈ 1e-12; a step direction needs far less.)
 pub const ASCENT_VECTOR_RATIO: f64 = 1e-16;
-/// Temple-bound tolerance of the secular iteration on λ₆: relative, and absolute on σ²
-/// (m², so σ is within 1e-13 near a singularity), as in [`super::failure::k_only`].
-const TEMPLE_RELATIVE: f64 = 2e-12;
-const TEMPLE_ABSOLUTE: f64 = 1e-26;
 /// Most secular iterations before the tridiagonal path takes over.
 const SECULAR_STEPS: usize = 6;
-/// Round-off bound on a computed λ₆, in units of ε·tr G (as in [`super::failure`]).
-const EIGEN_ERROR: f64 = 32.0;
-/// `j_fᵀ(G − τI)⁻¹j_f` must be below 1 by this much for a failure to be skipped.
-const PRUNE_SLACK: f64 = 1e-8;
 
 /// The measures and gradients of one eq. 8 step (see the module docs).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -279,22 +272,12 @@ fn two_smallest(
     }
     let margin = 2.0 * EIGEN_ERROR * f64::EPSILON * scale;
     let mut best: [Option<(usize, Smallest)>; 2] = [None, None];
-    let mut shifted: Option<(f64, Option<Ldlt>)> = None;
+    let mut pruner = Pruner::default();
     for &f in &order[..n] {
-        if let Some((_, second)) = &best[1] {
-            let tau = second.lambda + margin;
-            if shifted.as_ref().is_none_or(|(t, _)| *t != tau) {
-                let mut a = *g;
-                for (i, row) in a.iter_mut().enumerate() {
-                    row[i] -= tau;
-                }
-                shifted = Some((tau, Ldlt::new(&a)));
-            }
-            if let Some((_, Some(l))) = &shifted
-                && l.quadratic_inverse(&columns[f]) < 1.0 - PRUNE_SLACK
-            {
-                continue;
-            }
+        if let Some((_, second)) = &best[1]
+            && pruner.proves_above(g, second.lambda + margin, &columns[f])
+        {
+            continue;
         }
         let found = secular(g, base, columns, f, floor, scale).unwrap_or_else(|| {
             let t = Tridiagonal::<f64>::new(downdate(g, &columns[f], 0.0));

@@ -94,7 +94,27 @@ pub fn failure_values_from_gram(columns: &[Column], g: &Sym6, scale: f64) -> Fai
 
 /// Round-off bound on λ₆ of a Gram matrix, in units of ε·tr G: a failure whose λ₆ exceeds the
 /// smallest found so far by more than twice this cannot be the worst one.
-const EIGEN_ERROR: f64 = 32.0;
+pub(super) const EIGEN_ERROR: f64 = 32.0;
+
+/// The pruning test of the branch and bounds ([`k_only`], [`super::ascent`]): whether
+/// `G − j jᵀ − τI ≻ 0`, i.e. λ₆ of that failure exceeds τ, by Haynsworth's inertia formula
+/// (`G − τI ≻ 0` and `jᵀ(G − τI)⁻¹j < 1 −` [`PRUNE_SLACK`]); the factorisation of `G − τI`
+/// is kept while τ stays the same.
+#[derive(Debug, Default)]
+pub(super) struct Pruner {
+    shifted: Option<(f64, Option<Ldlt>)>,
+}
+
+impl Pruner {
+    /// Whether the failure with column `j` provably has λ₆ > `tau`.
+    #[inline]
+    pub(super) fn proves_above(&mut self, g: &Sym6, tau: f64, j: &Column) -> bool {
+        if self.shifted.as_ref().is_none_or(|(t, _)| *t != tau) {
+            self.shifted = Some((tau, Ldlt::new(&downdate(g, &[0.0; 6], tau))));
+        }
+        matches!(&self.shifted, Some((_, Some(l))) if l.quadratic_inverse(j) < 1.0 - PRUNE_SLACK)
+    }
+}
 
 /// K alone (eq. 3) by branch and bound; the value equals [`failure_values`]`.k` (NaN for
 /// non-finite columns).
@@ -133,23 +153,11 @@ pub fn k_only(columns: &[Column]) -> f64 {
     order.swap(0, first);
     let margin = 2.0 * EIGEN_ERROR * f64::EPSILON * scale;
     let mut best_mu = f64::INFINITY;
-    let mut shifted: Option<(f64, Option<Ldlt>)> = None;
+    let mut pruner = Pruner::default();
     let mut k = f64::INFINITY;
     for &f in &order[..n] {
-        if best_mu.is_finite() {
-            let tau = best_mu + margin;
-            if shifted.as_ref().is_none_or(|(t, _)| *t != tau) {
-                let mut a = g;
-                for (i, row) in a.iter_mut().enumerate() {
-                    row[i] -= tau;
-                }
-                shifted = Some((tau, Ldlt::new(&a)));
-            }
-            if let Some((_, Some(l))) = &shifted
-                && l.quadratic_inverse(&columns[f]) < 1.0 - PRUNE_SLACK
-            {
-                continue;
-            }
+        if best_mu.is_finite() && pruner.proves_above(&g, best_mu + margin, &columns[f]) {
+            continue;
         }
         if let Some(b) = &base
             && let Some(sigma) = inverse_power(b, &g, columns, f, proxy[f], floor)
@@ -185,8 +193,8 @@ pub fn k_only(columns: &[Column]) -> f64 {
 
 /// Temple-bound tolerance of [`inverse_power`]: relative on λ₆, and absolute on σ² (m² ·, so
 /// σ itself is within 1e-13 of the true value near a singularity).
-const TEMPLE_RELATIVE: f64 = 2e-12;
-const TEMPLE_ABSOLUTE: f64 = 1e-26;
+pub(super) const TEMPLE_RELATIVE: f64 = 2e-12;
+pub(super) const TEMPLE_ABSOLUTE: f64 = 1e-26;
 /// Most inverse-iteration steps before the tridiagonal path takes over.
 const POWER_STEPS: usize = 8;
 
