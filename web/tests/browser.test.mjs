@@ -20,8 +20,8 @@ import { mkdtempSync, rmSync, statSync, writeFileSync, readFileSync, mkdirSync, 
 import { tmpdir } from "node:os";
 import { join, dirname } from "node:path";
 import { fileURLToPath } from "node:url";
-import { createServer } from "node:net";
 import { decodePng, imageStats } from "./png.mjs";
+import { COMMON_FLAGS, MODE_FLAGS, freePort, sleep, status, waitFor } from "./harness.mjs";
 
 const here = dirname(fileURLToPath(import.meta.url));
 const dist = process.env.FTARM_DIST || join(here, "..", "..", "dist");
@@ -30,43 +30,6 @@ const shots = process.env.FTARM_SHOTS || "";
 const centre = ([x, y, w, h]) => [x + w / 2, y + h / 2];
 const START = "robot=optimized&theta=0,40,100,300,300,250,90";
 
-const COMMON_FLAGS = [
-  "--headless", "--no-sandbox", "--disable-quic", "--no-first-run",
-  "--disable-background-networking", "--disable-component-update", "--disable-sync",
-  "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
-];
-const MODE_FLAGS = {
-  // No WebGL and no WebGPU adapter: the page must say so clearly instead of crashing.
-  nographics: ["--disable-3d-apis", "--disable-features=WebGPU"],
-  webgl: [],
-  webgpu: ["--enable-unsafe-webgpu", "--enable-features=Vulkan", "--use-vulkan=swiftshader",
-           "--use-webgpu-adapter=swiftshader"],
-};
-
-function freePort() {
-  return new Promise((resolve, reject) => {
-    const s = createServer();
-    s.listen(0, "127.0.0.1", () => { const p = s.address().port; s.close(() => resolve(p)); });
-    s.on("error", reject);
-  });
-}
-
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-
-async function waitFor(fn, what, timeoutMs = 60000) {
-  const t0 = Date.now();
-  for (;;) {
-    const v = await fn();
-    if (v) return v;
-    if (Date.now() - t0 > timeoutMs) throw new Error(`timed out waiting for ${what}`);
-    await sleep(100);
-  }
-}
-
-async function status(page) {
-  const text = await page.evaluate(() => document.getElementById("ftarm-status")?.textContent || "");
-  return text ? JSON.parse(text) : null;
-}
 
 async function frameAfter(page, frames) {
   return waitFor(async () => { const s = await status(page); return s && s.frames >= frames ? s : null; },

@@ -13,7 +13,7 @@ import { mkdtempSync, rmSync, existsSync, readFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join, dirname, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
-import { createServer } from "node:net";
+import { COMMON_FLAGS as FLAGS, MODE_FLAGS, freePort, sleep, waitFor } from "./harness.mjs";
 
 const here = dirname(fileURLToPath(import.meta.url));
 const root = join(here, "..", "..");
@@ -22,37 +22,6 @@ const rounds = Number(process.env.FTARM_ROUNDS || 3);
 const modes = (process.env.FTARM_BROWSER_MODES || "webgl").split(",").filter(Boolean);
 const native = process.env.FTARM_NATIVE ?? join(root, "target", "release", "ftarm");
 const START = "robot=optimized&theta=0,40,100,300,300,250,90";
-
-const FLAGS = [
-  "--headless", "--no-sandbox", "--disable-quic", "--no-first-run",
-  "--disable-background-networking", "--disable-component-update", "--disable-sync",
-  "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
-];
-const MODE_FLAGS = {
-  webgl: [],
-  webgpu: ["--enable-unsafe-webgpu", "--enable-features=Vulkan", "--use-vulkan=swiftshader",
-           "--use-webgpu-adapter=swiftshader"],
-};
-
-function freePort() {
-  return new Promise((ok, fail) => {
-    const s = createServer();
-    s.listen(0, "127.0.0.1", () => { const p = s.address().port; s.close(() => ok(p)); });
-    s.on("error", fail);
-  });
-}
-
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-
-async function waitFor(fn, what, timeoutMs) {
-  const t0 = Date.now();
-  for (;;) {
-    const v = await fn();
-    if (v) return v;
-    if (Date.now() - t0 > timeoutMs) throw new Error(`timed out waiting for ${what}`);
-    await sleep(100);
-  }
-}
 
 const load = () => readFileSync("/proc/loadavg", "utf8").split(" ").slice(0, 3).join(" ");
 const us = (perS) => 1e6 / perS;

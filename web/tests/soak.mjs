@@ -10,7 +10,7 @@ import { mkdtempSync, rmSync, writeFileSync, existsSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join, dirname } from "node:path";
 import { fileURLToPath } from "node:url";
-import { createServer } from "node:net";
+import { COMMON_FLAGS, freePort, sleep, status } from "./harness.mjs";
 
 const here = dirname(fileURLToPath(import.meta.url));
 const dist = join(here, "..", "..", "dist");
@@ -18,21 +18,6 @@ const seconds = Number(process.env.FTARM_SOAK_SECONDS || 600);
 let seed = Number(process.env.FTARM_SOAK_SEED || 1);
 const rand = () => { seed = (seed * 1103515245 + 12345) % 2147483648; return seed / 2147483648; };
 const pick = (xs) => xs[Math.floor(rand() * xs.length)];
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
-
-function freePort() {
-  return new Promise((resolve, reject) => {
-    const s = createServer();
-    s.listen(0, "127.0.0.1", () => { const p = s.address().port; s.close(() => resolve(p)); });
-    s.on("error", reject);
-  });
-}
-
-async function status(page) {
-  const text = await page.evaluate(() => document.getElementById("ftarm-status")?.textContent || "");
-  return text ? JSON.parse(text) : null;
-}
-
 const center = ([x, y, w, h]) => [x + w / 2, y + h / 2];
 
 async function main() {
@@ -55,9 +40,7 @@ async function main() {
     context = await chromium.launchPersistentContext(profile, {
       executablePath: "/usr/bin/chromium",
       headless: true,
-      args: ["--headless", "--no-sandbox", "--disable-quic", "--no-first-run",
-        "--disable-background-networking", "--disable-component-update", "--disable-sync",
-        "--use-angle=swiftshader", "--enable-unsafe-swiftshader"],
+      args: COMMON_FLAGS,
       viewport: { width: 1500, height: 950 },
     });
     const page = context.pages()[0] || (await context.newPage());
