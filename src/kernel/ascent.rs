@@ -31,11 +31,11 @@ use super::failure::{EIGEN_ERROR, Pruner, TEMPLE_ABSOLUTE, TEMPLE_RELATIVE};
 use super::fallback::{svd_without, triplet};
 use super::gradients::{
     FastAnalysis, Probes, RunnerUp, analyze_with_runner_up, contract, largest_triplet_at,
-    right_vector,
+    smallest_triplet_of, transposed_norm2,
 };
 use super::ldlt::Ldlt;
 use super::smallest_singular::{DIRECT_RATIO, GAP_RATIO};
-use super::sym6::{Sym6, downdate, gram, trace};
+use super::sym6::{Sym6, downdate, gram, shifted, trace};
 use super::tridiagonal::Tridiagonal;
 use crate::measures::TASK_DIM;
 use crate::robot::MAX_JOINTS;
@@ -126,7 +126,7 @@ fn smallest_at(
     if mu.is_finite() && count_below_of(t, mu + GAP_RATIO * scale) < 2 {
         let mut u = t.back_transform(&inverse_iteration_of(t, mu));
         let norm = u.iter().map(|x| x * x).sum::<f64>().sqrt();
-        let refined = transposed_norm(columns, skip, &u) / norm;
+        let refined = transposed_norm2(columns, skip, &u).sqrt() / norm;
         if refined.is_finite() && norm > 0.0 {
             for x in &mut u {
                 *x /= norm;
@@ -157,20 +157,6 @@ fn smallest_at(
         u,
         vector_ok: false,
     }
-}
-
-/// `‖Mᵀu‖` for M = `columns` without `skip`.
-#[inline]
-fn transposed_norm(columns: &[Column], skip: Option<usize>, u: &[f64; 6]) -> f64 {
-    let mut s = 0.0;
-    for (k, c) in columns.iter().enumerate() {
-        if Some(k) != skip {
-            let d =
-                c[0] * u[0] + c[1] * u[1] + c[2] * u[2] + c[3] * u[3] + c[4] * u[4] + c[5] * u[5];
-            s += d * d;
-        }
-    }
-    s.sqrt()
 }
 
 /// Failure f by the secular iteration of the module docs; `None` when it cannot certify both
@@ -219,10 +205,7 @@ fn secular(
             && temple(r2_squared, gap, rho_squared)
         {
             // The value from the unsquared columns, certified by Temple's bound.
-            let rho = {
-                let s = transposed_norm(columns, Some(f), &x);
-                s * s
-            };
+            let rho = transposed_norm2(columns, Some(f), &x);
             let gap = floor - rho;
             let r2 = residual2(rho);
             if gap > 0.0 && temple(r2, gap, rho) {
@@ -235,11 +218,7 @@ fn secular(
                 });
             }
         }
-        let mut shifted = *g;
-        for (i, row) in shifted.iter_mut().enumerate() {
-            row[i] -= rho_squared;
-        }
-        x = Ldlt::new(&shifted)?.solve(j);
+        x = Ldlt::new(&shifted(g, rho_squared))?.solve(j);
     }
     None
 }
@@ -310,16 +289,7 @@ fn vectors(
     columns: &[Column],
     skip: Option<usize>,
 ) -> Option<(f64, [f64; 6], [f64; MAX_JOINTS])> {
-    if s.vector_ok {
-        Some((s.sigma, s.u, right_vector(columns, skip, &s.u)))
-    } else {
-        triplet(
-            &svd_without(columns, skip),
-            TASK_DIM - 1,
-            columns.len(),
-            skip,
-        )
-    }
+    smallest_triplet_of(s.sigma, &s.u, s.vector_ok, columns, skip)
 }
 
 /// The analysis of one eq. 8 step at an evaluated configuration (see the module docs).
@@ -336,7 +306,8 @@ pub fn analyze_ascent(eval: &ChainEval) -> AscentAnalysis {
     };
     // J: σ₆ and σ₁ from one tridiagonal reduction of G.
     let t = Tridiagonal::<f64>::new(g);
-    let (lambda_min, lambda_max) = extreme_eigenvalues_of(&t);
+    let negated = t.negated();
+    let (lambda_min, lambda_max) = extreme_eigenvalues_of(&t, &negated);
     let smallest = smallest_at(&t, lambda_min, columns, None, scale);
     let floor = smallest.lower - 2.0 * EIGEN_ERROR * f64::EPSILON * scale;
     let mut also = [None; MAX_JOINTS];
@@ -358,7 +329,7 @@ pub fn analyze_ascent(eval: &ChainEval) -> AscentAnalysis {
         contract(eval, &u, &v[..n], &mut out.grad_k[..n]);
     }
     let (Some((s1, u1, v1)), Some((s6, u6, v6))) = (
-        largest_triplet_at(&t.negated(), -lambda_max, columns, scale),
+        largest_triplet_at(&negated, -lambda_max, columns, scale),
         vectors(&smallest, columns, None),
     ) else {
         return out;

@@ -234,32 +234,22 @@ pub fn smallest_eigenvalue_of(t: &Tridiagonal<f64>) -> f64 {
 /// λ_min of one tridiagonal, stopping once a Laguerre step is below `tolerance`·|μ|. A loose
 /// tolerance suffices where μ only seeds inverse iteration (the refined path).
 pub fn smallest_eigenvalue_within(t: &Tridiagonal<f64>, tolerance: f64) -> f64 {
-    let pm = pivmin_of(t);
-    let mut state = Laguerre::start(t, 0.0, pm);
-    while !state.done {
-        state.step(t, pm, tolerance);
-    }
-    state.mu
+    Laguerre::run(t, 0.0, tolerance)
 }
 
-/// `(λ_min, λ_max)` of one tridiagonal: [`smallest_eigenvalue_of`] of T and of −T, the two
-/// Laguerre iterations interleaved (they are independent, so their latency chains overlap),
-/// the one for λ_max started from the upper bound min(‖T‖_F, Gershgorin) instead of
-/// Gershgorin's alone.
-pub fn extreme_eigenvalues_of(t: &Tridiagonal<f64>) -> (f64, f64) {
-    let negated = t.negated();
+/// `(λ_min, λ_max)` of one tridiagonal T, given `negated` = −T: [`smallest_eigenvalue_of`] of
+/// T and [`smallest_of_negated`], the two Laguerre iterations interleaved (they are
+/// independent, so their latency chains overlap).
+pub fn extreme_eigenvalues_of(t: &Tridiagonal<f64>, negated: &Tridiagonal<f64>) -> (f64, f64) {
     let pm = pivmin_of(t);
-    let frobenius =
-        (t.diag.iter().map(|d| d * d).sum::<f64>() + 2.0 * t.off2.iter().sum::<f64>()).sqrt();
-    let upper = frobenius.min(-gershgorin_lower_of(&negated));
     let mut low = Laguerre::start(t, 0.0, pm);
-    let mut high = Laguerre::start(&negated, -upper * (1.0 + f64::EPSILON), pm);
+    let mut high = Laguerre::start(negated, -upper_bound_of_negated(negated), pm);
     while !(low.done && high.done) {
         if !low.done {
             low.step(t, pm, CONVERGED);
         }
         if !high.done {
-            high.step(&negated, pm, CONVERGED);
+            high.step(negated, pm, CONVERGED);
         }
     }
     (low.mu, -high.mu)
@@ -269,12 +259,7 @@ pub fn extreme_eigenvalues_of(t: &Tridiagonal<f64>) -> (f64, f64) {
 /// −min(‖T‖_F, Gershgorin's upper bound) (the Frobenius norm is within a few per cent of
 /// λ_max when it dominates, as for a Gram matrix JJᵀ).
 pub fn smallest_of_negated(negated: &Tridiagonal<f64>) -> f64 {
-    let pm = pivmin_of(negated);
-    let mut state = Laguerre::start(negated, -upper_bound_of_negated(negated), pm);
-    while !state.done {
-        state.step(negated, pm, CONVERGED);
-    }
-    state.mu
+    Laguerre::run(negated, -upper_bound_of_negated(negated), CONVERGED)
 }
 
 /// min(‖T‖_F, Gershgorin's upper bound) ≥ λ_max(T), from −T, slightly enlarged.
@@ -304,6 +289,17 @@ struct Laguerre {
 }
 
 impl Laguerre {
+    /// λ_min of `t`, iterated from `mu0` (see [`Self::start`]) until converged to `tolerance`.
+    #[inline(always)]
+    fn run(t: &Tridiagonal<f64>, mu0: f64, tolerance: f64) -> f64 {
+        let pm = pivmin_of(t);
+        let mut state = Self::start(t, mu0, pm);
+        while !state.done {
+            state.step(t, pm, tolerance);
+        }
+        state.mu
+    }
+
     /// From `mu0` if no eigenvalue lies below it, else from Gershgorin's lower bound.
     #[inline(always)]
     fn start(t: &Tridiagonal<f64>, mu0: f64, pm: f64) -> Self {

@@ -9,7 +9,7 @@ use super::fallback::svd_without;
 use super::lanes::LANES;
 use super::ldlt::Ldlt;
 use super::smallest_singular::{DIRECT_RATIO, GAP_RATIO, NO_SKIP, smallest_singular};
-use super::sym6::{Sym6, downdate, downdate_lanes, gram, trace};
+use super::sym6::{Sym6, downdate, downdate_lanes, gram, shifted, trace};
 use super::tridiagonal::Tridiagonal;
 use crate::measures::TASK_DIM;
 use crate::robot::MAX_JOINTS;
@@ -110,7 +110,7 @@ impl Pruner {
     #[inline]
     pub(super) fn proves_above(&mut self, g: &Sym6, tau: f64, j: &Column) -> bool {
         if self.shifted.as_ref().is_none_or(|(t, _)| *t != tau) {
-            self.shifted = Some((tau, Ldlt::new(&downdate(g, &[0.0; 6], tau))));
+            self.shifted = Some((tau, Ldlt::new(&shifted(g, tau))));
         }
         matches!(&self.shifted, Some((_, Some(l))) if l.quadratic_inverse(j) < 1.0 - PRUNE_SLACK)
     }

@@ -151,13 +151,34 @@ fn run_jobs(columns: &[Column], g: &Sym6, scale: f64) -> Jobs {
 
 /// (σ₆, u₆, v₆) of job `job`, from the lanes or, uncertified, from the exact SVD.
 fn smallest_triplet(jobs: &Jobs, job: usize, columns: &[Column]) -> Option<Triplet> {
-    let n = columns.len();
-    let skip = (job < n).then_some(job);
-    if jobs.vector_ok[job] {
-        let u = jobs.u[job];
-        Some((jobs.sigma[job], u, right_vector(columns, skip, &u)))
+    let skip = (job < columns.len()).then_some(job);
+    smallest_triplet_of(
+        jobs.sigma[job],
+        &jobs.u[job],
+        jobs.vector_ok[job],
+        columns,
+        skip,
+    )
+}
+
+/// (σ₆, u₆, v₆) of the columns without `skip`: σ₆ = `sigma` with its u₆ = `u` and
+/// v = Mᵀu/‖Mᵀu‖ when `vector_ok` (u certified for a gradient), else the exact SVD's triplet.
+pub(super) fn smallest_triplet_of(
+    sigma: f64,
+    u: &[f64; 6],
+    vector_ok: bool,
+    columns: &[Column],
+    skip: Option<usize>,
+) -> Option<Triplet> {
+    if vector_ok {
+        Some((sigma, *u, right_vector(columns, skip, u)))
     } else {
-        triplet(&svd_without(columns, skip), TASK_DIM - 1, n, skip)
+        triplet(
+            &svd_without(columns, skip),
+            TASK_DIM - 1,
+            columns.len(),
+            skip,
+        )
     }
 }
 
@@ -188,15 +209,7 @@ pub(super) fn largest_triplet_at(
         *x /= norm;
     }
     let v = right_vector(columns, None, &u);
-    let sigma = columns
-        .iter()
-        .map(|c| {
-            let d =
-                c[0] * u[0] + c[1] * u[1] + c[2] * u[2] + c[3] * u[3] + c[4] * u[4] + c[5] * u[5];
-            d * d
-        })
-        .sum::<f64>()
-        .sqrt();
+    let sigma = transposed_norm2(columns, None, &u).sqrt();
     Some((sigma, u, v))
 }
 
@@ -234,14 +247,15 @@ impl RunnerUp {
     pub fn gradient(&self, eval: &ChainEval) -> [f64; MAX_JOINTS] {
         let n = eval.n;
         let columns = &eval.columns[..n];
-        let skip = Some(self.failure);
         let mut out = [0.0; MAX_JOINTS];
-        let found = if self.vector_ok {
-            Some((self.u, right_vector(columns, skip, &self.u)))
-        } else {
-            triplet(&svd_without(columns, skip), TASK_DIM - 1, n, skip).map(|(_, u, v)| (u, v))
-        };
-        if let Some((u, v)) = found {
+        let found = smallest_triplet_of(
+            self.sigma,
+            &self.u,
+            self.vector_ok,
+            columns,
+            Some(self.failure),
+        );
+        if let Some((_, u, v)) = found {
             contract(eval, &u, &v[..n], &mut out[..n]);
         }
         out
@@ -267,12 +281,28 @@ pub struct Probes {
 
 /// ‖Mᵀu‖/‖u‖ for the matrix M with these columns.
 fn transposed_norm(columns: &[Column], u: &[f64; 6]) -> f64 {
+    (transposed_norm2(columns, None, u) / norm2(u)).sqrt()
+}
+
+/// ‖Mᵀu‖² for M = `columns` without column `skip`, summed over the kept columns (never by
+/// subtracting column `skip`'s term, which would cancel when the result is tiny).
+#[inline]
+pub(super) fn transposed_norm2(columns: &[Column], skip: Option<usize>, u: &[f64; 6]) -> f64 {
     let mut s = 0.0;
-    for c in columns {
-        let d = c[0] * u[0] + c[1] * u[1] + c[2] * u[2] + c[3] * u[3] + c[4] * u[4] + c[5] * u[5];
-        s += d * d;
+    for (k, c) in columns.iter().enumerate() {
+        if Some(k) != skip {
+            let d =
+                c[0] * u[0] + c[1] * u[1] + c[2] * u[2] + c[3] * u[3] + c[4] * u[4] + c[5] * u[5];
+            s += d * d;
+        }
     }
-    (s / (u[0] * u[0] + u[1] * u[1] + u[2] * u[2] + u[3] * u[3] + u[4] * u[4] + u[5] * u[5])).sqrt()
+    s
+}
+
+/// ‖u‖².
+#[inline]
+fn norm2(u: &[f64; 6]) -> f64 {
+    u[0] * u[0] + u[1] * u[1] + u[2] * u[2] + u[3] * u[3] + u[4] * u[4] + u[5] * u[5]
 }
 
 /// `(1 − t)·a + t·b` with b's sign matched to a's (singular vectors have no sign).
@@ -334,24 +364,9 @@ impl Probes {
     pub fn objective_upper_bound(&self, columns: &[Column], rho: f64) -> f64 {
         let n = self.n;
         debug_assert_eq!(columns.len(), n, "columns of another robot");
-        // ‖ᶠJᵀu_f‖ summed without column f (subtracting it would cancel when fσm is tiny).
         let mut k_bound = f64::INFINITY;
         for &(f, ref u) in &self.failures[..self.count] {
-            let mut kept = 0.0;
-            for (k, c) in columns.iter().enumerate() {
-                if k != f {
-                    let d = c[0] * u[0]
-                        + c[1] * u[1]
-                        + c[2] * u[2]
-                        + c[3] * u[3]
-                        + c[4] * u[4]
-                        + c[5] * u[5];
-                    kept += d * d;
-                }
-            }
-            let norm2 =
-                u[0] * u[0] + u[1] * u[1] + u[2] * u[2] + u[3] * u[3] + u[4] * u[4] + u[5] * u[5];
-            k_bound = k_bound.min((kept / norm2).sqrt());
+            k_bound = k_bound.min((transposed_norm2(columns, Some(f), u) / norm2(u)).sqrt());
         }
         let s6 = transposed_norm(columns, &self.smallest);
         let s1 = transposed_norm(columns, &self.largest);

@@ -50,6 +50,16 @@ pub fn downdate(g: &Sym6, j: &Column, shift: f64) -> Sym6 {
     a
 }
 
+/// `G − shift·I`.
+#[inline(always)]
+pub fn shifted(g: &Sym6, shift: f64) -> Sym6 {
+    let mut a = *g;
+    for (i, row) in a.iter_mut().enumerate() {
+        row[i] -= shift;
+    }
+    a
+}
+
 /// The trace: Σ σ_i² = ‖J‖_F², the scale against which Gram-matrix round-off is measured.
 #[inline(always)]
 pub fn trace(a: &Sym6) -> f64 {
