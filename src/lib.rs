@@ -7,6 +7,7 @@
 //! self-motion stepper of eq. 8. The core never depends on egui.
 
 pub mod analysis;
+pub mod cpu;
 pub mod dh;
 pub mod error;
 pub mod frame;

@@ -6,6 +6,10 @@
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() -> eframe::Result {
+    if let Some(message) = ftarm::cpu::unsupported() {
+        eprintln!("error: {message}");
+        std::process::exit(1);
+    }
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_title("ftarm — fault-tolerant arm visualiser")

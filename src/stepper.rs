@@ -9,7 +9,19 @@
 //! 2. moves a step of length h (rad) along it and restores the start pose with damped
 //!    Newton iterations `Δθ = J⁺_λ e` (see [`crate::linalg::damped_pinv`]);
 //! 3. accepts only if ρK + I did not decrease, the pose error is ≤ [`POSE_TOLERANCE`] and the
-//!    joint limits hold; otherwise halves h and retries (h grows ×1.5 after each success).
+//!    joint limits hold; otherwise retries shorter (see *Step length*).
+//!
+//! # Step length
+//!
+//! Along a direction d the slope of ρK + I is s = ‖d‖ (d is a projected gradient, or the
+//! min-norm combination of two, whose inner product with each is ≥ ‖d‖²). Each accepted
+//! step of length h and gain Δ fits the curvature c = 2(s·h − Δ)/h² of the model
+//! `gain(h) = s·h − c·h²/2`; the next step starts at min(1.5·h, `max_step`, s′/c), the model's
+//! best length for the new slope s′ (no cap while the model is not concave). A rejected
+//! candidate, Δ below the current value (or at least that far, when the probes' bound
+//! rejected it), is retried at the model's maximiser through it, kept within [h/10, h/2];
+//! h/2 when Newton or the limits failed. On the Table III arm this takes 1.19 candidates per
+//! step instead of 1.48 with plain halving, and converges in fewer steps (docs/benchmarks.md).
 //!
 //! It converges when the ascent direction vanishes, when no step ≥ `min_step` is accepted,
 //! or when `patience` steps in a row each gain less than `ftol` (relative). It stops with a
@@ -18,7 +30,7 @@
 //!
 //! # Cost
 //!
-//! A step works on the stack (no heap allocation unless a fallback runs), about 5 µs natively
+//! A step works on the stack (no heap allocation unless a fallback runs), about 3 µs natively
 //! on the Table III arm (docs/benchmarks.md):
 //! - FK, J and the end-effector pose come from the kernel's chain ([`Chain`]); the accepted
 //!   configuration's last Newton evaluation is the one the kernel analyses.
@@ -28,9 +40,12 @@
 //!   joints σ₆ of the free columns still comes from their SVD (the kernel's σ₆ is the whole
 //!   arm's).
 //! - K, ∇K, I, ∇I, σ₆ of J, the runner-up failure and the probes come from
-//!   [`analyze_ascent`]: a branch and bound that solves only the failures that can be the two
-//!   smallest, with vectors certified to 1e-6 in angle (a step direction needs no more; the
-//!   values are certified to the kernel's usual tolerance).
+//!   [`analyze_ascent_within`]: a branch and bound that solves only the failures that can be
+//!   the smallest or, within the kink test's window ([`kink_reach`]), the runner-up, with
+//!   vectors certified to 1e-6 in angle (a step direction needs no more; the values are
+//!   certified to the kernel's usual tolerance).
+//! - Near a well-conditioned configuration the projection reuses the analysis's LDLᵀ of
+//!   G = JJᵀ ([`AscentAnalysis::gram`]).
 //! - A line-search candidate whose ρK + I is provably below the current value is rejected
 //!   without its analysis: the current configuration's singular vectors bound it from above
 //!   ([`Probes`], Courant–Fischer), and on a retry so do the rejected farther candidate's and
@@ -44,7 +59,7 @@ use nalgebra::{Dyn, OMatrix, U6};
 use crate::error::{Error, Result};
 use crate::frame::Frame;
 use crate::kernel::chain::{Chain, ChainEval, Column};
-use crate::kernel::{AscentAnalysis, Probes, analyze_ascent};
+use crate::kernel::{AscentAnalysis, Probes, analyze_ascent_within};
 use crate::kinematics::Jacobian;
 use crate::linalg::damped_pinv::damped_solve;
 use crate::linalg::nullspace::{GramSolver, project_svd};
@@ -174,12 +189,13 @@ struct Evaluated {
 }
 
 impl Evaluated {
-    /// The start configuration: it defines the held pose, so its pose error is zero.
-    fn start(chain: &Chain, theta: &[f64], rho: f64) -> Self {
+    /// The start configuration: it defines the held pose, so its pose error is zero. `reach`
+    /// as in [`Self::analyze`].
+    fn start(chain: &Chain, theta: &[f64], rho: f64, reach: f64) -> Self {
         let mut th = [0.0; MAX_JOINTS];
         th[..theta.len()].copy_from_slice(theta);
         let eval = chain.evaluate(theta);
-        let ascent = analyze_ascent(&eval);
+        let ascent = analyze_ascent_within(&eval, reach);
         Self {
             theta: th,
             objective: rho * ascent.k + ascent.isotropy,
@@ -190,9 +206,11 @@ impl Evaluated {
         }
     }
 
-    /// Analyses `self.eval` (already evaluated at `self.theta`) and stores the results.
-    fn analyze(&mut self, rho: f64, pose_error: (f64, f64)) {
-        self.ascent = analyze_ascent(&self.eval);
+    /// Analyses `self.eval` (already evaluated at `self.theta`) and stores the results; the
+    /// runner-up failure is looked for within `reach`·‖∇K‖ of K, the window of the kink test
+    /// in [`Stepper::directions`] if this configuration becomes the current one.
+    fn analyze(&mut self, rho: f64, pose_error: (f64, f64), reach: f64) {
+        self.ascent = analyze_ascent_within(&self.eval, reach);
         self.objective = rho * self.ascent.k + self.ascent.isotropy;
         self.reference = OnceLock::new();
         self.pose_error = pose_error;
@@ -273,6 +291,34 @@ fn norm(x: &[f64]) -> f64 {
     x.iter().map(|v| v * v).sum::<f64>().sqrt()
 }
 
+/// The kink test's window per unit of ‖∇K‖ at step length h: a runner-up failure within
+/// 2h·‖∇K‖ of K can overtake F within one step, so the max-min direction is tried.
+fn kink_reach(h: f64) -> f64 {
+    2.0 * h
+}
+
+/// What became of a line-search candidate ([`Stepper::corrected`]).
+enum Trial {
+    /// Newton failed, the pose error or a joint limit is violated, or ρK + I is not finite.
+    Infeasible,
+    /// Rejected unanalysed: ρK + I is provably below the current value; the upper bound.
+    Below(f64),
+    /// Analysed: its objective is in the scratch configuration.
+    Analysed,
+}
+
+/// The step length to retry after a candidate at `h` was rejected: the maximiser
+/// `s·h²/(2(s·h + loss))` of the quadratic through the current value (slope `s`) and the
+/// candidate's, `loss` below it, kept within [h/10, h/2]; h/2 when the loss is unknown.
+fn retry_length(h: f64, slope: f64, loss: Option<f64>) -> f64 {
+    let best = loss.map_or(f64::NAN, |loss| slope * h * h / (2.0 * (slope * h + loss)));
+    if best.is_finite() {
+        best.clamp(0.1 * h, 0.5 * h)
+    } else {
+        0.5 * h
+    }
+}
+
 /// Summary of a [`Stepper::run`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunSummary {
@@ -294,6 +340,12 @@ pub struct Stepper {
     /// Where line-search candidates are built; swapped with `current` on acceptance.
     scratch: Box<Evaluated>,
     step_length: f64,
+    /// Curvature `c` of ρK + I along the last accepted step, from the quadratic model
+    /// `gain(h) = s·h − c·h²/2` (s the slope along the step's direction); `None` until a
+    /// step is accepted or when the model is not concave.
+    curvature: Option<f64>,
+    /// Slope s of the candidate being tried (for the model).
+    slope: f64,
     steps: usize,
     no_progress: usize,
     finish: Option<Finish>,
@@ -337,12 +389,19 @@ impl Stepper {
             index,
         };
         let chain = Chain::new(&robot);
-        let current = Box::new(Evaluated::start(&chain, &theta, config.rho));
+        let current = Box::new(Evaluated::start(
+            &chain,
+            &theta,
+            config.rho,
+            kink_reach(config.initial_step),
+        ));
         Ok(Self {
             chain,
             target: current.eval.end_effector(),
             scratch: current.clone(),
             step_length: config.initial_step,
+            curvature: None,
+            slope: 0.0,
             robot,
             config,
             free,
@@ -417,7 +476,7 @@ impl Stepper {
             && rho > 0.0
         {
             let slope = norm(grad_k);
-            if second.sigma - a.k <= 2.0 * self.step_length * slope {
+            if second.sigma - a.k <= kink_reach(self.step_length) * slope {
                 let g2 = second.gradient(&cur.eval);
                 let mut d_second = [0.0; MAX_JOINTS];
                 projector.project(
@@ -468,7 +527,9 @@ impl Stepper {
         delta: &[f64],
         well_conditioned: bool,
         farther: Option<(&Probes, f64)>,
-    ) -> bool {
+    ) -> Trial {
+        // If accepted, the next step's kink test runs at the grown step length (`accept`).
+        let reach = kink_reach((self.step_length * 1.5).min(self.config.max_step));
         let Self {
             chain,
             free,
@@ -491,7 +552,7 @@ impl Stepper {
             let e = pose_error(target, &next.eval.end_effector());
             let (ep, eo) = error_norms(&e);
             if !(ep.is_finite() && eo.is_finite()) {
-                return false;
+                return Trial::Infeasible;
             }
             if ep <= NEWTON_TARGET && eo <= NEWTON_TARGET {
                 converged = Some((ep, eo));
@@ -525,7 +586,7 @@ impl Stepper {
             || theta.iter().any(|t| !t.is_finite())
             || !robot.within_limits(theta)
         {
-            return false;
+            return Trial::Infeasible;
         }
         // A candidate whose objective is provably below the current one is rejected without
         // its analysis: the same decision the analysis would lead to (the margin covers the
@@ -534,17 +595,25 @@ impl Stepper {
             let columns = &next.eval.columns[..n];
             let margin = REJECT_MARGIN * (1.0 + config.rho) * (1.0 + current.objective.abs());
             let proved = |p: &Probes| {
-                p.objective_upper_bound(columns, config.rho) + margin < current.objective
+                let bound = p.objective_upper_bound(columns, config.rho);
+                (bound + margin < current.objective).then_some(bound)
             };
-            if proved(probes)
-                || farther
-                    .is_some_and(|(far, t)| proved(far) || proved(&probes.interpolated(far, t)))
+            let mut bound = proved(probes);
+            if bound.is_none()
+                && let Some((far, t)) = farther
             {
-                return false;
+                bound = proved(far).or_else(|| proved(&probes.interpolated(far, t)));
+            }
+            if let Some(bound) = bound {
+                return Trial::Below(bound);
             }
         }
-        next.analyze(config.rho, err);
-        next.objective.is_finite()
+        next.analyze(config.rho, err, reach);
+        if next.objective.is_finite() {
+            Trial::Analysed
+        } else {
+            Trial::Infeasible
+        }
     }
 
     /// One step of eq. 8 with step control; see the module docs.
@@ -584,11 +653,12 @@ impl Stepper {
         }
         let well_conditioned = sigma6 >= FAST_SOLVE_SIGMA;
         let mut candidates = [[0.0; MAX_JOINTS]; 2];
+        let factors = cur.ascent.gram.filter(|_| self.free.all);
         let count = self.free.with_columns(&cur.eval, |cols| {
-            let gram = if well_conditioned {
-                GramSolver::new(cols)
-            } else {
-                None
+            let gram = match (well_conditioned, factors) {
+                (false, _) => None,
+                (true, Some(ldlt)) => Some(GramSolver::with_factors(cols, ldlt)),
+                (true, None) => GramSolver::new(cols),
             };
             let projector = match (gram, svd) {
                 (Some(g), _) => Projector::Gram(g),
@@ -608,11 +678,15 @@ impl Stepper {
         let initial = self.step_length;
         for d in candidates {
             let nd = norm(&d[..m]);
+            // The slope along d̂ is ‖d‖; the last step's curvature predicts the best length
+            // s/c (module docs, *Step length*).
+            self.slope = nd;
+            let predicted = self.curvature.map_or(f64::INFINITY, |c| nd / c);
             let mut unit = [0.0; MAX_JOINTS];
             for c in 0..m {
                 unit[c] = d[c] / nd;
             }
-            self.step_length = initial;
+            self.step_length = initial.min(predicted).max(self.config.min_step);
             // Probes and step length of the last analysed, rejected candidate on this ray.
             let mut farther: Option<(Probes, f64)> = None;
             while self.step_length >= self.config.min_step {
@@ -621,15 +695,22 @@ impl Stepper {
                     delta[c] = unit[c] * self.step_length;
                 }
                 let far = farther.as_ref().map(|(p, h)| (p, self.step_length / h));
-                if self.corrected(&delta[..m], well_conditioned, far) {
-                    if self.scratch.objective >= self.current.objective {
-                        return self.accept(norm(&delta[..m]));
+                // How far below the current objective the candidate is (a lower bound when
+                // only its upper bound is known), for the retry's step length.
+                let loss = match self.corrected(&delta[..m], well_conditioned, far) {
+                    Trial::Analysed => {
+                        if self.scratch.objective >= self.current.objective {
+                            return self.accept(norm(&delta[..m]));
+                        }
+                        if let Some(p) = self.scratch.ascent.probes {
+                            farther = Some((p, self.step_length));
+                        }
+                        Some(self.current.objective - self.scratch.objective)
                     }
-                    if let Some(p) = self.scratch.ascent.probes {
-                        farther = Some((p, self.step_length));
-                    }
-                }
-                self.step_length *= 0.5;
+                    Trial::Below(bound) => Some(self.current.objective - bound),
+                    Trial::Infeasible => None,
+                };
+                self.step_length = retry_length(self.step_length, self.slope, loss);
             }
         }
         StepOutcome::Finished(Finish::StepTooSmall)
@@ -639,6 +720,9 @@ impl Stepper {
     fn accept(&mut self, length: f64) -> StepOutcome {
         std::mem::swap(&mut self.current, &mut self.scratch);
         let gain = self.current.objective - self.scratch.objective;
+        let h = self.step_length;
+        let c = 2.0 * (self.slope * h - gain) / (h * h);
+        self.curvature = (c > 0.0 && c.is_finite()).then_some(c);
         let (ep, eo) = self.current.pose_error;
         self.max_position_error = self.max_position_error.max(ep);
         self.max_orientation_error = self.max_orientation_error.max(eo);
@@ -673,5 +757,35 @@ impl Stepper {
             steps: self.steps - start,
             finish: self.finish,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::retry_length;
+
+    /// On an exactly quadratic objective `gain(h) = s·h − c·h²/2`, the retry after a loss at
+    /// h lands on its maximiser s/c, and the curvature fitted from any accepted step is c.
+    #[test]
+    fn retry_length_is_the_maximiser_of_the_quadratic_model() {
+        let (s, c) = (0.8, 40.0);
+        let gain = |h: f64| s * h - c * h * h / 2.0;
+        for h in [0.045, 0.06, 0.1, 0.2] {
+            let loss = -gain(h);
+            assert!(loss > 0.0);
+            let best = (s / c).clamp(0.1 * h, 0.5 * h);
+            let got = retry_length(h, s, Some(loss));
+            assert!((got - best).abs() <= 1e-15, "h {h}: {got} vs {best}");
+        }
+        // The fit of the accepted-step rule, c = 2(s·h − Δ)/h², recovers c exactly.
+        let h = 0.01;
+        let fitted = 2.0 * (s * h - gain(h)) / (h * h);
+        assert!((fitted - c).abs() <= 1e-9 * c, "{fitted}");
+        // Unknown loss (Newton or a limit failed): halve. A loss of NaN cannot steer it.
+        assert_eq!(retry_length(0.1, s, None), 0.05);
+        assert_eq!(retry_length(0.1, s, Some(f64::NAN)), 0.05);
+        // A huge loss is clamped to a tenth, a tiny one to a half.
+        assert_eq!(retry_length(0.1, s, Some(1e9)), 0.1 * 0.1);
+        assert_eq!(retry_length(0.1, s, Some(1e-30)), 0.05);
     }
 }

@@ -7,14 +7,20 @@
 //!
 //! 1. **J first**: one scalar tridiagonal reduction of G = JJᵀ gives λ₆(G) = σ₆² and
 //!    λ₁(G) = σ₁² with their eigenvectors (as the lane path's J lane does).
-//! 2. **Branch and bound for the two smallest fσm**, as [`super::failure::k_only`] does for
-//!    the smallest: failures are visited in increasing order of det(ᶠJᶠJᵀ)/det G =
-//!    1 − j_fᵀG⁻¹j_f, and a failure is skipped once `G − j_f j_fᵀ − τI ≻ 0` for τ just above
-//!    the second-smallest λ₆ found so far (Haynsworth; one LDLᵀ of G − τI per τ).
+//! 2. **Branch and bound for the smallest fσm and the runner-up**, as
+//!    [`super::failure::k_only`] does for the smallest: failures are visited in increasing
+//!    order of det(ᶠJᶠJᵀ)/det G = 1 − j_fᵀG⁻¹j_f, and a failure is skipped once
+//!    `G − j_f j_fᵀ − τI ≻ 0` for τ just above the smallest λ₆ found so far (Haynsworth; one
+//!    LDLᵀ of G − τI per τ). The skipped ones are then revisited for the runner-up f′ with τ
+//!    just above min(λ₆ of the runner-up so far, (K + window)²): the stepper needs f′ only
+//!    within one step of K ([`analyze_ascent_within`]); [`analyze_ascent`] always finds it.
 //! 3. **Each survivor by the secular iteration**: the eigenvector of ᶠJᶠJᵀ = G − j_f j_fᵀ
-//!    for an eigenvalue λ is u ∝ (G − λI)⁻¹j_f, so x_k = (G − ρ_kI)⁻¹j_f with ρ_{k+1} =
-//!    ‖ᶠJᵀx_k‖²/‖x_k‖² (the Rayleigh quotient from the unsquared columns) converges
-//!    quadratically from ρ₀ = 0. The gap λ₅(ᶠJᶠJᵀ) − ρ is bounded below by λ₆(G) − ρ
+//!    for an eigenvalue λ is u ∝ (G − λI)⁻¹j_f, where λ solves the secular equation
+//!    ψ(λ) = j_fᵀ(G − λI)⁻¹j_f = 1. From ρ₀ = 0, x_k = (G − ρ_kI)⁻¹j_f gives ψ(ρ_k) = j_fᵀx_k
+//!    and ψ′(ρ_k) = ‖x_k‖², and ρ_{k+1} is the root of the model a + b/(λ₆(G) − ρ) that
+//!    matches both (exact when j_f lies in G's u₆ direction; 3.2 iterations per survivor on
+//!    the stepper's workload against 3.4 with the Rayleigh quotient, which remains the
+//!    fallback step). The gap λ₅(ᶠJᶠJᵀ) − ρ is bounded below by λ₆(G) − ρ
 //!    (interlacing), which certifies the value by Temple's bound and the vector by the
 //!    Davis–Kahan bound sin∠(x, u₆) ≤ ‖r‖/gap. Uncertified survivors take the scalar
 //!    tridiagonal path of [`super::smallest_singular`], and the exact SVD where that cannot
@@ -25,13 +31,14 @@
 
 use super::chain::{ChainEval, Column};
 use super::extreme_eigen::{
-    count_below_of, extreme_eigenvalues_of, inverse_iteration_of, smallest_eigenvalue_of,
+    count_below_of, extreme_eigenvalues_of, inverse_iteration_of, inverse_iteration_pair_of,
+    smallest_eigenvalue_of,
 };
 use super::failure::{EIGEN_ERROR, Pruner, TEMPLE_ABSOLUTE, TEMPLE_RELATIVE};
 use super::fallback::{svd_without, triplet};
 use super::gradients::{
-    FastAnalysis, Probes, RunnerUp, analyze_with_runner_up, contract, largest_triplet_at,
-    smallest_triplet_of, transposed_norm2,
+    FastAnalysis, PROBE_FAILURES, Probes, RunnerUp, analyze_with_runner_up, contract,
+    isotropy_gradient, largest_triplet_with, smallest_triplet_of, transposed_norm2,
 };
 use super::ldlt::Ldlt;
 use super::smallest_singular::{DIRECT_RATIO, GAP_RATIO};
@@ -71,6 +78,9 @@ pub struct AscentAnalysis {
     pub runner_up: Option<RunnerUp>,
     /// Vectors that bound ρK + I nearby (n > 6 and σ₁ > 0).
     pub probes: Option<Probes>,
+    /// The LDLᵀ factors of G = JJᵀ (all n columns) when G is numerically positive definite
+    /// and n > 6: what [`crate::linalg::nullspace::GramSolver::new`] would compute for J.
+    pub gram: Option<Ldlt>,
 }
 
 impl AscentAnalysis {
@@ -87,6 +97,7 @@ impl AscentAnalysis {
             grad_i: fast.grad_i,
             runner_up,
             probes,
+            gram: None,
         }
     }
 }
@@ -123,8 +134,20 @@ fn smallest_at(
     skip: Option<usize>,
     scale: f64,
 ) -> Smallest {
+    smallest_with(t, mu, || inverse_iteration_of(t, mu), columns, skip, scale)
+}
+
+/// As [`smallest_at`] with t's eigenvector at `mu` from `vector` (called only if needed).
+fn smallest_with(
+    t: &Tridiagonal<f64>,
+    mu: f64,
+    vector: impl FnOnce() -> [f64; 6],
+    columns: &[Column],
+    skip: Option<usize>,
+    scale: f64,
+) -> Smallest {
     if mu.is_finite() && count_below_of(t, mu + GAP_RATIO * scale) < 2 {
-        let mut u = t.back_transform(&inverse_iteration_of(t, mu));
+        let mut u = t.back_transform(&vector());
         let norm = u.iter().map(|x| x * x).sum::<f64>().sqrt();
         let refined = transposed_norm2(columns, skip, &u).sqrt() / norm;
         if refined.is_finite() && norm > 0.0 {
@@ -160,29 +183,35 @@ fn smallest_at(
 }
 
 /// Failure f by the secular iteration of the module docs; `None` when it cannot certify both
-/// value and vector within [`SECULAR_STEPS`]. `base` factors G, `floor` ≤ λ₆(G) ≤ λ₅(ᶠJᶠJᵀ).
+/// value and vector within [`SECULAR_STEPS`]. `base` factors G, `pole` ≈ λ₆(G) steers the
+/// shifts, `floor` ≤ λ₆(G) ≤ λ₅(ᶠJᶠJᵀ) certifies.
 fn secular(
     g: &Sym6,
     base: &Ldlt,
     columns: &[Column],
     f: usize,
+    pole: f64,
     floor: f64,
     scale: f64,
 ) -> Option<Smallest> {
     let j = &columns[f];
     let mut x = base.solve(j);
+    let mut shift = 0.0;
     for _ in 0..SECULAR_STEPS {
         let norm2: f64 = x.iter().map(|v| v * v).sum();
         if !(norm2 > 0.0 && norm2.is_finite()) {
             return None;
         }
-        let inv = 1.0 / norm2.sqrt();
+        let norm = norm2.sqrt();
+        // ψ(shift) = jᵀ(G − shift·I)⁻¹j before x is normalised; ψ′ = ‖x‖².
+        let psi: f64 = j.iter().zip(&x).map(|(a, b)| a * b).sum();
+        let inv = 1.0 / norm;
         for v in &mut x {
             *v *= inv;
         }
         // ᶠJᶠJᵀx = Gx − j(jᵀx); its Rayleigh quotient and residual in squared form, which is
         // enough to steer the iteration and to test the vector.
-        let jx: f64 = j.iter().zip(&x).map(|(a, b)| a * b).sum();
+        let jx = psi * inv;
         let mut ax = [0.0; 6];
         for (i, a) in ax.iter_mut().enumerate() {
             *a = g[i].iter().zip(&x).map(|(a, b)| a * b).sum::<f64>() - j[i] * jx;
@@ -218,69 +247,154 @@ fn secular(
                 });
             }
         }
-        x = Ldlt::new(&shifted(g, rho_squared))?.solve(j);
+        // The next shift: the root of the one-pole model a + b/(pole − σ) of ψ that matches
+        // ψ and ψ′ at the current shift (exact when j has no component off G's u₆), else the
+        // Rayleigh quotient.
+        let d = pole - shift;
+        let den = 1.0 - psi + norm2 * d;
+        let model = pole - norm2 * d * d / den;
+        shift = if den > 0.0 && model.is_finite() && model < floor {
+            model
+        } else {
+            rho_squared
+        };
+        x = Ldlt::new(&shifted(g, shift))?.solve(j);
     }
     None
 }
 
-/// The two smallest fσm (n > 6), each with its u, by the branch and bound of the module docs;
-/// the second is `None` only for n = 1. `floor` ≤ λ₆(G). Every other failure that was solved
-/// is reported through `also` (for the probes).
-fn two_smallest(
-    g: &Sym6,
-    base: &Ldlt,
-    columns: &[Column],
+/// A solved failure: its index and σ₆ with u.
+type Solved = (usize, Smallest);
+
+/// The branch and bound of the module docs for the smallest fσm and, within a window above it,
+/// the runner-up (n > 6). [`Self::smallest`] finds F, pruning at τ = its λ₆; [`Self::runner_up`]
+/// then revisits the pruned failures at τ = min(λ₆ of the runner-up so far, (K + window)²).
+/// The first solved failures' u are kept for the probes.
+struct Failures<'a> {
+    g: &'a Sym6,
+    base: &'a Ldlt,
+    columns: &'a [Column],
+    /// ≈ λ₆(G) (steers the secular iteration) and ≤ λ₆(G) (certifies it), see [`secular`].
+    pole: f64,
     floor: f64,
     scale: f64,
-    also: &mut [Option<[f64; 6]>; MAX_JOINTS],
-) -> [(usize, Smallest); 2] {
-    let n = columns.len();
-    let mut proxy = [0.0; MAX_JOINTS];
-    let mut order = [0usize; MAX_JOINTS];
-    for f in 0..n {
-        proxy[f] = 1.0 - base.quadratic_inverse(&columns[f]);
-        order[f] = f;
-    }
-    // Insertion sort by the determinant proxy (n ≤ 32).
-    for i in 1..n {
-        let mut k = i;
-        while k > 0 && proxy[order[k]] < proxy[order[k - 1]] {
-            order.swap(k, k - 1);
-            k -= 1;
+    /// Failures in increasing order of the determinant proxy.
+    order: [usize; MAX_JOINTS],
+    pruned: [bool; MAX_JOINTS],
+    pruner: Pruner,
+    /// The two smallest solved so far by (σ, f).
+    best: [Option<Solved>; 2],
+    /// The first failures solved with their u (for the probes; two more than they keep, so
+    /// that enough remain besides F and f′).
+    solved: [(usize, [f64; 6]); PROBE_FAILURES + 2],
+    solved_count: usize,
+}
+
+impl<'a> Failures<'a> {
+    fn new(g: &'a Sym6, base: &'a Ldlt, columns: &'a [Column], pole: f64, floor: f64) -> Self {
+        let n = columns.len();
+        let mut proxy = [0.0; MAX_JOINTS];
+        let mut order = [0usize; MAX_JOINTS];
+        for f in 0..n {
+            proxy[f] = 1.0 - base.quadratic_inverse(&columns[f]);
+            order[f] = f;
         }
-    }
-    let margin = 2.0 * EIGEN_ERROR * f64::EPSILON * scale;
-    let mut best: [Option<(usize, Smallest)>; 2] = [None, None];
-    let mut pruner = Pruner::default();
-    for &f in &order[..n] {
-        if let Some((_, second)) = &best[1]
-            && pruner.proves_above(g, second.lambda + margin, &columns[f])
-        {
-            continue;
-        }
-        let found = secular(g, base, columns, f, floor, scale).unwrap_or_else(|| {
-            let t = Tridiagonal::<f64>::new(downdate(g, &columns[f], 0.0));
-            smallest_from_tridiagonal(&t, columns, Some(f), scale)
-        });
-        also[f] = Some(found.u);
-        // Keep the two smallest by (σ, f): ties go to the lowest index.
-        let before = |a: &(usize, Smallest), b: &(usize, Smallest)| {
-            a.1.sigma < b.1.sigma || (a.1.sigma == b.1.sigma && a.0 < b.0)
-        };
-        let entry = (f, found);
-        match &best {
-            [None, _] => best[0] = Some(entry),
-            [Some(first), _] if before(&entry, first) => {
-                best[1] = best[0];
-                best[0] = Some(entry);
+        // Insertion sort by the determinant proxy (n ≤ 32).
+        for i in 1..n {
+            let mut k = i;
+            while k > 0 && proxy[order[k]] < proxy[order[k - 1]] {
+                order.swap(k, k - 1);
+                k -= 1;
             }
-            [Some(_), None] => best[1] = Some(entry),
-            [Some(_), Some(second)] if before(&entry, second) => best[1] = Some(entry),
+        }
+        Self {
+            g,
+            base,
+            columns,
+            pole,
+            floor,
+            scale: trace(g),
+            order,
+            pruned: [false; MAX_JOINTS],
+            pruner: Pruner::default(),
+            best: [None, None],
+            solved: [(0, [0.0; 6]); PROBE_FAILURES + 2],
+            solved_count: 0,
+        }
+    }
+
+    /// Twice the kernel's eigenvalue error: the pruning margin above a threshold.
+    fn margin(&self) -> f64 {
+        2.0 * EIGEN_ERROR * f64::EPSILON * self.scale
+    }
+
+    fn solve(&mut self, f: usize) {
+        let (g, columns, scale) = (self.g, self.columns, self.scale);
+        let found =
+            secular(g, self.base, columns, f, self.pole, self.floor, scale).unwrap_or_else(|| {
+                let t = Tridiagonal::<f64>::new(downdate(g, &columns[f], 0.0));
+                smallest_from_tridiagonal(&t, columns, Some(f), scale)
+            });
+        if let Some(slot) = self.solved.get_mut(self.solved_count) {
+            *slot = (f, found.u);
+            self.solved_count += 1;
+        }
+        self.pruned[f] = false;
+        // Keep the two smallest by (σ, f): ties go to the lowest index.
+        let before =
+            |a: &Solved, b: &Solved| a.1.sigma < b.1.sigma || (a.1.sigma == b.1.sigma && a.0 < b.0);
+        let entry = (f, found);
+        match &self.best {
+            [None, _] => self.best[0] = Some(entry),
+            [Some(first), _] if before(&entry, first) => {
+                self.best[1] = self.best[0];
+                self.best[0] = Some(entry);
+            }
+            [Some(_), None] => self.best[1] = Some(entry),
+            [Some(_), Some(second)] if before(&entry, second) => self.best[1] = Some(entry),
             _ => {}
         }
     }
-    let first = best[0].expect("n > 6 failures visited");
-    [first, best[1].unwrap_or(first)]
+
+    /// F and its σ₆ (n > 6): every failure not solved is proven above it.
+    fn smallest(&mut self) -> Solved {
+        let margin = self.margin();
+        for i in 0..self.columns.len() {
+            let f = self.order[i];
+            if let Some((_, first)) = &self.best[0]
+                && self
+                    .pruner
+                    .proves_above(self.g, first.lambda + margin, &self.columns[f])
+            {
+                self.pruned[f] = true;
+                continue;
+            }
+            self.solve(f);
+        }
+        self.best[0].expect("n > 6 failures visited")
+    }
+
+    /// The runner-up f′ (after [`Self::smallest`]) where f′σm ≤ K + `window`; otherwise the
+    /// smallest other failure already solved, if any (then above K + `window` too).
+    fn runner_up(&mut self, window: f64) -> Option<Solved> {
+        let margin = self.margin();
+        let k = self.best[0].map_or(0.0, |(_, s)| s.sigma);
+        let reach = (k + window) * (k + window);
+        for i in 0..self.columns.len() {
+            let f = self.order[i];
+            if !self.pruned[f] {
+                continue;
+            }
+            let tau = self.best[1].map_or(reach, |(_, s)| s.lambda.min(reach));
+            if !self
+                .pruner
+                .proves_above(self.g, tau + margin, &self.columns[f])
+            {
+                self.solve(f);
+            }
+        }
+        self.best[1]
+    }
 }
 
 /// `(σ, u, v)` of a solved matrix, from the exact SVD where its vector is not certified.
@@ -292,8 +406,16 @@ fn vectors(
     smallest_triplet_of(s.sigma, &s.u, s.vector_ok, columns, skip)
 }
 
-/// The analysis of one eq. 8 step at an evaluated configuration (see the module docs).
+/// The analysis of one eq. 8 step at an evaluated configuration (see the module docs), with
+/// the runner-up failure always found.
 pub fn analyze_ascent(eval: &ChainEval) -> AscentAnalysis {
+    analyze_ascent_within(eval, f64::INFINITY)
+}
+
+/// As [`analyze_ascent`], but the runner-up f′ is searched for only where f′σm ≤ K +
+/// `reach`·‖∇K‖ (the stepper's kink test, [`crate::stepper`]); outside that window
+/// `runner_up` is `None` or a failure that is also outside it.
+pub fn analyze_ascent_within(eval: &ChainEval, reach: f64) -> AscentAnalysis {
     let n = eval.n;
     let columns = &eval.columns[..n];
     if n <= TASK_DIM {
@@ -308,11 +430,12 @@ pub fn analyze_ascent(eval: &ChainEval) -> AscentAnalysis {
     let t = Tridiagonal::<f64>::new(g);
     let negated = t.negated();
     let (lambda_min, lambda_max) = extreme_eigenvalues_of(&t, &negated);
-    let smallest = smallest_at(&t, lambda_min, columns, None, scale);
+    // Both eigenvectors at once: the two inverse iterations' divisions overlap.
+    let [x_min, x_max] = inverse_iteration_pair_of((&t, lambda_min), (&negated, -lambda_max));
+    let smallest = smallest_with(&t, lambda_min, || x_min, columns, None, scale);
     let floor = smallest.lower - 2.0 * EIGEN_ERROR * f64::EPSILON * scale;
-    let mut also = [None; MAX_JOINTS];
-    let [(worst, first), (second_f, second)] =
-        two_smallest(&g, &base, columns, floor, scale, &mut also);
+    let mut failures = Failures::new(&g, &base, columns, smallest.lambda, floor);
+    let (worst, first) = failures.smallest();
     let mut out = AscentAnalysis {
         k: first.sigma,
         worst,
@@ -321,15 +444,26 @@ pub fn analyze_ascent(eval: &ChainEval) -> AscentAnalysis {
         isotropy: 0.0,
         grad_k: [0.0; MAX_JOINTS],
         grad_i: [0.0; MAX_JOINTS],
-        runner_up: (second_f != worst)
-            .then(|| RunnerUp::new(second_f, second.sigma, second.u, second.vector_ok)),
+        runner_up: None,
         probes: None,
+        gram: Some(base),
     };
     if let Some((_, u, v)) = vectors(&first, columns, Some(worst)) {
         contract(eval, &u, &v[..n], &mut out.grad_k[..n]);
     }
+    // The runner-up matters within `reach`·‖∇K‖ of K; the window is widened by a few ulps so
+    // that it covers the caller's own test of the same product.
+    let slope = out.grad_k[..n].iter().map(|g| g * g).sum::<f64>().sqrt();
+    let window = reach * slope * (1.0 + 8.0 * f64::EPSILON);
+    let second = failures.runner_up(if window.is_nan() {
+        f64::INFINITY
+    } else {
+        window
+    });
+    let second_f = second.map_or(worst, |(f, _)| f);
+    out.runner_up = second.map(|(f, s)| RunnerUp::new(f, s.sigma, s.u, s.vector_ok));
     let (Some((s1, u1, v1)), Some((s6, u6, v6))) = (
-        largest_triplet_at(&negated, -lambda_max, columns, scale),
+        largest_triplet_with(&negated, -lambda_max, &x_max, columns, scale),
         vectors(&smallest, columns, None),
     ) else {
         return out;
@@ -340,20 +474,20 @@ pub fn analyze_ascent(eval: &ChainEval) -> AscentAnalysis {
     out.sigma_max = s1;
     out.sigma_min = s6;
     out.isotropy = s6 / s1;
-    let mut d1 = [0.0; MAX_JOINTS];
-    let mut d6 = [0.0; MAX_JOINTS];
-    contract(eval, &u1, &v1[..n], &mut d1[..n]);
-    contract(eval, &u6, &v6[..n], &mut d6[..n]);
-    for i in 0..n {
-        out.grad_i[i] = (s1 * d6[i] - s6 * d1[i]) / (s1 * s1);
-    }
-    let others = (0..n).filter(|&f| f != worst && f != second_f);
+    isotropy_gradient(
+        eval,
+        (s1, &u1, &v1[..n]),
+        (s6, &u6, &v6[..n]),
+        &mut out.grad_i[..n],
+    );
+    let others = failures.solved[..failures.solved_count]
+        .iter()
+        .filter(|(f, _)| *f != worst && *f != second_f)
+        .copied();
+    let second = second.map(|(f, s)| (f, s.u));
     out.probes = Some(Probes::new(
         n,
-        [worst, second_f]
-            .into_iter()
-            .chain(others)
-            .filter_map(|f| also[f].map(|u| (f, u))),
+        [(worst, first.u)].into_iter().chain(second).chain(others),
         u6,
         u1,
     ));

@@ -121,6 +121,13 @@ pub fn smallest_eigenvalue(t: &Tridiagonal) -> F8 {
             valid[i] = !done[i] && step.0[i] > 0.0 && step.0[i].is_finite();
         }
         let trial = F8::select(valid, mu + step, mu);
+        let small = step.lt(F8::splat(CONVERGED) * trial.abs() + F8::splat(f64::MIN_POSITIVE));
+        if (0..LANES).all(|i| done[i] || !valid[i] || small[i]) {
+            // Every lane's last step is below the tolerance: μ + step is the answer (the
+            // error left is O(step³)), so the Sturm data there are not needed.
+            mu = trial;
+            break;
+        }
         let next = terms(t, trial, pm);
         let mut ok = [false; LANES];
         for i in 0..LANES {
@@ -135,7 +142,6 @@ pub fn smallest_eigenvalue(t: &Tridiagonal) -> F8 {
             s1: F8::select(ok, next.s1, cur.s1),
             s2: F8::select(ok, next.s2, cur.s2),
         };
-        let small = step.lt(F8::splat(CONVERGED) * mu.abs() + F8::splat(f64::MIN_POSITIVE));
         done = or(or(done, not(valid)), or(over, small));
     }
     mu
@@ -328,44 +334,77 @@ impl Laguerre {
             self.done = true;
             return;
         }
+        self.steps += 1;
+        if step <= tolerance * (self.mu + step).abs() {
+            // The error left is O(step³): μ + step is the answer, without its Sturm data.
+            self.mu += step;
+            self.done = true;
+            return;
+        }
         let next = terms_of(t, self.mu + step, pm);
         self.mu += step;
         self.cur = next;
-        self.steps += 1;
-        self.done = next.0 > 0 || step <= tolerance * self.mu.abs() || self.steps >= MAX_STEPS;
+        self.done = next.0 > 0 || self.steps >= MAX_STEPS;
     }
 }
 
 /// Unit eigenvector of one tridiagonal at `mu` (the scalar form of [`inverse_iteration`]).
 pub fn inverse_iteration_of(t: &Tridiagonal<f64>, mu: f64) -> [f64; 6] {
-    let scale = t
-        .diag
-        .iter()
-        .chain(&t.off)
-        .fold(0.0_f64, |m, x| m.max(x.abs()));
-    let tiny = (scale * f64::EPSILON).max(f64::MIN_POSITIVE);
-    let guard = |x: f64| if x.abs() < tiny { tiny.copysign(x) } else { x };
-    let mut rq = [1.0; 6];
-    let mut l = [0.0; 5];
-    rq[0] = 1.0 / guard(t.diag[0] - mu);
-    for k in 0..5 {
-        l[k] = t.off[k] * rq[k];
-        rq[k + 1] = 1.0 / guard(t.diag[k + 1] - mu - l[k] * t.off[k]);
+    let [x] = inverse_iterations_of([(t, mu)]);
+    x
+}
+
+/// [`inverse_iteration_of`] for two tridiagonals at once (J's λ₆ and λ₁: their chains of
+/// divisions are independent, so their latencies overlap).
+pub fn inverse_iteration_pair_of(
+    a: (&Tridiagonal<f64>, f64),
+    b: (&Tridiagonal<f64>, f64),
+) -> [[f64; 6]; 2] {
+    inverse_iterations_of([a, b])
+}
+
+/// Two steps of inverse iteration with `T − μI` (LDLᵀ without pivoting) for each `(T, μ)`,
+/// interleaved.
+#[inline(always)]
+fn inverse_iterations_of<const N: usize>(jobs: [(&Tridiagonal<f64>, f64); N]) -> [[f64; 6]; N] {
+    let mut rq = [[1.0; 6]; N];
+    let mut l = [[0.0; 5]; N];
+    let mut tiny = [0.0; N];
+    for (j, (t, _)) in jobs.iter().enumerate() {
+        let scale = t
+            .diag
+            .iter()
+            .chain(&t.off)
+            .fold(0.0_f64, |m, x| m.max(x.abs()));
+        tiny[j] = (scale * f64::EPSILON).max(f64::MIN_POSITIVE);
     }
-    let mut x = [1.0, 0.8, 0.6, 0.5, 0.4, 0.3];
+    let guard = |x: f64, tiny: f64| if x.abs() < tiny { tiny.copysign(x) } else { x };
+    for (j, (t, mu)) in jobs.iter().enumerate() {
+        rq[j][0] = 1.0 / guard(t.diag[0] - mu, tiny[j]);
+    }
+    for k in 0..5 {
+        for (j, (t, mu)) in jobs.iter().enumerate() {
+            l[j][k] = t.off[k] * rq[j][k];
+            rq[j][k + 1] = 1.0 / guard(t.diag[k + 1] - mu - l[j][k] * t.off[k], tiny[j]);
+        }
+    }
+    let mut x = [[1.0, 0.8, 0.6, 0.5, 0.4, 0.3]; N];
     for _ in 0..2 {
-        for k in 0..5 {
-            x[k + 1] -= l[k] * x[k];
-        }
-        for k in 0..6 {
-            x[k] *= rq[k];
-        }
-        for k in (0..5).rev() {
-            x[k] -= l[k] * x[k + 1];
-        }
-        let inv = 1.0 / x.iter().map(|v| v * v).sum::<f64>().sqrt();
-        for v in &mut x {
-            *v *= inv;
+        for j in 0..N {
+            let (x, l, rq) = (&mut x[j], &l[j], &rq[j]);
+            for k in 0..5 {
+                x[k + 1] -= l[k] * x[k];
+            }
+            for k in 0..6 {
+                x[k] *= rq[k];
+            }
+            for k in (0..5).rev() {
+                x[k] -= l[k] * x[k + 1];
+            }
+            let inv = 1.0 / x.iter().map(|v| v * v).sum::<f64>().sqrt();
+            for v in x.iter_mut() {
+                *v *= inv;
+            }
         }
     }
     x

@@ -70,6 +70,65 @@ pub fn contract(eval: &ChainEval, u: &[f64; 6], w: &[f64], out: &mut [f64]) {
     }
 }
 
+/// `g_i = Σ_k m_kᵀ (∂j_k/∂θ_i)` for `m_k = a·w_a[k]·u_a + b·w_b[k]·u_b` (two terms of
+/// [`contract`] in one pass). With `m_k = [l_k; a_k]` and the column `j_k = [j_k^lin; z_k]`,
+/// eq. 13 gives `g_i = z_i · Σ_{k>i} (j_k^lin × l_k + z_k × a_k) + j_i^lin · Σ_{k≤i} l_k × z_k`.
+#[inline]
+pub fn contract_pair(
+    eval: &ChainEval,
+    (a, u_a, w_a): (f64, &[f64; 6], &[f64]),
+    (b, u_b, w_b): (f64, &[f64; 6], &[f64]),
+    out: &mut [f64],
+) {
+    let n = eval.n;
+    let cross = |x: &[f64], y: &[f64]| {
+        [
+            x[1] * y[2] - x[2] * y[1],
+            x[2] * y[0] - x[0] * y[2],
+            x[0] * y[1] - x[1] * y[0],
+        ]
+    };
+    let dot = |x: &[f64], y: &[f64]| x[0] * y[0] + x[1] * y[1] + x[2] * y[2];
+    let m = |k: usize| {
+        let (ca, cb) = (a * w_a[k], b * w_b[k]);
+        let mut mk = [0.0; 6];
+        for r in 0..6 {
+            mk[r] = ca * u_a[r] + cb * u_b[r];
+        }
+        mk
+    };
+    let mut suffix = [0.0; 3];
+    for i in (0..n).rev() {
+        let (z, lin, mi) = (&eval.axes[i], &eval.columns[i][..3], m(i));
+        out[i] = dot(z, &suffix);
+        let (c1, c2) = (cross(lin, &mi[..3]), cross(z, &mi[3..]));
+        for r in 0..3 {
+            suffix[r] += c1[r] + c2[r];
+        }
+    }
+    let mut prefix = [0.0; 3];
+    for (i, o) in out[..n].iter_mut().enumerate() {
+        let (z, lin) = (&eval.axes[i], &eval.columns[i][..3]);
+        let e = cross(&m(i)[..3], z);
+        for r in 0..3 {
+            prefix[r] += e[r];
+        }
+        *o += dot(lin, &prefix);
+    }
+}
+
+/// ∂I/∂θ (eq. 17): `(σ₁∇σ₆ − σ₆∇σ₁)/σ₁²` with `∇σ = uᵀ(∂J/∂θ)v`, from the two extreme
+/// triplets, into `out` (n entries).
+#[inline]
+pub fn isotropy_gradient(
+    eval: &ChainEval,
+    (s1, u1, v1): (f64, &[f64; 6], &[f64]),
+    (s6, u6, v6): (f64, &[f64; 6], &[f64]),
+    out: &mut [f64],
+) {
+    contract_pair(eval, (1.0 / s1, u6, v6), (-s6 / (s1 * s1), u1, v1), out);
+}
+
 /// v = Mᵀu/‖Mᵀu‖ expanded to n entries (0 at `skip`).
 pub(super) fn right_vector(
     columns: &[Column],
@@ -200,7 +259,18 @@ pub(super) fn largest_triplet_at(
     columns: &[Column],
     scale: f64,
 ) -> Option<Triplet> {
-    let mut u = t.back_transform(&inverse_iteration_of(t, mu));
+    largest_triplet_with(t, mu, &inverse_iteration_of(t, mu), columns, scale)
+}
+
+/// As [`largest_triplet_at`] with `x` = t's eigenvector at `mu` from inverse iteration.
+pub(super) fn largest_triplet_with(
+    t: &Tridiagonal<f64>,
+    mu: f64,
+    x: &[f64; 6],
+    columns: &[Column],
+    scale: f64,
+) -> Option<Triplet> {
+    let mut u = t.back_transform(x);
     let norm = u.iter().map(|x| x * x).sum::<f64>().sqrt();
     if !(norm > 0.0 && norm.is_finite()) || count_below_of(t, mu + GAP_RATIO * scale) >= 2 {
         return triplet(&svd_without(columns, None), 0, columns.len(), None);
@@ -464,12 +534,11 @@ fn analyze_jobs(eval: &ChainEval) -> (FastAnalysis, Option<Jobs>, Option<Extreme
     out.sigma_max = s1;
     out.sigma_min = s6;
     out.isotropy = s6 / s1;
-    let mut d1 = [0.0; MAX_JOINTS];
-    let mut d6 = [0.0; MAX_JOINTS];
-    contract(eval, &u1, &v1[..n], &mut d1[..n]);
-    contract(eval, &u6, &v6[..n], &mut d6[..n]);
-    for i in 0..n {
-        out.grad_i[i] = (s1 * d6[i] - s6 * d1[i]) / (s1 * s1);
-    }
+    isotropy_gradient(
+        eval,
+        (s1, &u1, &v1[..n]),
+        (s6, &u6, &v6[..n]),
+        &mut out.grad_i[..n],
+    );
     (out, Some(jobs), Some((u1, u6)))
 }

@@ -70,7 +70,7 @@ pub mod sym6;
 pub mod threshold;
 pub mod tridiagonal;
 
-pub use ascent::{AscentAnalysis, analyze_ascent};
+pub use ascent::{AscentAnalysis, analyze_ascent, analyze_ascent_within};
 pub use chain::{Chain, ChainEval};
 pub use failure::FailureValues;
 pub use fault_kernel::FaultKernel;

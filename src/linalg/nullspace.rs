@@ -48,6 +48,13 @@ impl<'a> GramSolver<'a> {
         Some(Self { columns, ldlt })
     }
 
+    /// As [`Self::new`] with `ldlt` already factoring JJᵀ for these columns (the stepper
+    /// reuses the kernel analysis's factors, [`crate::kernel::AscentAnalysis::gram`]).
+    #[inline]
+    pub fn with_factors(columns: &'a [Column], ldlt: Ldlt) -> Self {
+        Self { columns, ldlt }
+    }
+
     /// `J x` for `x` of length m.
     #[inline(always)]
     fn apply(&self, x: &[f64]) -> [f64; 6] {

@@ -51,6 +51,10 @@ enum Command {
 }
 
 fn main() -> ExitCode {
+    if let Some(message) = ftarm::cpu::unsupported() {
+        eprintln!("error: {message}");
+        return ExitCode::FAILURE;
+    }
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Measure(a) => measure::run(a),
