@@ -34,7 +34,7 @@ use super::extreme_eigen::{
     count_below_of, extreme_eigenvalues_of, inverse_iteration_of, inverse_iteration_pair_of,
     smallest_eigenvalue_of,
 };
-use super::failure::{EIGEN_ERROR, Pruner, TEMPLE_ABSOLUTE, TEMPLE_RELATIVE};
+use super::failure::{EIGEN_ERROR, Pruner, TEMPLE_ABSOLUTE, TEMPLE_RELATIVE, proves, still_proves};
 use super::fallback::{svd_without, triplet};
 use super::gradients::{
     FastAnalysis, PROBE_FAILURES, Probes, RunnerUp, analyze_with_runner_up, contract,
@@ -280,7 +280,8 @@ struct Failures<'a> {
     scale: f64,
     /// Failures in increasing order of the determinant proxy.
     order: [usize; MAX_JOINTS],
-    pruned: [bool; MAX_JOINTS],
+    /// `(τ, jᵀ(G − τI)⁻¹j)` of each failure pruned by [`Self::smallest`] (τ = ∞: not pruned).
+    pruned: [(f64, f64); MAX_JOINTS],
     pruner: Pruner,
     /// The two smallest solved so far by (σ, f).
     best: [Option<Solved>; 2],
@@ -315,7 +316,7 @@ impl<'a> Failures<'a> {
             floor,
             scale: trace(g),
             order,
-            pruned: [false; MAX_JOINTS],
+            pruned: [(f64::INFINITY, 0.0); MAX_JOINTS],
             pruner: Pruner::default(),
             best: [None, None],
             solved: [(0, [0.0; 6]); PROBE_FAILURES + 2],
@@ -339,7 +340,7 @@ impl<'a> Failures<'a> {
             *slot = (f, found.u);
             self.solved_count += 1;
         }
-        self.pruned[f] = false;
+        self.pruned[f].0 = f64::INFINITY;
         // Keep the two smallest by (σ, f): ties go to the lowest index.
         let before =
             |a: &Solved, b: &Solved| a.1.sigma < b.1.sigma || (a.1.sigma == b.1.sigma && a.0 < b.0);
@@ -361,13 +362,14 @@ impl<'a> Failures<'a> {
         let margin = self.margin();
         for i in 0..self.columns.len() {
             let f = self.order[i];
-            if let Some((_, first)) = &self.best[0]
-                && self
-                    .pruner
-                    .proves_above(self.g, first.lambda + margin, &self.columns[f])
-            {
-                self.pruned[f] = true;
-                continue;
+            if let Some((_, first)) = &self.best[0] {
+                let tau = first.lambda + margin;
+                if let Some(q) = self.pruner.quadratic(self.g, tau, &self.columns[f])
+                    && proves(q)
+                {
+                    self.pruned[f] = (tau, q);
+                    continue;
+                }
             }
             self.solve(f);
         }
@@ -382,13 +384,14 @@ impl<'a> Failures<'a> {
         let reach = (k + window) * (k + window);
         for i in 0..self.columns.len() {
             let f = self.order[i];
-            if !self.pruned[f] {
+            let (tau0, q) = self.pruned[f];
+            if tau0 == f64::INFINITY {
                 continue;
             }
-            let tau = self.best[1].map_or(reach, |(_, s)| s.lambda.min(reach));
-            if !self
-                .pruner
-                .proves_above(self.g, tau + margin, &self.columns[f])
+            let tau = self.best[1].map_or(reach, |(_, s)| s.lambda.min(reach)) + margin;
+            // The first pass's quadratic form often still proves it (no new factorisation).
+            if !still_proves(q, tau0, self.floor, tau)
+                && !self.pruner.proves_above(self.g, tau, &self.columns[f])
             {
                 self.solve(f);
             }

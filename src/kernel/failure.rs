@@ -109,11 +109,35 @@ impl Pruner {
     /// Whether the failure with column `j` provably has λ₆ > `tau`.
     #[inline]
     pub(super) fn proves_above(&mut self, g: &Sym6, tau: f64, j: &Column) -> bool {
+        self.quadratic(g, tau, j).is_some_and(proves)
+    }
+
+    /// `jᵀ(G − τI)⁻¹j` where `G − τI ≻ 0` ([`proves`] tells whether it proves λ₆ > τ).
+    #[inline]
+    pub(super) fn quadratic(&mut self, g: &Sym6, tau: f64, j: &Column) -> Option<f64> {
         if self.shifted.as_ref().is_none_or(|(t, _)| *t != tau) {
             self.shifted = Some((tau, Ldlt::new(&shifted(g, tau))));
         }
-        matches!(&self.shifted, Some((_, Some(l))) if l.quadratic_inverse(j) < 1.0 - PRUNE_SLACK)
+        match &self.shifted {
+            Some((_, Some(l))) => Some(l.quadratic_inverse(j)),
+            _ => None,
+        }
     }
+}
+
+/// Whether `q = jᵀ(G − τI)⁻¹j` proves λ₆(G − jjᵀ) > τ (Haynsworth, with [`PRUNE_SLACK`]).
+#[inline]
+pub(super) fn proves(q: f64) -> bool {
+    q < 1.0 - PRUNE_SLACK
+}
+
+/// Whether `q = jᵀ(G − τ₀I)⁻¹j`, measured at τ₀ < `floor` ≤ λ₆(G), also proves λ₆ > τ for a
+/// larger τ < `floor`, without factoring G − τI: in G's eigenbasis, with a = `floor` − τ₀ and
+/// δ = τ − τ₀, jᵀ(G − τI)⁻¹j = Σ z_i²/(λ_i − τ₀ − δ) ≤ q·a/(a − δ).
+#[inline]
+pub(super) fn still_proves(q: f64, tau0: f64, floor: f64, tau: f64) -> bool {
+    let (a, delta) = (floor - tau0, tau - tau0);
+    delta <= 0.0 || (a > delta && proves(q * a / (a - delta)))
 }
 
 /// K alone (eq. 3) by branch and bound; the value equals [`failure_values`]`.k` (NaN for
@@ -289,4 +313,60 @@ fn refined_sigma(
     }
     let sigma = s.sqrt();
     sigma.is_finite().then_some(sigma)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Pruner, proves, still_proves};
+    use crate::kernel::ldlt::Ldlt;
+    use crate::kernel::sym6::{downdate, gram};
+
+    /// The bound of [`still_proves`] against the exact quadratic form, on random Gram matrices:
+    /// it never claims a proof that the factorisation at the larger τ would not give, and
+    /// what it proves is true (λ₆ of G − jjᵀ above τ: G − jjᵀ − τI factors).
+    #[test]
+    fn still_proves_only_what_is_true() {
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        let mut claimed = 0;
+        for _ in 0..2000 {
+            let columns: Vec<[f64; 6]> = (0..7).map(|_| std::array::from_fn(|_| next())).collect();
+            let g = gram(&columns);
+            let j = columns[(next().abs() * 6.99) as usize];
+            // λ₆(G) from below: the largest τ at which G − τI still factors, by bisection.
+            let (mut lo, mut hi) = (0.0, 50.0);
+            for _ in 0..60 {
+                let mid = 0.5 * (lo + hi);
+                if Ldlt::new(&downdate(&g, &[0.0; 6], mid)).is_some() {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            let floor = lo;
+            let tau0 = floor * next().abs() * 0.5;
+            let mut pruner = Pruner::default();
+            let Some(q) = pruner.quadratic(&g, tau0, &j) else {
+                continue;
+            };
+            for step in 1..8 {
+                let tau = tau0 + (floor - tau0) * f64::from(step) / 8.0;
+                if still_proves(q, tau0, floor, tau) {
+                    claimed += 1;
+                    assert!(pruner.proves_above(&g, tau, &j), "claimed at τ = {tau}");
+                    assert!(
+                        Ldlt::new(&downdate(&g, &j, tau)).is_some(),
+                        "λ₆ ≤ τ = {tau}"
+                    );
+                    assert!(proves(q));
+                }
+            }
+        }
+        assert!(claimed > 1000, "the bound proved only {claimed} cases");
+    }
 }
