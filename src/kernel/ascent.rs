@@ -31,8 +31,8 @@
 
 use super::chain::{ChainEval, Column};
 use super::extreme_eigen::{
-    count_below_of, extreme_eigenvalues_of, inverse_iteration_of, inverse_iteration_pair_of,
-    smallest_eigenvalue_of,
+    count_below_of, count_below_pair_of, extreme_eigenvalues_of, inverse_iteration_of,
+    inverse_iteration_pair_of, smallest_eigenvalue_of,
 };
 use super::failure::{EIGEN_ERROR, Pruner, TEMPLE_ABSOLUTE, TEMPLE_RELATIVE, proves, still_proves};
 use super::fallback::{svd_without, triplet};
@@ -134,19 +134,31 @@ fn smallest_at(
     skip: Option<usize>,
     scale: f64,
 ) -> Smallest {
-    smallest_with(t, mu, || inverse_iteration_of(t, mu), columns, skip, scale)
+    let separated = count_below_of(t, mu + GAP_RATIO * scale) < 2;
+    smallest_with(
+        t,
+        mu,
+        separated,
+        || inverse_iteration_of(t, mu),
+        columns,
+        skip,
+        scale,
+    )
 }
 
-/// As [`smallest_at`] with t's eigenvector at `mu` from `vector` (called only if needed).
+/// As [`smallest_at`], given whether λ₅ − λ₆ ≥ [`GAP_RATIO`]·`scale` (`separated`: fewer
+/// than two eigenvalues of t below μ + that) and t's eigenvector at `mu` from `vector`
+/// (called only if needed).
 fn smallest_with(
     t: &Tridiagonal<f64>,
     mu: f64,
+    separated: bool,
     vector: impl FnOnce() -> [f64; 6],
     columns: &[Column],
     skip: Option<usize>,
     scale: f64,
 ) -> Smallest {
-    if mu.is_finite() && count_below_of(t, mu + GAP_RATIO * scale) < 2 {
+    if mu.is_finite() && separated {
         let mut u = t.back_transform(&vector());
         let norm = u.iter().map(|x| x * x).sum::<f64>().sqrt();
         let refined = transposed_norm2(columns, skip, &u).sqrt() / norm;
@@ -435,7 +447,18 @@ pub fn analyze_ascent_within(eval: &ChainEval, reach: f64) -> AscentAnalysis {
     let (lambda_min, lambda_max) = extreme_eigenvalues_of(&t, &negated);
     // Both eigenvectors at once: the two inverse iterations' divisions overlap.
     let [x_min, x_max] = inverse_iteration_pair_of((&t, lambda_min), (&negated, -lambda_max));
-    let smallest = smallest_with(&t, lambda_min, || x_min, columns, None, scale);
+    let gap = GAP_RATIO * scale;
+    let [below_min, below_max] =
+        count_below_pair_of((&t, lambda_min + gap), (&negated, -lambda_max + gap));
+    let smallest = smallest_with(
+        &t,
+        lambda_min,
+        below_min < 2,
+        || x_min,
+        columns,
+        None,
+        scale,
+    );
     let floor = smallest.lower - 2.0 * EIGEN_ERROR * f64::EPSILON * scale;
     let mut failures = Failures::new(&g, &base, columns, smallest.lambda, floor);
     let (worst, first) = failures.smallest();
@@ -466,7 +489,7 @@ pub fn analyze_ascent_within(eval: &ChainEval, reach: f64) -> AscentAnalysis {
     let second_f = second.map_or(worst, |(f, _)| f);
     out.runner_up = second.map(|(f, s)| RunnerUp::new(f, s.sigma, s.u, s.vector_ok));
     let (Some((s1, u1, v1)), Some((s6, u6, v6))) = (
-        largest_triplet_with(&negated, -lambda_max, &x_max, columns, scale),
+        largest_triplet_with(&negated, below_max < 2, &x_max, columns),
         vectors(&smallest, columns, None),
     ) else {
         return out;

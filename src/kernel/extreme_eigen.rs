@@ -232,6 +232,31 @@ pub fn count_below_of(t: &Tridiagonal<f64>, mu: f64) -> u32 {
     terms_of(t, mu, pivmin_of(t)).0
 }
 
+/// [`count_below_of`] for two tridiagonals at once (the gap checks of J's λ₆ and λ₁: their
+/// chains of divisions are independent, so their latencies overlap).
+pub fn count_below_pair_of(a: (&Tridiagonal<f64>, f64), b: (&Tridiagonal<f64>, f64)) -> [u32; 2] {
+    let jobs = [a, b];
+    let pm = jobs.map(|(t, _)| pivmin_of(t));
+    let mut below = [0u32; 2];
+    let mut r = [0.0; 2];
+    for k in 0..6 {
+        for (j, (t, mu)) in jobs.iter().enumerate() {
+            // The pivots of `terms_of`, without their derivatives.
+            let mut q = if k == 0 {
+                t.diag[0] - mu
+            } else {
+                t.diag[k] - mu - t.off2[k - 1] * r[j]
+            };
+            if q.abs() < pm[j] {
+                q = -pm[j];
+            }
+            below[j] += u32::from(q < 0.0);
+            r[j] = 1.0 / q;
+        }
+    }
+    below
+}
+
 /// λ_min of one tridiagonal (the scalar form of [`smallest_eigenvalue`]).
 pub fn smallest_eigenvalue_of(t: &Tridiagonal<f64>) -> f64 {
     smallest_eigenvalue_within(t, CONVERGED)

@@ -259,20 +259,22 @@ pub(super) fn largest_triplet_at(
     columns: &[Column],
     scale: f64,
 ) -> Option<Triplet> {
-    largest_triplet_with(t, mu, &inverse_iteration_of(t, mu), columns, scale)
+    let separated = count_below_of(t, mu + GAP_RATIO * scale) < 2;
+    largest_triplet_with(t, separated, &inverse_iteration_of(t, mu), columns)
 }
 
-/// As [`largest_triplet_at`] with `x` = t's eigenvector at `mu` from inverse iteration.
+/// As [`largest_triplet_at`], given whether σ₁² is separated from σ₂² (`separated`: fewer
+/// than two eigenvalues of −T below −σ₁² + [`GAP_RATIO`]·tr G) and `x` = t's eigenvector
+/// there from inverse iteration.
 pub(super) fn largest_triplet_with(
     t: &Tridiagonal<f64>,
-    mu: f64,
+    separated: bool,
     x: &[f64; 6],
     columns: &[Column],
-    scale: f64,
 ) -> Option<Triplet> {
     let mut u = t.back_transform(x);
     let norm = u.iter().map(|x| x * x).sum::<f64>().sqrt();
-    if !(norm > 0.0 && norm.is_finite()) || count_below_of(t, mu + GAP_RATIO * scale) >= 2 {
+    if !(separated && norm > 0.0 && norm.is_finite()) {
         return triplet(&svd_without(columns, None), 0, columns.len(), None);
     }
     for x in &mut u {
