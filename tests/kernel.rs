@@ -6,7 +6,7 @@
 use ftarm::dh::Convention;
 use ftarm::gradients::{failure_gradient, gradients};
 use ftarm::kernel::gradients::analyze_with_runner_up;
-use ftarm::kernel::{FaultKernel, analyze_ascent};
+use ftarm::kernel::{FaultKernel, analyze_ascent, analyze_ascent_within};
 use ftarm::kinematics::Kinematics;
 use ftarm::measures::analyze;
 use ftarm::presets::preset;
@@ -602,5 +602,54 @@ fn probe_bound_holds(ascent: bool) {
     assert!(
         tight > 1500,
         "the bound is tight at the probes' configuration only {tight} times"
+    );
+}
+
+/// `analyze_ascent_within` (the stepper's analysis) finds the same runner-up as
+/// `analyze_ascent` whenever that one lies within the window reach·‖∇K‖ of K, and otherwise
+/// reports none or one that is also outside it; K, F, the gradients and I are unchanged.
+#[test]
+fn windowed_runner_up_is_the_runner_up_inside_the_window() {
+    let mut rng = SmallRng::seed_from_u64(12);
+    let mut robots: Vec<Robot> = ["modified", "optimized"]
+        .iter()
+        .map(|k| preset(k).expect("preset"))
+        .collect();
+    for n in [7, 8, 9] {
+        robots.push(random_robot(&mut rng, n, Convention::Standard));
+    }
+    let (mut inside, mut outside) = (0, 0);
+    for robot in &robots {
+        let kernel = FaultKernel::new(robot);
+        for _ in 0..300 {
+            let eval = kernel.evaluate(&random_theta(&mut rng, robot.dof()));
+            let all = analyze_ascent(&eval);
+            let second = all.runner_up.expect("n > 6 has a runner-up");
+            let slope = all.grad_k.iter().map(|g| g * g).sum::<f64>().sqrt();
+            for reach in [0.0, 0.01, 0.04, 0.2, 1.0] {
+                let windowed = analyze_ascent_within(&eval, reach);
+                assert_eq!(windowed.k, all.k);
+                assert_eq!(windowed.worst, all.worst);
+                assert_eq!(windowed.grad_k, all.grad_k);
+                assert_eq!(windowed.isotropy, all.isotropy);
+                assert_eq!(windowed.grad_i, all.grad_i);
+                let window = reach * slope;
+                if second.sigma - all.k <= window {
+                    inside += 1;
+                    let found = windowed.runner_up.expect("runner-up inside the window");
+                    assert_eq!(found.failure, second.failure, "{}", robot.name());
+                    assert_eq!(found.sigma, second.sigma);
+                } else {
+                    outside += 1;
+                    if let Some(found) = windowed.runner_up {
+                        assert!(found.sigma - all.k > window, "{}", robot.name());
+                    }
+                }
+            }
+        }
+    }
+    assert!(
+        inside > 200 && outside > 200,
+        "inside {inside}, outside {outside}"
     );
 }

@@ -74,7 +74,8 @@ pub struct AscentAnalysis {
     pub grad_k: [f64; MAX_JOINTS],
     /// ∂I/∂θ_i (eq. 17). Entries `n..` are zero.
     pub grad_i: [f64; MAX_JOINTS],
-    /// The runner-up failure (n > 6).
+    /// The runner-up failure (n > 6); from [`analyze_ascent_within`], `None` or a failure above
+    /// the window when none lies within it.
     pub runner_up: Option<RunnerUp>,
     /// Vectors that bound ρK + I nearby (n > 6 and σ₁ > 0).
     pub probes: Option<Probes>,
