@@ -200,9 +200,14 @@ impl AnalysisPanel {
         self.error.as_deref()
     }
 
-    /// Where the buttons were drawn last frame.
+    /// Where the buttons were drawn last frame (none while the window is closed).
     pub fn rects(&self) -> PanelRects {
-        self.rects
+        // `show` runs (and refreshes them) only while the window is open.
+        if self.open {
+            self.rects
+        } else {
+            PanelRects::default()
+        }
     }
 
     /// The kind of the last run.

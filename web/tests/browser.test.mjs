@@ -152,9 +152,18 @@ async function runMode(mode, port) {
       }
       if (done.frames - framesRun < 5) throw new Error(`UI drew only ${done.frames - framesRun} frames during the analysis`);
       if (shots) writeFileSync(join(shots, `analysis-${mode}.png`), await page.screenshot());
-      // Close the window again so the rest of the test sees the usual layout.
-      await page.mouse.click(...centre(done.analysis_open));
-      await sleep(500);
+      // Close the window again so the rest of the test sees the usual layout (it would cover
+      // the buttons below). A slow software frame can swallow the click: check and retry.
+      let closed = null;
+      for (let attempt = 0; attempt < 3 && !closed; attempt++) {
+        await page.mouse.click(...centre((await status(page)).analysis_open));
+        closed = await waitFor(async () => {
+          await page.mouse.move(vx + vw / 2, vy + vh / 2 + Math.random() * 4);
+          const s = await status(page);
+          return s && !s.analysis_start ? s : null;
+        }, "the Analyses window to close", 8000).catch(() => null);
+      }
+      if (!closed) throw new Error("the Analyses window did not close");
     }
 
     // 3b. Load JSON (file picker) loads a robot file; Save JSON downloads the robot.
@@ -166,7 +175,7 @@ async function runMode(mode, port) {
       // egui acts on a click in its next frame; with a software renderer a frame can take a
       // second, so give the picker a few tries.
       let chooser = null;
-      for (let attempt = 0; attempt < 3 && !chooser; attempt++) {
+      for (let attempt = 0; attempt < 5 && !chooser; attempt++) {
         await page.mouse.move(vx + vw / 2, vy + vh / 2);
         await sleep(300);
         const [lx, ly, lw, lh] = (await status(page)).files[0];
