@@ -147,12 +147,18 @@ fn a_slice_can_be_cancelled_and_keeps_its_partial_result() {
     let frames = h.state().status().expect("status").frames;
     h.run_steps(3);
     assert!(h.state().status().expect("status").frames > frames);
-    assert!(
-        s.filled(SliceQuantity::Reachable)
-            .iter()
-            .any(Option::is_some)
-            || done == 0
-    );
+    // A cell is drawn once all its orientations are evaluated (or from a complete coarser
+    // ancestor), so the partial slice shows something exactly when some cell is complete;
+    // how many are depends on when the cancel lands.
+    let complete = s
+        .cells
+        .iter()
+        .any(|c| c.inside && c.evaluated >= s.orientations.max(1));
+    let drawn = s
+        .filled(SliceQuantity::Reachable)
+        .iter()
+        .any(Option::is_some);
+    assert_eq!(drawn, complete, "{done} units done");
 }
 
 #[test]
