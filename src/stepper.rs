@@ -344,8 +344,6 @@ pub struct Stepper {
     /// `gain(h) = s·h − c·h²/2` (s the slope along the step's direction); `None` until a
     /// step is accepted or when the model is not concave.
     curvature: Option<f64>,
-    /// Slope s of the candidate being tried (for the model).
-    slope: f64,
     steps: usize,
     no_progress: usize,
     finish: Option<Finish>,
@@ -401,7 +399,6 @@ impl Stepper {
             scratch: current.clone(),
             step_length: config.initial_step,
             curvature: None,
-            slope: 0.0,
             robot,
             config,
             free,
@@ -680,7 +677,6 @@ impl Stepper {
             let nd = norm(&d[..m]);
             // The slope along d̂ is ‖d‖; the last step's curvature predicts the best length
             // s/c (module docs, *Step length*).
-            self.slope = nd;
             let predicted = self.curvature.map_or(f64::INFINITY, |c| nd / c);
             let mut unit = [0.0; MAX_JOINTS];
             for c in 0..m {
@@ -700,7 +696,7 @@ impl Stepper {
                 let loss = match self.corrected(&delta[..m], well_conditioned, far) {
                     Trial::Analysed => {
                         if self.scratch.objective >= self.current.objective {
-                            return self.accept(norm(&delta[..m]));
+                            return self.accept(norm(&delta[..m]), nd);
                         }
                         if let Some(p) = self.scratch.ascent.probes {
                             farther = Some((p, self.step_length));
@@ -710,18 +706,19 @@ impl Stepper {
                     Trial::Below(bound) => Some(self.current.objective - bound),
                     Trial::Infeasible => None,
                 };
-                self.step_length = retry_length(self.step_length, self.slope, loss);
+                self.step_length = retry_length(self.step_length, nd, loss);
             }
         }
         StepOutcome::Finished(Finish::StepTooSmall)
     }
 
-    /// Makes the candidate in `self.scratch` the current configuration.
-    fn accept(&mut self, length: f64) -> StepOutcome {
+    /// Makes the candidate in `self.scratch` the current configuration; `slope` is ρK + I's
+    /// slope along the step's direction (for the curvature fit).
+    fn accept(&mut self, length: f64, slope: f64) -> StepOutcome {
         std::mem::swap(&mut self.current, &mut self.scratch);
         let gain = self.current.objective - self.scratch.objective;
         let h = self.step_length;
-        let c = 2.0 * (self.slope * h - gain) / (h * h);
+        let c = 2.0 * (slope * h - gain) / (h * h);
         self.curvature = (c > 0.0 && c.is_finite()).then_some(c);
         let (ep, eo) = self.current.pose_error;
         self.max_position_error = self.max_position_error.max(ep);
