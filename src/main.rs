@@ -15,14 +15,14 @@ fn main() -> eframe::Result {
             .with_title("ftarm — fault-tolerant arm visualiser")
             .with_inner_size([1500.0, 920.0])
             .with_min_inner_size([900.0, 600.0]),
-        depth_buffer: ftarm::app::DEPTH_BITS,
+        depth_buffer: ftarm_app::DEPTH_BITS,
         renderer: eframe::Renderer::Wgpu,
         ..Default::default()
     };
     eframe::run_native(
         "ftarm",
         options,
-        Box::new(|cc| Ok(Box::new(ftarm::app::FtApp::new(cc)))),
+        Box::new(|cc| Ok(Box::new(ftarm_app::FtApp::new(cc)))),
     )
 }
 
@@ -39,7 +39,7 @@ fn main() {
         previous(info);
     }));
     let web_options = eframe::WebOptions {
-        depth_buffer: ftarm::app::DEPTH_BITS,
+        depth_buffer: ftarm_app::DEPTH_BITS,
         ..Default::default()
     };
     wasm_bindgen_futures::spawn_local(async move {
@@ -57,7 +57,7 @@ fn main() {
             .start(
                 canvas,
                 web_options,
-                Box::new(|cc| Ok(Box::new(ftarm::app::FtApp::new(cc)))),
+                Box::new(|cc| Ok(Box::new(ftarm_app::FtApp::new(cc)))),
             )
             .await;
         match start {

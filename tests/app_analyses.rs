@@ -1,7 +1,6 @@
 //! Headless UI tests of the Analyses window (egui_kittest): it runs the core's analyses on
 //! the current robot and configuration, natively on a background thread or time-sliced per
 //! frame as in the browser, shows progress, cancels, and reports bad parameters by name.
-#![cfg(feature = "app")]
 
 use std::time::{Duration, Instant};
 
@@ -11,11 +10,11 @@ use ftarm::analysis::Control;
 use ftarm::analysis::design_search::sigma_ave_table;
 use ftarm::analysis::slice::{SliceConfig, SliceQuantity};
 use ftarm::analysis::trajectory::{TrajectoryConfig, trajectory};
-use ftarm::app::FtApp;
-use ftarm::app::analysis_panel::{CANCEL, Kind, OPEN, START};
-use ftarm::app::analysis_runner::{AnyJob, Outcome, RunState, Spec};
-use ftarm::app::model::ArmModel;
-use ftarm::presets::preset;
+use ftarm_app::FtApp;
+use ftarm_app::analysis_panel::{CANCEL, Kind, OPEN, START};
+use ftarm_app::analysis_runner::{AnyJob, Outcome, RunState, Spec};
+use ftarm_app::model::ArmModel;
+use ftarm::model::presets::preset;
 
 /// The Table III arm at eq. 18 (its home).
 fn at_design() -> FtApp {

@@ -1,9 +1,8 @@
 //! Tests of the app's non-UI logic: permalinks, persisted state, the arm model.
-#![cfg(feature = "app")]
 
-use ftarm::app::model::{ArmModel, fmt_measure};
-use ftarm::app::{FtApp, permalink, persistence};
-use ftarm::presets::preset;
+use ftarm_app::model::{ArmModel, fmt_measure};
+use ftarm_app::{FtApp, permalink, persistence};
+use ftarm::model::presets::preset;
 
 #[test]
 fn permalink_round_trips_a_preset_and_a_custom_robot() {
@@ -27,7 +26,7 @@ fn permalink_round_trips_a_preset_and_a_custom_robot() {
     let mut spec = preset("modified").expect("preset").spec().clone();
     spec.joints[6].d = 1.3;
     spec.name = "My arm & co".to_owned();
-    let robot = ftarm::robot::Robot::new(spec).expect("valid");
+    let robot = ftarm::model::robot::Robot::new(spec).expect("valid");
     let model = ArmModel::new(robot);
     let hash = permalink::encode(&model);
     assert!(hash.starts_with("robot=json:"), "{hash}");
@@ -84,11 +83,26 @@ fn the_model_never_shows_nan_and_wraps_free_joints() {
 
 #[test]
 fn robot_file_names_are_tidy() {
-    use ftarm::app::file_io::file_name;
+    use ftarm_app::file_io::file_name;
     assert_eq!(
         file_name("Optimized (Table III)"),
         "optimized_table_iii.json"
     );
     assert_eq!(file_name("PA-10"), "pa_10.json");
     assert_eq!(file_name("  "), "robot.json");
+}
+
+/// The app's `?kernelbench` times the same workload as `ftarm bench` (`ftarm::workload`).
+#[test]
+fn app_kernel_bench_reports_every_figure() {
+    let robot = preset("optimized").expect("preset");
+    let b = ftarm_app::kernel_bench::run(&robot);
+    for (name, x) in [
+        ("k_per_s", b.k_per_s),
+        ("threshold_per_s", b.threshold_per_s),
+        ("stepper_step_per_s", b.stepper_step_per_s),
+    ] {
+        assert!(x > 0.0 && x.is_finite(), "{name} = {x}");
+    }
+    assert_eq!(b.configurations, 20_000);
 }

@@ -1,15 +1,14 @@
 //! Headless UI tests of the visualiser (egui_kittest, no GPU: the 3D view uses its flat
 //! fallback). They drive the app through its accessibility tree like a user would.
-#![cfg(feature = "app")]
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
-use ftarm::app::dh_editor::cell_name;
-use ftarm::app::joint_panel::slider_name;
-use ftarm::app::model::ArmModel;
-use ftarm::app::readouts::k_text;
-use ftarm::app::{FtApp, selfmotion_panel};
-use ftarm::presets::preset;
+use ftarm_app::dh_editor::cell_name;
+use ftarm_app::joint_panel::slider_name;
+use ftarm_app::model::ArmModel;
+use ftarm_app::readouts::k_text;
+use ftarm_app::{FtApp, selfmotion_panel};
+use ftarm::model::presets::preset;
 
 fn harness(app: FtApp) -> Harness<'static, FtApp> {
     let mut h = Harness::builder()
@@ -178,7 +177,7 @@ fn a_good_dh_entry_changes_the_robot_and_keeps_theta() {
 fn sliders_respect_joint_limits() {
     let mut spec = preset("pa10").expect("preset").spec().clone();
     spec.joints[0].limits_deg = Some([-90.0, 90.0]);
-    let robot = ftarm::robot::Robot::new(spec).expect("valid");
+    let robot = ftarm::model::robot::Robot::new(spec).expect("valid");
     let mut h = harness(FtApp::with_model(ArmModel::new(robot)));
     h.get_by_label(&slider_name(0)).set_value_accesskit(120.0);
     h.run_steps(2);
@@ -205,7 +204,7 @@ fn the_convention_switch_rebuilds_the_robot() {
 fn locking_a_joint_of_a_7_joint_arm_leaves_no_self_motion() {
     let start = [0.0, 40.0, 100.0, 300.0, 300.0, 250.0, 90.0];
     let mut h = harness(optimized_at(&start));
-    h.get_by_label(&ftarm::app::joint_panel::lock_name(3))
+    h.get_by_label(&ftarm_app::joint_panel::lock_name(3))
         .click();
     h.run_steps(1);
     assert!(h.state().model().locked()[3]);
@@ -233,7 +232,7 @@ fn a_locked_joint_stays_put_while_the_others_self_move() {
     let mut spec = preset("optimized").expect("preset").spec().clone();
     spec.joints.insert(
         0,
-        ftarm::robot_spec::JointSpec {
+        ftarm::model::spec::JointSpec {
             alpha_deg: 0.0,
             a: 1.0,
             d: 0.5,
@@ -242,9 +241,9 @@ fn a_locked_joint_stays_put_while_the_others_self_move() {
         },
     );
     spec.home_deg = Some(vec![30.0, 0.0, 40.0, 100.0, 300.0, 300.0, 250.0, 90.0]);
-    let robot = ftarm::robot::Robot::new(spec).expect("valid");
+    let robot = ftarm::model::robot::Robot::new(spec).expect("valid");
     let mut h = harness(FtApp::with_model(ArmModel::new(robot)));
-    h.get_by_label(&ftarm::app::joint_panel::lock_name(4))
+    h.get_by_label(&ftarm_app::joint_panel::lock_name(4))
         .click();
     h.run_steps(1);
     h.get_by_label(selfmotion_panel::PLAY).click();

@@ -1,0 +1,74 @@
+//! Shared argument handling: robots by preset or file, angle lists, finite numbers.
+
+use ftarm::error::{Error, Result};
+use ftarm::model::presets::load_robot;
+use ftarm::model::robot::Robot;
+use crate::theta_list::parse_list;
+
+/// A clap value parser for finite f64 (clap's own accepts `NaN` and `inf`).
+pub fn finite_f64(s: &str) -> Result<f64, String> {
+    let x: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("'{s}' is not a number"))?;
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(format!("'{s}' is not finite"))
+    }
+}
+
+/// The robot named by `--robot` and the configuration of `--theta-deg` (rad); the robot's
+/// home configuration when `--theta-deg` is absent.
+pub fn robot_and_theta(robot: &str, theta_deg: Option<&str>) -> Result<(Robot, Vec<f64>)> {
+    let robot = load_robot(robot)?;
+    let theta = match theta_deg {
+        Some(text) => {
+            let theta: Vec<f64> = parse_list(text, "--theta-deg")?
+                .iter()
+                .map(|d| d.to_radians())
+                .collect();
+            robot.check_theta(&theta, "--theta-deg")?;
+            theta
+        }
+        None => robot.home().to_vec(),
+    };
+    Ok((robot, theta))
+}
+
+/// The robot and design configuration of an analysis (`--robot`, `--theta-deg`).
+#[derive(Debug, Clone, clap::Args)]
+pub struct DesignArgs {
+    /// Robot JSON file or preset (pa10, modified, optimized).
+    #[arg(long, default_value = "optimized")]
+    pub robot: String,
+    /// Design configuration in degrees (default: the robot's home, eq. 18 for "optimized").
+    #[arg(long, allow_hyphen_values = true)]
+    pub theta_deg: Option<String>,
+}
+
+impl DesignArgs {
+    /// The robot and the design configuration (rad), see [`robot_and_theta`].
+    pub fn load(&self) -> Result<(Robot, Vec<f64>)> {
+        robot_and_theta(&self.robot, self.theta_deg.as_deref())
+    }
+}
+
+/// Pretty JSON on stdout.
+pub fn print_json(value: &impl serde::Serialize) -> Result<()> {
+    let text = serde_json::to_string_pretty(value)
+        .map_err(|e| Error::invalid("--json", format!("cannot encode the result: {e}")))?;
+    println!("{text}");
+    Ok(())
+}
+
+/// Options every sampling analysis shares: its seed and its worker threads.
+#[derive(Debug, Clone, clap::Args)]
+pub struct RunOptions {
+    /// Seed of the random samples (results do not depend on --threads).
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+}

@@ -1,0 +1,264 @@
+//! `ftarm design-search`: §III's σave table and best K per d7 (see
+//! [`ftarm::analysis::design_search`]).
+
+use std::fmt::Write as _;
+
+use clap::{Args, ValueEnum};
+
+use ftarm::analysis::design_search::{best_k_per_d7, sigma_ave_table};
+use ftarm::analysis::optimize::OptimizeConfig;
+use ftarm::error::{Error, Result};
+use crate::theta_list::parse_list;
+
+use crate::args::{RunOptions, finite_f64, print_json};
+use ftarm::analysis::cell_list;
+
+use crate::progress::{at_least, with_progress, write_file};
+use crate::svg::{Series, check_plot_path, line_chart, stack, write_plot};
+
+/// Which parts of §III to run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Part {
+    /// Step (1): the σave table.
+    Sigma,
+    /// Step (2): the best K per d7.
+    K,
+    /// Both.
+    Both,
+}
+
+/// Arguments of `ftarm design-search`.
+#[derive(Debug, Args)]
+pub struct DesignSearchArgs {
+    /// Which part to run.
+    #[arg(long, value_enum, default_value = "both")]
+    pub part: Part,
+    /// Uniform random configurations for the σave table (the paper: 1 000 000).
+    #[arg(long, default_value_t = 100_000)]
+    pub configs: usize,
+    /// Link lengths a = a2 = a4 of the σave table, m: "1,2,3".
+    #[arg(long, default_value = "1,2,3")]
+    pub a_values: String,
+    /// a for the best-K search, m.
+    #[arg(long, default_value = "2", value_parser = finite_f64)]
+    pub a: f64,
+    /// Largest d7 of the best-K search, m (from 0 in steps of --d7-step).
+    #[arg(long, default_value = "2", value_parser = finite_f64)]
+    pub d7_max: f64,
+    /// Step of d7, m.
+    #[arg(long, default_value = "0.1", value_parser = finite_f64)]
+    pub d7_step: f64,
+    /// Random starts per d7 for the best-K search.
+    #[arg(long, default_value_t = 32)]
+    pub starts: usize,
+    /// How many of the best starts (by K) per d7 the max-min refinement polishes.
+    #[arg(long, default_value_t = 64)]
+    pub refine: usize,
+    /// ρ of ρK + I.
+    #[arg(long, default_value = "1", value_parser = finite_f64)]
+    pub rho: f64,
+    /// Most stepper steps per start.
+    #[arg(long, default_value_t = 3000)]
+    pub max_steps: usize,
+    /// Seed and worker threads.
+    #[command(flatten)]
+    pub run: RunOptions,
+    /// Print a JSON summary on stdout.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the σave table to this CSV file.
+    #[arg(long)]
+    pub csv: Option<String>,
+    /// Write the best-K-per-d7 table to this CSV file.
+    #[arg(long)]
+    pub csv_k: Option<String>,
+    /// Draw σave against d7/a and the best K against d7 into this file (SVG, or PNG at twice
+    /// the size, by its extension).
+    #[arg(long)]
+    pub plot: Option<String>,
+}
+
+/// Runs `ftarm design-search`.
+pub fn run(a: &DesignSearchArgs) -> Result<()> {
+    let a_values = parse_list(&a.a_values, "--a-values")?;
+    if a_values
+        .iter()
+        .any(|x| !(0.0..=100.0).contains(x) || *x == 0.0)
+    {
+        return Err(Error::invalid(
+            "--a-values",
+            "every a must lie in (0, 100] m",
+        ));
+    }
+    if !(0.0..=100.0).contains(&a.a) || a.a == 0.0 {
+        return Err(Error::invalid("--a", "must lie in (0, 100] m"));
+    }
+    if a.d7_step <= 0.0 || a.d7_max < 0.0 || a.d7_max / a.d7_step > 10_000.0 {
+        return Err(Error::invalid(
+            "--d7-step",
+            "needs --d7-step > 0, --d7-max ≥ 0 and at most 10 000 values",
+        ));
+    }
+    if a.rho < 0.0 {
+        return Err(Error::invalid("--rho", "must be ≥ 0"));
+    }
+    check_plot_path(a.plot.as_deref())?;
+    let want_sigma = a.part != Part::K;
+    let want_k = a.part != Part::Sigma;
+    if want_sigma {
+        at_least("--configs", a.configs, 2)?;
+    }
+    if want_k {
+        at_least("--starts", a.starts, 1)?;
+    }
+    let fractions: Vec<f64> = (0..=10).map(|i| f64::from(i) / 10.0).collect();
+    let t0 = std::time::Instant::now();
+    let sigma = if want_sigma {
+        Some(with_progress("sigma_ave", a.run.threads, |c| {
+            sigma_ave_table(&a_values, &fractions, a.configs, a.run.seed, c)
+        })?)
+    } else {
+        None
+    };
+    let t_sigma = t0.elapsed().as_secs_f64();
+    let steps = (a.d7_max / a.d7_step + 1e-9).floor() as usize;
+    let d7s: Vec<f64> = (0..=steps)
+        .map(|i| ((i as f64 * a.d7_step) * 1e6).round() / 1e6)
+        .collect();
+    let config = OptimizeConfig {
+        starts: a.starts,
+        rho: a.rho,
+        seed: a.run.seed,
+        max_steps: a.max_steps,
+        refine: a.refine.max(1),
+    };
+    let rows = if want_k {
+        Some(with_progress("best K per d7", a.run.threads, |c| {
+            best_k_per_d7(a.a, &d7s, &config, c)
+        })?)
+    } else {
+        None
+    };
+    let t_k = t0.elapsed().as_secs_f64() - t_sigma;
+    if let (Some(path), Some(t)) = (&a.csv, &sigma) {
+        write_file("--csv", path, &t.to_csv())?;
+    }
+    if let (Some(path), Some(rows)) = (&a.csv_k, &rows) {
+        let mut s = String::from(
+            "d7,stepper_best_k,stepper_best_k_isotropy,stepper_best_objective,refined_best_k,stepper_best_k_theta_deg,refined_theta_deg\n",
+        );
+        for r in rows {
+            let _ = writeln!(
+                s,
+                "{},{:.6},{:.6},{:.6},{:.6},{},{}",
+                r.d7,
+                r.stepper_best_k.k,
+                r.stepper_best_k.isotropy,
+                r.stepper_best_objective.objective,
+                r.refined_best_k.k,
+                cell_list(&r.stepper_best_k.theta_deg),
+                cell_list(&r.refined_best_k.theta_deg)
+            );
+        }
+        write_file("--csv-k", path, &s)?;
+    }
+    if let Some(path) = &a.plot {
+        let mut parts = Vec::new();
+        if let Some(t) = &sigma {
+            let mut series: Vec<Series> = a_values
+                .iter()
+                .map(|&av| Series {
+                    name: format!("a = {av}"),
+                    points: t
+                        .rows
+                        .iter()
+                        .filter(|r| r.a == av)
+                        .map(|r| (r.fraction, r.mean))
+                        .collect(),
+                })
+                .collect();
+            series.push(Series {
+                name: "eq. 5".to_owned(),
+                points: vec![(0.0, t.eq5), (1.0, t.eq5)],
+            });
+            parts.push(line_chart(
+                "mean sigma_ave (eq. 6)",
+                "d7 / a",
+                "sigma_ave",
+                &series,
+            ));
+        }
+        if let Some(rows) = &rows {
+            let series = [
+                Series {
+                    name: "stepper best K".to_owned(),
+                    points: rows.iter().map(|r| (r.d7, r.stepper_best_k.k)).collect(),
+                },
+                Series {
+                    name: "refined K".to_owned(),
+                    points: rows.iter().map(|r| (r.d7, r.refined_best_k.k)).collect(),
+                },
+            ];
+            parts.push(line_chart(
+                &format!("best K, a = {}", a.a),
+                "d7 [m]",
+                "K",
+                &series,
+            ));
+        }
+        write_plot(path, &stack(&parts))?;
+    }
+    if a.json {
+        let v = serde_json::json!({
+            "seed": a.run.seed,
+            "sigma_ave": sigma,
+            "sigma_seconds": t_sigma,
+            "best_k_per_d7": rows,
+            "best_k_seconds": t_k,
+            "starts": a.starts,
+            "refine": a.refine,
+            "rho": a.rho,
+        });
+        return print_json(&v);
+    }
+    if let Some(t) = &sigma {
+        println!(
+            "sigma_ave (eq. 6) over {} uniform configurations; eq. 5: {:.5}  ({t_sigma:.1} s)",
+            t.configs, t.eq5
+        );
+        println!("     a   d7/a     d7   mean sigma_ave     se     |diff|");
+        for (i, r) in t.rows.iter().enumerate() {
+            let mark = if i == t.closest { "  <- closest" } else { "" };
+            println!(
+                "{:>6} {:>6.1} {:>6.2} {:>14.5} {:>8.5} {:>10.5}{mark}",
+                r.a, r.fraction, r.d7, r.mean, r.se, r.distance
+            );
+        }
+    }
+    if let Some(rows) = &rows {
+        println!(
+            "best K per d7 (a = {}, {} starts, {} refined, rho = {})  ({t_k:.1} s)",
+            a.a, a.starts, a.refine, a.rho
+        );
+        println!(
+            "    d7   K(stepper best)     I   rho*K+I best   K(refined)  theta of stepper best [deg]"
+        );
+        for r in rows {
+            println!(
+                "{:>6.2} {:>17.5} {:>6.3} {:>14.5} {:>12.5}  [{}]",
+                r.d7,
+                r.stepper_best_k.k,
+                r.stepper_best_k.isotropy,
+                r.stepper_best_objective.objective,
+                r.refined_best_k.k,
+                r.stepper_best_k
+                    .theta_deg
+                    .iter()
+                    .map(|t| format!("{t:.1}"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            );
+        }
+    }
+    Ok(())
+}

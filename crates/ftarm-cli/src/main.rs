@@ -1,0 +1,79 @@
+//! `ftarm`: the command-line interface to ftarm's fault-tolerance core.
+
+mod args;
+mod bench;
+mod design_search;
+#[cfg(test)]
+mod fuzz;
+mod measure;
+mod optimize;
+mod progress;
+mod raster;
+mod report;
+mod selfmotion;
+mod slice;
+mod svg;
+mod text;
+mod theta_list;
+mod trajectory;
+mod workspace;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// Kinematic fault tolerance of redundant robot arms (Ben-Gharbia, Maciejewski, Roberts, ICRA 2015).
+#[derive(Debug, Parser)]
+#[command(name = "ftarm", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Measures of a robot at one configuration: J, σ, fσm, K, F, I, σave, eq. 4 bound, ∇K, ∇I, pose.
+    Measure(measure::MeasureArgs),
+    /// Measures of a raw 6×n Jacobian read from a file (6 rows of n numbers).
+    MeasureJacobian(measure::MatrixArgs),
+    /// Runs the self-motion stepper of eq. 8 to convergence, holding the end-effector pose.
+    Selfmotion(selfmotion::SelfmotionArgs),
+    /// Throughput of the fast fault-tolerance kernel, the reference path and the stepper.
+    Bench(bench::BenchArgs),
+    /// Multi-start search for the configuration of maximum K and of rho*K + I (§III).
+    Optimize(optimize::OptimizeArgs),
+    /// §III: the sigma_ave table over a and d7, and the best K per d7.
+    DesignSearch(design_search::DesignSearchArgs),
+    /// §IV.A, Table IV: Monte Carlo reachable and fault-tolerant workspace volumes.
+    Workspace(workspace::WorkspaceArgs),
+    /// Figs. 5, 6, 8: reachable and fault-tolerant orientation volume on a grid over a plane.
+    Slice(slice::SliceArgs),
+    /// §IV.B-C, Figs. 4 and 7: max K along a line through the design point.
+    Trajectory(trajectory::TrajectoryArgs),
+}
+
+fn main() -> ExitCode {
+    if let Some(message) = ftarm::cpu::unsupported() {
+        eprintln!("error: {message}");
+        return ExitCode::FAILURE;
+    }
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Command::Measure(a) => measure::run(a),
+        Command::MeasureJacobian(a) => measure::run_matrix(a),
+        Command::Selfmotion(a) => selfmotion::run(a),
+        Command::Bench(a) => bench::run(a),
+        Command::Optimize(a) => optimize::run(a),
+        Command::DesignSearch(a) => design_search::run(a),
+        Command::Workspace(a) => workspace::run(a),
+        Command::Slice(a) => slice::run(a),
+        Command::Trajectory(a) => trajectory::run(a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
+    }
+}

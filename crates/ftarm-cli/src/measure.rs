@@ -1,0 +1,64 @@
+//! `ftarm measure` and `ftarm measure-jacobian`.
+
+use clap::Args;
+
+use ftarm::error::Result;
+use ftarm::reference::kinematics::Jacobian;
+use ftarm::io::matrix_file::parse_matrix;
+use crate::report::MeasureReport;
+use ftarm::io::text_file::read_limited;
+
+use crate::args::{print_json, robot_and_theta};
+use crate::text::measure_text;
+
+/// Arguments of `ftarm measure`.
+#[derive(Debug, Args)]
+pub struct MeasureArgs {
+    /// Robot JSON file or preset (pa10, modified, optimized).
+    #[arg(long)]
+    pub robot: String,
+    /// Joint angles in degrees, "t1,...,tn" (default: the robot's home configuration).
+    #[arg(long, allow_hyphen_values = true)]
+    pub theta_deg: Option<String>,
+    /// Print one JSON object instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Arguments of `ftarm measure-jacobian`.
+#[derive(Debug, Args)]
+pub struct MatrixArgs {
+    /// Text file with 6 rows of n numbers (spaces or commas).
+    #[arg(long)]
+    pub matrix: String,
+    /// Print one JSON object instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Runs `ftarm measure`.
+pub fn run(a: &MeasureArgs) -> Result<()> {
+    let (robot, theta) = robot_and_theta(&a.robot, a.theta_deg.as_deref())?;
+    emit(&MeasureReport::of_robot(&robot, &theta), a.json)
+}
+
+/// Reads and parses the `--matrix` file (at most 1 MiB).
+pub fn read_matrix(path: &str) -> Result<Jacobian> {
+    let text = read_limited(path, "matrix")?;
+    parse_matrix(&text, path)
+}
+
+/// Runs `ftarm measure-jacobian`.
+pub fn run_matrix(a: &MatrixArgs) -> Result<()> {
+    let j = read_matrix(&a.matrix)?;
+    emit(&MeasureReport::of_jacobian(&j), a.json)
+}
+
+fn emit(report: &MeasureReport, json: bool) -> Result<()> {
+    if json {
+        print_json(report)
+    } else {
+        print!("{}", measure_text(report));
+        Ok(())
+    }
+}

@@ -1,0 +1,122 @@
+//! The analysis commands of the CLI: bad input exits 2 naming the argument, `--json` is
+//! deterministic and reports exactly the core's results.
+
+use ftarm::analysis::Control;
+use ftarm::model::presets::preset;
+use ftarm::model::robot::Robot;
+
+fn robot(name: &str) -> Robot {
+    preset(name).expect("preset")
+}
+
+fn ftarm_cli(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_ftarm"))
+        .args(args)
+        .output()
+        .expect("run ftarm")
+}
+
+#[test]
+fn cli_rejects_bad_input_with_exit_code_2_naming_the_argument() {
+    for (args, name) in [
+        (&["workspace", "--positions", "0"][..], "--positions"),
+        (&["trajectory", "--step", "0"][..], "--step"),
+        (&["trajectory", "--plot", "fig.gif"][..], "--plot"),
+        (&["optimize", "--starts", "0"][..], "--starts"),
+        (&["design-search", "--a-values", "1,-2"][..], "--a-values"),
+        (
+            &["optimize", "--threads", "0", "--starts", "2"][..],
+            "--threads",
+        ),
+        (
+            &[
+                "trajectory",
+                "--from",
+                "0",
+                "--to",
+                "0",
+                "--csv",
+                "/nonexistent/t.csv",
+            ][..],
+            "--csv: cannot write '/nonexistent/t.csv'",
+        ),
+    ] {
+        let out = ftarm_cli(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(name), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn cli_optimize_json_is_deterministic() {
+    let args = [
+        "optimize",
+        "--starts",
+        "3",
+        "--max-steps",
+        "50",
+        "--refine",
+        "1",
+        "--json",
+        "--seed",
+        "4",
+    ];
+    let a = ftarm_cli(&args);
+    assert_eq!(a.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&a.stdout).expect("json");
+    assert!(
+        v["refined_best_k"]["k"].as_f64().expect("k")
+            >= v["stepper_best_k"]["k"].as_f64().expect("k")
+    );
+    let b = ftarm_cli(&args);
+    let w: serde_json::Value = serde_json::from_slice(&b.stdout).expect("json");
+    assert_eq!(v["refined_best_k"], w["refined_best_k"]);
+}
+
+#[test]
+fn cli_slice_reports_the_core_slice() {
+    use ftarm::analysis::slice::{Plane, SliceConfig, SliceQuantity, slice};
+    let out = ftarm_cli(&[
+        "slice",
+        "--plane",
+        "xy",
+        "--resolution",
+        "6",
+        "--orientations",
+        "2",
+        "--ik-starts",
+        "2",
+        "--seed",
+        "11",
+        "--json",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+    let r = robot("optimized");
+    let cfg = SliceConfig {
+        plane: Plane::Xy,
+        resolution: 6,
+        orientations: 2,
+        ik_starts: 2,
+        seed: 11,
+        ..SliceConfig::default()
+    };
+    let core = slice(&r, r.home(), &cfg, Control::silent()).expect("slice");
+    assert_eq!(v["cells_inside"], 32);
+    for (key, q) in [
+        ("mean_reach_pct", SliceQuantity::Reachable),
+        ("mean_ft_global_pct", SliceQuantity::FaultTolerantGlobal),
+        ("mean_ft_local_pct", SliceQuantity::FaultTolerantLocal),
+    ] {
+        let got = v[key].as_f64().expect(key);
+        assert!((got - core.mean(q).0).abs() < 1e-12, "{key}: {got}");
+    }
+    let bad = ftarm_cli(&["slice", "--resolution", "1"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--resolution"));
+}

@@ -1,0 +1,301 @@
+//! §III's design search on the modified arm of Table II (a2 = a4 = a, d7):
+//!
+//! 1. the mean σave (eq. 6) over uniform random configurations for a ∈ {1, 2, 3} and d7 from 0
+//!    to 100 % of a in 10 % steps, next to σave of eq. 5's Jacobian;
+//! 2. for a = 2 and d7 = 0 … 2, the best K and ρK + I found by [`super::optimize`].
+
+use std::fmt::Write as _;
+
+use nalgebra::{Matrix6, Matrix6xX};
+use serde::Serialize;
+
+use super::job::Job;
+use super::optimize::{Candidate, OptimizeConfig, optimize};
+use super::sampling::uniform_config;
+use super::{AnalysisError, Control, par_map, rng_for};
+use crate::error::{Error, Result};
+use crate::kernel::Chain;
+use crate::reference::measures::analyze;
+use crate::model::presets::preset;
+use crate::model::robot::Robot;
+
+/// Eq. 5: the nearly optimally fault-tolerant 6×7 Jacobian the design is compared with.
+pub const EQ5_JACOBIAN: [[f64; 7]; 6] = [
+    [1.0, 0.43, 0.75, -0.54, 0.14, 0.33, -0.38],
+    [0.0, -0.60, 0.65, 0.46, -0.79, -0.19, -0.81],
+    [0.0, -0.67, -0.14, -0.70, 0.60, -0.93, -0.46],
+    [0.0, 0.77, 0.15, 0.84, 0.58, -0.69, -0.43],
+    [1.0, -0.15, -0.36, 0.33, -0.42, -0.72, 0.59],
+    [0.0, 0.62, -0.92, -0.43, -0.69, -0.10, -0.68],
+];
+
+/// σave (eq. 6) of eq. 5's Jacobian (1.52702).
+pub fn eq5_sigma_ave() -> f64 {
+    let j = Matrix6xX::from_fn(7, |r, c| EQ5_JACOBIAN[r][c]);
+    analyze(&j).measures.sigma_ave
+}
+
+/// The arm of Table II with a2 = a4 = `a` and d7 = `d7` (metres).
+pub fn modified_arm(a: f64, d7: f64) -> Result<Robot> {
+    let mut spec = preset("modified")
+        .map(|r| r.spec().clone())
+        .ok_or_else(|| Error::invalid("modified", "the preset is missing"))?;
+    spec.joints[1].a = a;
+    spec.joints[3].a = a;
+    spec.joints[6].d = d7;
+    spec.name = format!("Table II, a = {a}, d7 = {d7}");
+    spec.home_deg = None;
+    Robot::new(spec)
+}
+
+/// σave of one configuration from the eigenvalues of J Jᵀ.
+fn sigma_ave_at(chain: &Chain, theta: &[f64]) -> f64 {
+    let eval = chain.evaluate(theta);
+    let mut g = Matrix6::<f64>::zeros();
+    for c in &eval.columns[..eval.n] {
+        for r in 0..6 {
+            for s in 0..6 {
+                g[(r, s)] += c[r] * c[s];
+            }
+        }
+    }
+    g.symmetric_eigenvalues()
+        .iter()
+        .map(|l| l.max(0.0).sqrt())
+        .sum::<f64>()
+        / 6.0
+}
+
+/// One row of the σave table.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SigmaAveRow {
+    /// a2 = a4 = a, m.
+    pub a: f64,
+    /// d7 as a fraction of a.
+    pub fraction: f64,
+    /// d7, m.
+    pub d7: f64,
+    /// Mean σave over the configurations.
+    pub mean: f64,
+    /// Its standard error.
+    pub se: f64,
+    /// |mean − σave(eq. 5)|.
+    pub distance: f64,
+}
+
+/// The σave table of step 1.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SigmaAveTable {
+    /// Configurations per robot (the same for every robot, as in the paper).
+    pub configs: usize,
+    /// σave of eq. 5.
+    pub eq5: f64,
+    /// Rows, a-major.
+    pub rows: Vec<SigmaAveRow>,
+    /// Index of the row closest to eq. 5.
+    pub closest: usize,
+}
+
+impl SigmaAveTable {
+    /// The rows as CSV: a, d7/a, d7, mean σave, its standard error, |mean − σave(eq. 5)|.
+    pub fn to_csv(&self) -> String {
+        let mut s = String::from("a,fraction,d7,mean_sigma_ave,se,abs_diff_eq5\n");
+        for r in &self.rows {
+            let _ = writeln!(
+                s,
+                "{},{},{},{:.6},{:.6},{:.6}",
+                r.a, r.fraction, r.d7, r.mean, r.se, r.distance
+            );
+        }
+        s
+    }
+}
+
+/// Configurations per unit of work (fixed, so sums are reduced in the same order however the
+/// table is computed).
+pub const CHUNK: usize = 128;
+
+/// Step 1 as a resumable [`Job`]: one unit is [`CHUNK`] configurations, each evaluated on every
+/// robot of the table, so every row refines together and [`SigmaAveJob::table`] is a valid
+/// (coarser) table at any time.
+#[derive(Debug)]
+pub struct SigmaAveJob {
+    robots: Vec<(f64, f64, Chain)>,
+    base: Robot,
+    configs: usize,
+    seed: u64,
+    /// Per robot: Σ σave and Σ σave² over the configurations done.
+    sums: Vec<(f64, f64)>,
+    chunks_done: usize,
+}
+
+impl SigmaAveJob {
+    /// The table for every (a, d7 = fraction·a) over `configs` uniform configurations.
+    pub fn new(
+        a_values: &[f64],
+        fractions: &[f64],
+        configs: usize,
+        seed: u64,
+    ) -> std::result::Result<Self, AnalysisError> {
+        let mut robots: Vec<(f64, f64, Chain)> = Vec::new();
+        for &a in a_values {
+            for &f in fractions {
+                robots.push((a, f, Chain::new(&modified_arm(a, f * a)?)));
+            }
+        }
+        Ok(Self {
+            sums: vec![(0.0, 0.0); robots.len()],
+            robots,
+            base: modified_arm(2.0, 1.0)?,
+            configs,
+            seed,
+            chunks_done: 0,
+        })
+    }
+
+    /// Σ σave and Σ σave² of every robot over the configurations of chunk `c`.
+    fn chunk_sums(&self, c: usize) -> Vec<(f64, f64)> {
+        let mut sums = vec![(0.0_f64, 0.0_f64); self.robots.len()];
+        for i in c * CHUNK..((c + 1) * CHUNK).min(self.configs) {
+            let mut rng = rng_for(self.seed, 0x51A7, i as u64);
+            let theta = uniform_config(&self.base, &mut rng);
+            for (s, (_, _, chain)) in sums.iter_mut().zip(&self.robots) {
+                let x = sigma_ave_at(chain, &theta);
+                s.0 += x;
+                s.1 += x * x;
+            }
+        }
+        sums
+    }
+
+    fn add(&mut self, sums: &[(f64, f64)]) {
+        for (t, s) in self.sums.iter_mut().zip(sums) {
+            t.0 += s.0;
+            t.1 += s.1;
+        }
+        self.chunks_done += 1;
+    }
+
+    /// Configurations evaluated so far.
+    pub fn configs_done(&self) -> usize {
+        (self.chunks_done * CHUNK).min(self.configs)
+    }
+
+    /// The table over the configurations done so far.
+    pub fn table(&self) -> SigmaAveTable {
+        let eq5 = eq5_sigma_ave();
+        let n = self.configs_done();
+        let nf = n.max(1) as f64;
+        let rows: Vec<SigmaAveRow> = self
+            .robots
+            .iter()
+            .zip(&self.sums)
+            .map(|(&(a, f, _), &(s, s2))| {
+                let mean = s / nf;
+                let var = ((s2 / nf - mean * mean) * nf / (nf - 1.0).max(1.0)).max(0.0);
+                SigmaAveRow {
+                    a,
+                    fraction: f,
+                    d7: f * a,
+                    mean,
+                    se: (var / nf).sqrt(),
+                    distance: (mean - eq5).abs(),
+                }
+            })
+            .collect();
+        let closest = rows
+            .iter()
+            .enumerate()
+            .min_by(|x, y| x.1.distance.total_cmp(&y.1.distance))
+            .map_or(0, |(i, _)| i);
+        SigmaAveTable {
+            configs: n,
+            eq5,
+            rows,
+            closest,
+        }
+    }
+}
+
+impl Job for SigmaAveJob {
+    fn total(&self) -> usize {
+        self.configs.div_ceil(CHUNK)
+    }
+
+    fn done(&self) -> usize {
+        self.chunks_done
+    }
+
+    fn step(&mut self) -> bool {
+        if self.chunks_done < self.total() {
+            let s = self.chunk_sums(self.chunks_done);
+            self.add(&s);
+        }
+        !self.finished()
+    }
+}
+
+/// Step 1: mean σave for every (a, d7 = fraction·a) over `configs` uniform configurations,
+/// the chunks of a [`SigmaAveJob`] computed in parallel and summed in order.
+pub fn sigma_ave_table(
+    a_values: &[f64],
+    fractions: &[f64],
+    configs: usize,
+    seed: u64,
+    control: Control<'_>,
+) -> std::result::Result<SigmaAveTable, AnalysisError> {
+    let mut job = SigmaAveJob::new(a_values, fractions, configs, seed)?;
+    let partial = par_map(job.total(), control, |c| job.chunk_sums(c))?;
+    for p in &partial {
+        job.add(p);
+    }
+    Ok(job.table())
+}
+
+/// One row of step 2.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct D7Row {
+    /// d7, m.
+    pub d7: f64,
+    /// Best K among the stepper's end points (the paper's selection).
+    pub stepper_best_k: Candidate,
+    /// Best ρK + I among the stepper's end points.
+    pub stepper_best_objective: Candidate,
+    /// Best K after the max-min refinement.
+    pub refined_best_k: Candidate,
+}
+
+/// Step 2: [`optimize`] on the arm a2 = a4 = `a` for every d7 in `d7s`.
+pub fn best_k_per_d7(
+    a: f64,
+    d7s: &[f64],
+    config: &OptimizeConfig,
+    control: Control<'_>,
+) -> std::result::Result<Vec<D7Row>, AnalysisError> {
+    let mut rows = Vec::with_capacity(d7s.len());
+    for (r, &d7) in d7s.iter().enumerate() {
+        let robot = modified_arm(a, d7)?;
+        let cfg = OptimizeConfig {
+            seed: config.seed.wrapping_add(r as u64),
+            ..config.clone()
+        };
+        let inner = |done: usize, total: usize| {
+            (control.progress)(r * total + done, d7s.len() * total);
+        };
+        let res = optimize(
+            &robot,
+            &cfg,
+            Control {
+                progress: &inner,
+                cancel: control.cancel,
+            },
+        )?;
+        rows.push(D7Row {
+            d7,
+            stepper_best_k: res.stepper_best_k,
+            stepper_best_objective: res.stepper_best_objective,
+            refined_best_k: res.refined_best_k,
+        });
+    }
+    Ok(rows)
+}

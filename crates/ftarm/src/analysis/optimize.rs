@@ -1,0 +1,184 @@
+//! Multi-start maximisation of K (eq. 3) and of ρK + I (§III, eq. 8) over the configuration.
+//!
+//! As in §III, each start is a uniform random configuration moved along its self-motion
+//! manifold by the eq. 8 stepper ([`crate::stepper`]) to a local maximum of ρK + I. The paper
+//! then takes the start with the largest K. Because K is a max-min function that the stepper
+//! (which also weighs I) leaves at a kink or at a compromise with I, the best `refine` starts
+//! by K are then refined by the max-min bundle ascent of [`super::manifold::ascend_k`] in free
+//! joint space, which never lowers K: the refined K is ≥ the stepper's best K.
+
+use serde::Serialize;
+
+use super::manifold::{AscentOptions, ascend_k};
+use super::sampling::{uniform_config, wrap_angle};
+use super::{AnalysisError, Arm, Control, par_map, rng_for};
+use crate::reference::kinematics::Kinematics;
+use crate::reference::measures::analyze;
+use crate::model::robot::Robot;
+use crate::stepper::{Stepper, StepperConfig};
+
+/// Parameters of [`optimize`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct OptimizeConfig {
+    /// Number of uniform random starts.
+    pub starts: usize,
+    /// ρ of ρK + I.
+    pub rho: f64,
+    /// Seed.
+    pub seed: u64,
+    /// Most stepper steps per start.
+    pub max_steps: usize,
+    /// How many of the best starts by K to refine.
+    pub refine: usize,
+}
+
+impl Default for OptimizeConfig {
+    fn default() -> Self {
+        Self {
+            starts: 64,
+            rho: 1.0,
+            seed: 1,
+            max_steps: 3000,
+            refine: 4,
+        }
+    }
+}
+
+/// A configuration with its measures.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Candidate {
+    /// Configuration, degrees, wrapped to (−180, 180].
+    pub theta_deg: Vec<f64>,
+    /// K (eq. 3).
+    pub k: f64,
+    /// I (eq. 7).
+    pub isotropy: f64,
+    /// ρK + I.
+    pub objective: f64,
+    /// Worst failure F, 1-based.
+    pub worst_joint: usize,
+}
+
+impl Candidate {
+    /// Measures of `robot` at `theta` (rad) with the reference SVD path.
+    pub fn at(robot: &Robot, theta: &[f64], rho: f64) -> Self {
+        let a = analyze(&Kinematics::new(robot, theta).jacobian());
+        let m = a.measures;
+        Self {
+            theta_deg: theta.iter().map(|t| wrap_angle(*t).to_degrees()).collect(),
+            k: m.k,
+            isotropy: m.isotropy,
+            objective: rho * m.k + m.isotropy,
+            worst_joint: m.worst + 1,
+        }
+    }
+
+    /// The configuration in radians.
+    pub fn theta(&self) -> Vec<f64> {
+        self.theta_deg.iter().map(|d| d.to_radians()).collect()
+    }
+}
+
+/// One start of [`optimize`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StartOutcome {
+    /// Start index.
+    pub index: usize,
+    /// Where the stepper ended.
+    pub end: Candidate,
+    /// Stepper steps.
+    pub steps: usize,
+    /// Whether the stepper converged (rather than hitting the step limit or a singularity).
+    pub converged: bool,
+}
+
+/// Result of [`optimize`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct OptimizeResult {
+    /// ρ used.
+    pub rho: f64,
+    /// The stepper end point with the largest K (the paper's selection in §III).
+    pub stepper_best_k: Candidate,
+    /// The stepper end point with the largest ρK + I.
+    pub stepper_best_objective: Candidate,
+    /// The max-min refinement of the best starts by K: K ≥ `stepper_best_k.k`.
+    pub refined_best_k: Candidate,
+    /// Every start, in index order.
+    pub starts: Vec<StartOutcome>,
+}
+
+/// Runs the multi-start search on `robot`; see the module docs.
+pub fn optimize(
+    robot: &Robot,
+    config: &OptimizeConfig,
+    control: Control<'_>,
+) -> Result<OptimizeResult, AnalysisError> {
+    let arm = Arm::new(robot.clone());
+    let count = config.starts.max(1);
+    let stepper_config = StepperConfig {
+        rho: config.rho,
+        ..StepperConfig::default()
+    };
+    let starts = par_map(count, control, |i| {
+        let mut rng = rng_for(config.seed, 0x0971, i as u64);
+        let theta0 = uniform_config(robot, &mut rng);
+        match Stepper::new(robot.clone(), theta0.clone(), &[], stepper_config.clone()) {
+            Ok(mut s) => {
+                let run = s.run(config.max_steps, |_| control.cancelled());
+                StartOutcome {
+                    index: i,
+                    end: Candidate::at(robot, s.theta(), config.rho),
+                    steps: run.steps,
+                    converged: run.finish.is_some_and(|f| f.is_converged()),
+                }
+            }
+            Err(_) => StartOutcome {
+                index: i,
+                end: Candidate::at(robot, &theta0, config.rho),
+                steps: 0,
+                converged: false,
+            },
+        }
+    })?;
+    if control.cancelled() {
+        return Err(AnalysisError::Cancelled);
+    }
+    let by = |key: fn(&Candidate) -> f64| {
+        starts
+            .iter()
+            .max_by(|a, b| key(&a.end).total_cmp(&key(&b.end)))
+            .map(|s| s.end.clone())
+    };
+    let fallback = Candidate::at(robot, robot.home(), config.rho);
+    let stepper_best_k = by(|c| c.k).unwrap_or_else(|| fallback.clone());
+    let stepper_best_objective = by(|c| c.objective).unwrap_or(fallback);
+    let mut order: Vec<&StartOutcome> = starts.iter().collect();
+    order.sort_by(|a, b| b.end.k.total_cmp(&a.end.k));
+    order.truncate(config.refine.max(1));
+    let refined = par_map(order.len(), control, |r| {
+        let asc = ascend_k(
+            &arm,
+            None,
+            order[r].end.theta(),
+            AscentOptions {
+                max_iterations: 2000,
+                ..AscentOptions::default()
+            },
+            None,
+        );
+        Candidate::at(robot, &asc.theta, config.rho)
+    })?;
+    let mut refined_best_k = stepper_best_k.clone();
+    for c in refined {
+        if c.k > refined_best_k.k {
+            refined_best_k = c;
+        }
+    }
+    Ok(OptimizeResult {
+        rho: config.rho,
+        stepper_best_k,
+        stepper_best_objective,
+        refined_best_k,
+        starts,
+    })
+}

@@ -1,0 +1,333 @@
+//! §IV.A and Table IV: Monte Carlo estimates of the reachable and fault-tolerant workspace.
+//!
+//! Positions p_i are uniform in the ball of radius R_max (paper: 5.1 m) and, at each, M
+//! orientations Q_ij are Haar-uniform on SO(3) (total measure π²). For each sample:
+//!
+//! - **3D reachable**: position IK from random starts succeeds;
+//! - **6D reachable**: pose IK for (p_i, Q_ij) succeeds (or the local path reaches it);
+//! - **global** (point-to-point tasks, Table IV's "global measure"): a position is fault
+//!   tolerant when the largest K over every configuration placing the tool at p_i exceeds γ —
+//!   K is ascended on the 4-dimensional position manifold from every IK solution with the
+//!   max-min bundle of [`super::manifold`] (a multi-start search, so a lower bound that rises
+//!   with `position_starts`), and a position with a fault-tolerant sampled orientation counts
+//!   too; a pose is fault tolerant when the largest K over all of its self-motion loops
+//!   exceeds γ ([`super::manifold::global_max_k`]);
+//! - **local** (trajectory tasks, Table IV's "null motion ∇K"): the arm starts at the design
+//!   configuration and is moved along the straight path to the pose (or position) following
+//!   ∇K on its current manifold, then ascends to the local maximum
+//!   ([`super::trajectory::follow_path`]); fault tolerant when that K exceeds γ.
+//!
+//! The 3D volumes are the mean of the per-position indicators (fraction of the ball); the 6D
+//! volumes are the mean over positions of the per-position orientation fractions (fraction of
+//! (4/3)πR_max³·π²). Positions are independent, so the standard errors are the sample standard
+//! deviations of the per-position values over √N; as N grows the estimates change only within
+//! them. Every local solution is also a candidate for the global search, so global ≥ local
+//! holds sample by sample. "Any sampled orientation" 3D variants are also reported: they are
+//! lower bounds that grow with M.
+
+use serde::Serialize;
+
+use super::ik::{Task, end_frame, solve_from_starts};
+use super::manifold::{AscentOptions, TraceOptions, ascend_k, global_max_k};
+use super::sampling::{haar_rotation, reach_bound, uniform_ball};
+use super::trajectory::{FollowOptions, follow_path};
+use super::{AnalysisError, Arm, Control, mean_se, par_map, rng_for};
+use crate::spatial::frame::Frame;
+use crate::model::robot::Robot;
+
+/// Parameters of [`workspace`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct WorkspaceConfig {
+    /// Number of positions N.
+    pub positions: usize,
+    /// Orientations per position M.
+    pub orientations: usize,
+    /// Random IK starts per position, each followed by a K ascent on the position manifold
+    /// (global 3D).
+    pub position_starts: usize,
+    /// Random IK starts per pose (6D).
+    pub ik_starts: usize,
+    /// γ: fault tolerant when K > γ (paper: 0.2).
+    pub threshold: f64,
+    /// R_max; `None` for [`reach_bound`].
+    pub radius: Option<f64>,
+    /// Run the global mode.
+    pub global: bool,
+    /// Run the local mode.
+    pub local: bool,
+    /// Seed.
+    pub seed: u64,
+    /// Path following of the local mode.
+    pub follow: FollowOptions,
+}
+
+impl Default for WorkspaceConfig {
+    fn default() -> Self {
+        Self {
+            positions: 200,
+            orientations: 8,
+            position_starts: 32,
+            ik_starts: 6,
+            threshold: 0.2,
+            radius: None,
+            global: true,
+            local: true,
+            seed: 1,
+            follow: FollowOptions {
+                substep_m: 0.1,
+                substep_rad: 0.1,
+                ascent_per_substep: 2,
+            },
+        }
+    }
+}
+
+/// What was found at one position.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PositionSample {
+    /// Position, m.
+    pub position: [f64; 3],
+    /// The position is reachable.
+    pub reach3: bool,
+    /// Largest K found over configurations at the position (global mode; 0 if not run).
+    pub k3_global: f64,
+    /// K of the local mode at the position (position-only path; 0 if lost or not run).
+    pub k3_local: f64,
+    /// Fraction of the M orientations reachable.
+    pub orient_reach: f64,
+    /// Fraction of the M orientations fault tolerant, global mode.
+    pub orient_ft_global: f64,
+    /// Fraction of the M orientations fault tolerant, local mode.
+    pub orient_ft_local: f64,
+}
+
+/// An estimate with its standard error, in percent.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Estimate {
+    /// Estimate, %.
+    pub percent: f64,
+    /// Standard error, %.
+    pub se: f64,
+}
+
+impl Estimate {
+    fn of(xs: &[f64]) -> Self {
+        let (m, s) = mean_se(xs);
+        Self {
+            percent: 100.0 * m,
+            se: 100.0 * s,
+        }
+    }
+}
+
+/// The Table IV quantities from a set of samples.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct WorkspaceSummary {
+    /// Positions used.
+    pub positions: usize,
+    /// Reachable 3D volume / ball (paper: 100 %).
+    pub reach3: Estimate,
+    /// Reachable 6D volume / (ball·π²) (paper: 49 %).
+    pub reach6: Estimate,
+    /// Fault-tolerant 3D volume, global (paper: 78 %): the position-manifold search or any
+    /// fault-tolerant sampled orientation.
+    pub ft3_global: Option<Estimate>,
+    /// Fault-tolerant 6D volume, global (paper: 10 %).
+    pub ft6_global: Option<Estimate>,
+    /// Fault-tolerant 3D volume, local, position-only path (paper: 63 %).
+    pub ft3_local: Option<Estimate>,
+    /// Fault-tolerant 6D volume, local (paper: 1.3 %).
+    pub ft6_local: Option<Estimate>,
+    /// 3D volume with at least one of the M sampled orientations fault tolerant, global.
+    pub ft3_global_sampled: Option<Estimate>,
+    /// The same for the local mode.
+    pub ft3_local_sampled: Option<Estimate>,
+}
+
+/// Result of [`workspace`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct WorkspaceResult {
+    /// R_max used, m.
+    pub radius: f64,
+    /// γ.
+    pub threshold: f64,
+    /// Orientations per position.
+    pub orientations: usize,
+    /// Estimates from all samples.
+    pub summary: WorkspaceSummary,
+    /// Estimates from the first N/8, N/4, N/2 and N positions (convergence).
+    pub convergence: Vec<WorkspaceSummary>,
+    /// Every position, in sample order.
+    pub samples: Vec<PositionSample>,
+}
+
+/// The summary of `samples` under `config`.
+pub fn summarize(samples: &[PositionSample], config: &WorkspaceConfig) -> WorkspaceSummary {
+    let g = config.threshold;
+    let col = |f: &dyn Fn(&PositionSample) -> f64| samples.iter().map(f).collect::<Vec<_>>();
+    let ind = |b: bool| if b { 1.0 } else { 0.0 };
+    let opt = |on: bool, f: &dyn Fn(&PositionSample) -> f64| on.then(|| Estimate::of(&col(f)));
+    WorkspaceSummary {
+        positions: samples.len(),
+        reach3: Estimate::of(&col(&|s| ind(s.reach3))),
+        reach6: Estimate::of(&col(&|s| s.orient_reach)),
+        ft3_global: opt(config.global, &|s| {
+            ind(s.k3_global > g || s.orient_ft_global > 0.0)
+        }),
+        ft6_global: opt(config.global, &|s| s.orient_ft_global),
+        ft3_local: opt(config.local, &|s| ind(s.k3_local > g)),
+        ft6_local: opt(config.local, &|s| s.orient_ft_local),
+        ft3_global_sampled: opt(config.global, &|s| ind(s.orient_ft_global > 0.0)),
+        ft3_local_sampled: opt(config.local, &|s| ind(s.orient_ft_local > 0.0)),
+    }
+}
+
+/// What was found for one pose.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PoseOutcome {
+    /// Pose IK succeeded (or the local path reached it).
+    pub reachable: bool,
+    /// Fault tolerant in the global mode: the largest K over its self-motion loops > γ.
+    pub ft_global: bool,
+    /// Fault tolerant in the local mode: K after following the path from the design > γ.
+    pub ft_local: bool,
+}
+
+/// Evaluates the pose `task` (6D): IK from `seeds` and `config.ik_starts` random starts drawn
+/// from `rng`; the local mode follows the straight path from the design configuration (end
+/// pose `home`); the global mode traces every self-motion loop found.
+pub fn pose_outcome(
+    arm: &Arm,
+    design: &[f64],
+    home: &Frame,
+    task: &Task,
+    seeds: &[Vec<f64>],
+    config: &WorkspaceConfig,
+    rng: &mut impl rand::Rng,
+) -> PoseOutcome {
+    let g = config.threshold;
+    let mut out = PoseOutcome {
+        reachable: false,
+        ft_global: false,
+        ft_local: false,
+    };
+    let mut sols = solve_from_starts(arm, task, seeds, config.ik_starts, rng, 1e-3);
+    if config.local
+        && let Some((th, k)) = follow_path(arm, design, &Task::Pose(*home), task, config.follow)
+    {
+        out.ft_local = k > g;
+        sols.insert(0, th);
+    }
+    if sols.is_empty() {
+        return out;
+    }
+    out.reachable = true;
+    out.ft_global = config.global
+        && global_max_k(arm, task, &sols, TraceOptions::default(), Some(g))
+            .is_some_and(|(k, _)| k > g);
+    out
+}
+
+/// Evaluates position `i`.
+fn sample(
+    arm: &Arm,
+    design: &[f64],
+    config: &WorkspaceConfig,
+    radius: f64,
+    i: usize,
+) -> PositionSample {
+    let g = config.threshold;
+    // Poses and IK starts use separate generators, so the sampled poses do not depend on
+    // the number of starts.
+    let mut rng_pose = rng_for(config.seed, 0x3D, i as u64);
+    let mut rng = rng_for(config.seed, 0x1C, i as u64);
+    let p = uniform_ball(radius, &mut rng_pose);
+    let home = end_frame(&arm.robot, design);
+    let pos_task = Task::Position(p);
+    let mut sols3 = solve_from_starts(arm, &pos_task, &[], config.position_starts, &mut rng, 1e-3);
+    let mut k3_local = 0.0;
+    if config.local
+        && let Some((th, k)) = follow_path(
+            arm,
+            design,
+            &Task::Position(home.translation),
+            &pos_task,
+            config.follow,
+        )
+    {
+        k3_local = k;
+        sols3.insert(0, th);
+    }
+    let reach3 = !sols3.is_empty();
+    let mut k3_global = 0.0_f64;
+    if config.global {
+        for s in &sols3 {
+            let a = ascend_k(
+                arm,
+                Some(&pos_task),
+                s.clone(),
+                AscentOptions::default(),
+                Some(g),
+            );
+            k3_global = k3_global.max(a.k);
+            if k3_global > g {
+                break;
+            }
+        }
+    }
+    let m = config.orientations.max(1);
+    let (mut reach, mut ftg, mut ftl) = (0_usize, 0_usize, 0_usize);
+    let seeds: Vec<Vec<f64>> = sols3.iter().take(2).cloned().collect();
+    for _ in 0..m {
+        let q = haar_rotation(&mut rng_pose);
+        let task = Task::Pose(Frame {
+            rotation: q,
+            translation: p,
+        });
+        let o = pose_outcome(arm, design, &home, &task, &seeds, config, &mut rng);
+        reach += usize::from(o.reachable);
+        ftg += usize::from(o.ft_global);
+        ftl += usize::from(o.ft_local);
+    }
+    let frac = |c: usize| c as f64 / m as f64;
+    PositionSample {
+        position: [p.x, p.y, p.z],
+        reach3,
+        k3_global,
+        k3_local,
+        orient_reach: frac(reach),
+        orient_ft_global: frac(ftg),
+        orient_ft_local: frac(ftl),
+    }
+}
+
+/// Runs the Monte Carlo estimate for `robot` with design configuration `design` (rad).
+pub fn workspace(
+    robot: &Robot,
+    design: &[f64],
+    config: &WorkspaceConfig,
+    control: Control<'_>,
+) -> Result<WorkspaceResult, AnalysisError> {
+    robot.check_theta(design, "design configuration")?;
+    let arm = Arm::new(robot.clone());
+    let radius = config.radius.unwrap_or_else(|| reach_bound(robot));
+    let samples = par_map(config.positions, control, |i| {
+        sample(&arm, design, config, radius, i)
+    })?;
+    let n = samples.len();
+    let mut convergence = Vec::new();
+    for d in [8, 4, 2, 1] {
+        let k = n / d;
+        if k >= 2 {
+            convergence.push(summarize(&samples[..k], config));
+        }
+    }
+    Ok(WorkspaceResult {
+        radius,
+        threshold: config.threshold,
+        orientations: config.orientations,
+        summary: summarize(&samples, config),
+        convergence,
+        samples,
+    })
+}

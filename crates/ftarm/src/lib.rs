@@ -1,0 +1,78 @@
+//! # ftarm — kinematic fault tolerance of redundant robot arms
+//!
+//! The headless core of ftarm: the measures of Ben-Gharbia, Maciejewski and Roberts,
+//! "Modifying the Kinematic Structure of an Anthropomorphic Arm to Improve Fault Tolerance",
+//! ICRA 2015. For the 6×n Jacobian J of a serial arm, drop column f to get ᶠJ (eq. 2), take its
+//! smallest singular value ᶠσm, and call **K = min_f ᶠσm** (eq. 3) the arm's tolerance to one
+//! locked joint; I = σ₆/σ₁ (eq. 7) is its isotropy. This crate computes them, their analytic
+//! gradients (eqs. 11–17), the self-motion stepper of eq. 8 and the paper's studies (§III–IV).
+//! It depends on nalgebra, serde, serde_json, rand and (natively) rayon, never on a UI.
+//!
+//! ```
+//! use ftarm::{Kinematics, Stepper, StepperConfig, analyze, preset};
+//!
+//! // The Table III arm at its design configuration, eq. 18 (its home pose).
+//! let robot = preset("optimized").expect("a shipped preset");
+//! let theta = robot.home().to_vec();
+//! let j = Kinematics::new(&robot, &theta).jacobian();
+//! let m = analyze(&j).measures;
+//! assert!((m.k - 0.366752).abs() < 1e-6); // K (eq. 3), as printed in the paper: 0.3672
+//! assert_eq!(m.worst + 1, 2); // the worst failure is joint 2
+//!
+//! // The fast kernel gives the same K without n + 1 SVDs.
+//! let kernel = ftarm::FaultKernel::new(&robot);
+//! assert!((kernel.k(&theta) - m.k).abs() < 1e-12);
+//!
+//! // Self-motion (eq. 8) from another start: K rises while the end effector holds still.
+//! let start: Vec<f64> = [0.0_f64, -140.0, 150.0, -60.0, -170.0, 40.0, -100.0]
+//!     .iter()
+//!     .map(|d| d.to_radians())
+//!     .collect();
+//! let k0 = kernel.k(&start);
+//! let mut stepper = Stepper::new(robot, start, &[], StepperConfig::default())?;
+//! let summary = stepper.run(10_000, |_| false);
+//! assert!(stepper.measures().k > k0 + 0.2);
+//! assert!(stepper.max_pose_error().0 < 1e-9);
+//! # let _ = summary;
+//! # Ok::<(), ftarm::Error>(())
+//! ```
+//!
+//! # Layout
+//!
+//! By layer, as Pinocchio separates its model, spatial algebra, algorithms and parsers
+//! (ARCHITECTURE.md has the data path and a "where is X" table):
+//!
+//! - [`model`]: the robot — DH rows, the validated [`Robot`], its JSON form and the presets;
+//! - [`spatial`]: frames and the pose error;
+//! - [`reference`]: FK and J (eq. 1), ∂J/∂θ (eq. 13), every measure by full SVDs (eqs. 2–7)
+//!   and the analytic gradients (eqs. 11–17) — the slow, obviously-right path;
+//! - [`kernel`]: the fast path for K, K > γ, ∇K, ∇I and one stepper step's analysis;
+//! - [`linalg`]: the dense linear algebra both paths use (depends on nothing else here);
+//! - [`stepper`]: the self-motion stepper of eq. 8 and its nullspace projector;
+//! - [`analysis`]: the paper's studies (§III–IV), each seeded, cancellable and resumable;
+//! - [`io`]: robot files and raw matrices; [`workload`]: the shared benchmark workloads.
+
+pub mod analysis;
+pub mod cpu;
+pub mod error;
+pub mod io;
+pub mod kernel;
+pub mod linalg;
+pub mod model;
+pub mod reference;
+pub mod spatial;
+pub mod stepper;
+pub mod workload;
+
+pub use analysis::{AnalysisError, Arm, Control};
+pub use error::{Error, Result};
+pub use kernel::{FailureValues, FastAnalysis, FaultKernel};
+pub use model::dh::Convention;
+pub use model::presets::{PRESETS, load_robot, preset};
+pub use model::robot::Robot;
+pub use model::spec::{JointSpec, RobotSpec, ToolSpec};
+pub use reference::gradients::{Gradients, gradients};
+pub use reference::kinematics::{Jacobian, Kinematics};
+pub use reference::measures::{FaultAnalysis, FaultMeasures, analyze};
+pub use spatial::frame::Frame;
+pub use stepper::{Finish, StepOutcome, Stepper, StepperConfig};

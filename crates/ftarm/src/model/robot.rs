@@ -1,0 +1,208 @@
+//! A validated serial chain of revolute joints (2 ≤ n ≤ 32) built from a [`RobotSpec`].
+
+use nalgebra::Vector3;
+
+use crate::model::dh::{Convention, DhJoint};
+use crate::error::{Error, Result};
+use crate::model::spec::RobotSpec;
+
+/// Fewest joints a robot may have.
+pub const MIN_JOINTS: usize = 2;
+/// Most joints a robot may have.
+pub const MAX_JOINTS: usize = 32;
+/// Largest |a|, |d| or tool coordinate accepted, metres.
+pub const MAX_LENGTH_M: f64 = 1e3;
+/// Largest |angle| accepted in a robot file, degrees.
+pub const MAX_ANGLE_DEG: f64 = 1e4;
+
+/// A validated robot: DH rows in radians, tool point, home configuration.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Robot {
+    spec: RobotSpec,
+    joints: Vec<DhJoint>,
+    tool: Vector3<f64>,
+    home: Vec<f64>,
+}
+
+fn check_length(what: &str, x: f64) -> Result<f64> {
+    if !x.is_finite() {
+        return Err(Error::invalid(
+            what,
+            format!("must be a finite number, got {x}"),
+        ));
+    }
+    if x.abs() > MAX_LENGTH_M {
+        return Err(Error::invalid(
+            what,
+            format!("|{x}| m exceeds the limit of {MAX_LENGTH_M} m"),
+        ));
+    }
+    Ok(x)
+}
+
+fn check_angle(what: &str, deg: f64) -> Result<f64> {
+    if !deg.is_finite() {
+        return Err(Error::invalid(
+            what,
+            format!("must be a finite number, got {deg}"),
+        ));
+    }
+    if deg.abs() > MAX_ANGLE_DEG {
+        return Err(Error::invalid(
+            what,
+            format!("|{deg}|° exceeds the limit of {MAX_ANGLE_DEG}°"),
+        ));
+    }
+    Ok(deg.to_radians())
+}
+
+impl Robot {
+    /// Validates a spec: joint count, finite and bounded numbers, ordered limits, home inside limits.
+    pub fn new(spec: RobotSpec) -> Result<Self> {
+        let n = spec.joints.len();
+        if !(MIN_JOINTS..=MAX_JOINTS).contains(&n) {
+            return Err(Error::invalid(
+                "joints",
+                format!("a robot needs {MIN_JOINTS} to {MAX_JOINTS} joints, got {n}"),
+            ));
+        }
+        if spec.name.len() > 256 {
+            return Err(Error::invalid("name", "longer than 256 bytes"));
+        }
+        let mut joints = Vec::with_capacity(n);
+        for (i, j) in spec.joints.iter().enumerate() {
+            let at = |field: &str| format!("joints[{i}] (joint {}).{field}", i + 1);
+            let mut joint = DhJoint::new(
+                check_angle(&at("alpha_deg"), j.alpha_deg)?,
+                check_length(&at("a"), j.a)?,
+                check_length(&at("d"), j.d)?,
+            );
+            joint.theta_offset = check_angle(&at("theta_offset_deg"), j.theta_offset_deg)?;
+            if let Some([lo, hi]) = j.limits_deg {
+                let lo_r = check_angle(&at("limits_deg[0]"), lo)?;
+                let hi_r = check_angle(&at("limits_deg[1]"), hi)?;
+                if lo >= hi {
+                    return Err(Error::invalid(
+                        at("limits_deg"),
+                        format!("minimum {lo}° must be below maximum {hi}°"),
+                    ));
+                }
+                joint.limits = Some([lo_r, hi_r]);
+            }
+            joints.push(joint);
+        }
+        let tool = match spec.tool {
+            Some(t) => {
+                let mut v = Vector3::zeros();
+                for (k, &x) in t.position.iter().enumerate() {
+                    v[k] = check_length(&format!("tool.position[{k}]"), x)?;
+                }
+                v
+            }
+            None => Vector3::zeros(),
+        };
+        let home = match &spec.home_deg {
+            Some(h) => {
+                if h.len() != n {
+                    return Err(Error::invalid(
+                        "home_deg",
+                        format!("has {} angles but the robot has {n} joints", h.len()),
+                    ));
+                }
+                let mut home = Vec::with_capacity(n);
+                for (i, &deg) in h.iter().enumerate() {
+                    let what = format!("home_deg[{i}] (joint {})", i + 1);
+                    let rad = check_angle(&what, deg)?;
+                    if let Some([lo, hi]) = spec.joints[i].limits_deg
+                        && !(lo..=hi).contains(&deg)
+                    {
+                        return Err(Error::invalid(
+                            what,
+                            format!("{deg}° is outside the joint limits [{lo}°, {hi}°]"),
+                        ));
+                    }
+                    home.push(rad);
+                }
+                home
+            }
+            None => vec![0.0; n],
+        };
+        Ok(Self {
+            spec,
+            joints,
+            tool,
+            home,
+        })
+    }
+
+    /// Parses and validates robot JSON; `source` names the file in errors.
+    pub fn from_json(text: &str, source: &str) -> Result<Self> {
+        let spec = RobotSpec::from_json(text, source)?;
+        Self::new(spec).map_err(|e| e.within(source))
+    }
+
+    /// The spec this robot was built from (degrees, as written).
+    pub fn spec(&self) -> &RobotSpec {
+        &self.spec
+    }
+
+    /// Display name.
+    pub fn name(&self) -> &str {
+        &self.spec.name
+    }
+
+    /// DH convention.
+    pub fn convention(&self) -> Convention {
+        self.spec.convention
+    }
+
+    /// Number of joints n.
+    pub fn dof(&self) -> usize {
+        self.joints.len()
+    }
+
+    /// The DH rows in radians.
+    pub fn joints(&self) -> &[DhJoint] {
+        &self.joints
+    }
+
+    /// Tool point in the last frame (m).
+    pub fn tool(&self) -> &Vector3<f64> {
+        &self.tool
+    }
+
+    /// Home configuration (rad).
+    pub fn home(&self) -> &[f64] {
+        &self.home
+    }
+
+    /// Checks a configuration (rad): length n, finite values. Limits are not enforced here.
+    pub fn check_theta(&self, theta: &[f64], what: &str) -> Result<()> {
+        if theta.len() != self.dof() {
+            return Err(Error::invalid(
+                what,
+                format!(
+                    "expected {} joint angles for robot '{}', got {}",
+                    self.dof(),
+                    self.name(),
+                    theta.len()
+                ),
+            ));
+        }
+        if let Some(i) = theta.iter().position(|t| !t.is_finite()) {
+            return Err(Error::invalid(
+                what,
+                format!("angle {} (joint {}) is not finite", theta[i], i + 1),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Whether `theta` (rad) lies inside every joint's limits.
+    pub fn within_limits(&self, theta: &[f64]) -> bool {
+        self.joints
+            .iter()
+            .zip(theta)
+            .all(|(j, &t)| j.limits.is_none_or(|[lo, hi]| (lo..=hi).contains(&t)))
+    }
+}

@@ -1,0 +1,83 @@
+//! Forward kinematics of every DH frame and the 6×n geometric Jacobian in the base frame,
+//! linear rows on top and angular rows below (the ordering of eq. 12).
+
+use nalgebra::{Matrix6xX, Vector3};
+
+use crate::model::dh::Convention;
+use crate::spatial::frame::Frame;
+use crate::model::robot::Robot;
+
+/// The 6×n geometric Jacobian: `[z_k × p_k; z_k]` per column (eq. 1).
+pub type Jacobian = Matrix6xX<f64>;
+
+/// Forward kinematics at one configuration: every frame, every joint axis, the end effector.
+#[derive(Debug, Clone)]
+pub struct Kinematics {
+    /// `T_0 … T_n`: the base frame followed by the pose of each DH frame.
+    pub frames: Vec<Frame>,
+    /// Unit rotation axis z_k of joint k (base frame).
+    pub axes: Vec<Vector3<f64>>,
+    /// A point on the axis of joint k (base frame).
+    pub axis_points: Vec<Vector3<f64>>,
+    /// End-effector frame: orientation of frame n, origin at the tool point.
+    pub end_effector: Frame,
+}
+
+impl Kinematics {
+    /// FK of `robot` at `theta` (rad, length n; the caller checks it with [`Robot::check_theta`]).
+    pub fn new(robot: &Robot, theta: &[f64]) -> Self {
+        let n = robot.dof();
+        debug_assert_eq!(theta.len(), n, "theta has the wrong length");
+        let convention = robot.convention();
+        let mut frames = Vec::with_capacity(n + 1);
+        let mut axes = Vec::with_capacity(n);
+        let mut axis_points = Vec::with_capacity(n);
+        let mut current = Frame::identity();
+        frames.push(current);
+        for (joint, &t) in robot.joints().iter().zip(theta) {
+            if convention == Convention::Standard {
+                axes.push(current.z_axis());
+                axis_points.push(current.translation);
+            }
+            current = current.compose(&joint.transform(convention, t));
+            if convention == Convention::Modified {
+                axes.push(current.z_axis());
+                axis_points.push(current.translation);
+            }
+            frames.push(current);
+        }
+        let end_effector = Frame {
+            rotation: current.rotation,
+            translation: current.transform_point(robot.tool()),
+        };
+        Self {
+            frames,
+            axes,
+            axis_points,
+            end_effector,
+        }
+    }
+
+    /// Number of joints.
+    pub fn dof(&self) -> usize {
+        self.axes.len()
+    }
+
+    /// p_k: the vector from a point on joint k's axis to the end effector (eq. 12).
+    pub fn lever(&self, k: usize) -> Vector3<f64> {
+        self.end_effector.translation - self.axis_points[k]
+    }
+
+    /// The geometric Jacobian in the base frame.
+    pub fn jacobian(&self) -> Jacobian {
+        let n = self.dof();
+        let mut j = Jacobian::zeros(n);
+        for k in 0..n {
+            let z = self.axes[k];
+            let lin = z.cross(&self.lever(k));
+            j.fixed_view_mut::<3, 1>(0, k).copy_from(&lin);
+            j.fixed_view_mut::<3, 1>(3, k).copy_from(&z);
+        }
+        j
+    }
+}

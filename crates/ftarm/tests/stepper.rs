@@ -1,0 +1,268 @@
+//! The eq. 8 stepper: keeps the pose, never lowers ρK + I, holds locked joints, converges.
+
+mod common;
+
+use ftarm::kernel::FaultKernel;
+use ftarm::reference::kinematics::Kinematics;
+use ftarm::linalg::damped_pinv::damped_solve;
+use ftarm::stepper::nullspace::{GramSolver, project_svd};
+use ftarm::linalg::svd::Svd6;
+use ftarm::spatial::pose_error::{error_norms, pose_error};
+use ftarm::model::presets::preset;
+use ftarm::stepper::{
+    FAST_SOLVE_SIGMA, Finish, SINGULAR_SIGMA, StepOutcome, Stepper, StepperConfig,
+};
+use nalgebra::{Dyn, OMatrix, U6, Vector6};
+use rand::Rng;
+
+#[test]
+fn stepper_keeps_the_pose_and_never_lowers_the_objective() {
+    let mut rng = common::rng(40);
+    for name in ["modified", "optimized", "pa10"] {
+        let robot = preset(name).expect("preset");
+        for _ in 0..15 {
+            let theta = common::random_theta(&mut rng, 7);
+            let start_pose = Kinematics::new(&robot, &theta).end_effector;
+            let mut s =
+                Stepper::new(robot.clone(), theta, &[], StepperConfig::default()).expect("stepper");
+            let mut last = s.objective();
+            for _ in 0..400 {
+                match s.step() {
+                    StepOutcome::Moved { objective, length } => {
+                        assert!(
+                            objective >= last,
+                            "{name}: ρK+I fell from {last} to {objective}"
+                        );
+                        assert!(length > 0.0 && length <= 0.1 + 1e-12);
+                        last = objective;
+                        let now = Kinematics::new(&robot, s.theta()).end_effector;
+                        let (ep, eo) = error_norms(&pose_error(&start_pose, &now));
+                        assert!(
+                            ep <= 1e-8 && eo <= 1e-8,
+                            "{name}: pose drift {ep} m {eo} rad"
+                        );
+                    }
+                    StepOutcome::Finished(f) => {
+                        assert!(f.is_converged() || f == Finish::Singular, "{name}: {f:?}");
+                        break;
+                    }
+                }
+            }
+            let (ep, eo) = s.max_pose_error();
+            assert!(ep <= 1e-8 && eo <= 1e-8);
+            assert!(s.theta().iter().all(|t| t.is_finite()));
+        }
+    }
+}
+
+#[test]
+fn selfmotion_raises_k_on_the_table3_arm_and_converges() {
+    let robot = preset("optimized").expect("preset");
+    let theta = common::radians(&[10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0]);
+    let mut s = Stepper::new(robot, theta, &[], StepperConfig::default()).expect("stepper");
+    let k0 = s.measures().k;
+    let summary = s.run(10_000, |_| false);
+    let finish = summary.finish.expect("converges within 10 000 steps");
+    assert!(finish.is_converged(), "{finish:?}");
+    assert!(s.measures().k > k0 + 0.02, "K {k0} → {}", s.measures().k);
+    // Converged means no further step is accepted.
+    assert_eq!(s.step(), StepOutcome::Finished(finish));
+}
+
+#[test]
+fn locked_joints_do_not_move() {
+    let robot = preset("optimized").expect("preset");
+    let mut rng = common::rng(41);
+    // With one joint locked, 6 free joints of a 6-D task have no self-motion.
+    let theta = common::random_theta(&mut rng, 7);
+    let mut s = Stepper::new(robot.clone(), theta.clone(), &[3], StepperConfig::default())
+        .expect("stepper");
+    assert_eq!(s.step(), StepOutcome::Finished(Finish::NoSelfMotion));
+    assert_eq!(s.theta(), theta.as_slice());
+    // An 8-joint arm with one joint locked still moves, but never the locked joint.
+    let mut rng = common::rng(42);
+    let arm = common::random_robot(&mut rng, 8, ftarm::model::dh::Convention::Standard);
+    let theta = common::random_theta(&mut rng, 8);
+    let mut s = Stepper::new(arm, theta.clone(), &[2], StepperConfig::default()).expect("stepper");
+    let summary = s.run(200, |_| false);
+    assert!(summary.steps > 0);
+    assert_eq!(s.theta()[2], theta[2]);
+    assert!(s.theta().iter().zip(&theta).any(|(a, b)| a != b));
+}
+
+#[test]
+fn stepper_stops_cleanly_at_a_singularity() {
+    // PA-10 home [0 0 0 −90 0 0 0] has joints 5 and 7 aligned: J is singular.
+    let robot = preset("pa10").expect("preset");
+    let home = robot.home().to_vec();
+    let mut s = Stepper::new(robot, home.clone(), &[], StepperConfig::default()).expect("stepper");
+    assert_eq!(s.step(), StepOutcome::Finished(Finish::Singular));
+    assert_eq!(s.theta(), home.as_slice());
+}
+
+#[test]
+fn bad_stepper_arguments_are_rejected() {
+    let robot = preset("optimized").expect("preset");
+    let home = robot.home().to_vec();
+    let err = Stepper::new(robot.clone(), home.clone(), &[7], StepperConfig::default())
+        .expect_err("joint 8");
+    assert!(err.to_string().contains("joint 8 does not exist"), "{err}");
+    let err = Stepper::new(robot.clone(), vec![0.0; 3], &[], StepperConfig::default())
+        .expect_err("length");
+    assert!(err.to_string().contains("expected 7 joint angles"), "{err}");
+    let config = StepperConfig {
+        rho: f64::NAN,
+        ..StepperConfig::default()
+    };
+    let err = Stepper::new(robot, home, &[], config).expect_err("rho");
+    assert!(err.to_string().starts_with("rho"), "{err}");
+}
+
+/// The stepper's fast nullspace projection and Newton solve (Gram matrix, one LDLᵀ) equal the
+/// SVD ones wherever it uses them (σ₆ ≥ FAST_SOLVE_SIGMA).
+#[test]
+fn gram_projection_and_solve_equal_the_svd_ones() {
+    let mut rng = common::rng(43);
+    let mut checked = 0;
+    let mut max_ratio: f64 = 0.0;
+    for name in ["modified", "optimized", "pa10"] {
+        let robot = preset(name).expect("preset");
+        let kernel = FaultKernel::new(&robot);
+        for _ in 0..2000 {
+            let theta = common::random_theta(&mut rng, 7);
+            let eval = kernel.evaluate(&theta);
+            let cols = &eval.columns[..7];
+            let j = OMatrix::<f64, U6, Dyn>::from_fn(7, |r, c| cols[c][r]);
+            let svd = Svd6::new(&j);
+            if svd.sigma_min6() < FAST_SOLVE_SIGMA {
+                continue;
+            }
+            let solver = GramSolver::new(cols).expect("positive definite above FAST_SOLVE_SIGMA");
+            let g: Vec<f64> = (0..7).map(|_| rng.random_range(-1.0..1.0)).collect();
+            let (mut fast, mut exact) = ([0.0; 7], [0.0; 7]);
+            solver.project(&g, &mut fast);
+            project_svd(&svd, &g, &mut exact);
+            let scale = g.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let diff = common::max_abs_diff(&fast, &exact);
+            assert!(
+                diff <= 1e-12 * scale,
+                "{name} at {theta:?}: projection differs by {diff:e} (σ₆ {:e})",
+                svd.sigma_min6()
+            );
+            // The projection is idempotent and lands in the nullspace.
+            let jd = &j * nalgebra::DVector::from_column_slice(&fast);
+            assert!(jd.norm() <= 1e-12 * scale, "J·(I − J⁺J)g = {:e}", jd.norm());
+            let e = Vector6::from_fn(|_, _| rng.random_range(-1e-3..1e-3));
+            let mut x = [0.0; 7];
+            assert!(solver.solve_min_norm(&e.into(), &mut x));
+            let reference = damped_solve(&j, &e);
+            // The normal equations square the condition number: the error is O(ε·κ²)·‖x‖
+            // (the same solve as before the stepper moved onto the kernel).
+            let kappa = svd.sigma[0] / svd.sigma_min6();
+            let diff = common::max_abs_diff(&x, reference.as_slice());
+            let bound = 1e-14 * kappa * kappa * reference.norm();
+            assert!(diff <= bound, "solve differs by {diff:e} > {bound:e}");
+            max_ratio = max_ratio.max(diff / (kappa * kappa * reference.norm()));
+            checked += 1;
+        }
+    }
+    assert!(
+        checked > 3000,
+        "only {checked} well-conditioned configurations"
+    );
+    eprintln!("{checked} configurations; max solve error / (κ²‖x‖): {max_ratio:e}");
+}
+
+/// Over 10⁴ accepted steps from random starts of the three presets, every accepted pose is
+/// within 1e-10 (m and rad) of the held one, measured with the reference kinematics.
+#[test]
+fn pose_is_held_to_1e_10_over_ten_thousand_steps() {
+    let mut rng = common::rng(44);
+    let config = StepperConfig {
+        ftol: 0.0,
+        patience: usize::MAX,
+        ..StepperConfig::default()
+    };
+    let mut total = 0;
+    let mut worst: f64 = 0.0;
+    'outer: for round in 0.. {
+        let name = ["optimized", "modified", "pa10"][round % 3];
+        let robot = preset(name).expect("preset");
+        let theta = common::random_theta(&mut rng, 7);
+        let start = Kinematics::new(&robot, &theta).end_effector;
+        let mut s = Stepper::new(robot.clone(), theta, &[], config.clone()).expect("stepper");
+        for _ in 0..500 {
+            match s.step() {
+                StepOutcome::Moved { .. } => {
+                    let now = Kinematics::new(&robot, s.theta()).end_effector;
+                    let (ep, eo) = error_norms(&pose_error(&start, &now));
+                    worst = worst.max(ep).max(eo);
+                    assert!(
+                        ep <= 1e-10 && eo <= 1e-10,
+                        "{name}: drift {ep:e} m {eo:e} rad"
+                    );
+                    total += 1;
+                    if total == 10_000 {
+                        break 'outer;
+                    }
+                }
+                StepOutcome::Finished(_) => break,
+            }
+        }
+    }
+    assert!(worst <= 1e-10, "worst drift {worst:e}");
+}
+
+/// Near a singularity (SINGULAR_SIGMA ≤ σ₆ < FAST_SOLVE_SIGMA) the stepper takes its SVD
+/// projection and damped Newton path and still holds the pose and never lowers ρK + I.
+#[test]
+fn near_singular_configurations_take_the_svd_path_and_still_step() {
+    let robot = preset("optimized").expect("preset");
+    let mut rng = common::rng(45);
+    let h = std::f64::consts::FRAC_PI_2;
+    // Exactly singular configurations of the Table III arm (from tests/robustness.rs), nudged.
+    let singular = [
+        vec![0.0, h, 0.0, 0.0, 0.0, 0.0, 0.0],
+        vec![0.0, 0.0, 0.0, -h, 0.0, 0.0, 0.0],
+        vec![0.0; 7],
+    ];
+    let mut exercised = 0;
+    for base in &singular {
+        for _ in 0..20 {
+            let theta: Vec<f64> = base
+                .iter()
+                .map(|t| t + rng.random_range(-2e-3..2e-3))
+                .collect();
+            let start = Kinematics::new(&robot, &theta).end_effector;
+            let mut s =
+                Stepper::new(robot.clone(), theta, &[], StepperConfig::default()).expect("stepper");
+            let s6 = s.measures().singular_values[5];
+            if !(SINGULAR_SIGMA..FAST_SOLVE_SIGMA).contains(&s6) {
+                continue;
+            }
+            let mut last = s.objective();
+            let mut moved = 0;
+            for _ in 0..3 {
+                match s.step() {
+                    StepOutcome::Moved { objective, .. } => {
+                        assert!(objective >= last);
+                        last = objective;
+                        moved += 1;
+                        let now = Kinematics::new(&robot, s.theta()).end_effector;
+                        let (ep, eo) = error_norms(&pose_error(&start, &now));
+                        assert!(ep <= 1e-10 && eo <= 1e-10, "drift {ep:e} m {eo:e} rad");
+                    }
+                    StepOutcome::Finished(f) => {
+                        assert!(f.is_converged() || f == Finish::Singular, "{f:?}");
+                        break;
+                    }
+                }
+            }
+            exercised += usize::from(moved > 0);
+        }
+    }
+    assert!(
+        exercised >= 5,
+        "only {exercised} near-singular starts moved"
+    );
+}

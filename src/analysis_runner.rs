@@ -1,0 +1,324 @@
+//! Runs an analysis [`Job`] without blocking the UI: natively on a background thread that
+//! publishes a snapshot of the partial result after each unit (at most every
+//! [`SNAPSHOT_MS`]), in the browser (one thread) time-sliced, a few milliseconds of units per
+//! frame. Either way it can be cancelled between units and the partial result stays.
+
+use ftarm::analysis::AnalysisError;
+use ftarm::analysis::design_search::{SigmaAveJob, SigmaAveTable};
+use ftarm::analysis::job::Job;
+use ftarm::analysis::slice::{SliceConfig, SliceJob, SliceResult};
+use ftarm::analysis::trajectory::{TrajectoryConfig, TrajectoryJob, TrajectoryResult};
+use ftarm::model::robot::Robot;
+
+/// The background thread publishes at most this often, ms.
+pub const SNAPSHOT_MS: f64 = 30.0;
+
+/// What to run.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Spec {
+    /// §IV.B–C, Figs. 4 and 7.
+    Trajectory(TrajectoryConfig),
+    /// Figs. 5, 6 and 8.
+    Slice(SliceConfig),
+    /// §III step 1: the σave table over a ∈ {1, 2, 3}, d7 = 0 … a.
+    SigmaAve {
+        /// Configurations per robot.
+        configs: usize,
+        /// Seed.
+        seed: u64,
+    },
+}
+
+/// A (partial) result.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Outcome {
+    /// A trajectory.
+    Trajectory(TrajectoryResult),
+    /// A slice.
+    Slice(SliceResult),
+    /// The σave table.
+    SigmaAve(SigmaAveTable),
+}
+
+impl Outcome {
+    /// The result as CSV (the same columns as the CLI's `--csv`).
+    pub fn to_csv(&self) -> String {
+        match self {
+            Self::Trajectory(t) => t.to_csv(),
+            Self::Slice(s) => s.to_csv(),
+            Self::SigmaAve(t) => t.to_csv(),
+        }
+    }
+
+    /// A file name for the CSV.
+    pub fn file_name(&self) -> String {
+        match self {
+            Self::Trajectory(t) => format!("trajectory-{}-{}.csv", t.axis, mode_name(t)),
+            Self::Slice(s) => format!(
+                "slice-{}-{:+.2}.csv",
+                s.plane.label().replace('–', ""),
+                s.offset
+            ),
+            Self::SigmaAve(_) => "sigma-ave.csv".to_owned(),
+        }
+    }
+}
+
+fn mode_name(t: &TrajectoryResult) -> &'static str {
+    match t.mode {
+        ftarm::analysis::trajectory::Mode::Global => "global",
+        ftarm::analysis::trajectory::Mode::Local => "local",
+    }
+}
+
+/// One of the jobs.
+#[derive(Debug)]
+pub enum AnyJob {
+    /// A trajectory.
+    Trajectory(TrajectoryJob),
+    /// A slice.
+    Slice(SliceJob),
+    /// The σave table.
+    SigmaAve(SigmaAveJob),
+}
+
+impl AnyJob {
+    /// Prepares `spec` for `robot` with design configuration `design` (rad).
+    pub fn new(spec: &Spec, robot: &Robot, design: &[f64]) -> Result<Self, AnalysisError> {
+        Ok(match spec {
+            Spec::Trajectory(c) => Self::Trajectory(TrajectoryJob::new(robot, design, c)?),
+            Spec::Slice(c) => Self::Slice(SliceJob::new(robot, design, c)?),
+            Spec::SigmaAve { configs, seed } => Self::SigmaAve(SigmaAveJob::new(
+                &[1.0, 2.0, 3.0],
+                &(0..=10).map(|i| f64::from(i) / 10.0).collect::<Vec<_>>(),
+                *configs,
+                *seed,
+            )?),
+        })
+    }
+
+    fn job(&mut self) -> &mut dyn Job {
+        match self {
+            Self::Trajectory(j) => j,
+            Self::Slice(j) => j,
+            Self::SigmaAve(j) => j,
+        }
+    }
+
+    fn progress(&self) -> (usize, usize) {
+        match self {
+            Self::Trajectory(j) => (j.done(), j.total()),
+            Self::Slice(j) => (j.done(), j.total()),
+            Self::SigmaAve(j) => (j.done(), j.total()),
+        }
+    }
+
+    /// The result so far.
+    pub fn outcome(&self) -> Outcome {
+        match self {
+            Self::Trajectory(j) => Outcome::Trajectory(j.result()),
+            Self::Slice(j) => Outcome::Slice(j.result().clone()),
+            Self::SigmaAve(j) => Outcome::SigmaAve(j.table()),
+        }
+    }
+}
+
+/// Where a run stands.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum RunState {
+    /// Units remain.
+    Running,
+    /// Every unit is done.
+    Finished,
+    /// Stopped by the user; the partial result stays.
+    Cancelled,
+}
+
+impl RunState {
+    /// "running", "finished" or "cancelled".
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Running => "running",
+            Self::Finished => "finished",
+            Self::Cancelled => "cancelled",
+        }
+    }
+}
+
+#[derive(Debug)]
+struct Snapshot {
+    done: usize,
+    total: usize,
+    outcome: Outcome,
+    state: RunState,
+}
+
+#[derive(Debug)]
+enum Backend {
+    /// Stepped by [`Runner::on_frame`] on the UI thread.
+    Sliced(Box<AnyJob>),
+    /// Stepped by a background thread.
+    #[cfg(not(target_arch = "wasm32"))]
+    Thread(std::sync::Arc<std::sync::atomic::AtomicBool>),
+}
+
+/// A running (or finished) analysis.
+#[derive(Debug)]
+pub struct Runner {
+    backend: Backend,
+    shared: std::sync::Arc<std::sync::Mutex<Snapshot>>,
+    started: web_time::Instant,
+    elapsed_s: Option<f64>,
+}
+
+impl Runner {
+    /// Starts `job`: on a background thread natively when `threaded` (the UI is asked to
+    /// repaint after each snapshot through `ctx`), else time-sliced by [`Runner::on_frame`].
+    pub fn start(job: AnyJob, threaded: bool, ctx: &egui::Context) -> Self {
+        let (done, total) = job.progress();
+        let shared = std::sync::Arc::new(std::sync::Mutex::new(Snapshot {
+            done,
+            total,
+            outcome: job.outcome(),
+            state: RunState::Running,
+        }));
+        #[cfg(not(target_arch = "wasm32"))]
+        let backend = if threaded {
+            Self::spawn(job, &shared, ctx.clone())
+        } else {
+            Backend::Sliced(Box::new(job))
+        };
+        #[cfg(target_arch = "wasm32")]
+        let backend = {
+            let _ = (threaded, ctx);
+            Backend::Sliced(Box::new(job))
+        };
+        Self {
+            backend,
+            shared,
+            started: web_time::Instant::now(),
+            elapsed_s: None,
+        }
+    }
+
+    #[cfg(not(target_arch = "wasm32"))]
+    fn spawn(
+        mut job: AnyJob,
+        shared: &std::sync::Arc<std::sync::Mutex<Snapshot>>,
+        ctx: egui::Context,
+    ) -> Backend {
+        use std::sync::atomic::{AtomicBool, Ordering};
+        let cancel = std::sync::Arc::new(AtomicBool::new(false));
+        let (flag, out) = (cancel.clone(), shared.clone());
+        let body = move || {
+            let mut last = web_time::Instant::now();
+            loop {
+                if flag.load(Ordering::Relaxed) {
+                    if let Ok(mut s) = out.lock() {
+                        s.state = RunState::Cancelled;
+                    }
+                    break;
+                }
+                let more = job.job().step();
+                if !more || last.elapsed().as_secs_f64() * 1e3 >= SNAPSHOT_MS {
+                    last = web_time::Instant::now();
+                    let (done, total) = job.progress();
+                    let outcome = job.outcome();
+                    if let Ok(mut s) = out.lock() {
+                        (s.done, s.total, s.outcome) = (done, total, outcome);
+                        if !more {
+                            s.state = RunState::Finished;
+                        }
+                    }
+                    ctx.request_repaint();
+                }
+                if !more {
+                    break;
+                }
+            }
+        };
+        if let Err(e) = std::thread::Builder::new()
+            .name("ftarm-analysis".to_owned())
+            .spawn(body)
+        {
+            // No thread: report it as a cancelled run rather than blocking the UI.
+            log::error!("cannot start the analysis thread: {e}");
+            if let Ok(mut s) = shared.lock() {
+                s.state = RunState::Cancelled;
+            }
+        }
+        Backend::Thread(cancel)
+    }
+
+    /// Advances a time-sliced run by units for up to `budget_ms` (at least one unit); a
+    /// threaded run needs nothing.
+    pub fn on_frame(&mut self, budget_ms: f64) {
+        let running = self.state() == RunState::Running;
+        if let Backend::Sliced(job) = &mut self.backend
+            && running
+        {
+            let t0 = web_time::Instant::now();
+            let mut more = true;
+            while more {
+                more = job.job().step();
+                if t0.elapsed().as_secs_f64() * 1e3 >= budget_ms {
+                    break;
+                }
+            }
+            let (done, total) = job.progress();
+            let outcome = job.outcome();
+            if let Ok(mut s) = self.shared.lock() {
+                (s.done, s.total, s.outcome) = (done, total, outcome);
+                if !more {
+                    s.state = RunState::Finished;
+                }
+            }
+        }
+        if self.elapsed_s.is_none() && self.state() != RunState::Running {
+            self.elapsed_s = Some(self.started.elapsed().as_secs_f64());
+        }
+    }
+
+    /// Stops the run after the unit in progress.
+    pub fn cancel(&mut self) {
+        match &self.backend {
+            Backend::Sliced(_) => {
+                if let Ok(mut s) = self.shared.lock()
+                    && s.state == RunState::Running
+                {
+                    s.state = RunState::Cancelled;
+                }
+            }
+            #[cfg(not(target_arch = "wasm32"))]
+            Backend::Thread(flag) => flag.store(true, std::sync::atomic::Ordering::Relaxed),
+        }
+    }
+
+    /// Where the run stands.
+    pub fn state(&self) -> RunState {
+        self.shared.lock().map_or(RunState::Cancelled, |s| s.state)
+    }
+
+    /// Units done and in all.
+    pub fn progress(&self) -> (usize, usize) {
+        self.shared.lock().map_or((0, 0), |s| (s.done, s.total))
+    }
+
+    /// The latest (partial) result.
+    pub fn outcome(&self) -> Option<Outcome> {
+        self.shared.lock().ok().map(|s| s.outcome.clone())
+    }
+
+    /// Seconds since the start (frozen once the run ends).
+    pub fn elapsed_s(&self) -> f64 {
+        self.elapsed_s
+            .unwrap_or_else(|| self.started.elapsed().as_secs_f64())
+    }
+}
+
+impl Drop for Runner {
+    fn drop(&mut self) {
+        // A replaced or discarded run stops its thread.
+        self.cancel();
+    }
+}

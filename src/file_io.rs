@@ -1,0 +1,224 @@
+//! Loading and saving robot JSON: a native file dialog (rfd) on the desktop, a file picker
+//! and a download in the browser. Loads arrive asynchronously on the web, so the app polls
+//! [`FileIo::take_loaded`] every frame.
+
+/// A loaded file: its name and text.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Loaded {
+    /// File name (for error messages).
+    pub name: String,
+    /// The text, or why it could not be read.
+    pub text: Result<String, String>,
+}
+
+/// Pending file operations.
+#[derive(Debug, Default)]
+pub struct FileIo {
+    #[cfg(target_arch = "wasm32")]
+    pending: std::rc::Rc<std::cell::RefCell<Option<Loaded>>>,
+    #[cfg(not(target_arch = "wasm32"))]
+    pending: Option<Loaded>,
+}
+
+/// The kinds of text file the app writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TextKind {
+    /// A robot file.
+    RobotJson,
+    /// Analysis results.
+    Csv,
+}
+
+impl TextKind {
+    /// File name extension.
+    pub fn extension(self) -> &'static str {
+        match self {
+            Self::RobotJson => "json",
+            Self::Csv => "csv",
+        }
+    }
+
+    /// Name of the file dialog's filter.
+    pub fn filter_name(self) -> &'static str {
+        match self {
+            Self::RobotJson => "robot JSON",
+            Self::Csv => "CSV",
+        }
+    }
+
+    /// MIME type of a download.
+    pub fn mime(self) -> &'static str {
+        match self {
+            Self::RobotJson => "application/json",
+            Self::Csv => "text/csv",
+        }
+    }
+}
+
+/// A file name for a robot called `name`.
+pub fn file_name(name: &str) -> String {
+    let slug: String = name
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() {
+                c.to_ascii_lowercase()
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    let mut squeezed = String::with_capacity(slug.len());
+    for c in slug.chars() {
+        if !(c == '_' && squeezed.ends_with('_')) {
+            squeezed.push(c);
+        }
+    }
+    let slug = squeezed.trim_matches('_');
+    if slug.is_empty() {
+        "robot.json".to_owned()
+    } else {
+        format!("{slug}.json")
+    }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+impl FileIo {
+    /// Asks for a robot file to open.
+    pub fn open(&mut self, _ctx: &egui::Context) {
+        let Some(path) = rfd::FileDialog::new()
+            .add_filter("robot JSON", &["json"])
+            .pick_file()
+        else {
+            return;
+        };
+        let name = path.display().to_string();
+        let text = match std::fs::metadata(&path) {
+            Ok(m) if m.len() > ftarm::model::spec::MAX_FILE_BYTES as u64 => Err(format!(
+                "file is {} bytes; robot files are limited to 1 MiB",
+                m.len()
+            )),
+            _ => std::fs::read_to_string(&path).map_err(|e| e.to_string()),
+        };
+        self.pending = Some(Loaded { name, text });
+    }
+
+    /// The file opened since the last call, if any.
+    pub fn take_loaded(&mut self) -> Option<Loaded> {
+        self.pending.take()
+    }
+
+    /// Asks where to save `text` and writes it; returns a status message.
+    pub fn save(&mut self, suggested: &str, text: &str) -> Option<Result<String, String>> {
+        save_text(TextKind::RobotJson, suggested, text)
+    }
+}
+
+/// Asks where to save `text` (a file of `kind`) and writes it; `None` if the user cancelled,
+/// else a status message.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn save_text(kind: TextKind, suggested: &str, text: &str) -> Option<Result<String, String>> {
+    let path = rfd::FileDialog::new()
+        .add_filter(kind.filter_name(), &[kind.extension()])
+        .set_file_name(suggested)
+        .save_file()?;
+    Some(
+        std::fs::write(&path, text)
+            .map(|()| format!("saved {}", path.display()))
+            .map_err(|e| format!("cannot write {}: {e}", path.display())),
+    )
+}
+
+#[cfg(target_arch = "wasm32")]
+impl FileIo {
+    /// Opens the browser's file picker.
+    pub fn open(&mut self, ctx: &egui::Context) {
+        use wasm_bindgen::JsCast as _;
+        use wasm_bindgen::closure::Closure;
+        let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+            return;
+        };
+        let Ok(input) = document
+            .create_element("input")
+            .map(|e| e.unchecked_into::<web_sys::HtmlInputElement>())
+        else {
+            return;
+        };
+        input.set_type("file");
+        input.set_accept(".json,application/json");
+        // Some browsers only open the picker for an input that is in the document.
+        let _ = input.set_attribute("style", "display:none");
+        if let Some(body) = document.body() {
+            let _ = body.append_child(&input);
+        }
+        let pending = self.pending.clone();
+        let ctx = ctx.clone();
+        let input2 = input.clone();
+        let on_change = Closure::once_into_js(move |_event: web_sys::Event| {
+            let file = input2.files().and_then(|f| f.get(0));
+            input2.remove();
+            let Some(file) = file else {
+                return;
+            };
+            let name = file.name();
+            if file.size() > ftarm::model::spec::MAX_FILE_BYTES as f64 {
+                *pending.borrow_mut() = Some(Loaded {
+                    name,
+                    text: Err("file is larger than 1 MiB".to_owned()),
+                });
+                ctx.request_repaint();
+                return;
+            }
+            let promise = file.text();
+            wasm_bindgen_futures::spawn_local(async move {
+                let text = wasm_bindgen_futures::JsFuture::from(promise)
+                    .await
+                    .map_err(|e| format!("{e:?}"))
+                    .and_then(|v| v.as_string().ok_or_else(|| "not text".to_owned()));
+                *pending.borrow_mut() = Some(Loaded { name, text });
+                ctx.request_repaint();
+            });
+        });
+        input.set_onchange(Some(on_change.unchecked_ref()));
+        input.click();
+    }
+
+    /// The file opened since the last call, if any.
+    pub fn take_loaded(&mut self) -> Option<Loaded> {
+        self.pending.borrow_mut().take()
+    }
+
+    /// Offers `text` as a download called `suggested`; returns a status message.
+    pub fn save(&mut self, suggested: &str, text: &str) -> Option<Result<String, String>> {
+        save_text(TextKind::RobotJson, suggested, text)
+    }
+}
+
+/// Offers `text` (a file of `kind`) as a download called `suggested`; returns a status
+/// message.
+#[cfg(target_arch = "wasm32")]
+pub fn save_text(kind: TextKind, suggested: &str, text: &str) -> Option<Result<String, String>> {
+    Some(download(kind, suggested, text).map(|()| format!("downloaded {suggested}")))
+}
+
+#[cfg(target_arch = "wasm32")]
+fn download(kind: TextKind, name: &str, text: &str) -> Result<(), String> {
+    use wasm_bindgen::JsCast as _;
+    let err = |e: wasm_bindgen::JsValue| format!("download failed: {e:?}");
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or("no document")?;
+    let parts = js_sys::Array::of1(&wasm_bindgen::JsValue::from_str(text));
+    let props = web_sys::BlobPropertyBag::new();
+    props.set_type(kind.mime());
+    let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &props).map_err(err)?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(err)?;
+    let a = document
+        .create_element("a")
+        .map_err(err)?
+        .unchecked_into::<web_sys::HtmlAnchorElement>();
+    a.set_href(&url);
+    a.set_download(name);
+    a.click();
+    web_sys::Url::revoke_object_url(&url).map_err(err)?;
+    Ok(())
+}

@@ -1,0 +1,111 @@
+//! Machine-readable status for browser tests: a hidden DOM element `#ftarm-status` whose
+//! text is JSON `{k, worst_joint, theta_deg, steps, running, …}` (see README.md, "Status element for tests").
+
+use serde::Serialize;
+
+/// Id of the DOM element holding the status.
+pub const ELEMENT_ID: &str = "ftarm-status";
+
+/// A rectangle in CSS pixels `[x, y, width, height]` relative to the canvas.
+pub type RectPx = [f32; 4];
+
+/// The published status.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Status {
+    /// K (eq. 3).
+    pub k: f64,
+    /// F, 1-based.
+    pub worst_joint: usize,
+    /// I (eq. 7).
+    pub isotropy: f64,
+    /// θ in degrees.
+    pub theta_deg: Vec<f64>,
+    /// Self-motion steps since the last reset.
+    pub steps: usize,
+    /// Whether self-motion is playing.
+    pub running: bool,
+    /// Measured stepper steps per second while playing.
+    pub steps_per_s: f64,
+    /// Mean time of one stepper step while playing, microseconds (stepping only).
+    pub step_us: f64,
+    /// Duration of the last frame, milliseconds.
+    pub frame_ms: f64,
+    /// Time the previous frame spent in the app's own code (stepping included), ms.
+    pub ui_ms: f64,
+    /// Frames drawn.
+    pub frames: u64,
+    /// Robot name.
+    pub robot: String,
+    /// `"wgpu:<backend>"` or `"none"` (flat fallback).
+    pub renderer: String,
+    /// Screen rectangles of the joint sliders, in CSS pixels.
+    pub sliders: Vec<RectPx>,
+    /// Screen rectangle of the play / pause button.
+    pub play: Option<RectPx>,
+    /// Screen rectangle of the 3D view.
+    pub view: Option<RectPx>,
+    /// Screen rectangles of the joints' lock toggles.
+    pub locks: Vec<RectPx>,
+    /// Screen rectangles of the preset buttons.
+    pub presets: Vec<RectPx>,
+    /// Screen rectangles of the "Load JSON…" and "Save JSON…" buttons.
+    pub files: Option<[RectPx; 2]>,
+    /// The robot panel's status line (`Ok` text or `Err` text).
+    pub file_status: Option<String>,
+    /// Kernel throughput, when the page asked for it with `?kernelbench`.
+    pub kernel_bench: Option<crate::kernel_bench::KernelBench>,
+    /// Notice shown to the user (for example a discarded saved state).
+    pub notice: Option<String>,
+    /// The self-motion's finish message, once it has finished.
+    pub finish: Option<String>,
+    /// Screen rectangle of the top bar's "Analyses" button.
+    pub analysis_open: Option<RectPx>,
+    /// Screen rectangle of the Analyses window's run button (when the window is open).
+    pub analysis_start: Option<RectPx>,
+    /// Screen rectangle of its cancel button (while a run is going).
+    pub analysis_cancel: Option<RectPx>,
+    /// The last analysis run, if any.
+    pub analysis: Option<AnalysisStatus>,
+}
+
+/// Where the last analysis run stands.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct AnalysisStatus {
+    /// "trajectory", "slice" or "sigma_ave".
+    pub kind: String,
+    /// "running", "finished" or "cancelled".
+    pub state: String,
+    /// Units done.
+    pub done: usize,
+    /// Units in all.
+    pub total: usize,
+}
+
+/// A rectangle as [`RectPx`].
+pub fn rect_px(r: egui::Rect) -> RectPx {
+    [r.min.x, r.min.y, r.width(), r.height()]
+}
+
+/// Writes the status into the page (web); does nothing natively.
+pub fn publish(status: &Status) {
+    #[cfg(target_arch = "wasm32")]
+    {
+        let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+            return;
+        };
+        let el = document.get_element_by_id(ELEMENT_ID).or_else(|| {
+            let el = document.create_element("pre").ok()?;
+            el.set_id(ELEMENT_ID);
+            let _ = el.set_attribute("hidden", "");
+            document.body()?.append_child(&el).ok()?;
+            Some(el)
+        });
+        if let Some(el) = el {
+            el.set_text_content(Some(&serde_json::to_string(status).unwrap_or_default()));
+        }
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        let _ = status;
+    }
+}
