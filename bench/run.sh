@@ -13,8 +13,8 @@ if ! "$venv/bin/python" -c "import numpy, roboticstoolbox, pinocchio" 2>/dev/nul
     "$venv/bin/pip" install --quiet numpy roboticstoolbox-python pin
 fi
 
-# A separate target folder keeps this feature set from rebuilding the app's.
+# The CLI crate alone (no egui); its own target folder keeps these builds apart from the app's.
 target="${FTARM_BENCH_TARGET:-target/bench}"
-CARGO_TARGET_DIR="$target" cargo build --release --quiet --no-default-features --features cli --bin ftarm
+CARGO_TARGET_DIR="$target" cargo build --release --quiet -p ftarm-cli --bin ftarm
 
 exec "$venv/bin/python" bench/compare.py --ftarm "$target/release/ftarm" "$@"

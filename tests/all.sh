@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Every test of ftarm: formatting, lints, the Rust test suite (core, CLI, app UI via
-# egui_kittest) and, when web/test.sh exists, the web build in headless Chromium and the
-# native app under Xvfb. Installs what it needs (idempotent), so it works on a fresh machine.
+# Every test of ftarm: formatting, lints, the workspace's Rust tests (the core crate's math
+# tests, the CLI's, the app's egui_kittest tests), doc tests and rustdoc with warnings denied,
+# the core's dependency contract and, when web/test.sh exists, the web build in headless
+# Chromium, the native app under Xvfb and the core crate built for wasm32. Installs what it
+# needs (idempotent), so it works on a fresh machine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -10,16 +12,28 @@ step() { printf '\n== %s\n' "$*"; }
 step "cargo fmt --check"
 cargo fmt --all --check
 
-step "cargo clippy --all-targets -- -D warnings"
-cargo clippy --all-targets -- -D warnings
+step "cargo clippy --workspace --all-targets -- -D warnings"
+cargo clippy --workspace --all-targets -- -D warnings
 
-step "cargo test"
-cargo test --all-targets
+step "the core's dependencies: nalgebra, serde, serde_json, rand, rayon and nothing of a UI"
+bash tests/core_deps.sh
+
+step "cargo test --workspace --all-targets"
+cargo test --workspace --all-targets
+
+step "cargo test --workspace --doc"
+cargo test --workspace --doc
+
+step "cargo doc --workspace --no-deps (warnings denied)"
+RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
 
 if [[ -f web/test.sh ]]; then
   step "web build, browser tests and native Xvfb test (web/test.sh)"
   # The native Xvfb check reuses the debug ftarm-app that `cargo test --all-targets` built.
   FTARM_APP_BIN="${FTARM_APP_BIN:-$PWD/target/debug/ftarm-app}" bash web/test.sh
+
+  step "the core crate for wasm32 (web/build.sh --core)"
+  bash web/build.sh --core
 fi
 
 step "all tests passed"

@@ -29,7 +29,7 @@ fi
 BIN="${FTARM_APP_BIN:-$ROOT/target/release/ftarm-app}"
 if [ ! -x "$BIN" ]; then
     log "building $BIN"
-    cargo build --release --bin ftarm-app
+    cargo build --release -p ftarm-app --bin ftarm-app
 fi
 
 # Each wgpu backend in turn (lavapipe Vulkan, llvmpipe GL); FTARM_XVFB_BACKENDS overrides.

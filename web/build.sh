@@ -12,6 +12,8 @@
 # wasm32 in headless Chromium (docs/benchmarks.md).
 #
 # Usage: web/build.sh            (release build into dist/)
+#        web/build.sh --core     (only the headless core crate `ftarm` for wasm32, same
+#                                 environment and target dir: the check that it stays portable)
 #        FTARM_WASM_KEEP_NAMES=1 web/build.sh   (keep the name section for readable traces)
 #        FTARM_WASM_SIMD=0 web/build.sh   (baseline wasm32 without SIMD, for older browsers;
 #                                          its own target dir, target-wasm-nosimd/)
@@ -28,6 +30,12 @@ if [ "${FTARM_WASM_SIMD:-1}" = 0 ]; then
 fi
 BIN=ftarm-app
 OUT_NAME=ftarm_app
+CORE_ONLY=0
+case "${1:-}" in
+    --core) CORE_ONLY=1 ;;
+    "") ;;
+    *) printf 'usage: web/build.sh [--core]\n' >&2; exit 2 ;;
+esac
 
 log() { printf '[web/build] %s\n' "$*" >&2; }
 
@@ -61,7 +69,29 @@ fi
 [ -x /usr/bin/rustc ] && /usr/bin/rustc --print target-list | grep -qx wasm32-unknown-unknown || {
     log "error: /usr/bin/rustc does not know wasm32-unknown-unknown"; exit 1; }
 
-# 2. wasm-bindgen-cli matching Cargo.lock.
+# 2. The wasm build, always in the same environment.
+LINKER_ENV=()
+[ -e /usr/bin/rust-lld ] || LINKER_ENV=(CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_LINKER=/usr/bin/wasm-ld-22)
+wasm_cargo() {
+    env -u RUSTFLAGS -u CARGO_BUILD_RUSTFLAGS -u CARGO_ENCODED_RUSTFLAGS -u RUSTC_WRAPPER \
+        -u CARGO_BUILD_TARGET -u CARGO_TARGET_DIR -u CARGO_PROFILE_RELEASE_DEBUG \
+        RUSTC_BOOTSTRAP=1 RUSTC=/usr/bin/rustc RUSTDOC=/usr/bin/rustdoc RUSTFLAGS="$WASM_RUSTFLAGS" \
+        CARGO_TARGET_DIR="$TARGET_DIR" CARGO_INCREMENTAL=0 "${LINKER_ENV[@]}" \
+        /usr/bin/cargo build -Zbuild-std=std,panic_abort --target wasm32-unknown-unknown \
+            --release "$@"
+}
+t0=$(date +%s)
+if [ "$CORE_ONLY" = 1 ]; then
+    log "cargo build -p ftarm --lib (wasm32, release, build-std) into $TARGET_DIR"
+    wasm_cargo -p ftarm --lib
+    log "the core crate builds for wasm32 ($(( $(date +%s) - t0 )) s)"
+    exit 0
+fi
+log "cargo build (wasm32, release, build-std, RUSTFLAGS='$WASM_RUSTFLAGS') into $TARGET_DIR"
+wasm_cargo -p ftarm-app --bin "$BIN"
+log "cargo build took $(( $(date +%s) - t0 )) s"
+
+# 3. wasm-bindgen-cli matching Cargo.lock.
 WB_VERSION=$(awk '/^name = "wasm-bindgen"$/ {getline; gsub(/version = |"/, ""); print; exit}' Cargo.lock)
 [ -n "$WB_VERSION" ] || { log "error: no wasm-bindgen in Cargo.lock"; exit 1; }
 WB="$HOME/.cargo/bin/wasm-bindgen"
@@ -72,19 +102,6 @@ if ! { [ -x "$WB" ] && "$WB" --version | grep -q " $WB_VERSION\$"; }; then
     "$RUSTUP_CARGO" install wasm-bindgen-cli --version "$WB_VERSION" --locked \
         || "$RUSTUP_CARGO" install wasm-bindgen-cli --version "$WB_VERSION"
 fi
-
-# 3. The wasm build, always in the same environment.
-LINKER_ENV=()
-[ -e /usr/bin/rust-lld ] || LINKER_ENV=(CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_LINKER=/usr/bin/wasm-ld-22)
-log "cargo build (wasm32, release, build-std, RUSTFLAGS='$WASM_RUSTFLAGS') into $TARGET_DIR"
-t0=$(date +%s)
-env -u RUSTFLAGS -u CARGO_BUILD_RUSTFLAGS -u CARGO_ENCODED_RUSTFLAGS -u RUSTC_WRAPPER \
-    -u CARGO_BUILD_TARGET -u CARGO_TARGET_DIR -u CARGO_PROFILE_RELEASE_DEBUG \
-    RUSTC_BOOTSTRAP=1 RUSTC=/usr/bin/rustc RUSTDOC=/usr/bin/rustdoc RUSTFLAGS="$WASM_RUSTFLAGS" \
-    CARGO_TARGET_DIR="$TARGET_DIR" CARGO_INCREMENTAL=0 "${LINKER_ENV[@]}" \
-    /usr/bin/cargo build -Zbuild-std=std,panic_abort --target wasm32-unknown-unknown \
-        --release --bin "$BIN" --no-default-features --features app
-log "cargo build took $(( $(date +%s) - t0 )) s"
 
 # 4. JS glue and the page.
 WASM_IN="$TARGET_DIR/wasm32-unknown-unknown/release/$BIN.wasm"

@@ -39,7 +39,7 @@ t=$(date +%s)
 # FTARM_APP_BIN (e.g. the debug binary `cargo test` already built) skips the release build.
 if [ -z "${FTARM_APP_BIN:-}" ]; then
     if [ ! -x target/release/ftarm-app ] || [ "${FTARM_REBUILD_NATIVE:-1}" = 1 ]; then
-        cargo build --release --bin ftarm-app
+        cargo build --release -p ftarm-app --bin ftarm-app
     fi
 fi
 tests/native_xvfb.sh
