@@ -1,9 +1,9 @@
 //! The arm being shown: a validated robot, its joint angles, the lock flags, and the
 //! kinematics and fault measures (eqs. 2–7) at those angles, recomputed whenever θ changes.
 
+use ftarm::model::robot::Robot;
 use ftarm::reference::kinematics::Kinematics;
 use ftarm::reference::measures::{FaultMeasures, analyze};
-use ftarm::model::robot::Robot;
 
 /// Slider range (degrees) for joints without limits.
 pub const FREE_RANGE_DEG: f64 = 360.0;

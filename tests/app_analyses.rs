@@ -10,11 +10,11 @@ use ftarm::analysis::Control;
 use ftarm::analysis::design_search::sigma_ave_table;
 use ftarm::analysis::slice::{SliceConfig, SliceQuantity};
 use ftarm::analysis::trajectory::{TrajectoryConfig, trajectory};
+use ftarm::model::presets::preset;
 use ftarm_app::FtApp;
 use ftarm_app::analysis_panel::{CANCEL, Kind, OPEN, START};
 use ftarm_app::analysis_runner::{AnyJob, Outcome, RunState, Spec};
 use ftarm_app::model::ArmModel;
-use ftarm::model::presets::preset;
 
 /// The Table III arm at eq. 18 (its home).
 fn at_design() -> FtApp {

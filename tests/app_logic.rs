@@ -1,8 +1,8 @@
 //! Tests of the app's non-UI logic: permalinks, persisted state, the arm model.
 
+use ftarm::model::presets::preset;
 use ftarm_app::model::{ArmModel, fmt_measure};
 use ftarm_app::{FtApp, permalink, persistence};
-use ftarm::model::presets::preset;
 
 #[test]
 fn permalink_round_trips_a_preset_and_a_custom_robot() {

@@ -3,12 +3,12 @@
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
+use ftarm::model::presets::preset;
 use ftarm_app::dh_editor::cell_name;
 use ftarm_app::joint_panel::slider_name;
 use ftarm_app::model::ArmModel;
 use ftarm_app::readouts::k_text;
 use ftarm_app::{FtApp, selfmotion_panel};
-use ftarm::model::presets::preset;
 
 fn harness(app: FtApp) -> Harness<'static, FtApp> {
     let mut h = Harness::builder()

@@ -1,9 +1,9 @@
 //! Shared argument handling: robots by preset or file, angle lists, finite numbers.
 
+use crate::theta_list::parse_list;
 use ftarm::error::{Error, Result};
 use ftarm::model::presets::load_robot;
 use ftarm::model::robot::Robot;
-use crate::theta_list::parse_list;
 
 /// A clap value parser for finite f64 (clap's own accepts `NaN` and `inf`).
 pub fn finite_f64(s: &str) -> Result<f64, String> {

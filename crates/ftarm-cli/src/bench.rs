@@ -10,10 +10,10 @@ use serde::Serialize;
 use ftarm::error::{Error, Result};
 use ftarm::kernel::FaultKernel;
 use ftarm::kernel::batch::{k_batch, k_batch_parallel};
-use ftarm::reference::kinematics::Kinematics;
-use ftarm::reference::measures::analyze;
 use ftarm::model::presets::load_robot;
 use ftarm::model::robot::Robot;
+use ftarm::reference::kinematics::Kinematics;
+use ftarm::reference::measures::analyze;
 use ftarm::workload;
 
 use crate::args::{finite_f64, print_json};

@@ -5,10 +5,10 @@ use std::fmt::Write as _;
 
 use clap::{Args, ValueEnum};
 
+use crate::theta_list::parse_list;
 use ftarm::analysis::design_search::{best_k_per_d7, sigma_ave_table};
 use ftarm::analysis::optimize::OptimizeConfig;
 use ftarm::error::{Error, Result};
-use crate::theta_list::parse_list;
 
 use crate::args::{RunOptions, finite_f64, print_json};
 use ftarm::analysis::cell_list;

@@ -2,11 +2,11 @@
 
 use clap::Args;
 
-use ftarm::error::Result;
-use ftarm::reference::kinematics::Jacobian;
-use ftarm::io::matrix_file::parse_matrix;
 use crate::report::MeasureReport;
+use ftarm::error::Result;
+use ftarm::io::matrix_file::parse_matrix;
 use ftarm::io::text_file::read_limited;
+use ftarm::reference::kinematics::Jacobian;
 
 use crate::args::{print_json, robot_and_theta};
 use crate::text::measure_text;

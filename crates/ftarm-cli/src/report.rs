@@ -2,10 +2,10 @@
 
 use serde::Serialize;
 
+use ftarm::model::robot::Robot;
 use ftarm::reference::gradients::gradients;
 use ftarm::reference::kinematics::{Jacobian, Kinematics};
 use ftarm::reference::measures::{FaultAnalysis, analyze};
-use ftarm::model::robot::Robot;
 
 /// What [`MeasureReport::bound`] uses for σ in eq. 4.
 pub const BOUND_SIGMA: &str = "sigma_1 (the 2-norm of J)";

@@ -3,10 +3,10 @@
 use clap::Args;
 use serde::Serialize;
 
-use ftarm::error::Result;
 use crate::report::MeasureReport;
-use ftarm::stepper::{Stepper, StepperConfig};
 use crate::theta_list::parse_joints;
+use ftarm::error::Result;
+use ftarm::stepper::{Stepper, StepperConfig};
 
 use crate::args::{finite_f64, print_json, robot_and_theta};
 

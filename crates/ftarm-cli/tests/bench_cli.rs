@@ -3,9 +3,9 @@
 
 use std::process::Command;
 
+use ftarm::model::presets::preset;
 use ftarm::reference::kinematics::Kinematics;
 use ftarm::reference::measures::analyze;
-use ftarm::model::presets::preset;
 
 fn ftarm(args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_ftarm"))

@@ -5,11 +5,11 @@
 //! 100 000 per property; the long run uses 10⁶).
 
 use ftarm::model::dh::Convention;
-use ftarm::reference::kinematics::Kinematics;
-use ftarm::reference::measures::analyze;
 use ftarm::model::presets::PRESETS;
 use ftarm::model::robot::Robot;
 use ftarm::model::spec::{JointSpec, RobotSpec, ToolSpec};
+use ftarm::reference::kinematics::Kinematics;
+use ftarm::reference::measures::analyze;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestRunner};
 use serde_json::Value;

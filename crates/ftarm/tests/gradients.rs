@@ -3,11 +3,11 @@
 mod common;
 
 use ftarm::model::dh::Convention;
+use ftarm::model::presets::preset;
+use ftarm::model::robot::Robot;
 use ftarm::reference::gradients::{failure_gradient, gradients};
 use ftarm::reference::kinematics::Kinematics;
 use ftarm::reference::measures::{analyze, failure_svd};
-use ftarm::model::presets::preset;
-use ftarm::model::robot::Robot;
 
 /// Whether K and I are smooth at θ: unique worst failure and simple extreme singular values.
 fn smooth(robot: &Robot, theta: &[f64]) -> bool {

@@ -3,15 +3,15 @@
 //! thousands of random configurations of the three presets and of random DH arms in both
 //! conventions.
 
-use ftarm::model::dh::Convention;
-use ftarm::reference::gradients::{failure_gradient, gradients};
 use ftarm::kernel::gradients::analyze_with_runner_up;
 use ftarm::kernel::{FaultKernel, analyze_ascent, analyze_ascent_within};
-use ftarm::reference::kinematics::Kinematics;
-use ftarm::reference::measures::analyze;
+use ftarm::model::dh::Convention;
 use ftarm::model::presets::preset;
 use ftarm::model::robot::Robot;
 use ftarm::model::spec::{JointSpec, RobotSpec, ToolSpec};
+use ftarm::reference::gradients::{failure_gradient, gradients};
+use ftarm::reference::kinematics::Kinematics;
+use ftarm::reference::measures::analyze;
 use rand::rngs::SmallRng;
 use rand::{Rng, SeedableRng};
 

@@ -4,10 +4,10 @@
 mod common;
 
 use ftarm::model::dh::Convention;
-use ftarm::reference::jacobian_derivative::{column_derivative, contract};
-use ftarm::reference::kinematics::Kinematics;
 use ftarm::model::robot::Robot;
 use ftarm::model::spec::{JointSpec, RobotSpec, ToolSpec};
+use ftarm::reference::jacobian_derivative::{column_derivative, contract};
+use ftarm::reference::kinematics::Kinematics;
 use nalgebra::{Rotation3, Vector3, Vector6};
 use rand::Rng;
 

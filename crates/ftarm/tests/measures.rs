@@ -2,9 +2,9 @@
 
 mod common;
 
+use ftarm::model::presets::preset;
 use ftarm::reference::kinematics::{Jacobian, Kinematics};
 use ftarm::reference::measures::analyze;
-use ftarm::model::presets::preset;
 use nalgebra::{DMatrix, Matrix6};
 use rand::Rng;
 

@@ -3,10 +3,10 @@
 
 mod common;
 
-use ftarm::reference::kinematics::{Jacobian, Kinematics};
 use ftarm::io::matrix_file::parse_matrix;
-use ftarm::reference::measures::analyze;
 use ftarm::model::presets::preset;
+use ftarm::reference::kinematics::{Jacobian, Kinematics};
+use ftarm::reference::measures::analyze;
 
 /// Eq. 5 exactly as printed (two decimals).
 const EQ5: &str = "

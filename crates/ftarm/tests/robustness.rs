@@ -6,12 +6,12 @@
 mod common;
 
 use ftarm::model::dh::Convention;
+use ftarm::model::presets::preset;
+use ftarm::model::robot::Robot;
 use ftarm::reference::gradients::gradients;
 use ftarm::reference::kinematics::Kinematics;
 use ftarm::reference::measures::analyze;
 use ftarm::spatial::pose_error::{error_norms, pose_error};
-use ftarm::model::presets::preset;
-use ftarm::model::robot::Robot;
 use ftarm::stepper::{StepOutcome, Stepper, StepperConfig};
 use rand::Rng;
 use rayon::prelude::*;

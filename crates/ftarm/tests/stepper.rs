@@ -3,12 +3,12 @@
 mod common;
 
 use ftarm::kernel::FaultKernel;
-use ftarm::reference::kinematics::Kinematics;
 use ftarm::linalg::damped_pinv::damped_solve;
-use ftarm::stepper::nullspace::{GramSolver, project_svd};
 use ftarm::linalg::svd::Svd6;
-use ftarm::spatial::pose_error::{error_norms, pose_error};
 use ftarm::model::presets::preset;
+use ftarm::reference::kinematics::Kinematics;
+use ftarm::spatial::pose_error::{error_norms, pose_error};
+use ftarm::stepper::nullspace::{GramSolver, project_svd};
 use ftarm::stepper::{
     FAST_SOLVE_SIGMA, Finish, SINGULAR_SIGMA, StepOutcome, Stepper, StepperConfig,
 };

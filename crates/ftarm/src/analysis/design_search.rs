@@ -15,9 +15,9 @@ use super::sampling::uniform_config;
 use super::{AnalysisError, Control, par_map, rng_for};
 use crate::error::{Error, Result};
 use crate::kernel::Chain;
-use crate::reference::measures::analyze;
 use crate::model::presets::preset;
 use crate::model::robot::Robot;
+use crate::reference::measures::analyze;
 
 /// Eq. 5: the nearly optimally fault-tolerant 6×7 Jacobian the design is compared with.
 pub const EQ5_JACOBIAN: [[f64; 7]; 6] = [

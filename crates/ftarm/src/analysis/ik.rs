@@ -12,10 +12,10 @@ use rand::Rng;
 
 use super::Arm;
 use super::sampling::{config_distance, uniform_config};
-use crate::spatial::frame::Frame;
 use crate::kernel::ChainEval;
-use crate::spatial::pose_error::{error_norms, pose_error};
 use crate::model::robot::Robot;
+use crate::spatial::frame::Frame;
+use crate::spatial::pose_error::{error_norms, pose_error};
 
 /// What the end effector must do: reach a full pose (m = 6) or a position only (m = 3).
 #[derive(Debug, Clone, Copy, PartialEq)]

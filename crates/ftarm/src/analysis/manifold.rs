@@ -16,8 +16,8 @@ use nalgebra::{DMatrix, DVector, Matrix6};
 use super::Arm;
 use super::ik::{NewtonOptions, Task, newton, project_nullspace};
 use super::sampling::config_distance;
-use crate::reference::gradients::failure_gradient;
 use crate::kernel::ChainEval;
+use crate::reference::gradients::failure_gradient;
 use crate::reference::kinematics::Kinematics;
 
 /// Options of [`ascend_k`].

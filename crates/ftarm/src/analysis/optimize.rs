@@ -12,9 +12,9 @@ use serde::Serialize;
 use super::manifold::{AscentOptions, ascend_k};
 use super::sampling::{uniform_config, wrap_angle};
 use super::{AnalysisError, Arm, Control, par_map, rng_for};
+use crate::model::robot::Robot;
 use crate::reference::kinematics::Kinematics;
 use crate::reference::measures::analyze;
-use crate::model::robot::Robot;
 use crate::stepper::{Stepper, StepperConfig};
 
 /// Parameters of [`optimize`].

@@ -20,8 +20,8 @@ use super::trajectory::FollowOptions;
 use super::workspace::{WorkspaceConfig, pose_outcome};
 use super::{AnalysisError, Arm, Control, par_map, rng_for};
 use crate::error::Error;
-use crate::spatial::frame::Frame;
 use crate::model::robot::Robot;
+use crate::spatial::frame::Frame;
 
 /// The plane of a slice, named by the two axes it spans.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]

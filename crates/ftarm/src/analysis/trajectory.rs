@@ -23,9 +23,9 @@ use super::job::{Job, coarse_to_fine, run_to_end};
 use super::manifold::{AscentOptions, TraceOptions, ascend_k, loop_maxima};
 use super::sampling::{config_distance, wrap_angle};
 use super::{AnalysisError, Arm, Control, par_map, rng_for};
+use crate::model::robot::Robot;
 use crate::spatial::frame::Frame;
 use crate::spatial::pose_error::rotation_vector;
-use crate::model::robot::Robot;
 
 /// How K is maximised at each point.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]

@@ -32,8 +32,8 @@ use super::manifold::{AscentOptions, TraceOptions, ascend_k, global_max_k};
 use super::sampling::{haar_rotation, reach_bound, uniform_ball};
 use super::trajectory::{FollowOptions, follow_path};
 use super::{AnalysisError, Arm, Control, mean_se, par_map, rng_for};
-use crate::spatial::frame::Frame;
 use crate::model::robot::Robot;
+use crate::spatial::frame::Frame;
 
 /// Parameters of [`workspace`].
 #[derive(Debug, Clone, PartialEq)]

@@ -2,9 +2,9 @@
 //! or commas (`#` starts a comment), as for eq. 5.
 
 use crate::error::{Error, Result};
+use crate::model::robot::MAX_JOINTS;
 use crate::reference::kinematics::Jacobian;
 use crate::reference::measures::TASK_DIM;
-use crate::model::robot::MAX_JOINTS;
 
 /// Parses a 6×n matrix; `source` names the file in errors.
 pub fn parse_matrix(text: &str, source: &str) -> Result<Jacobian> {

@@ -30,22 +30,22 @@
 //! [`VECTOR_SINE`] in angle, so the gradients agree to about that relative to ‖∂J/∂θ‖.
 
 use super::chain::{ChainEval, Column};
-use crate::linalg::extreme_eigen::{
-    count_below_of, count_below_pair_of, extreme_eigenvalues_of, inverse_iteration_of,
-    inverse_iteration_pair_of, smallest_eigenvalue_of,
-};
 use super::failure::{EIGEN_ERROR, Pruner, TEMPLE_ABSOLUTE, TEMPLE_RELATIVE, proves, still_proves};
 use super::fallback::{svd_without, triplet};
 use super::gradients::{
     FastAnalysis, PROBE_FAILURES, Probes, RunnerUp, analyze_with_runner_up, contract,
     isotropy_gradient, largest_triplet_with, smallest_triplet_of, transposed_norm2,
 };
-use crate::linalg::ldlt::Ldlt;
 use super::smallest_singular::{DIRECT_RATIO, GAP_RATIO};
+use crate::linalg::extreme_eigen::{
+    count_below_of, count_below_pair_of, extreme_eigenvalues_of, inverse_iteration_of,
+    inverse_iteration_pair_of, smallest_eigenvalue_of,
+};
+use crate::linalg::ldlt::Ldlt;
 use crate::linalg::sym6::{Sym6, downdate, gram, shifted, trace};
 use crate::linalg::tridiagonal::Tridiagonal;
-use crate::reference::measures::TASK_DIM;
 use crate::model::robot::MAX_JOINTS;
+use crate::reference::measures::TASK_DIM;
 
 /// A survivor's vector is accepted from the secular iteration once the Davis–Kahan bound puts
 /// it within this angle (rad) of the true u₆.

@@ -12,8 +12,8 @@ use nalgebra::{Matrix3, Vector3};
 use crate::linalg::lanes::{F8, LANES};
 use crate::linalg::sincos::sin_cos;
 use crate::model::dh::Convention;
-use crate::spatial::frame::Frame;
 use crate::model::robot::{MAX_JOINTS, Robot};
+use crate::spatial::frame::Frame;
 
 /// A 3-vector.
 pub type Vec3 = [f64; 3];

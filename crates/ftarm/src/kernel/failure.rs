@@ -2,17 +2,17 @@
 //! matrix G = JJᵀ and n rank-1 downdates ᶠJᶠJᵀ = G − j_f j_fᵀ, eight failures at a time.
 
 use super::chain::Column;
+use super::fallback::svd_without;
+use super::smallest_singular::{DIRECT_RATIO, GAP_RATIO, NO_SKIP, smallest_singular};
 use crate::linalg::extreme_eigen::{
     count_below_of, inverse_iteration_of, smallest_eigenvalue_of, smallest_eigenvalue_within,
 };
-use super::fallback::svd_without;
 use crate::linalg::lanes::LANES;
 use crate::linalg::ldlt::Ldlt;
-use super::smallest_singular::{DIRECT_RATIO, GAP_RATIO, NO_SKIP, smallest_singular};
 use crate::linalg::sym6::{Sym6, downdate, downdate_lanes, gram, shifted, trace};
 use crate::linalg::tridiagonal::Tridiagonal;
-use crate::reference::measures::TASK_DIM;
 use crate::model::robot::MAX_JOINTS;
+use crate::reference::measures::TASK_DIM;
 
 /// fσm for every f, K and F, as in [`crate::reference::measures::FaultMeasures`] but on the stack.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -4,15 +4,15 @@
 //! [`crate::reference::jacobian_derivative::contract`] on fixed-size arrays.
 
 use super::chain::{ChainEval, Column};
-use crate::linalg::extreme_eigen::{count_below_of, inverse_iteration_of, smallest_of_negated};
 use super::failure::FailureValues;
 use super::fallback::{svd_without, triplet};
-use crate::linalg::lanes::LANES;
 use super::smallest_singular::{GAP_RATIO, NO_SKIP, smallest_singular_of};
+use crate::linalg::extreme_eigen::{count_below_of, inverse_iteration_of, smallest_of_negated};
+use crate::linalg::lanes::LANES;
 use crate::linalg::sym6::{Sym6, downdate_lanes, gram, trace};
 use crate::linalg::tridiagonal::Tridiagonal;
-use crate::reference::measures::TASK_DIM;
 use crate::model::robot::MAX_JOINTS;
+use crate::reference::measures::TASK_DIM;
 
 /// σ² below this · tr G: v = Mᵀu/σ would lose accuracy, so the vectors come from the SVD.
 pub const VECTOR_RATIO: f64 = 1e-8;

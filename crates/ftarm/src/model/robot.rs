@@ -2,8 +2,8 @@
 
 use nalgebra::Vector3;
 
-use crate::model::dh::{Convention, DhJoint};
 use crate::error::{Error, Result};
+use crate::model::dh::{Convention, DhJoint};
 use crate::model::spec::RobotSpec;
 
 /// Fewest joints a robot may have.

@@ -10,8 +10,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::model::dh::Convention;
 use crate::error::{Error, Result};
+use crate::model::dh::Convention;
 
 /// Largest robot file accepted, in bytes.
 pub const MAX_FILE_BYTES: usize = 1 << 20;

@@ -4,8 +4,8 @@
 use nalgebra::{Matrix6xX, Vector3};
 
 use crate::model::dh::Convention;
-use crate::spatial::frame::Frame;
 use crate::model::robot::Robot;
+use crate::spatial::frame::Frame;
 
 /// The 6×n geometric Jacobian: `[z_k × p_k; z_k]` per column (eq. 1).
 pub type Jacobian = Matrix6xX<f64>;

@@ -3,8 +3,8 @@
 
 use nalgebra::Vector6;
 
-use crate::reference::kinematics::Jacobian;
 use crate::linalg::svd::Svd6;
+use crate::reference::kinematics::Jacobian;
 
 /// Task-space dimension m.
 pub const TASK_DIM: usize = 6;

@@ -58,17 +58,17 @@ use std::sync::OnceLock;
 
 use nalgebra::{Dyn, OMatrix, U6};
 
+use self::nullspace::{GramSolver, project_svd};
 use crate::error::{Error, Result};
-use crate::spatial::frame::Frame;
 use crate::kernel::chain::{Chain, ChainEval, Column};
 use crate::kernel::{AscentAnalysis, Probes, analyze_ascent_within};
-use crate::reference::kinematics::Jacobian;
 use crate::linalg::damped_pinv::damped_solve;
-use self::nullspace::{GramSolver, project_svd};
 use crate::linalg::svd::Svd6;
-use crate::reference::measures::{FaultAnalysis, FaultMeasures, analyze};
-use crate::spatial::pose_error::{error_norms, pose_error};
 use crate::model::robot::{MAX_JOINTS, Robot};
+use crate::reference::kinematics::Jacobian;
+use crate::reference::measures::{FaultAnalysis, FaultMeasures, analyze};
+use crate::spatial::frame::Frame;
+use crate::spatial::pose_error::{error_norms, pose_error};
 
 /// Largest pose error (m and rad) an accepted step may leave.
 pub const POSE_TOLERANCE: f64 = 1e-10;

@@ -11,9 +11,9 @@
 //!   error down to O(ε·κ(J)). Callers use it only where σ₆(J) is well away from zero (the
 //!   stepper: σ₆ ≥ [`crate::stepper::FAST_SOLVE_SIGMA`]) and fall back to the SVD otherwise.
 
-use crate::linalg::svd::Svd6;
 use crate::kernel::chain::Column;
 use crate::linalg::ldlt::Ldlt;
+use crate::linalg::svd::Svd6;
 use crate::linalg::sym6::gram;
 
 /// `out = (I − J⁺J) g` for the J that `svd` decomposes (`g` and `out` of length m = its

@@ -3,11 +3,11 @@
 #![allow(dead_code, reason = "each test binary uses a different subset")]
 
 use ftarm::model::dh::Convention;
-use ftarm::spatial::frame::Frame;
-use ftarm::reference::kinematics::Kinematics;
-use ftarm::spatial::pose_error::rotation_vector;
 use ftarm::model::robot::Robot;
 use ftarm::model::spec::{JointSpec, RobotSpec, ToolSpec};
+use ftarm::reference::kinematics::Kinematics;
+use ftarm::spatial::frame::Frame;
+use ftarm::spatial::pose_error::rotation_vector;
 use nalgebra::{Matrix6xX, Vector6};
 use rand::rngs::SmallRng;
 use rand::{Rng, SeedableRng};
