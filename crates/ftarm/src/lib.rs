@@ -44,7 +44,7 @@
 //!
 //! - [`model`]: the robot — DH rows, the validated [`Robot`], its JSON form and the presets;
 //! - [`spatial`]: frames and the pose error;
-//! - [`reference`]: FK and J (eq. 1), ∂J/∂θ (eq. 13), every measure by full SVDs (eqs. 2–7)
+//! - [`mod@reference`]: FK and J (eq. 1), ∂J/∂θ (eq. 13), every measure by full SVDs (eqs. 2–7)
 //!   and the analytic gradients (eqs. 11–17) — the slow, obviously-right path;
 //! - [`kernel`]: the fast path for K, K > γ, ∇K, ∇I and one stepper step's analysis;
 //! - [`linalg`]: the dense linear algebra both paths use (depends on nothing else here);

@@ -41,7 +41,7 @@
 //!   arm's).
 //! - K, ∇K, I, ∇I, σ₆ of J, the runner-up failure and the probes come from
 //!   [`analyze_ascent_within`]: a branch and bound that solves only the failures that can be
-//!   the smallest or, within the kink test's window ([`kink_reach`]), the runner-up, with
+//!   the smallest or, within the kink test's window (`kink_reach`), the runner-up, with
 //!   vectors certified to 1e-6 in angle (a step direction needs no more; the values are
 //!   certified to the kernel's usual tolerance).
 //! - Near a well-conditioned configuration the projection reuses the analysis's LDLᵀ of
