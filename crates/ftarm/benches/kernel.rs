@@ -6,7 +6,7 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
-use ftarm::kernel::gradients::analyze_with_runner_up;
+use ftarm::kernel::analyze_with_runner_up;
 use ftarm::kernel::{ChainEval, FaultKernel, analyze_ascent};
 use ftarm::linalg::svd::Svd6;
 use ftarm::model::presets::preset;

@@ -54,18 +54,18 @@
 //! The fast path covers fσm, K, F, σ₁, σ₆, I and their gradients; σ₂…σ₅, σ_ave (eq. 6) and the
 //! bound of eq. 4 remain with [`crate::reference::measures::analyze`].
 
-pub mod ascent;
+pub(crate) mod ascent;
 pub mod batch;
-pub mod chain;
-pub mod failure;
-pub mod fallback;
-pub mod fault_kernel;
-pub mod gradients;
-pub mod smallest_singular;
-pub mod threshold;
+pub(crate) mod chain;
+pub(crate) mod failure;
+pub(crate) mod fallback;
+pub(crate) mod fault_kernel;
+pub(crate) mod gradients;
+pub(crate) mod smallest_singular;
+pub(crate) mod threshold;
 
 pub use ascent::{AscentAnalysis, analyze_ascent, analyze_ascent_within};
-pub use chain::{Chain, ChainEval};
+pub use chain::{Chain, ChainEval, Column, Vec3};
 pub use failure::FailureValues;
 pub use fault_kernel::FaultKernel;
-pub use gradients::{FastAnalysis, Probes, RunnerUp};
+pub use gradients::{FastAnalysis, Probes, RunnerUp, analyze_with_runner_up};

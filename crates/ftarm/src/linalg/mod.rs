@@ -13,13 +13,13 @@
 //! - [`lanes`] and [`sincos`]: the eight-lane f64 vectors and their `sin_cos`.
 
 pub mod damped_pinv;
-pub mod extreme_eigen;
-pub mod lanes;
-pub mod ldlt;
-pub mod sincos;
+pub(crate) mod extreme_eigen;
+pub(crate) mod lanes;
+pub(crate) mod ldlt;
+pub(crate) mod sincos;
 pub mod svd;
-pub mod sym6;
-pub mod tridiagonal;
+pub(crate) mod sym6;
+pub(crate) mod tridiagonal;
 
 /// A 6-vector: a column of a 6×n matrix such as the Jacobian (linear rows on top).
 pub type Column = [f64; 6];

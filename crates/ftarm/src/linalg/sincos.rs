@@ -63,3 +63,43 @@ pub fn sin_cos(x: F8) -> (F8, F8) {
     }
     (F8(s), F8(c))
 }
+
+#[cfg(test)]
+mod tests {
+    use rand::rngs::SmallRng;
+    use rand::{Rng as _, SeedableRng as _};
+
+    use super::sin_cos;
+    use crate::linalg::lanes::F8;
+
+    #[test]
+    fn lane_sin_cos_matches_the_standard_library() {
+        let mut rng = SmallRng::seed_from_u64(8);
+        let mut worst: f64 = 0.0;
+        for i in 0..20_000 {
+            let span = [1.0, 4.0, 50.0, 1e3, 9e4][i % 5];
+            let x = F8(std::array::from_fn(|_| rng.random_range(-span..span)));
+            let (s, c) = sin_cos(x);
+            for l in 0..8 {
+                let (es, ec) = x.0[l].sin_cos();
+                worst = worst.max((s.0[l] - es).abs()).max((c.0[l] - ec).abs());
+            }
+        }
+        assert!(worst < 1e-15 * 1e3_f64.max(1.0), "worst |Δ| = {worst:e}");
+        let specials = F8([
+            0.0,
+            -0.0,
+            std::f64::consts::FRAC_PI_2,
+            std::f64::consts::PI,
+            -std::f64::consts::PI,
+            1e6,
+            f64::NAN,
+            3.0,
+        ]);
+        let (s, c) = sin_cos(specials);
+        assert_eq!(s.0[0], 0.0);
+        assert!((c.0[3] + 1.0).abs() < 1e-16);
+        assert!(s.0[6].is_nan() && c.0[6].is_nan());
+        assert!((s.0[5] - 1e6_f64.sin()).abs() < 1e-15);
+    }
+}

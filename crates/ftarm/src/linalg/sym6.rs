@@ -86,17 +86,3 @@ pub fn downdate_lanes(g: &Sym6, js: &[Column]) -> Sym6x8 {
     }
     a
 }
-
-/// Eight symmetric matrices packed lane by lane (matrix l in lane l).
-#[inline(always)]
-pub fn pack(mats: &[Sym6; LANES]) -> Sym6x8 {
-    let mut a = [[F8::splat(0.0); 6]; 6];
-    for (l, m) in mats.iter().enumerate() {
-        for r in 0..6 {
-            for s in 0..6 {
-                a[r][s].0[l] = m[r][s];
-            }
-        }
-    }
-    a
-}
