@@ -99,7 +99,7 @@ pub fn trajectory(ui: &mut Ui, t: &TrajectoryResult) {
 /// Figs. 5, 6, 8: the slice as a heatmap of `quantity` (% of the orientation volume); cells
 /// still estimated from a coarser level are drawn faded.
 pub fn slice(ui: &mut Ui, s: &SliceResult, quantity: SliceQuantity) {
-    let (a, b, normal) = s.plane.axes();
+    let (_, _, normal) = s.plane.axes();
     let (mean, cells) = s.mean(quantity);
     ui.label(format!(
         "{} plane at {} = {:+.2} m, R_max = {:.2} m, γ = {}: mean over {} finished cells \
@@ -121,6 +121,28 @@ pub fn slice(ui: &mut Ui, s: &SliceResult, quantity: SliceQuantity) {
     painter.rect_filled(plot, 0.0, ui.visuals().extreme_bg_color);
     let n = s.resolution;
     let cell = side / n as f32;
+    slice_cells(&painter, plot, cell, n, &filled);
+    let circle_r = side / 2.0 * (1.0 - (s.offset / s.radius).powi(2)).max(0.0).sqrt() as f32;
+    painter.circle_stroke(plot.center(), circle_r, Stroke::new(1.0, Color32::GRAY));
+    slice_axes(&painter, plot, ui.visuals().text_color(), s);
+    if let Some(pos) = response.hover_pos()
+        && plot.contains(pos)
+    {
+        let c = (((pos.x - plot.min.x) / cell) as usize).min(n - 1);
+        let row = (((plot.max.y - pos.y) / cell) as usize).min(n - 1);
+        response.on_hover_text(cell_tip(s, &filled, row, c));
+    }
+    colour_bar(ui);
+}
+
+/// The heatmap's cells (`n` × `n` of size `cell`), row r drawn upwards from the bottom.
+fn slice_cells(
+    painter: &egui::Painter,
+    plot: Rect,
+    cell: f32,
+    n: usize,
+    filled: &[Option<(f64, bool)>],
+) {
     for (i, v) in filled.iter().enumerate() {
         let Some((p, exact)) = v else { continue };
         let (r, c) = (i / n, i % n);
@@ -141,9 +163,11 @@ pub fn slice(ui: &mut Ui, s: &SliceResult, quantity: SliceQuantity) {
             color,
         );
     }
-    let circle_r = side / 2.0 * (1.0 - (s.offset / s.radius).powi(2)).max(0.0).sqrt() as f32;
-    painter.circle_stroke(plot.center(), circle_r, Stroke::new(1.0, Color32::GRAY));
-    let text = ui.visuals().text_color();
+}
+
+/// The heatmap's axis ticks (±R_max) and axis names.
+fn slice_axes(painter: &egui::Painter, plot: Rect, text: Color32, s: &SliceResult) {
+    let (a, b, _) = s.plane.axes();
     let font = egui::FontId::proportional(11.0);
     let r = s.radius;
     painter.text(
@@ -181,28 +205,26 @@ pub fn slice(ui: &mut Ui, s: &SliceResult, quantity: SliceQuantity) {
         font,
         text,
     );
-    if let Some(pos) = response.hover_pos()
-        && plot.contains(pos)
-    {
-        let c = (((pos.x - plot.min.x) / cell) as usize).min(n - 1);
-        let row = (((plot.max.y - pos.y) / cell) as usize).min(n - 1);
-        let sc = &s.cells[row * n + c];
-        let tip = match filled[row * n + c] {
-            Some((p, true)) => format!(
-                "{} = {:+.2}, {} = {:+.2} m: {p:.1} % ({} of {} orientations)",
-                Plane::axis_name(a),
-                sc.u,
-                Plane::axis_name(b),
-                sc.v,
-                sc.evaluated,
-                s.orientations
-            ),
-            Some((p, false)) => format!("estimated {p:.1} % (not computed yet)"),
-            None => "outside the ball of radius R_max".to_owned(),
-        };
-        response.on_hover_text(tip);
+}
+
+/// The hover text of the cell in `row`, column `c`.
+fn cell_tip(s: &SliceResult, filled: &[Option<(f64, bool)>], row: usize, c: usize) -> String {
+    let (a, b, _) = s.plane.axes();
+    let n = s.resolution;
+    let sc = &s.cells[row * n + c];
+    match filled[row * n + c] {
+        Some((p, true)) => format!(
+            "{} = {:+.2}, {} = {:+.2} m: {p:.1} % ({} of {} orientations)",
+            Plane::axis_name(a),
+            sc.u,
+            Plane::axis_name(b),
+            sc.v,
+            sc.evaluated,
+            s.orientations
+        ),
+        Some((p, false)) => format!("estimated {p:.1} % (not computed yet)"),
+        None => "outside the ball of radius R_max".to_owned(),
     }
-    colour_bar(ui);
 }
 
 fn colour_bar(ui: &mut Ui) {

@@ -129,12 +129,31 @@ pub fn reach(model: &ArmModel) -> f32 {
 pub fn build(model: &ArmModel, frames: bool) -> Scene {
     let reach = reach(model);
     let kin = model.kinematics();
-    let m = model.measures();
-    let robot = model.robot();
-    let link_r = 0.022 * reach;
     let joint_r = 0.045 * reach;
     let joint_len = 0.11 * reach;
     let mut cyl = Vec::new();
+    links(&mut cyl, model, 0.022 * reach);
+    joints(&mut cyl, model, joint_r, joint_len);
+    let ground = -0.25 * reach;
+    base(&mut cyl, reach, ground, joint_r, joint_len);
+    // End-effector triad (x red, y green, z blue).
+    triad(&mut cyl, &kin.end_effector, 0.16 * reach, 0.008 * reach);
+    if frames {
+        for f in &kin.frames {
+            triad(&mut cyl, f, 0.08 * reach, 0.004 * reach);
+        }
+    }
+    Scene {
+        cylinders: cyl,
+        lines: grid(reach, ground),
+        reach,
+    }
+}
+
+/// The links, of radius `link_r`, and the tool offset to the end effector.
+fn links(cyl: &mut Vec<Cylinder>, model: &ArmModel, link_r: f32) {
+    let kin = model.kinematics();
+    let robot = model.robot();
     let link = |from: Vec3, to: Vec3| Cylinder {
         from,
         to,
@@ -158,7 +177,13 @@ pub fn build(model: &ArmModel, frames: bool) -> Scene {
     let last = v3(&kin.frames[kin.frames.len() - 1].translation);
     let ee = v3(&kin.end_effector.translation);
     cyl.push(link(last, ee));
-    // Joints along their axes, coloured by fσm.
+}
+
+/// The joints along their axes, coloured by fσm; a locked joint greyed with a collar.
+fn joints(cyl: &mut Vec<Cylinder>, model: &ArmModel, joint_r: f32, joint_len: f32) {
+    let kin = model.kinematics();
+    let m = model.measures();
+    let robot = model.robot();
     let max = palette::best_failure(m);
     let mut placed: Vec<(Vec3, Vec3)> = Vec::new();
     for (k, (axis, point)) in kin.axes.iter().zip(&kin.axis_points).enumerate() {
@@ -180,23 +205,11 @@ pub fn build(model: &ArmModel, frames: bool) -> Scene {
         let s = m.sigma_fail.get(k).copied().unwrap_or(0.0);
         let color = palette::gradient(palette::rank(s, m.k, max));
         let locked = model.locked().get(k).copied().unwrap_or(false);
-        let (color, r) = if locked {
-            let grey = palette::LOCKED;
-            (
-                [
-                    color[0] * 0.35 + grey[0] * 0.65,
-                    color[1] * 0.35 + grey[1] * 0.65,
-                    color[2] * 0.35 + grey[2] * 0.65,
-                ],
-                joint_r,
-            )
-        } else {
-            (color, joint_r)
-        };
+        let color = if locked { greyed(color) } else { color };
         cyl.push(Cylinder {
             from: p - a * joint_len * 0.5,
             to: p + a * joint_len * 0.5,
-            radius: r,
+            radius: joint_r,
             color,
             part: Part::Joint(k),
         });
@@ -211,8 +224,20 @@ pub fn build(model: &ArmModel, frames: bool) -> Scene {
             });
         }
     }
-    // Base pedestal from the ground to just under joint 1.
-    let ground = -0.25 * reach;
+}
+
+/// A locked joint's colour: `color` mixed into the locked grey.
+fn greyed(color: [f32; 3]) -> [f32; 3] {
+    let grey = palette::LOCKED;
+    [
+        color[0] * 0.35 + grey[0] * 0.65,
+        color[1] * 0.35 + grey[1] * 0.65,
+        color[2] * 0.35 + grey[2] * 0.65,
+    ]
+}
+
+/// The base pedestal from the `ground` to just under joint 1, on a wide foot.
+fn base(cyl: &mut Vec<Cylinder>, reach: f32, ground: f32, joint_r: f32, joint_len: f32) {
     cyl.push(Cylinder {
         from: Vec3::new(0.0, 0.0, ground),
         to: Vec3::new(0.0, 0.0, -joint_len * 0.5),
@@ -227,18 +252,6 @@ pub fn build(model: &ArmModel, frames: bool) -> Scene {
         color: palette::BASE,
         part: Part::Base,
     });
-    // End-effector triad (x red, y green, z blue).
-    triad(&mut cyl, &kin.end_effector, 0.16 * reach, 0.008 * reach);
-    if frames {
-        for f in &kin.frames {
-            triad(&mut cyl, f, 0.08 * reach, 0.004 * reach);
-        }
-    }
-    Scene {
-        cylinders: cyl,
-        lines: grid(reach, ground),
-        reach,
-    }
 }
 
 fn triad(cyl: &mut Vec<Cylinder>, f: &Frame, len: f32, r: f32) {

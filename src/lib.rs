@@ -60,6 +60,16 @@ pub struct FtApp {
     status: Option<Status>,
     link_copied: Option<String>,
     last_ui_ms: f64,
+    frame_dt: f64,
+}
+
+/// Where this frame's controls went on screen (for the status).
+#[derive(Debug)]
+struct FrameRects {
+    sliders: Vec<egui::Rect>,
+    locks: Vec<egui::Rect>,
+    play: egui::Rect,
+    view: egui::Rect,
 }
 
 /// The robot shown on first start: the optimized arm of Table III.
@@ -102,6 +112,7 @@ impl FtApp {
             status: None,
             link_copied: None,
             last_ui_ms: 0.0,
+            frame_dt: 0.0,
         }
     }
 
@@ -223,38 +234,49 @@ impl FtApp {
         self.status.as_ref()
     }
 
-    /// Draws the whole app into `ui` (the root ui of the window).
+    /// Runs one frame into `ui` (the root ui of the window): the state updates (stepper,
+    /// analyses), then the panels, then the status and the smoke-test exit.
     pub fn show(&mut self, ui: &mut Ui) {
         let t_start = web_time::Instant::now();
+        self.logic(ui.ctx());
+        let rects = self.ui(ui);
+        let status = self.build_status(&rects);
+        web_status::publish(&status);
+        self.status = Some(status);
+        self.last_ui_ms = t_start.elapsed().as_secs_f64() * 1e3;
+        self.exit_after_frames(ui.ctx());
+    }
+
+    /// The frame's state updates, before any ui: frame count, the kernel bench, the
+    /// self-motion stepper on its time budget and the analyses' polling.
+    ///
+    /// Not [`eframe::App::logic`]: eframe also calls that while the window is hidden.
+    fn logic(&mut self, ctx: &egui::Context) {
         self.frames += 1;
         if self.frames == 3 && kernel_bench::requested() {
             self.kernel_bench = Some(kernel_bench::run(self.model.robot()));
         }
-        let dt = f64::from(ui.input(|i| i.unstable_dt));
+        let dt = f64::from(ctx.input(|i| i.unstable_dt));
+        self.frame_dt = dt;
         self.selfmotion.on_frame(&mut self.model, dt);
         if self.selfmotion.is_running() {
-            ui.ctx().request_repaint();
+            ctx.request_repaint();
         }
-        self.analyses.on_frame(ui.ctx(), dt);
-        let mut edits = joint_panel::JointEdits::default();
-        let mut play_rect = None;
+        self.analyses.on_frame(ctx, dt);
+    }
+
+    /// Lays out the panels, the 3D view and the Analyses window; applies the user's edits.
+    fn ui(&mut self, ui: &mut Ui) -> FrameRects {
         egui::Panel::top("top_bar").show(ui, |ui| self.top_bar(ui));
-        egui::Panel::left("left_panel")
+        let (edits, play) = egui::Panel::left("left_panel")
             .resizable(true)
             .default_size(400.0)
             .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    ui.heading("Joints");
-                    edits = joint_panel::show(ui, &mut self.model, self.selfmotion.is_running());
-                    ui.separator();
-                    ui.heading("Self-motion (eq. 8)");
-                    play_rect = Some(selfmotion_panel::show(
-                        ui,
-                        &mut self.selfmotion,
-                        &mut self.model,
-                    ));
-                });
-            });
+                egui::ScrollArea::vertical()
+                    .show(ui, |ui| self.left_panel(ui))
+                    .inner
+            })
+            .inner;
         if let Some(j) = edits.moved {
             self.selfmotion.user_moved(j);
         }
@@ -265,38 +287,61 @@ impl FtApp {
             .resizable(true)
             .default_size(480.0)
             .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    ui.heading("Failure tolerance fσm (eqs. 2–4)");
-                    failure_chart::show(ui, self.model.measures(), 200.0);
-                    readouts::show(ui, self.model.measures());
-                    ui.separator();
-                    ui.heading("Robot");
-                    match self.robot_panel.show(ui, self.model.robot()) {
-                        Some(RobotAction::Load(r)) => {
-                            self.set_model(ArmModel::new(r));
-                        }
-                        Some(RobotAction::Edit(r)) => {
-                            self.model.replace_robot(r);
-                            self.selfmotion.clear();
-                        }
-                        None => {}
-                    }
-                });
+                egui::ScrollArea::vertical().show(ui, |ui| self.right_panel(ui));
             });
-        let mut view_rect = None;
-        egui::CentralPanel::default()
+        let view = egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
             .show(ui, |ui| {
-                view_rect = Some(ui.available_rect_before_wrap());
+                let rect = ui.available_rect_before_wrap();
                 self.view.show(ui, &self.model, self.gpu);
-            });
+                rect
+            })
+            .inner;
         if self.analyses.open {
-            let area = view_rect.unwrap_or_else(|| ui.max_rect());
-            self.analyses.show(ui.ctx(), &self.model, area);
+            self.analyses.show(ui.ctx(), &self.model, view);
         }
+        FrameRects {
+            sliders: edits.slider_rects,
+            locks: edits.lock_rects,
+            play,
+            view,
+        }
+    }
+
+    /// The joints and the self-motion; returns the joint edits and the play button.
+    fn left_panel(&mut self, ui: &mut Ui) -> (joint_panel::JointEdits, egui::Rect) {
+        ui.heading("Joints");
+        let edits = joint_panel::show(ui, &mut self.model, self.selfmotion.is_running());
+        ui.separator();
+        ui.heading("Self-motion (eq. 8)");
+        let play = selfmotion_panel::show(ui, &mut self.selfmotion, &mut self.model);
+        (edits, play)
+    }
+
+    /// The failure chart, the readouts and the robot panel.
+    fn right_panel(&mut self, ui: &mut Ui) {
+        ui.heading("Failure tolerance fσm (eqs. 2–4)");
+        failure_chart::show(ui, self.model.measures(), 200.0);
+        readouts::show(ui, self.model.measures());
+        ui.separator();
+        ui.heading("Robot");
+        match self.robot_panel.show(ui, self.model.robot()) {
+            Some(RobotAction::Load(r)) => {
+                self.set_model(ArmModel::new(r));
+            }
+            Some(RobotAction::Edit(r)) => {
+                self.model.replace_robot(r);
+                self.selfmotion.clear();
+            }
+            None => {}
+        }
+    }
+
+    /// The status of the frame just drawn, from the state and `rects`.
+    fn build_status(&self, rects: &FrameRects) -> Status {
         let analysis_rects = self.analyses.rects();
         let m = self.model.measures();
-        let status = Status {
+        Status {
             k: finite(m.k),
             worst_joint: m.worst + 1,
             isotropy: finite(m.isotropy),
@@ -305,15 +350,15 @@ impl FtApp {
             running: self.selfmotion.is_running(),
             steps_per_s: self.selfmotion.steps_per_second(),
             step_us: self.selfmotion.step_micros(),
-            frame_ms: dt * 1e3,
+            frame_ms: self.frame_dt * 1e3,
             ui_ms: self.last_ui_ms,
             frames: self.frames,
             robot: self.model.robot().name().to_owned(),
             renderer: self.renderer.clone(),
-            sliders: edits.slider_rects.iter().map(|r| rect_px(*r)).collect(),
-            play: play_rect.map(rect_px),
-            view: view_rect.map(rect_px),
-            locks: edits.lock_rects.iter().map(|r| rect_px(*r)).collect(),
+            sliders: rects.sliders.iter().map(|r| rect_px(*r)).collect(),
+            play: Some(rect_px(rects.play)),
+            view: Some(rect_px(rects.view)),
+            locks: rects.locks.iter().map(|r| rect_px(*r)).collect(),
             presets: self
                 .robot_panel
                 .preset_rects()
@@ -331,40 +376,43 @@ impl FtApp {
             analysis_open: self.analyses_button.map(rect_px),
             analysis_start: analysis_rects.start.map(rect_px),
             analysis_cancel: analysis_rects.cancel.map(rect_px),
-            analysis: self.analyses.state().map(|state| {
-                let (done, total) = self.analyses.progress();
-                web_status::AnalysisStatus {
-                    kind: self.analyses.run_kind().map_or("", |k| k.name()).to_owned(),
-                    state: state.name().to_owned(),
-                    done,
-                    total,
-                }
-            }),
-        };
-        web_status::publish(&status);
-        self.status = Some(status);
-        self.last_ui_ms = t_start.elapsed().as_secs_f64() * 1e3;
-        if self.exit_after.is_some() {
-            // Smoke-test mode: keep drawing, report the first frame and exit after n.
-            ui.ctx().request_repaint();
-            if self.frames == 2 {
-                println!("ftarm-app: first frame drawn (renderer {})", self.renderer);
-            }
+            analysis: self.analysis_status(),
         }
-        if let Some(n) = self.exit_after
-            && self.frames >= n
-        {
+    }
+
+    /// Where the last analysis run stands, for the status.
+    fn analysis_status(&self) -> Option<web_status::AnalysisStatus> {
+        self.analyses.state().map(|state| {
+            let (done, total) = self.analyses.progress();
+            web_status::AnalysisStatus {
+                kind: self.analyses.run_kind().map_or("", |k| k.name()).to_owned(),
+                state: state.name().to_owned(),
+                done,
+                total,
+            }
+        })
+    }
+
+    /// Smoke-test mode ([`EXIT_AFTER_ENV`]): keeps drawing, reports the first frame and
+    /// closes the window after n frames.
+    fn exit_after_frames(&mut self, ctx: &egui::Context) {
+        let Some(n) = self.exit_after else { return };
+        ctx.request_repaint();
+        if self.frames == 2 {
+            println!("ftarm-app: first frame drawn (renderer {})", self.renderer);
+        }
+        if self.frames >= n {
             println!(
                 "ftarm-app: drew {} frames with renderer {}, K = {:.4}, self-motion {} steps \
                  ({:.0} steps/s while drawing, {:.0} µs per step)",
                 self.frames,
                 self.renderer,
-                m.k,
+                self.model.measures().k,
                 self.selfmotion.total_steps(),
                 self.selfmotion.steps_per_second(),
                 self.selfmotion.step_micros()
             );
-            ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
             self.exit_after = None;
         }
     }
