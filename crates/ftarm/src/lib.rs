@@ -48,7 +48,9 @@
 //!   and the analytic gradients (eqs. 11–17) — the slow, obviously-right path;
 //! - [`kernel`]: the fast path for K, K > γ, ∇K, ∇I and one stepper step's analysis;
 //! - [`linalg`]: the dense linear algebra both paths use (depends on nothing else here);
-//! - [`stepper`]: the self-motion stepper of eq. 8 and its nullspace projector;
+//! - [`solvers`]: one Newton pose corrector, one nullspace projector and one min-norm-hull
+//!   ascent direction, shared by the stepper, the IK and the manifold ascent;
+//! - [`stepper`]: the self-motion stepper of eq. 8;
 //! - [`analysis`]: the paper's studies (§III–IV), each seeded, cancellable and resumable;
 //! - [`io`]: robot files and raw matrices; [`workload`]: the shared benchmark workloads.
 
@@ -60,6 +62,7 @@ pub mod kernel;
 pub mod linalg;
 pub mod model;
 pub mod reference;
+pub mod solvers;
 pub mod spatial;
 pub mod stepper;
 pub mod workload;
@@ -68,7 +71,9 @@ pub use analysis::{AnalysisError, Arm, Control};
 pub use error::{Error, Result};
 pub use kernel::{FailureValues, FastAnalysis, FaultKernel};
 pub use model::dh::Convention;
-pub use model::presets::{PRESETS, load_robot, preset};
+#[cfg(not(target_arch = "wasm32"))]
+pub use model::presets::load_robot;
+pub use model::presets::{PRESETS, preset};
 pub use model::robot::Robot;
 pub use model::spec::{JointSpec, RobotSpec, ToolSpec};
 pub use reference::gradients::{Gradients, gradients};

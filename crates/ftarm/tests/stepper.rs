@@ -7,8 +7,8 @@ use ftarm::linalg::damped_pinv::damped_solve;
 use ftarm::linalg::svd::Svd6;
 use ftarm::model::presets::preset;
 use ftarm::reference::kinematics::Kinematics;
+use ftarm::solvers::{GramSolver, project_svd};
 use ftarm::spatial::pose_error::{error_norms, pose_error};
-use ftarm::stepper::nullspace::{GramSolver, project_svd};
 use ftarm::stepper::{
     FAST_SOLVE_SIGMA, Finish, SINGULAR_SIGMA, StepOutcome, Stepper, StepperConfig,
 };

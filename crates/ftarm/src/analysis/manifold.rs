@@ -8,17 +8,22 @@
 //! element of the convex hull of the active failures' projected gradients `P ∇(fσm)`
 //! (P = I − J⁺J for the task rows, or I in free joint space). It raises every active fσm at
 //! first order, so the ascent moves along a kink instead of stalling at it, and it vanishes
-//! exactly at a Clarke-stationary point of K on the manifold. Steps are corrected back onto the
-//! manifold by the Newton corrector of [`super::ik`] and accepted only if K rises.
+//! exactly at a Clarke-stationary point of K on the manifold ([`min_norm_hull`]). Steps are
+//! projected by the crate's one nullspace projector ([`NullspaceProjector`]), corrected back
+//! onto the manifold by its one Newton corrector ([`super::ik::newton`]) and accepted only if
+//! K rises.
 
-use nalgebra::{DMatrix, DVector, Matrix6};
+use nalgebra::Matrix6;
 
 use super::Arm;
-use super::ik::{NewtonOptions, Task, newton, project_nullspace};
+use super::ik::{NewtonOptions, Task, newton};
 use super::sampling::config_distance;
 use crate::kernel::ChainEval;
 use crate::reference::gradients::failure_gradient;
 use crate::reference::kinematics::Kinematics;
+use crate::solvers::NullspaceProjector;
+
+pub use crate::solvers::min_norm_hull;
 
 /// Options of [`ascend_k`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -42,46 +47,6 @@ impl Default for AscentOptions {
             min_step: 1e-7,
         }
     }
-}
-
-/// The minimum-norm point of the convex hull of `g` (few vectors): enumerates the supports,
-/// solving the affine min-norm problem on each and keeping feasible (λ ≥ 0) ones.
-pub fn min_norm_hull(g: &[Vec<f64>]) -> Vec<f64> {
-    let k = g.len();
-    if k == 1 {
-        return g[0].clone();
-    }
-    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
-    let mut best: Option<(f64, Vec<f64>)> = None;
-    for mask in 1_u32..(1 << k) {
-        let idx: Vec<usize> = (0..k).filter(|i| mask & (1 << i) != 0).collect();
-        let s = idx.len();
-        let mut a = DMatrix::<f64>::zeros(s + 1, s + 1);
-        let mut b = DVector::<f64>::zeros(s + 1);
-        for (r, &i) in idx.iter().enumerate() {
-            for (c, &j) in idx.iter().enumerate() {
-                a[(r, c)] = dot(&g[i], &g[j]);
-            }
-            a[(r, s)] = 1.0;
-            a[(s, r)] = 1.0;
-        }
-        b[s] = 1.0;
-        let Some(x) = a.lu().solve(&b) else { continue };
-        if (0..s).any(|r| x[r].is_nan() || x[r] < -1e-12) {
-            continue;
-        }
-        let mut p = vec![0.0; g[0].len()];
-        for (r, &i) in idx.iter().enumerate() {
-            for (pj, gj) in p.iter_mut().zip(&g[i]) {
-                *pj += x[r] * gj;
-            }
-        }
-        let norm = dot(&p, &p);
-        if best.as_ref().is_none_or(|(bn, _)| norm < *bn) {
-            best = Some((norm, p));
-        }
-    }
-    best.map_or_else(|| vec![0.0; g[0].len()], |(_, p)| p)
 }
 
 /// Result of [`ascend_k`].
@@ -138,17 +103,18 @@ pub fn ascend_k(
                     .map(|&f| failure_gradient(&kin, &j, f))
                     .collect()
             };
-            let projected: Option<Vec<Vec<f64>>> = raw
+            let projector = (m > 0).then(|| NullspaceProjector::certified(&eval.columns[..n], m));
+            let projected: Vec<Vec<f64>> = raw
                 .iter()
-                .map(|g| {
-                    if m == 0 {
-                        Some(g.clone())
-                    } else {
-                        project_nullspace(&eval, m, g)
+                .map(|g| match &projector {
+                    Some(p) => {
+                        let mut out = vec![0.0; n];
+                        p.project(g, &mut out);
+                        out
                     }
+                    None => g.clone(),
                 })
                 .collect();
-            let Some(projected) = projected else { break };
             let d = min_norm_hull(&projected);
             let norm = d.iter().map(|x| x * x).sum::<f64>().sqrt();
             if norm.is_nan() || norm <= 1e-12 {

@@ -2,7 +2,7 @@
 //! `J⁺` away from singularities, smoothly damped when σ_min falls below a threshold so that
 //! every solve stays finite.
 
-use nalgebra::{DVector, Dyn, Matrix6, OMatrix, U6, Vector6};
+use nalgebra::{DVector, Dyn, OMatrix, U6, Vector6};
 
 use crate::linalg::svd::Svd6;
 
@@ -30,14 +30,4 @@ pub fn damped_solve(j: &OMatrix<f64, U6, Dyn>, e: &Vector6<f64>) -> DVector<f64>
         }
     }
     x
-}
-
-/// Solves `J Δθ = e` for a well-conditioned J of full row rank through the normal equations,
-/// `Δθ = Jᵀ (J Jᵀ)⁻¹ e` (the same minimum-norm solution as `J⁺ e`), by a 6×6 Cholesky
-/// factorisation; `None` when `J Jᵀ` is not numerically positive definite.
-pub fn normal_solve(j: &OMatrix<f64, U6, Dyn>, e: &Vector6<f64>) -> Option<DVector<f64>> {
-    let g: Matrix6<f64> = j * j.transpose();
-    let y = g.cholesky()?.solve(e);
-    let x = j.transpose() * y;
-    x.iter().all(|v| v.is_finite()).then_some(x)
 }

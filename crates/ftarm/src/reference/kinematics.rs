@@ -81,3 +81,17 @@ impl Kinematics {
         j
     }
 }
+
+/// The end-effector frame (the rotation of frame n, the origin at the tool point) by composing
+/// the DH transforms, without allocation.
+pub fn end_frame(robot: &Robot, theta: &[f64]) -> Frame {
+    let conv = robot.convention();
+    let mut f = Frame::identity();
+    for (j, &t) in robot.joints().iter().zip(theta) {
+        f = f.compose(&j.transform(conv, t));
+    }
+    Frame {
+        rotation: f.rotation,
+        translation: f.transform_point(robot.tool()),
+    }
+}

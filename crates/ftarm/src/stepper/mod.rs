@@ -6,8 +6,8 @@
 //!    second failure f′ is within one step of the worst one F, it uses instead the min-norm
 //!    convex combination of the projected gradients of `ρ·fσm + I` for F and f′, a direction
 //!    that raises both (the max-min ascent direction), so it does not chatter across the kink;
-//! 2. moves a step of length h (rad) along it and restores the start pose with damped
-//!    Newton iterations `Δθ = J⁺_λ e` (see [`crate::linalg::damped_pinv`]);
+//! 2. moves a step of length h (rad) along it and restores the start pose with the crate's
+//!    Newton corrector `Δθ = J⁺e` ([`crate::solvers::newton`], damped only near singularities);
 //! 3. accepts only if ρK + I did not decrease, the pose error is ≤ [`POSE_TOLERANCE`] and the
 //!    joint limits hold; otherwise retries shorter (see *Step length*).
 //!
@@ -36,7 +36,7 @@
 //!   configuration's last Newton evaluation is the one the kernel analyses.
 //! - The projection `(I − J⁺J)` and Newton's `J⁺e` use one LDLᵀ of the free joints' Gram
 //!   matrix ([`GramSolver`], the projection applied twice) while σ₆ ≥ [`FAST_SOLVE_SIGMA`];
-//!   below that the SVD path ([`project_svd`], damped solve) runs as before. With locked
+//!   below that the SVD path ([`crate::solvers::project_svd`], damped solve) runs as before. With locked
 //!   joints σ₆ of the free columns still comes from their SVD (the kernel's σ₆ is the whole
 //!   arm's).
 //! - K, ∇K, I, ∇I, σ₆ of J, the runner-up failure and the probes come from
@@ -52,23 +52,22 @@
 //!   their blend. Rejection on the bound needs a margin of [`REJECT_MARGIN`] beyond the
 //!   kernel's error, so every decision equals the one the analysis would make.
 
-pub mod nullspace;
-
 use std::sync::OnceLock;
 
-use nalgebra::{Dyn, OMatrix, U6};
-
-use self::nullspace::{GramSolver, project_svd};
 use crate::error::{Error, Result};
-use crate::kernel::chain::{Chain, ChainEval, Column};
+use crate::kernel::chain::{Chain, ChainEval};
 use crate::kernel::{AscentAnalysis, Probes, analyze_ascent_within};
-use crate::linalg::damped_pinv::damped_solve;
 use crate::linalg::svd::Svd6;
 use crate::model::robot::{MAX_JOINTS, Robot};
 use crate::reference::kinematics::Jacobian;
 use crate::reference::measures::{FaultAnalysis, FaultMeasures, analyze};
+use crate::solvers::free_joints::JointVec;
+use crate::solvers::min_norm_hull::min_norm_segment;
+use crate::solvers::projector::task_matrix;
+use crate::solvers::{
+    Damping, FreeJoints, GramSolver, NewtonOptions, NullspaceProjector, Task, correct,
+};
 use crate::spatial::frame::Frame;
-use crate::spatial::pose_error::{error_norms, pose_error};
 
 /// Largest pose error (m and rad) an accepted step may leave.
 pub const POSE_TOLERANCE: f64 = 1e-10;
@@ -84,7 +83,7 @@ pub const REJECT_MARGIN: f64 = 1e-9;
 const DIRECTION_EPS: f64 = 1e-12;
 /// σ₆ of the free joints' Jacobian above which Newton uses the undamped normal equations and
 /// the nullspace projection uses the Gram matrix ([`GramSolver`]) instead of an SVD.
-pub const FAST_SOLVE_SIGMA: f64 = 1e-2;
+pub use crate::solvers::projector::FAST_SOLVE_SIGMA;
 /// σ₆ of the free joints' Jacobian below which the stepper stops as singular.
 pub const SINGULAR_SIGMA: f64 = 1e-7;
 
@@ -170,9 +169,6 @@ pub enum StepOutcome {
     Finished(Finish),
 }
 
-/// A joint-space vector on the stack; entries past the joints in use are zero.
-type JointVec = [f64; MAX_JOINTS];
-
 /// A configuration with its FK and Jacobian ([`ChainEval`]) and its measures: the objective
 /// and gradients from the fast kernel ([`crate::kernel`]), the full reference analysis only
 /// when asked for.
@@ -223,69 +219,6 @@ impl Evaluated {
             let e = &self.eval;
             analyze(&Jacobian::from_fn(e.n, |r, c| e.columns[c][r]))
         })
-    }
-}
-
-/// The joints the stepper may move.
-#[derive(Debug, Clone)]
-struct FreeJoints {
-    /// 0-based indices, increasing.
-    index: Vec<usize>,
-    /// Whether every joint is free (no copy of the columns needed).
-    all: bool,
-}
-
-impl FreeJoints {
-    fn len(&self) -> usize {
-        self.index.len()
-    }
-
-    /// Calls `f` with the free joints' Jacobian columns at `eval`.
-    #[inline]
-    fn with_columns<R>(&self, eval: &ChainEval, f: impl FnOnce(&[Column]) -> R) -> R {
-        if self.all {
-            f(&eval.columns[..eval.n])
-        } else {
-            let mut buf = [[0.0; 6]; MAX_JOINTS];
-            for (b, &i) in buf.iter_mut().zip(&self.index) {
-                *b = eval.columns[i];
-            }
-            f(&buf[..self.index.len()])
-        }
-    }
-
-    /// `g` restricted to the free joints: `ρ·g_k[i] + g_i[i]` for each free i.
-    fn restrict(&self, rho: f64, g_k: &[f64], g_i: &[f64]) -> JointVec {
-        let mut out = [0.0; MAX_JOINTS];
-        for (o, &i) in out.iter_mut().zip(&self.index) {
-            *o = rho * g_k[i] + g_i[i];
-        }
-        out
-    }
-}
-
-/// The free joints' Jacobian as a matrix (the SVD paths).
-fn free_matrix(columns: &[Column]) -> OMatrix<f64, U6, Dyn> {
-    OMatrix::<f64, U6, Dyn>::from_fn(columns.len(), |r, c| columns[c][r])
-}
-
-/// `(I − J⁺J)` on the free joints at the current configuration: from the factored Gram
-/// matrix when σ₆ is well away from zero, else from the SVD.
-#[expect(
-    clippy::large_enum_variant,
-    reason = "the Gram variant is the hot path; boxing it would allocate every step"
-)]
-enum Projector<'a> {
-    Gram(GramSolver<'a>),
-    Svd(Svd6),
-}
-
-impl Projector<'_> {
-    fn project(&self, g: &[f64], out: &mut [f64]) {
-        match self {
-            Self::Gram(solver) => solver.project(g, out),
-            Self::Svd(svd) => project_svd(svd, g, out),
-        }
     }
 }
 
@@ -383,11 +316,7 @@ impl Stepper {
                 format!("must be a finite number ≥ 0, got {}", config.rho),
             ));
         }
-        let index: Vec<usize> = (0..n).filter(|i| !locked.contains(i)).collect();
-        let free = FreeJoints {
-            all: index.len() == n,
-            index,
-        };
+        let free = FreeJoints::without(n, locked);
         let chain = Chain::new(&robot);
         let current = Box::new(Evaluated::start(
             &chain,
@@ -458,7 +387,7 @@ impl Stepper {
     /// two, written to `out`; returns how many: the max-min direction first when a runner-up
     /// failure is within one step of K, then the projected gradient of the worst failure's
     /// ρ·fσm + I.
-    fn directions(&self, projector: &Projector<'_>, out: &mut [JointVec; 2]) -> usize {
+    fn directions(&self, projector: &NullspaceProjector<'_>, out: &mut [JointVec; 2]) -> usize {
         let cur = &*self.current;
         let n = self.chain.dof();
         let m = self.free.len();
@@ -482,26 +411,12 @@ impl Stepper {
                     &self.free.restrict(rho, &g2[..n], grad_i)[..m],
                     &mut d_second[..m],
                 );
-                let mut diff = [0.0; MAX_JOINTS];
-                for c in 0..m {
-                    diff[c] = d_worst[c] - d_second[c];
-                }
-                let dd = diff[..m].iter().map(|x| x * x).sum::<f64>();
-                if dd > 0.0 {
-                    let dot = d_worst[..m]
-                        .iter()
-                        .zip(&diff)
-                        .map(|(a, b)| a * b)
-                        .sum::<f64>();
-                    let t = (dot / dd).clamp(0.0, 1.0);
-                    let combined = &mut out[count];
-                    *combined = [0.0; MAX_JOINTS];
-                    for c in 0..m {
-                        combined[c] = d_worst[c] - diff[c] * t;
-                    }
-                    if norm(&combined[..m]) > DIRECTION_EPS {
-                        count += 1;
-                    }
+                let combined = &mut out[count];
+                *combined = [0.0; MAX_JOINTS];
+                if min_norm_segment(&d_worst[..m], &d_second[..m], &mut combined[..m])
+                    && norm(&combined[..m]) > DIRECTION_EPS
+                {
+                    count += 1;
                 }
             }
         }
@@ -542,42 +457,25 @@ impl Stepper {
         let n = chain.dof();
         let next = &mut **scratch;
         next.theta = current.theta;
-        for (d, &i) in delta.iter().zip(&free.index) {
+        for (d, &i) in delta.iter().zip(free.index()) {
             next.theta[i] += d;
         }
-        let mut converged = None;
-        for _ in 0..NEWTON_ITERATIONS {
-            chain.evaluate_into(&next.theta[..n], &mut next.eval);
-            let e = pose_error(target, &next.eval.end_effector());
-            let (ep, eo) = error_norms(&e);
-            if !(ep.is_finite() && eo.is_finite()) {
-                return Trial::Infeasible;
-            }
-            if ep <= NEWTON_TARGET && eo <= NEWTON_TARGET {
-                converged = Some((ep, eo));
-                break;
-            }
-            let e: [f64; 6] = e.into();
-            let mut dx = [0.0; MAX_JOINTS];
-            free.with_columns(&next.eval, |cols| {
-                let m = cols.len();
-                let fast = well_conditioned
-                    && GramSolver::new(cols).is_some_and(|s| s.solve_min_norm(&e, &mut dx[..m]));
-                if !fast {
-                    let x = damped_solve(&free_matrix(cols), &e.into());
-                    dx[..m].copy_from_slice(x.as_slice());
-                }
-            });
-            for (d, &i) in dx.iter().zip(&free.index) {
-                next.theta[i] += d;
-            }
-        }
-        let err = match converged {
-            Some(found) => found,
-            None => {
-                chain.evaluate_into(&next.theta[..n], &mut next.eval);
-                error_norms(&pose_error(target, &next.eval.end_effector()))
-            }
+        let newton = NewtonOptions {
+            max_iterations: NEWTON_ITERATIONS,
+            tolerance: NEWTON_TARGET,
+            max_joint_step: f64::INFINITY,
+            damping: Damping::SingularityRobust { well_conditioned },
+        };
+        let task = Task::Pose(*target);
+        let Some(err) = correct(
+            chain,
+            &task,
+            free,
+            &mut next.theta[..n],
+            &mut next.eval,
+            &newton,
+        ) else {
+            return Trial::Infeasible;
         };
         let theta = &next.theta[..n];
         if err.0 > POSE_TOLERANCE
@@ -631,12 +529,12 @@ impl Stepper {
         let cur = &*self.current;
         // σ₆ of the free joints: the kernel's σ₆ of J when every joint is free, else an SVD
         // of the free columns (which then also serves the projection).
-        let (sigma6, svd) = if self.free.all {
+        let (sigma6, svd) = if self.free.is_all() {
             (cur.ascent.sigma_min, None)
         } else {
             let svd = self
                 .free
-                .with_columns(&cur.eval, |cols| Svd6::new(&free_matrix(cols)));
+                .with_columns(&cur.eval, |cols| Svd6::new(&task_matrix(cols, 6)));
             let s6 = if svd.sigma.len() < 6 {
                 0.0
             } else {
@@ -652,7 +550,7 @@ impl Stepper {
         }
         let well_conditioned = sigma6 >= FAST_SOLVE_SIGMA;
         let mut candidates = [[0.0; MAX_JOINTS]; 2];
-        let factors = cur.ascent.gram.filter(|_| self.free.all);
+        let factors = cur.ascent.gram.filter(|_| self.free.is_all());
         let count = self.free.with_columns(&cur.eval, |cols| {
             let gram = match (well_conditioned, factors) {
                 (false, _) => None,
@@ -660,9 +558,9 @@ impl Stepper {
                 (true, None) => GramSolver::new(cols),
             };
             let projector = match (gram, svd) {
-                (Some(g), _) => Projector::Gram(g),
-                (None, Some(svd)) => Projector::Svd(svd),
-                (None, None) => Projector::Svd(Svd6::new(&free_matrix(cols))),
+                (Some(g), _) => NullspaceProjector::Gram(g),
+                (None, Some(svd)) => NullspaceProjector::Svd(svd),
+                (None, None) => NullspaceProjector::Svd(Svd6::new(&task_matrix(cols, 6))),
             };
             self.directions(&projector, &mut candidates)
         });
