@@ -12,6 +12,7 @@ use super::analysis_views;
 use super::file_io::{TextKind, save_text};
 use super::model::ArmModel;
 use super::palette;
+use ftarm::analysis::design_search::SigmaAveConfig;
 use ftarm::analysis::slice::{Plane, SliceConfig, SliceQuantity};
 use ftarm::analysis::trajectory::{Mode, TrajectoryConfig};
 
@@ -227,10 +228,11 @@ impl AnalysisPanel {
                 local: self.slice_modes != SliceModes::Global,
                 ..self.slice.clone()
             }),
-            Kind::SigmaAve => Spec::SigmaAve {
+            Kind::SigmaAve => Spec::SigmaAve(SigmaAveConfig {
                 configs: self.sigma_configs,
                 seed: self.seed,
-            },
+                ..SigmaAveConfig::default()
+            }),
         }
     }
 

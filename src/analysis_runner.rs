@@ -4,7 +4,7 @@
 //! frame. Either way it can be cancelled between units and the partial result stays.
 
 use ftarm::analysis::AnalysisError;
-use ftarm::analysis::design_search::{SigmaAveJob, SigmaAveTable};
+use ftarm::analysis::design_search::{SigmaAveConfig, SigmaAveJob, SigmaAveTable};
 use ftarm::analysis::job::Job;
 use ftarm::analysis::slice::{SliceConfig, SliceJob, SliceResult};
 use ftarm::analysis::trajectory::{TrajectoryConfig, TrajectoryJob, TrajectoryResult};
@@ -20,13 +20,8 @@ pub enum Spec {
     Trajectory(TrajectoryConfig),
     /// Figs. 5, 6 and 8.
     Slice(SliceConfig),
-    /// §III step 1: the σave table over a ∈ {1, 2, 3}, d7 = 0 … a.
-    SigmaAve {
-        /// Configurations per robot.
-        configs: usize,
-        /// Seed.
-        seed: u64,
-    },
+    /// §III step 1: the σave table (the paper's a ∈ {1, 2, 3}, d7 = 0 … a by default).
+    SigmaAve(SigmaAveConfig),
 }
 
 /// A (partial) result.
@@ -83,17 +78,13 @@ pub enum AnyJob {
 }
 
 impl AnyJob {
-    /// Prepares `spec` for `robot` with design configuration `design` (rad).
+    /// Prepares `spec` for `robot` with design configuration `design` (rad); the jobs refuse
+    /// what the configs' `check` refuses, as the CLI does.
     pub fn new(spec: &Spec, robot: &Robot, design: &[f64]) -> Result<Self, AnalysisError> {
         Ok(match spec {
             Spec::Trajectory(c) => Self::Trajectory(TrajectoryJob::new(robot, design, c)?),
             Spec::Slice(c) => Self::Slice(SliceJob::new(robot, design, c)?),
-            Spec::SigmaAve { configs, seed } => Self::SigmaAve(SigmaAveJob::new(
-                &[1.0, 2.0, 3.0],
-                &(0..=10).map(|i| f64::from(i) / 10.0).collect::<Vec<_>>(),
-                *configs,
-                *seed,
-            )?),
+            Spec::SigmaAve(c) => Self::SigmaAve(SigmaAveJob::with_config(c)?),
         })
     }
 

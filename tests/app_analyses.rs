@@ -6,10 +6,10 @@ use std::time::{Duration, Instant};
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
-use ftarm::analysis::Control;
-use ftarm::analysis::design_search::sigma_ave_table;
+use ftarm::analysis::design_search::{SigmaAveConfig, sigma_ave_table};
 use ftarm::analysis::slice::{SliceConfig, SliceQuantity};
 use ftarm::analysis::trajectory::{TrajectoryConfig, trajectory};
+use ftarm::analysis::{AnalysisError, Control};
 use ftarm::model::presets::preset;
 use ftarm_app::FtApp;
 use ftarm_app::analysis_panel::{CANCEL, Kind, OPEN, START};
@@ -199,8 +199,31 @@ fn bad_parameters_are_refused_by_name() {
         orientations: 0,
         ..SliceConfig::default()
     };
-    let e = AnyJob::new(&Spec::Slice(bad), &robot, robot.home()).expect_err("refused");
+    let e = AnyJob::new(&Spec::Slice(bad.clone()), &robot, robot.home()).expect_err("refused");
     assert!(e.to_string().contains("orientations"), "{e}");
+    // The same refusal, with the same message, as the CLI's (the configs' `check`).
+    assert_eq!(e, AnalysisError::Invalid(bad.check().expect_err("check")));
+    let few = SigmaAveConfig {
+        configs: 1,
+        ..SigmaAveConfig::default()
+    };
+    let e = AnyJob::new(&Spec::SigmaAve(few.clone()), &robot, robot.home()).expect_err("few");
+    assert_eq!(e, AnalysisError::Invalid(few.check().expect_err("check")));
+    assert!(
+        e.to_string().starts_with("configs: must be at least 2"),
+        "{e}"
+    );
+    let backwards = TrajectoryConfig {
+        from: 1.0,
+        to: -1.0,
+        ..TrajectoryConfig::default()
+    };
+    let e = AnyJob::new(&Spec::Trajectory(backwards.clone()), &robot, robot.home())
+        .expect_err("backwards");
+    assert_eq!(
+        e,
+        AnalysisError::Invalid(backwards.check().expect_err("check"))
+    );
     let e = AnyJob::new(
         &Spec::Trajectory(TrajectoryConfig::default()),
         &robot,

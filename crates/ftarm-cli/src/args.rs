@@ -1,4 +1,5 @@
-//! Shared argument handling: robots by preset or file, angle lists, finite numbers.
+//! Shared argument handling: robots by preset or file, angle lists, finite numbers, the
+//! core's field names as option names.
 
 use crate::theta_list::parse_list;
 use ftarm::error::{Error, Result};
@@ -54,6 +55,25 @@ impl DesignArgs {
     }
 }
 
+/// An error of a core config's `check` named like the CLI option: the field `ik_starts`
+/// becomes `--ik-starts`. Other errors, and names that are not field names, pass unchanged.
+pub fn flag_named(e: Error) -> Error {
+    match e {
+        Error::Invalid { what, why }
+            if !what.is_empty()
+                && what
+                    .bytes()
+                    .all(|b| b.is_ascii_lowercase() || b.is_ascii_digit() || b == b'_') =>
+        {
+            Error::Invalid {
+                what: format!("--{}", what.replace('_', "-")),
+                why,
+            }
+        }
+        other => other,
+    }
+}
+
 /// Pretty JSON on stdout.
 pub fn print_json(value: &impl serde::Serialize) -> Result<()> {
     let text = serde_json::to_string_pretty(value)
@@ -71,4 +91,23 @@ pub struct RunOptions {
     /// Worker threads (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn field_names_become_option_names() {
+        let named = |what: &str| match flag_named(Error::invalid(what, "why")) {
+            Error::Invalid { what, .. } => what,
+            Error::Io { .. } => unreachable!(),
+        };
+        assert_eq!(named("orientations"), "--orientations");
+        assert_eq!(named("ik_starts"), "--ik-starts");
+        assert_eq!(named("d7_step"), "--d7-step");
+        assert_eq!(named("design configuration"), "design configuration");
+        assert_eq!(named("--robot"), "--robot");
+        assert_eq!(named(""), "");
+    }
 }

@@ -182,8 +182,19 @@ fn stepper_rate(robot: &Robot, thetas: &[f64], min_time: Duration, clock: Clock)
     steps as f64 / spent.max(1e-9)
 }
 
-/// Runs `ftarm bench`.
-pub fn run(a: &BenchArgs) -> Result<()> {
+/// The checked inputs of a run.
+struct Setup {
+    robot: Robot,
+    /// The configurations, n angles each.
+    thetas: Vec<f64>,
+    threads: usize,
+    pool: rayon::ThreadPool,
+    min_time: Duration,
+    clock: Clock,
+}
+
+/// Loads the robot and the configurations, starts the `--threads` pool and picks the clock.
+fn setup(a: &BenchArgs) -> Result<Setup> {
     let robot = load_robot(&a.robot)?;
     let n = robot.dof();
     if !(a.min_time > 0.0 && a.min_time <= 600.0) {
@@ -201,7 +212,6 @@ pub fn run(a: &BenchArgs) -> Result<()> {
             workload::random_configurations(n, a.configurations, a.seed)
         }
     };
-    let count = thetas.len() / n;
     let threads = a
         .threads
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, usize::from));
@@ -212,21 +222,36 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         .num_threads(threads)
         .build()
         .map_err(|e| Error::invalid("--threads", e.to_string()))?;
-    let kernel = FaultKernel::new(&robot);
-    let min_time = Duration::from_secs_f64(a.min_time);
     let clock = if a.clock == "cpu" && thread_cpu_seconds().is_some() {
         Clock::Cpu
     } else {
         Clock::Wall
     };
+    Ok(Setup {
+        robot,
+        thetas,
+        threads,
+        pool,
+        min_time: Duration::from_secs_f64(a.min_time),
+        clock,
+    })
+}
+
+/// Times every operation; returns the report and K of every configuration.
+fn measure(a: &BenchArgs, s: &Setup) -> (BenchReport, Vec<f64>) {
+    let (robot, thetas, min_time, clock) = (&s.robot, &s.thetas, s.min_time, s.clock);
+    let n = robot.dof();
+    let count = thetas.len() / n;
+    let kernel = FaultKernel::new(robot);
     let mut ks = vec![0.0; count];
 
     let k_eval_single = rate(count, min_time, clock, || {
-        k_batch(&kernel, black_box(&thetas), &mut ks);
+        k_batch(&kernel, black_box(thetas), &mut ks);
     });
     let mut ks_par = vec![0.0; count];
     let k_eval_all_threads = rate(count, min_time, Clock::Wall, || {
-        pool.install(|| k_batch_parallel(&kernel, black_box(&thetas), &mut ks_par));
+        s.pool
+            .install(|| k_batch_parallel(&kernel, black_box(thetas), &mut ks_par));
     });
     let mut above = 0usize;
     let threshold_single = rate(count, min_time, clock, || {
@@ -244,26 +269,21 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     let reference_k_single = rate(reference_subset.len() / n, min_time, clock, || {
         for t in reference_subset.chunks_exact(n) {
             black_box(
-                analyze(&Kinematics::new(&robot, black_box(t)).jacobian())
+                analyze(&Kinematics::new(robot, black_box(t)).jacobian())
                     .measures
                     .k,
             );
         }
     });
-    let stepper_step_single = stepper_rate(&robot, &thetas, min_time, clock);
+    let stepper_step_single = stepper_rate(robot, thetas, min_time, clock);
     let fallbacks: u64 = thetas
         .chunks_exact(n)
         .map(|t| u64::from(kernel.failure_values(t).fallbacks))
         .sum();
-
-    if let Some(path) = &a.k_out {
-        let text: String = ks.iter().map(|k| format!("{k:.17e}\n")).collect();
-        crate::progress::write_file("--k-out", path, &text)?;
-    }
     let report = BenchReport {
         robot: robot.name().to_owned(),
         configurations: count,
-        threads,
+        threads: s.threads,
         clock: if clock == Clock::Cpu { "cpu" } else { "wall" }.to_owned(),
         seed: a.input.is_none().then_some(a.seed),
         gamma: a.gamma,
@@ -277,29 +297,45 @@ pub fn run(a: &BenchArgs) -> Result<()> {
         fallbacks_per_configuration: fallbacks as f64 / count as f64,
         mean_k: ks.iter().sum::<f64>() / count as f64,
     };
-    if a.json {
-        return print_json(&report);
-    }
+    (report, ks)
+}
+
+/// The text report: operations per second and µs per operation.
+fn print_text(report: &BenchReport) {
     let us = |ops: f64| 1e6 / ops;
     println!(
-        "ftarm bench: {} ({count} configurations, {threads} threads)",
-        report.robot
+        "ftarm bench: {} ({} configurations, {} threads)",
+        report.robot, report.configurations, report.threads
     );
     let rows = [
-        ("K (fast, 1 thread)", k_eval_single),
-        ("K (fast, all threads)", k_eval_all_threads),
-        ("K > γ (fast, 1 thread)", threshold_single),
-        ("measures + ∇K + ∇I (fast, 1 thread)", grad_single),
-        ("stepper step (1 thread)", stepper_step_single),
-        ("K (reference SVD, 1 thread)", reference_k_single),
+        ("K (fast, 1 thread)", report.k_eval_single),
+        ("K (fast, all threads)", report.k_eval_all_threads),
+        ("K > γ (fast, 1 thread)", report.threshold_single),
+        ("measures + ∇K + ∇I (fast, 1 thread)", report.grad_single),
+        ("stepper step (1 thread)", report.stepper_step_single),
+        ("K (reference SVD, 1 thread)", report.reference_k_single),
     ];
     for (name, ops) in rows {
         println!("{name:<38} {ops:>14.0} /s {:>10.3} µs", us(ops));
     }
     println!(
         "speed-up of the fast K over the reference: {:.1}×; fallbacks per configuration: {:.4}",
-        k_eval_single / reference_k_single,
+        report.k_eval_single / report.reference_k_single,
         report.fallbacks_per_configuration
     );
+}
+
+/// Runs `ftarm bench`.
+pub fn run(a: &BenchArgs) -> Result<()> {
+    let setup = setup(a)?;
+    let (report, ks) = measure(a, &setup);
+    if let Some(path) = &a.k_out {
+        let text: String = ks.iter().map(|k| format!("{k:.17e}\n")).collect();
+        crate::progress::write_file("--k-out", path, &text)?;
+    }
+    if a.json {
+        return print_json(&report);
+    }
+    print_text(&report);
     Ok(())
 }

@@ -6,14 +6,16 @@ use std::fmt::Write as _;
 use clap::{Args, ValueEnum};
 
 use crate::theta_list::parse_list;
-use ftarm::analysis::design_search::{best_k_per_d7, sigma_ave_table};
+use ftarm::analysis::design_search::{
+    BestKConfig, D7Row, SigmaAveConfig, SigmaAveTable, best_k_search, sigma_ave,
+};
 use ftarm::analysis::optimize::OptimizeConfig;
-use ftarm::error::{Error, Result};
+use ftarm::error::Result;
 
-use crate::args::{RunOptions, finite_f64, print_json};
+use crate::args::{RunOptions, finite_f64, flag_named, print_json};
 use ftarm::analysis::cell_list;
 
-use crate::progress::{at_least, with_progress, write_file};
+use crate::progress::{with_progress, write_file};
 use crate::svg::{Series, check_plot_path, line_chart, stack, write_plot};
 
 /// Which parts of §III to run.
@@ -78,135 +80,184 @@ pub struct DesignSearchArgs {
     pub plot: Option<String>,
 }
 
+/// The core's parameters of the parts `a` runs (`None` for a part not run), refused by
+/// [`SigmaAveConfig::check`] and [`BestKConfig::check`] under the option names.
+pub fn configs(a: &DesignSearchArgs) -> Result<(Option<SigmaAveConfig>, Option<BestKConfig>)> {
+    let a_values = parse_list(&a.a_values, "--a-values")?;
+    let sigma = (a.part != Part::K).then(|| SigmaAveConfig {
+        a_values,
+        configs: a.configs,
+        seed: a.run.seed,
+        ..SigmaAveConfig::default()
+    });
+    let best_k = (a.part != Part::Sigma).then(|| BestKConfig {
+        a: a.a,
+        d7_max: a.d7_max,
+        d7_step: a.d7_step,
+        optimize: OptimizeConfig {
+            starts: a.starts,
+            rho: a.rho,
+            seed: a.run.seed,
+            max_steps: a.max_steps,
+            refine: a.refine.max(1),
+        },
+    });
+    if let Some(c) = &sigma {
+        c.check().map_err(flag_named)?;
+    }
+    if let Some(c) = &best_k {
+        c.check().map_err(flag_named)?;
+    }
+    Ok((sigma, best_k))
+}
+
+/// The best-K-per-d7 table as CSV.
+fn k_csv(rows: &[D7Row]) -> String {
+    let mut s = String::from(
+        "d7,stepper_best_k,stepper_best_k_isotropy,stepper_best_objective,refined_best_k,stepper_best_k_theta_deg,refined_theta_deg\n",
+    );
+    for r in rows {
+        let _ = writeln!(
+            s,
+            "{},{:.6},{:.6},{:.6},{:.6},{},{}",
+            r.d7,
+            r.stepper_best_k.k,
+            r.stepper_best_k.isotropy,
+            r.stepper_best_objective.objective,
+            r.refined_best_k.k,
+            cell_list(&r.stepper_best_k.theta_deg),
+            cell_list(&r.refined_best_k.theta_deg)
+        );
+    }
+    s
+}
+
+/// σave against d7/a per a, with eq. 5's value, and the best K against d7.
+fn plot(
+    sigma: Option<(&SigmaAveConfig, &SigmaAveTable)>,
+    best_k: Option<(&BestKConfig, &[D7Row])>,
+) -> String {
+    let mut parts = Vec::new();
+    if let Some((config, t)) = sigma {
+        let mut series: Vec<Series> = config
+            .a_values
+            .iter()
+            .map(|&av| Series {
+                name: format!("a = {av}"),
+                points: t
+                    .rows
+                    .iter()
+                    .filter(|r| r.a == av)
+                    .map(|r| (r.fraction, r.mean))
+                    .collect(),
+            })
+            .collect();
+        series.push(Series {
+            name: "eq. 5".to_owned(),
+            points: vec![(0.0, t.eq5), (1.0, t.eq5)],
+        });
+        parts.push(line_chart(
+            "mean sigma_ave (eq. 6)",
+            "d7 / a",
+            "sigma_ave",
+            &series,
+        ));
+    }
+    if let Some((config, rows)) = best_k {
+        let series = [
+            Series {
+                name: "stepper best K".to_owned(),
+                points: rows.iter().map(|r| (r.d7, r.stepper_best_k.k)).collect(),
+            },
+            Series {
+                name: "refined K".to_owned(),
+                points: rows.iter().map(|r| (r.d7, r.refined_best_k.k)).collect(),
+            },
+        ];
+        parts.push(line_chart(
+            &format!("best K, a = {}", config.a),
+            "d7 [m]",
+            "K",
+            &series,
+        ));
+    }
+    stack(&parts)
+}
+
+/// The text report of the σave table.
+fn print_sigma(t: &SigmaAveTable, secs: f64) {
+    println!(
+        "sigma_ave (eq. 6) over {} uniform configurations; eq. 5: {:.5}  ({secs:.1} s)",
+        t.configs, t.eq5
+    );
+    println!("     a   d7/a     d7   mean sigma_ave     se     |diff|");
+    for (i, r) in t.rows.iter().enumerate() {
+        let mark = if i == t.closest { "  <- closest" } else { "" };
+        println!(
+            "{:>6} {:>6.1} {:>6.2} {:>14.5} {:>8.5} {:>10.5}{mark}",
+            r.a, r.fraction, r.d7, r.mean, r.se, r.distance
+        );
+    }
+}
+
+/// The text report of the best K per d7.
+fn print_best_k(a: &DesignSearchArgs, rows: &[D7Row], secs: f64) {
+    println!(
+        "best K per d7 (a = {}, {} starts, {} refined, rho = {})  ({secs:.1} s)",
+        a.a, a.starts, a.refine, a.rho
+    );
+    println!(
+        "    d7   K(stepper best)     I   rho*K+I best   K(refined)  theta of stepper best [deg]"
+    );
+    for r in rows {
+        println!(
+            "{:>6.2} {:>17.5} {:>6.3} {:>14.5} {:>12.5}  [{}]",
+            r.d7,
+            r.stepper_best_k.k,
+            r.stepper_best_k.isotropy,
+            r.stepper_best_objective.objective,
+            r.refined_best_k.k,
+            r.stepper_best_k
+                .theta_deg
+                .iter()
+                .map(|t| format!("{t:.1}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+    }
+}
+
 /// Runs `ftarm design-search`.
 pub fn run(a: &DesignSearchArgs) -> Result<()> {
-    let a_values = parse_list(&a.a_values, "--a-values")?;
-    if a_values
-        .iter()
-        .any(|x| !(0.0..=100.0).contains(x) || *x == 0.0)
-    {
-        return Err(Error::invalid(
-            "--a-values",
-            "every a must lie in (0, 100] m",
-        ));
-    }
-    if !(0.0..=100.0).contains(&a.a) || a.a == 0.0 {
-        return Err(Error::invalid("--a", "must lie in (0, 100] m"));
-    }
-    if a.d7_step <= 0.0 || a.d7_max < 0.0 || a.d7_max / a.d7_step > 10_000.0 {
-        return Err(Error::invalid(
-            "--d7-step",
-            "needs --d7-step > 0, --d7-max ≥ 0 and at most 10 000 values",
-        ));
-    }
-    if a.rho < 0.0 {
-        return Err(Error::invalid("--rho", "must be ≥ 0"));
-    }
+    let (sigma_config, k_config) = configs(a)?;
     check_plot_path(a.plot.as_deref())?;
-    let want_sigma = a.part != Part::K;
-    let want_k = a.part != Part::Sigma;
-    if want_sigma {
-        at_least("--configs", a.configs, 2)?;
-    }
-    if want_k {
-        at_least("--starts", a.starts, 1)?;
-    }
-    let fractions: Vec<f64> = (0..=10).map(|i| f64::from(i) / 10.0).collect();
     let t0 = std::time::Instant::now();
-    let sigma = if want_sigma {
-        Some(with_progress("sigma_ave", a.run.threads, |c| {
-            sigma_ave_table(&a_values, &fractions, a.configs, a.run.seed, c)
-        })?)
-    } else {
-        None
+    let sigma = match &sigma_config {
+        Some(c) => Some(with_progress("sigma_ave", a.run.threads, |ctl| {
+            sigma_ave(c, ctl)
+        })?),
+        None => None,
     };
     let t_sigma = t0.elapsed().as_secs_f64();
-    let steps = (a.d7_max / a.d7_step + 1e-9).floor() as usize;
-    let d7s: Vec<f64> = (0..=steps)
-        .map(|i| ((i as f64 * a.d7_step) * 1e6).round() / 1e6)
-        .collect();
-    let config = OptimizeConfig {
-        starts: a.starts,
-        rho: a.rho,
-        seed: a.run.seed,
-        max_steps: a.max_steps,
-        refine: a.refine.max(1),
-    };
-    let rows = if want_k {
-        Some(with_progress("best K per d7", a.run.threads, |c| {
-            best_k_per_d7(a.a, &d7s, &config, c)
-        })?)
-    } else {
-        None
+    let rows = match &k_config {
+        Some(c) => Some(with_progress("best K per d7", a.run.threads, |ctl| {
+            best_k_search(c, ctl)
+        })?),
+        None => None,
     };
     let t_k = t0.elapsed().as_secs_f64() - t_sigma;
     if let (Some(path), Some(t)) = (&a.csv, &sigma) {
         write_file("--csv", path, &t.to_csv())?;
     }
     if let (Some(path), Some(rows)) = (&a.csv_k, &rows) {
-        let mut s = String::from(
-            "d7,stepper_best_k,stepper_best_k_isotropy,stepper_best_objective,refined_best_k,stepper_best_k_theta_deg,refined_theta_deg\n",
-        );
-        for r in rows {
-            let _ = writeln!(
-                s,
-                "{},{:.6},{:.6},{:.6},{:.6},{},{}",
-                r.d7,
-                r.stepper_best_k.k,
-                r.stepper_best_k.isotropy,
-                r.stepper_best_objective.objective,
-                r.refined_best_k.k,
-                cell_list(&r.stepper_best_k.theta_deg),
-                cell_list(&r.refined_best_k.theta_deg)
-            );
-        }
-        write_file("--csv-k", path, &s)?;
+        write_file("--csv-k", path, &k_csv(rows))?;
     }
     if let Some(path) = &a.plot {
-        let mut parts = Vec::new();
-        if let Some(t) = &sigma {
-            let mut series: Vec<Series> = a_values
-                .iter()
-                .map(|&av| Series {
-                    name: format!("a = {av}"),
-                    points: t
-                        .rows
-                        .iter()
-                        .filter(|r| r.a == av)
-                        .map(|r| (r.fraction, r.mean))
-                        .collect(),
-                })
-                .collect();
-            series.push(Series {
-                name: "eq. 5".to_owned(),
-                points: vec![(0.0, t.eq5), (1.0, t.eq5)],
-            });
-            parts.push(line_chart(
-                "mean sigma_ave (eq. 6)",
-                "d7 / a",
-                "sigma_ave",
-                &series,
-            ));
-        }
-        if let Some(rows) = &rows {
-            let series = [
-                Series {
-                    name: "stepper best K".to_owned(),
-                    points: rows.iter().map(|r| (r.d7, r.stepper_best_k.k)).collect(),
-                },
-                Series {
-                    name: "refined K".to_owned(),
-                    points: rows.iter().map(|r| (r.d7, r.refined_best_k.k)).collect(),
-                },
-            ];
-            parts.push(line_chart(
-                &format!("best K, a = {}", a.a),
-                "d7 [m]",
-                "K",
-                &series,
-            ));
-        }
-        write_plot(path, &stack(&parts))?;
+        let svg = plot(
+            sigma_config.as_ref().zip(sigma.as_ref()),
+            k_config.as_ref().zip(rows.as_deref()),
+        );
+        write_plot(path, &svg)?;
     }
     if a.json {
         let v = serde_json::json!({
@@ -222,43 +273,10 @@ pub fn run(a: &DesignSearchArgs) -> Result<()> {
         return print_json(&v);
     }
     if let Some(t) = &sigma {
-        println!(
-            "sigma_ave (eq. 6) over {} uniform configurations; eq. 5: {:.5}  ({t_sigma:.1} s)",
-            t.configs, t.eq5
-        );
-        println!("     a   d7/a     d7   mean sigma_ave     se     |diff|");
-        for (i, r) in t.rows.iter().enumerate() {
-            let mark = if i == t.closest { "  <- closest" } else { "" };
-            println!(
-                "{:>6} {:>6.1} {:>6.2} {:>14.5} {:>8.5} {:>10.5}{mark}",
-                r.a, r.fraction, r.d7, r.mean, r.se, r.distance
-            );
-        }
+        print_sigma(t, t_sigma);
     }
     if let Some(rows) = &rows {
-        println!(
-            "best K per d7 (a = {}, {} starts, {} refined, rho = {})  ({t_k:.1} s)",
-            a.a, a.starts, a.refine, a.rho
-        );
-        println!(
-            "    d7   K(stepper best)     I   rho*K+I best   K(refined)  theta of stepper best [deg]"
-        );
-        for r in rows {
-            println!(
-                "{:>6.2} {:>17.5} {:>6.3} {:>14.5} {:>12.5}  [{}]",
-                r.d7,
-                r.stepper_best_k.k,
-                r.stepper_best_k.isotropy,
-                r.stepper_best_objective.objective,
-                r.refined_best_k.k,
-                r.stepper_best_k
-                    .theta_deg
-                    .iter()
-                    .map(|t| format!("{t:.1}"))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            );
-        }
+        print_best_k(a, rows, t_k);
     }
     Ok(())
 }

@@ -5,14 +5,14 @@ use std::fmt::Write as _;
 
 use clap::Args;
 
-use ftarm::analysis::optimize::{Candidate, OptimizeConfig, optimize};
+use ftarm::analysis::optimize::{Candidate, OptimizeConfig, OptimizeResult, optimize};
 use ftarm::error::Result;
 use ftarm::model::presets::load_robot;
 
-use crate::args::{RunOptions, finite_f64, print_json};
+use crate::args::{RunOptions, finite_f64, flag_named, print_json};
 use ftarm::analysis::cell_list;
 
-use crate::progress::{at_least, with_progress, write_file};
+use crate::progress::{with_progress, write_file};
 
 /// Arguments of `ftarm optimize`.
 #[derive(Debug, Args)]
@@ -58,14 +58,8 @@ fn line(name: &str, c: &Candidate) -> String {
     )
 }
 
-/// Runs `ftarm optimize`.
-pub fn run(a: &OptimizeArgs) -> Result<()> {
-    let robot = load_robot(&a.robot)?;
-    at_least("--starts", a.starts, 1)?;
-    at_least("--max-steps", a.max_steps, 1)?;
-    if a.rho < 0.0 {
-        return Err(ftarm::error::Error::invalid("--rho", "must be ≥ 0"));
-    }
+/// The core's parameters of `a`, refused by [`OptimizeConfig::check`] under the option names.
+pub fn config(a: &OptimizeArgs) -> Result<OptimizeConfig> {
     let config = OptimizeConfig {
         starts: a.starts,
         rho: a.rho,
@@ -73,27 +67,39 @@ pub fn run(a: &OptimizeArgs) -> Result<()> {
         max_steps: a.max_steps,
         refine: a.refine.max(1),
     };
+    config.check().map_err(flag_named)?;
+    Ok(config)
+}
+
+/// Every start as CSV.
+fn to_csv(res: &OptimizeResult) -> String {
+    let mut s = String::from("start,k,isotropy,objective,worst_joint,steps,converged,theta_deg\n");
+    for st in &res.starts {
+        let _ = writeln!(
+            s,
+            "{},{:.9},{:.9},{:.9},{},{},{},{}",
+            st.index,
+            st.end.k,
+            st.end.isotropy,
+            st.end.objective,
+            st.end.worst_joint,
+            st.steps,
+            st.converged,
+            cell_list(&st.end.theta_deg)
+        );
+    }
+    s
+}
+
+/// Runs `ftarm optimize`.
+pub fn run(a: &OptimizeArgs) -> Result<()> {
+    let robot = load_robot(&a.robot)?;
+    let config = config(a)?;
     let t0 = std::time::Instant::now();
     let res = with_progress("optimize", a.run.threads, |c| optimize(&robot, &config, c))?;
     let secs = t0.elapsed().as_secs_f64();
     if let Some(path) = &a.csv {
-        let mut s =
-            String::from("start,k,isotropy,objective,worst_joint,steps,converged,theta_deg\n");
-        for st in &res.starts {
-            let _ = writeln!(
-                s,
-                "{},{:.9},{:.9},{:.9},{},{},{},{}",
-                st.index,
-                st.end.k,
-                st.end.isotropy,
-                st.end.objective,
-                st.end.worst_joint,
-                st.steps,
-                st.converged,
-                cell_list(&st.end.theta_deg)
-            );
-        }
-        write_file("--csv", path, &s)?;
+        write_file("--csv", path, &to_csv(&res))?;
     }
     if a.json {
         let v = serde_json::json!({

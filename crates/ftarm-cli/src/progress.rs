@@ -56,14 +56,3 @@ pub fn write_file(option: &str, path: &str, text: &str) -> Result<()> {
     std::fs::write(path, text)
         .map_err(|e| Error::invalid(option, format!("cannot write '{path}': {e}")))
 }
-
-/// Checks that a count option is at least `min`.
-pub fn at_least(name: &str, value: usize, min: usize) -> Result<()> {
-    if value < min {
-        return Err(Error::invalid(
-            name,
-            format!("must be at least {min}, got {value}"),
-        ));
-    }
-    Ok(())
-}

@@ -3,10 +3,10 @@
 
 use clap::{Args, ValueEnum};
 
-use ftarm::analysis::slice::{Plane, SliceConfig, SliceQuantity, slice};
-use ftarm::error::{Error, Result};
+use ftarm::analysis::slice::{Plane, SliceConfig, SliceQuantity, SliceResult, slice};
+use ftarm::error::Result;
 
-use crate::args::{DesignArgs, RunOptions, finite_f64, print_json};
+use crate::args::{DesignArgs, RunOptions, finite_f64, flag_named, print_json};
 use crate::progress::{with_progress, write_file};
 use crate::svg::{check_plot_path, heat_scatter, stack, write_plot};
 use crate::workspace::WorkspaceMode;
@@ -63,13 +63,8 @@ pub struct SliceArgs {
     pub plot: Option<String>,
 }
 
-/// Runs `ftarm slice`.
-pub fn run(a: &SliceArgs) -> Result<()> {
-    let (robot, design) = a.design.load()?;
-    if a.ik_starts == 0 {
-        return Err(Error::invalid("--ik-starts", "must be at least 1"));
-    }
-    check_plot_path(a.plot.as_deref())?;
+/// The core's parameters of `a`, refused by [`SliceConfig::check`] under the option names.
+pub fn config(a: &SliceArgs) -> Result<SliceConfig> {
     let config = SliceConfig {
         plane: match a.plane {
             PlaneArg::Xy => Plane::Xy,
@@ -86,14 +81,117 @@ pub fn run(a: &SliceArgs) -> Result<()> {
         seed: a.run.seed,
         ..SliceConfig::default()
     };
-    // Named like the CLI options.
-    config.check().map_err(|e| match e {
-        Error::Invalid { what, why } => Error::Invalid {
-            what: format!("--{what}"),
-            why,
-        },
-        other => other,
-    })?;
+    config.check().map_err(flag_named)?;
+    Ok(config)
+}
+
+/// The quantities shown: the reachable volume and the fault-tolerant one of each mode run.
+fn quantities(config: &SliceConfig) -> Vec<SliceQuantity> {
+    SliceQuantity::ALL
+        .into_iter()
+        .filter(|q| match q {
+            SliceQuantity::Reachable => true,
+            SliceQuantity::FaultTolerantGlobal => config.global,
+            SliceQuantity::FaultTolerantLocal => config.local,
+        })
+        .collect()
+}
+
+/// The names of the plane's two axes and of its normal.
+fn axis_names(plane: Plane) -> (char, char, char) {
+    let (u, v, normal) = plane.axes();
+    (
+        Plane::axis_name(u),
+        Plane::axis_name(v),
+        Plane::axis_name(normal),
+    )
+}
+
+/// One heatmap per quantity (Figs. 5, 6, 8).
+fn plot(res: &SliceResult, quantities: &[SliceQuantity]) -> String {
+    let (un, vn, nn) = axis_names(res.plane);
+    let parts: Vec<String> = quantities
+        .iter()
+        .map(|&q| {
+            let pts: Vec<(f64, f64, f64)> = res
+                .cells
+                .iter()
+                .filter_map(|c| c.percent(q).map(|p| (c.u, c.v, p)))
+                .collect();
+            heat_scatter(
+                &format!(
+                    "{} orientation volume, % ({nn} = {:+.2} m)",
+                    q.label(),
+                    res.offset
+                ),
+                &format!("{un} [m]"),
+                &format!("{vn} [m]"),
+                &pts,
+            )
+        })
+        .collect();
+    stack(&parts)
+}
+
+/// The `--json` summary, with the mean of each quantity in `means`.
+fn to_json(
+    a: &SliceArgs,
+    robot: &str,
+    res: &SliceResult,
+    means: &[(SliceQuantity, f64, usize)],
+    secs: f64,
+) -> serde_json::Value {
+    let mean = |q: SliceQuantity| {
+        means
+            .iter()
+            .find(|m| m.0 == q)
+            .map(|m| serde_json::json!(m.1))
+    };
+    serde_json::json!({
+        "robot": robot,
+        "seed": a.run.seed,
+        "plane": res.plane,
+        "offset_m": res.offset,
+        "radius_m": res.radius,
+        "resolution": res.resolution,
+        "orientations": res.orientations,
+        "threshold": res.threshold,
+        "cells_inside": res.cells.iter().filter(|c| c.inside).count(),
+        "mean_reach_pct": mean(SliceQuantity::Reachable),
+        "mean_ft_global_pct": mean(SliceQuantity::FaultTolerantGlobal),
+        "mean_ft_local_pct": mean(SliceQuantity::FaultTolerantLocal),
+        "seconds": secs,
+    })
+}
+
+/// The text report: the slice and the mean of each quantity.
+fn print_text(robot: &str, res: &SliceResult, means: &[(SliceQuantity, f64, usize)], secs: f64) {
+    let (_, _, nn) = axis_names(res.plane);
+    println!(
+        "robot {}  {} plane at {nn} = {:+.2} m  R_max {:.3} m  K > {}  {}×{} cells × M = {} \
+         orientations  ({secs:.1} s)",
+        robot,
+        res.plane.label(),
+        res.offset,
+        res.radius,
+        res.threshold,
+        res.resolution,
+        res.resolution,
+        res.orientations
+    );
+    for (q, m, n) in means {
+        println!(
+            "mean over {n} cells inside the ball: {m:6.2} % {}",
+            q.label()
+        );
+    }
+}
+
+/// Runs `ftarm slice`.
+pub fn run(a: &SliceArgs) -> Result<()> {
+    let (robot, design) = a.design.load()?;
+    let config = config(a)?;
+    check_plot_path(a.plot.as_deref())?;
     let t0 = std::time::Instant::now();
     let res = with_progress("slice", a.run.threads, |c| {
         slice(&robot, &design, &config, c)
@@ -102,42 +200,9 @@ pub fn run(a: &SliceArgs) -> Result<()> {
     if let Some(path) = &a.csv {
         write_file("--csv", path, &res.to_csv())?;
     }
-    let quantities: Vec<SliceQuantity> = SliceQuantity::ALL
-        .into_iter()
-        .filter(|q| match q {
-            SliceQuantity::Reachable => true,
-            SliceQuantity::FaultTolerantGlobal => config.global,
-            SliceQuantity::FaultTolerantLocal => config.local,
-        })
-        .collect();
-    let (u, v, normal) = config.plane.axes();
-    let (un, vn, nn) = (
-        Plane::axis_name(u),
-        Plane::axis_name(v),
-        Plane::axis_name(normal),
-    );
+    let quantities = quantities(&config);
     if let Some(path) = &a.plot {
-        let parts: Vec<String> = quantities
-            .iter()
-            .map(|&q| {
-                let pts: Vec<(f64, f64, f64)> = res
-                    .cells
-                    .iter()
-                    .filter_map(|c| c.percent(q).map(|p| (c.u, c.v, p)))
-                    .collect();
-                heat_scatter(
-                    &format!(
-                        "{} orientation volume, % ({nn} = {:+.2} m)",
-                        q.label(),
-                        res.offset
-                    ),
-                    &format!("{un} [m]"),
-                    &format!("{vn} [m]"),
-                    &pts,
-                )
-            })
-            .collect();
-        write_plot(path, &stack(&parts))?;
+        write_plot(path, &plot(&res, &quantities))?;
     }
     let means: Vec<(SliceQuantity, f64, usize)> = quantities
         .iter()
@@ -147,46 +212,8 @@ pub fn run(a: &SliceArgs) -> Result<()> {
         })
         .collect();
     if a.json {
-        let mean = |q: SliceQuantity| {
-            means
-                .iter()
-                .find(|m| m.0 == q)
-                .map(|m| serde_json::json!(m.1))
-        };
-        let v = serde_json::json!({
-            "robot": robot.name(),
-            "seed": a.run.seed,
-            "plane": res.plane,
-            "offset_m": res.offset,
-            "radius_m": res.radius,
-            "resolution": res.resolution,
-            "orientations": res.orientations,
-            "threshold": res.threshold,
-            "cells_inside": res.cells.iter().filter(|c| c.inside).count(),
-            "mean_reach_pct": mean(SliceQuantity::Reachable),
-            "mean_ft_global_pct": mean(SliceQuantity::FaultTolerantGlobal),
-            "mean_ft_local_pct": mean(SliceQuantity::FaultTolerantLocal),
-            "seconds": secs,
-        });
-        return print_json(&v);
+        return print_json(&to_json(a, robot.name(), &res, &means, secs));
     }
-    println!(
-        "robot {}  {} plane at {nn} = {:+.2} m  R_max {:.3} m  K > {}  {}×{} cells × M = {} \
-         orientations  ({secs:.1} s)",
-        robot.name(),
-        res.plane.label(),
-        res.offset,
-        res.radius,
-        res.threshold,
-        res.resolution,
-        res.resolution,
-        res.orientations
-    );
-    for (q, m, n) in &means {
-        println!(
-            "mean over {n} cells inside the ball: {m:6.2} % {}",
-            q.label()
-        );
-    }
+    print_text(robot.name(), &res, &means, secs);
     Ok(())
 }

@@ -2,11 +2,13 @@
 
 use clap::{Args, ValueEnum};
 
-use ftarm::analysis::trajectory::{Mode, TrajectoryConfig, trajectory};
-use ftarm::error::{Error, Result};
+use ftarm::analysis::trajectory::{
+    Mode, TrajectoryConfig, TrajectoryPoint, TrajectoryResult, trajectory,
+};
+use ftarm::error::Result;
 
-use crate::args::{DesignArgs, RunOptions, finite_f64, print_json};
-use crate::progress::{at_least, with_progress, write_file};
+use crate::args::{DesignArgs, RunOptions, finite_f64, flag_named, print_json};
+use crate::progress::{with_progress, write_file};
 use crate::svg::{Series, check_plot_path, line_chart, stack, write_plot};
 
 /// Axis of motion.
@@ -68,24 +70,9 @@ pub struct TrajectoryArgs {
     pub plot: Option<String>,
 }
 
-/// Runs `ftarm trajectory`.
-pub fn run(a: &TrajectoryArgs) -> Result<()> {
-    let (robot, design) = a.design.load()?;
-    if a.step <= 0.0 {
-        return Err(Error::invalid("--step", "must be > 0"));
-    }
-    if a.from > a.to
-        || (a.to - a.from) / a.step > 100_000.0
-        || a.from.abs() > 1e3
-        || a.to.abs() > 1e3
-    {
-        return Err(Error::invalid(
-            "--from",
-            "needs --from ≤ --to within ±1000 m and at most 100 000 points",
-        ));
-    }
-    at_least("--starts", a.starts, 1)?;
-    check_plot_path(a.plot.as_deref())?;
+/// The core's parameters of `a`, refused by [`TrajectoryConfig::check`] under the option
+/// names.
+pub fn config(a: &TrajectoryArgs) -> Result<TrajectoryConfig> {
     let config = TrajectoryConfig {
         axis: match a.axis {
             Axis::X => 0,
@@ -103,86 +90,109 @@ pub fn run(a: &TrajectoryArgs) -> Result<()> {
         seed: a.run.seed,
         ..TrajectoryConfig::default()
     };
-    let t0 = std::time::Instant::now();
-    let res = with_progress("trajectory", a.run.threads, |c| {
-        trajectory(&robot, &design, &config, c)
-    })?;
-    let secs = t0.elapsed().as_secs_f64();
-    if let Some(path) = &a.csv {
-        write_file("--csv", path, &res.to_csv())?;
-    }
-    if let Some(path) = &a.plot {
-        let k = Series {
-            name: format!("K, {} axis", res.axis),
-            points: res
+    config.check().map_err(flag_named)?;
+    Ok(config)
+}
+
+/// K and ‖Δθ‖ against the offset (Fig. 4 / Fig. 7).
+fn plot(res: &TrajectoryResult) -> String {
+    let k = Series {
+        name: format!("K, {} axis", res.axis),
+        points: res
+            .points
+            .iter()
+            .map(|p| (p.offset, if p.reachable { p.k } else { f64::NAN }))
+            .collect(),
+    };
+    let d = Series {
+        name: format!("|dtheta|, {} axis", res.axis),
+        points: res
+            .points
+            .iter()
+            .map(|p| (p.offset, p.delta_theta.unwrap_or(f64::NAN)))
+            .collect(),
+    };
+    let title = format!("max K along the {} axis ({:?} mode)", res.axis, res.mode);
+    stack(&[
+        line_chart(&title, "distance from the design point [m]", "K", &[k]),
+        line_chart(
+            "change of configuration",
+            "distance from the design point [m]",
+            "|dtheta| [rad]",
+            &[d],
+        ),
+    ])
+}
+
+/// The summary of a trajectory: the point nearest offset 0, the point of largest K, the
+/// largest ‖Δθ‖ and the number of reachable points.
+struct Summary<'a> {
+    at_zero: Option<&'a TrajectoryPoint>,
+    best: Option<&'a TrajectoryPoint>,
+    max_dtheta: f64,
+    reachable: usize,
+}
+
+impl<'a> Summary<'a> {
+    fn of(res: &'a TrajectoryResult) -> Self {
+        Self {
+            at_zero: res
                 .points
                 .iter()
-                .map(|p| (p.offset, if p.reachable { p.k } else { f64::NAN }))
-                .collect(),
-        };
-        let d = Series {
-            name: format!("|dtheta|, {} axis", res.axis),
-            points: res
+                .min_by(|x, y| x.offset.abs().total_cmp(&y.offset.abs())),
+            best: res.points.iter().max_by(|x, y| x.k.total_cmp(&y.k)),
+            max_dtheta: res
                 .points
                 .iter()
-                .map(|p| (p.offset, p.delta_theta.unwrap_or(f64::NAN)))
-                .collect(),
-        };
-        let title = format!("max K along the {} axis ({:?} mode)", res.axis, res.mode);
-        let svg = stack(&[
-            line_chart(&title, "distance from the design point [m]", "K", &[k]),
-            line_chart(
-                "change of configuration",
-                "distance from the design point [m]",
-                "|dtheta| [rad]",
-                &[d],
-            ),
-        ]);
-        write_plot(path, &svg)?;
+                .filter_map(|p| p.delta_theta)
+                .fold(0.0_f64, f64::max),
+            reachable: res.points.iter().filter(|p| p.reachable).count(),
+        }
     }
-    let at_zero = res
-        .points
-        .iter()
-        .min_by(|x, y| x.offset.abs().total_cmp(&y.offset.abs()));
-    let best = res.points.iter().max_by(|x, y| x.k.total_cmp(&y.k));
-    let max_dtheta = res
-        .points
-        .iter()
-        .filter_map(|p| p.delta_theta)
-        .fold(0.0_f64, f64::max);
-    let reachable = res.points.iter().filter(|p| p.reachable).count();
-    if a.json {
-        let v = serde_json::json!({
-            "robot": robot.name(),
-            "seed": a.run.seed,
-            "seconds": secs,
-            "axis": res.axis,
-            "mode": res.mode,
-            "design_k": res.design_k,
-            "k_at_design_point": at_zero.map(|p| p.k),
-            "max_k": best.map(|p| p.k),
-            "max_k_offset": best.map(|p| p.offset),
-            "max_delta_theta": max_dtheta,
-            "reachable_points": reachable,
-            "points": res.points,
-        });
-        return print_json(&v);
-    }
+}
+
+/// The `--json` summary, with every point.
+fn to_json(
+    a: &TrajectoryArgs,
+    robot: &str,
+    res: &TrajectoryResult,
+    secs: f64,
+) -> serde_json::Value {
+    let s = Summary::of(res);
+    serde_json::json!({
+        "robot": robot,
+        "seed": a.run.seed,
+        "seconds": secs,
+        "axis": res.axis,
+        "mode": res.mode,
+        "design_k": res.design_k,
+        "k_at_design_point": s.at_zero.map(|p| p.k),
+        "max_k": s.best.map(|p| p.k),
+        "max_k_offset": s.best.map(|p| p.offset),
+        "max_delta_theta": s.max_dtheta,
+        "reachable_points": s.reachable,
+        "points": res.points,
+    })
+}
+
+/// The text report: the summary, then K and ‖Δθ‖ at every point.
+fn print_text(robot: &str, res: &TrajectoryResult, secs: f64) {
+    let s = Summary::of(res);
     println!(
         "robot {}  axis {}  mode {:?}  {} points, {} reachable  ({secs:.1} s)",
-        robot.name(),
+        robot,
         res.axis,
         res.mode,
         res.points.len(),
-        reachable
+        s.reachable
     );
     println!(
         "K at the design configuration {:.6}; K at offset 0 {:.6}; max K {:.6} at offset {:.2} m; max |dtheta| {:.3} rad",
         res.design_k,
-        at_zero.map_or(0.0, |p| p.k),
-        best.map_or(0.0, |p| p.k),
-        best.map_or(0.0, |p| p.offset),
-        max_dtheta
+        s.at_zero.map_or(0.0, |p| p.k),
+        s.best.map_or(0.0, |p| p.k),
+        s.best.map_or(0.0, |p| p.offset),
+        s.max_dtheta
     );
     println!("offset      K   |dtheta|");
     for p in &res.points {
@@ -194,5 +204,27 @@ pub fn run(a: &TrajectoryArgs) -> Result<()> {
                 .map_or_else(|| "-".to_owned(), |d| format!("{d:.4}"))
         );
     }
+}
+
+/// Runs `ftarm trajectory`.
+pub fn run(a: &TrajectoryArgs) -> Result<()> {
+    let (robot, design) = a.design.load()?;
+    let config = config(a)?;
+    check_plot_path(a.plot.as_deref())?;
+    let t0 = std::time::Instant::now();
+    let res = with_progress("trajectory", a.run.threads, |c| {
+        trajectory(&robot, &design, &config, c)
+    })?;
+    let secs = t0.elapsed().as_secs_f64();
+    if let Some(path) = &a.csv {
+        write_file("--csv", path, &res.to_csv())?;
+    }
+    if let Some(path) = &a.plot {
+        write_plot(path, &plot(&res))?;
+    }
+    if a.json {
+        return print_json(&to_json(a, robot.name(), &res, secs));
+    }
+    print_text(robot.name(), &res, secs);
     Ok(())
 }

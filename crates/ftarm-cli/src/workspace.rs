@@ -4,11 +4,13 @@ use std::fmt::Write as _;
 
 use clap::{Args, ValueEnum};
 
-use ftarm::analysis::workspace::{Estimate, WorkspaceConfig, WorkspaceSummary, workspace};
-use ftarm::error::{Error, Result};
+use ftarm::analysis::workspace::{
+    Estimate, PositionSample, WorkspaceConfig, WorkspaceResult, WorkspaceSummary, workspace,
+};
+use ftarm::error::Result;
 
-use crate::args::{DesignArgs, RunOptions, finite_f64, print_json};
-use crate::progress::{at_least, with_progress, write_file};
+use crate::args::{DesignArgs, RunOptions, finite_f64, flag_named, print_json};
+use crate::progress::{with_progress, write_file};
 use crate::svg::{check_plot_path, heat_scatter, stack, write_plot};
 
 /// Which maximisation of K to use.
@@ -85,22 +87,8 @@ fn print_summary(s: &WorkspaceSummary) {
     );
 }
 
-/// Runs `ftarm workspace`.
-pub fn run(a: &WorkspaceArgs) -> Result<()> {
-    let (robot, design) = a.design.load()?;
-    at_least("--positions", a.positions, 1)?;
-    at_least("--orientations", a.orientations, 1)?;
-    at_least("--ik-starts", a.ik_starts, 1)?;
-    at_least("--position-starts", a.position_starts, 1)?;
-    if a.threshold < 0.0 {
-        return Err(Error::invalid("--threshold", "must be ≥ 0"));
-    }
-    if let Some(r) = a.radius
-        && (r <= 0.0 || r > 1e3)
-    {
-        return Err(Error::invalid("--radius", "must lie in (0, 1000] m"));
-    }
-    check_plot_path(a.plot.as_deref())?;
+/// The core's parameters of `a`, refused by [`WorkspaceConfig::check`] under the option names.
+pub fn config(a: &WorkspaceArgs) -> Result<WorkspaceConfig> {
     let config = WorkspaceConfig {
         positions: a.positions,
         orientations: a.orientations,
@@ -113,93 +101,96 @@ pub fn run(a: &WorkspaceArgs) -> Result<()> {
         seed: a.run.seed,
         ..WorkspaceConfig::default()
     };
-    let t0 = std::time::Instant::now();
-    let res = with_progress("workspace", a.run.threads, |c| {
-        workspace(&robot, &design, &config, c)
-    })?;
-    let secs = t0.elapsed().as_secs_f64();
-    if let Some(path) = &a.csv {
-        let mut s = String::from(
-            "x,y,z,reach3,k3_global,k3_local,orient_reach_pct,orient_ft_global_pct,orient_ft_local_pct\n",
+    config.check().map_err(flag_named)?;
+    Ok(config)
+}
+
+/// Every position as CSV, the orientation fractions in percent.
+fn to_csv(res: &WorkspaceResult) -> String {
+    let mut s = String::from(
+        "x,y,z,reach3,k3_global,k3_local,orient_reach_pct,orient_ft_global_pct,orient_ft_local_pct\n",
+    );
+    for p in &res.samples {
+        let _ = writeln!(
+            s,
+            "{:.5},{:.5},{:.5},{},{:.6},{:.6},{:.3},{:.3},{:.3}",
+            p.position[0],
+            p.position[1],
+            p.position[2],
+            u8::from(p.reach3),
+            p.k3_global,
+            p.k3_local,
+            100.0 * p.orient_reach,
+            100.0 * p.orient_ft_global,
+            100.0 * p.orient_ft_local
         );
-        for p in &res.samples {
-            let _ = writeln!(
-                s,
-                "{:.5},{:.5},{:.5},{},{:.6},{:.6},{:.3},{:.3},{:.3}",
-                p.position[0],
-                p.position[1],
-                p.position[2],
-                u8::from(p.reach3),
-                p.k3_global,
-                p.k3_local,
-                100.0 * p.orient_reach,
-                100.0 * p.orient_ft_global,
-                100.0 * p.orient_ft_local
-            );
-        }
-        write_file("--csv", path, &s)?;
     }
-    if let Some(path) = &a.plot {
-        let slab = res.radius / 8.0;
-        let slice: Vec<_> = res
-            .samples
+    s
+}
+
+/// The slice |z| < R_max/8 as heatmaps of the reachable and the fault-tolerant orientation
+/// volumes of the modes run.
+fn plot(res: &WorkspaceResult, config: &WorkspaceConfig) -> String {
+    let slab = res.radius / 8.0;
+    let slice: Vec<_> = res
+        .samples
+        .iter()
+        .filter(|p| p.position[2].abs() < slab)
+        .collect();
+    let pts = |f: &dyn Fn(&PositionSample) -> f64| {
+        slice
             .iter()
-            .filter(|p| p.position[2].abs() < slab)
-            .collect();
-        let pts = |f: &dyn Fn(&ftarm::analysis::workspace::PositionSample) -> f64| {
-            slice
-                .iter()
-                .map(|p| (p.position[0], p.position[1], 100.0 * f(p)))
-                .collect::<Vec<_>>()
-        };
-        type Field = fn(&ftarm::analysis::workspace::PositionSample) -> f64;
-        let panels: [(bool, &str, Field); 3] = [
-            (
-                true,
-                "reachable orientation volume, % of pi^2 (|z| < R/8)",
-                |p| p.orient_reach,
-            ),
-            (
-                config.global,
-                "fault-tolerant orientation volume, global",
-                |p| p.orient_ft_global,
-            ),
-            (
-                config.local,
-                "fault-tolerant orientation volume, local",
-                |p| p.orient_ft_local,
-            ),
-        ];
-        let parts: Vec<String> = panels
-            .iter()
-            .filter(|(on, _, _)| *on)
-            .map(|(_, title, f)| heat_scatter(title, "x [m]", "y [m]", &pts(f)))
-            .collect();
-        write_plot(path, &stack(&parts))?;
-    }
-    if a.json {
-        let v = serde_json::json!({
-            "robot": robot.name(),
-            "seed": a.run.seed,
-            "radius_m": res.radius,
-            "threshold": res.threshold,
-            "positions": a.positions,
-            "orientations": res.orientations,
-            "ik_starts": a.ik_starts,
-            "position_starts": a.position_starts,
-            "seconds": secs,
-            "summary": res.summary,
-            "convergence": res.convergence,
-        });
-        return print_json(&v);
-    }
+            .map(|p| (p.position[0], p.position[1], 100.0 * f(p)))
+            .collect::<Vec<_>>()
+    };
+    type Field = fn(&PositionSample) -> f64;
+    let panels: [(bool, &str, Field); 3] = [
+        (
+            true,
+            "reachable orientation volume, % of pi^2 (|z| < R/8)",
+            |p| p.orient_reach,
+        ),
+        (
+            config.global,
+            "fault-tolerant orientation volume, global",
+            |p| p.orient_ft_global,
+        ),
+        (
+            config.local,
+            "fault-tolerant orientation volume, local",
+            |p| p.orient_ft_local,
+        ),
+    ];
+    let parts: Vec<String> = panels
+        .iter()
+        .filter(|(on, _, _)| *on)
+        .map(|(_, title, f)| heat_scatter(title, "x [m]", "y [m]", &pts(f)))
+        .collect();
+    stack(&parts)
+}
+
+/// The `--json` summary.
+fn to_json(a: &WorkspaceArgs, robot: &str, res: &WorkspaceResult, secs: f64) -> serde_json::Value {
+    serde_json::json!({
+        "robot": robot,
+        "seed": a.run.seed,
+        "radius_m": res.radius,
+        "threshold": res.threshold,
+        "positions": a.positions,
+        "orientations": res.orientations,
+        "ik_starts": a.ik_starts,
+        "position_starts": a.position_starts,
+        "seconds": secs,
+        "summary": res.summary,
+        "convergence": res.convergence,
+    })
+}
+
+/// The text report: Table IV's volumes for N/8 … N positions.
+fn print_text(a: &WorkspaceArgs, robot: &str, res: &WorkspaceResult, secs: f64) {
     println!(
         "robot {}  R_max {:.3} m  K > {}  N = {} positions x M = {} orientations  ({secs:.1} s)",
-        robot.name(),
-        res.radius,
-        res.threshold,
-        a.positions,
-        a.orientations
+        robot, res.radius, res.threshold, a.positions, a.orientations
     );
     println!("volumes in % (± standard error); paper: 100, 49, 78, 10, 63, 1.3");
     println!(
@@ -215,5 +206,27 @@ pub fn run(a: &WorkspaceArgs) -> Result<()> {
         fmt(s.ft3_global_sampled),
         fmt(s.ft3_local_sampled)
     );
+}
+
+/// Runs `ftarm workspace`.
+pub fn run(a: &WorkspaceArgs) -> Result<()> {
+    let (robot, design) = a.design.load()?;
+    let config = config(a)?;
+    check_plot_path(a.plot.as_deref())?;
+    let t0 = std::time::Instant::now();
+    let res = with_progress("workspace", a.run.threads, |c| {
+        workspace(&robot, &design, &config, c)
+    })?;
+    let secs = t0.elapsed().as_secs_f64();
+    if let Some(path) = &a.csv {
+        write_file("--csv", path, &to_csv(&res))?;
+    }
+    if let Some(path) = &a.plot {
+        write_plot(path, &plot(&res, &config))?;
+    }
+    if a.json {
+        return print_json(&to_json(a, robot.name(), &res, secs));
+    }
+    print_text(a, robot.name(), &res, secs);
     Ok(())
 }

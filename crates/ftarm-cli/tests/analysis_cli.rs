@@ -120,3 +120,170 @@ fn cli_slice_reports_the_core_slice() {
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("--resolution"));
 }
+
+/// `ftarm args` exits 2 with exactly the error of the core's `check`, its field named like
+/// the option (`ik_starts` → `--ik-starts`).
+fn refuses_like_the_core(args: &[&str], check: ftarm::error::Result<()>) {
+    let expected = match check.expect_err("the core refuses it") {
+        ftarm::error::Error::Invalid { what, why } => {
+            format!("error: --{}: {why}", what.replace('_', "-"))
+        }
+        other => panic!("not a field error: {other}"),
+    };
+    let out = ftarm_cli(args);
+    assert_eq!(out.status.code(), Some(2), "{args:?}");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.trim_end(), expected, "{args:?}");
+    assert!(out.stdout.is_empty(), "{args:?}");
+}
+
+#[test]
+fn cli_workspace_and_slice_refuse_what_their_checks_refuse() {
+    use ftarm::analysis::slice::SliceConfig;
+    use ftarm::analysis::workspace::WorkspaceConfig;
+    let w = WorkspaceConfig::default;
+    let s = SliceConfig::default;
+    refuses_like_the_core(
+        &["workspace", "--positions", "0"],
+        WorkspaceConfig {
+            positions: 0,
+            ..w()
+        }
+        .check(),
+    );
+    refuses_like_the_core(
+        &["workspace", "--position-starts", "0"],
+        WorkspaceConfig {
+            position_starts: 0,
+            ..w()
+        }
+        .check(),
+    );
+    refuses_like_the_core(
+        &["workspace", "--threshold=-0.5"],
+        WorkspaceConfig {
+            threshold: -0.5,
+            ..w()
+        }
+        .check(),
+    );
+    refuses_like_the_core(
+        &["workspace", "--radius", "2000"],
+        WorkspaceConfig {
+            radius: Some(2000.0),
+            ..w()
+        }
+        .check(),
+    );
+    refuses_like_the_core(
+        &["slice", "--orientations", "0"],
+        SliceConfig {
+            orientations: 0,
+            ..s()
+        }
+        .check(),
+    );
+    refuses_like_the_core(
+        &["slice", "--resolution", "300"],
+        SliceConfig {
+            resolution: 300,
+            ..s()
+        }
+        .check(),
+    );
+    refuses_like_the_core(
+        &["slice", "--ik-starts", "0"],
+        SliceConfig {
+            ik_starts: 0,
+            ..s()
+        }
+        .check(),
+    );
+}
+
+#[test]
+fn cli_trajectory_and_optimize_refuse_what_their_checks_refuse() {
+    use ftarm::analysis::optimize::OptimizeConfig;
+    use ftarm::analysis::trajectory::TrajectoryConfig;
+    let t = TrajectoryConfig::default;
+    let o = OptimizeConfig::default;
+    refuses_like_the_core(
+        &["trajectory", "--step", "0"],
+        TrajectoryConfig { step: 0.0, ..t() }.check(),
+    );
+    refuses_like_the_core(
+        &["trajectory", "--from", "1", "--to", "0"],
+        TrajectoryConfig {
+            from: 1.0,
+            to: 0.0,
+            ..t()
+        }
+        .check(),
+    );
+    refuses_like_the_core(
+        &["trajectory", "--starts", "0"],
+        TrajectoryConfig { starts: 0, ..t() }.check(),
+    );
+    refuses_like_the_core(
+        &["optimize", "--starts", "0"],
+        OptimizeConfig { starts: 0, ..o() }.check(),
+    );
+    refuses_like_the_core(
+        &["optimize", "--max-steps", "0"],
+        OptimizeConfig {
+            max_steps: 0,
+            ..o()
+        }
+        .check(),
+    );
+    refuses_like_the_core(
+        &["optimize", "--rho=-1"],
+        OptimizeConfig { rho: -1.0, ..o() }.check(),
+    );
+}
+
+#[test]
+fn cli_design_search_refuses_what_its_checks_refuse() {
+    use ftarm::analysis::design_search::{BestKConfig, SigmaAveConfig};
+    use ftarm::analysis::optimize::OptimizeConfig;
+    let k = BestKConfig::default;
+    refuses_like_the_core(
+        &["design-search", "--a-values", "1,200"],
+        SigmaAveConfig {
+            a_values: vec![1.0, 200.0],
+            ..SigmaAveConfig::default()
+        }
+        .check(),
+    );
+    refuses_like_the_core(
+        &["design-search", "--configs", "1"],
+        SigmaAveConfig {
+            configs: 1,
+            ..SigmaAveConfig::default()
+        }
+        .check(),
+    );
+    refuses_like_the_core(
+        &["design-search", "--part", "k", "--a", "0"],
+        BestKConfig { a: 0.0, ..k() }.check(),
+    );
+    refuses_like_the_core(
+        &["design-search", "--part", "k", "--d7-step", "0.0001"],
+        BestKConfig {
+            d7_step: 0.0001,
+            ..k()
+        }
+        .check(),
+    );
+    refuses_like_the_core(
+        &["design-search", "--part", "k", "--max-steps", "0"],
+        BestKConfig {
+            optimize: OptimizeConfig {
+                max_steps: 0,
+                ..k().optimize
+            },
+            ..k()
+        }
+        .check(),
+    );
+}

@@ -2,10 +2,15 @@
 //! to the end gives exactly the result of the parallel function, partial results are coarser
 //! versions of the whole, and the slices reproduce the paper's qualitative facts.
 
-use ftarm::analysis::design_search::{CHUNK, SigmaAveJob, sigma_ave_table};
+use ftarm::analysis::design_search::{
+    BestKConfig, CHUNK, SigmaAveConfig, SigmaAveJob, best_k_per_d7, best_k_search, sigma_ave,
+    sigma_ave_table,
+};
 use ftarm::analysis::job::{Job, run_to_end};
+use ftarm::analysis::optimize::{OptimizeConfig, optimize};
 use ftarm::analysis::slice::{Plane, SliceConfig, SliceJob, SliceQuantity, slice};
 use ftarm::analysis::trajectory::{Mode, TrajectoryConfig, TrajectoryJob, trajectory};
+use ftarm::analysis::workspace::{WorkspaceConfig, workspace};
 use ftarm::analysis::{AnalysisError, Control};
 use ftarm::model::presets::preset;
 use ftarm::model::robot::Robot;
@@ -196,4 +201,150 @@ fn cancelling_stops_a_job_between_units() {
     let mut job = SliceJob::new(&r, r.home(), &small_slice(Plane::Yz)).expect("job");
     assert_eq!(run_to_end(&mut job, control), Err(AnalysisError::Cancelled));
     assert_eq!(job.done(), 0);
+}
+
+/// The error of a config's `check`, as the analyses report it.
+fn refused(check: Result<(), ftarm::error::Error>) -> AnalysisError {
+    AnalysisError::Invalid(check.expect_err("check refuses it"))
+}
+
+#[test]
+fn jobs_refuse_what_check_refuses_with_its_error() {
+    let r = robot("optimized");
+    for cfg in [
+        TrajectoryConfig {
+            step: 0.0,
+            ..TrajectoryConfig::default()
+        },
+        TrajectoryConfig {
+            from: 1.0,
+            to: 0.0,
+            ..TrajectoryConfig::default()
+        },
+        TrajectoryConfig {
+            from: f64::NAN,
+            ..TrajectoryConfig::default()
+        },
+        TrajectoryConfig {
+            starts: 0,
+            ..TrajectoryConfig::default()
+        },
+    ] {
+        let e = refused(cfg.check());
+        // Before the design configuration is looked at.
+        let job = TrajectoryJob::new(&r, &[0.0], &cfg);
+        assert_eq!(job.expect_err("refused"), e);
+        let whole = trajectory(&r, r.home(), &cfg, Control::silent());
+        assert_eq!(whole.expect_err("refused"), e);
+    }
+    for cfg in [
+        SliceConfig {
+            ik_starts: 0,
+            ..SliceConfig::default()
+        },
+        SliceConfig {
+            resolution: 257,
+            ..SliceConfig::default()
+        },
+    ] {
+        let e = refused(cfg.check());
+        let job = SliceJob::new(&r, r.home(), &cfg);
+        assert_eq!(job.expect_err("refused"), e);
+        let whole = slice(&r, r.home(), &cfg, Control::silent());
+        assert_eq!(whole.expect_err("refused"), e);
+    }
+    for cfg in [
+        SigmaAveConfig {
+            configs: 1,
+            ..SigmaAveConfig::default()
+        },
+        SigmaAveConfig {
+            a_values: vec![2.0, 0.0],
+            ..SigmaAveConfig::default()
+        },
+        SigmaAveConfig {
+            a_values: Vec::new(),
+            ..SigmaAveConfig::default()
+        },
+    ] {
+        let e = refused(cfg.check());
+        let (a, f, n) = (&cfg.a_values, &cfg.fractions, cfg.configs);
+        let job = SigmaAveJob::with_config(&cfg);
+        assert_eq!(job.expect_err("refused"), e);
+        let job = SigmaAveJob::new(a, f, n, cfg.seed);
+        assert_eq!(job.expect_err("refused"), e);
+        let whole = sigma_ave(&cfg, Control::silent());
+        assert_eq!(whole.expect_err("refused"), e);
+        let whole = sigma_ave_table(a, f, n, cfg.seed, Control::silent());
+        assert_eq!(whole.expect_err("refused"), e);
+    }
+}
+
+#[test]
+fn studies_refuse_what_check_refuses_with_its_error() {
+    let r = robot("optimized");
+    for cfg in [
+        WorkspaceConfig {
+            positions: 0,
+            ..WorkspaceConfig::default()
+        },
+        WorkspaceConfig {
+            threshold: -0.1,
+            ..WorkspaceConfig::default()
+        },
+        WorkspaceConfig {
+            radius: Some(1001.0),
+            ..WorkspaceConfig::default()
+        },
+    ] {
+        let e = refused(cfg.check());
+        let whole = workspace(&r, r.home(), &cfg, Control::silent());
+        assert_eq!(whole.expect_err("refused"), e);
+    }
+    for cfg in [
+        OptimizeConfig {
+            starts: 0,
+            ..OptimizeConfig::default()
+        },
+        OptimizeConfig {
+            rho: -1.0,
+            ..OptimizeConfig::default()
+        },
+    ] {
+        let e = refused(cfg.check());
+        let whole = optimize(&r, &cfg, Control::silent());
+        assert_eq!(whole.expect_err("refused"), e);
+        let rows = best_k_per_d7(2.0, &[0.0], &cfg, Control::silent());
+        assert_eq!(rows.expect_err("refused"), e);
+    }
+    for cfg in [
+        BestKConfig {
+            a: 0.0,
+            ..BestKConfig::default()
+        },
+        BestKConfig {
+            d7_max: 1.0,
+            d7_step: 1e-5,
+            ..BestKConfig::default()
+        },
+        BestKConfig {
+            optimize: OptimizeConfig {
+                max_steps: 0,
+                ..OptimizeConfig::default()
+            },
+            ..BestKConfig::default()
+        },
+    ] {
+        let e = refused(cfg.check());
+        let rows = best_k_search(&cfg, Control::silent());
+        assert_eq!(rows.expect_err("refused"), e);
+    }
+    // The defaults pass.
+    assert!(TrajectoryConfig::default().check().is_ok());
+    assert!(SliceConfig::default().check().is_ok());
+    assert!(SigmaAveConfig::default().check().is_ok());
+    assert!(WorkspaceConfig::default().check().is_ok());
+    assert!(OptimizeConfig::default().check().is_ok());
+    assert!(BestKConfig::default().check().is_ok());
+    assert_eq!(BestKConfig::default().d7s().len(), 21);
 }

@@ -12,7 +12,7 @@ use serde::Serialize;
 use super::job::Job;
 use super::optimize::{Candidate, OptimizeConfig, optimize};
 use super::sampling::uniform_config;
-use super::{AnalysisError, Control, par_map, rng_for};
+use super::{AnalysisError, Control, at_least, par_map, rng_for};
 use crate::error::{Error, Result};
 use crate::kernel::Chain;
 use crate::model::presets::preset;
@@ -46,6 +46,104 @@ pub fn modified_arm(a: f64, d7: f64) -> Result<Robot> {
     spec.name = format!("Table II, a = {a}, d7 = {d7}");
     spec.home_deg = None;
     Robot::new(spec)
+}
+
+/// Refuses a = a2 = a4 outside (0, 100] m.
+fn check_a(what: &str, a: f64, why: &str) -> Result<()> {
+    if a > 0.0 && a <= 100.0 {
+        Ok(())
+    } else {
+        Err(Error::invalid(what, why))
+    }
+}
+
+/// Parameters of step 1 ([`sigma_ave`], [`SigmaAveJob`]): the robots (a, d7 = fraction·a).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SigmaAveConfig {
+    /// a2 = a4 = a, m (the paper: 1, 2, 3).
+    pub a_values: Vec<f64>,
+    /// d7 as fractions of a (the paper: 0 to 1 in steps of 0.1).
+    pub fractions: Vec<f64>,
+    /// Uniform random configurations per robot (the paper: 1 000 000).
+    pub configs: usize,
+    /// Seed.
+    pub seed: u64,
+}
+
+impl Default for SigmaAveConfig {
+    fn default() -> Self {
+        Self {
+            a_values: vec![1.0, 2.0, 3.0],
+            fractions: (0..=10).map(|i| f64::from(i) / 10.0).collect(),
+            configs: 100_000,
+            seed: 1,
+        }
+    }
+}
+
+impl SigmaAveConfig {
+    /// Checks: at least one a, every a in (0, 100] m, at least 2 configurations (for the
+    /// standard error).
+    pub fn check(&self) -> Result<()> {
+        if self.a_values.is_empty() {
+            return Err(Error::invalid("a_values", "no values given"));
+        }
+        for &a in &self.a_values {
+            check_a("a_values", a, "every a must lie in (0, 100] m")?;
+        }
+        at_least("configs", self.configs, 2)
+    }
+}
+
+/// Parameters of step 2 ([`best_k_search`]): d7 from 0 to `d7_max` in steps of `d7_step`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BestKConfig {
+    /// a2 = a4 = a, m (the paper: 2).
+    pub a: f64,
+    /// Largest d7, m.
+    pub d7_max: f64,
+    /// Step of d7, m.
+    pub d7_step: f64,
+    /// The search at each d7 (its seed offset by the row index).
+    pub optimize: OptimizeConfig,
+}
+
+impl Default for BestKConfig {
+    fn default() -> Self {
+        Self {
+            a: 2.0,
+            d7_max: 2.0,
+            d7_step: 0.1,
+            optimize: OptimizeConfig {
+                starts: 32,
+                refine: 64,
+                ..OptimizeConfig::default()
+            },
+        }
+    }
+}
+
+impl BestKConfig {
+    /// Checks: a in (0, 100] m, d7 step > 0, largest d7 ≥ 0, at most 10 000 values of d7,
+    /// and [`OptimizeConfig::check`].
+    pub fn check(&self) -> Result<()> {
+        check_a("a", self.a, "must lie in (0, 100] m")?;
+        if !(self.d7_step > 0.0 && self.d7_max >= 0.0) || self.d7_max / self.d7_step > 10_000.0 {
+            return Err(Error::invalid(
+                "d7_step",
+                "needs a d7 step > 0, a largest d7 ≥ 0 and at most 10 000 values",
+            ));
+        }
+        self.optimize.check()
+    }
+
+    /// The values of d7: multiples of `d7_step` from 0 to `d7_max`, rounded to 1 µm.
+    pub fn d7s(&self) -> Vec<f64> {
+        let steps = (self.d7_max / self.d7_step + 1e-9).floor() as usize;
+        (0..=steps)
+            .map(|i| ((i as f64 * self.d7_step) * 1e6).round() / 1e6)
+            .collect()
+    }
 }
 
 /// σave of one configuration from the eigenvalues of J Jᵀ.
@@ -137,9 +235,20 @@ impl SigmaAveJob {
         configs: usize,
         seed: u64,
     ) -> std::result::Result<Self, AnalysisError> {
+        Self::with_config(&SigmaAveConfig {
+            a_values: a_values.to_vec(),
+            fractions: fractions.to_vec(),
+            configs,
+            seed,
+        })
+    }
+
+    /// The table of `config`, refused by [`SigmaAveConfig::check`].
+    pub fn with_config(config: &SigmaAveConfig) -> std::result::Result<Self, AnalysisError> {
+        config.check()?;
         let mut robots: Vec<(f64, f64, Chain)> = Vec::new();
-        for &a in a_values {
-            for &f in fractions {
+        for &a in &config.a_values {
+            for &f in &config.fractions {
                 robots.push((a, f, Chain::new(&modified_arm(a, f * a)?)));
             }
         }
@@ -147,8 +256,8 @@ impl SigmaAveJob {
             sums: vec![(0.0, 0.0); robots.len()],
             robots,
             base: modified_arm(2.0, 1.0)?,
-            configs,
-            seed,
+            configs: config.configs,
+            seed: config.seed,
             chunks_done: 0,
         })
     }
@@ -235,8 +344,8 @@ impl Job for SigmaAveJob {
     }
 }
 
-/// Step 1: mean σave for every (a, d7 = fraction·a) over `configs` uniform configurations,
-/// the chunks of a [`SigmaAveJob`] computed in parallel and summed in order.
+/// Step 1: mean σave for every (a, d7 = fraction·a) over `configs` uniform configurations;
+/// see [`sigma_ave`].
 pub fn sigma_ave_table(
     a_values: &[f64],
     fractions: &[f64],
@@ -244,7 +353,24 @@ pub fn sigma_ave_table(
     seed: u64,
     control: Control<'_>,
 ) -> std::result::Result<SigmaAveTable, AnalysisError> {
-    let mut job = SigmaAveJob::new(a_values, fractions, configs, seed)?;
+    sigma_ave(
+        &SigmaAveConfig {
+            a_values: a_values.to_vec(),
+            fractions: fractions.to_vec(),
+            configs,
+            seed,
+        },
+        control,
+    )
+}
+
+/// Step 1 for `config`: the chunks of a [`SigmaAveJob`] computed in parallel and summed in
+/// order.
+pub fn sigma_ave(
+    config: &SigmaAveConfig,
+    control: Control<'_>,
+) -> std::result::Result<SigmaAveTable, AnalysisError> {
+    let mut job = SigmaAveJob::with_config(config)?;
     let partial = par_map(job.total(), control, |c| job.chunk_sums(c))?;
     for p in &partial {
         job.add(p);
@@ -265,6 +391,15 @@ pub struct D7Row {
     pub refined_best_k: Candidate,
 }
 
+/// Step 2 for `config`: [`best_k_per_d7`] over [`BestKConfig::d7s`].
+pub fn best_k_search(
+    config: &BestKConfig,
+    control: Control<'_>,
+) -> std::result::Result<Vec<D7Row>, AnalysisError> {
+    config.check()?;
+    best_k_per_d7(config.a, &config.d7s(), &config.optimize, control)
+}
+
 /// Step 2: [`optimize`] on the arm a2 = a4 = `a` for every d7 in `d7s`.
 pub fn best_k_per_d7(
     a: f64,
@@ -272,6 +407,8 @@ pub fn best_k_per_d7(
     config: &OptimizeConfig,
     control: Control<'_>,
 ) -> std::result::Result<Vec<D7Row>, AnalysisError> {
+    check_a("a", a, "must lie in (0, 100] m")?;
+    config.check()?;
     let mut rows = Vec::with_capacity(d7s.len());
     for (r, &d7) in d7s.iter().enumerate() {
         let robot = modified_arm(a, d7)?;

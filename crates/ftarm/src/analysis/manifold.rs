@@ -8,7 +8,7 @@
 //! element of the convex hull of the active failures' projected gradients `P ∇(fσm)`
 //! (P = I − J⁺J for the task rows, or I in free joint space). It raises every active fσm at
 //! first order, so the ascent moves along a kink instead of stalling at it, and it vanishes
-//! exactly at a Clarke-stationary point of K on the manifold ([`min_norm_hull`]). Steps are
+//! exactly at a Clarke-stationary point of K on the manifold ([`fn@min_norm_hull`]). Steps are
 //! projected by the crate's one nullspace projector ([`NullspaceProjector`]), corrected back
 //! onto the manifold by its one Newton corrector ([`super::ik::newton`]) and accepted only if
 //! K rises.

@@ -14,7 +14,8 @@
 //! Every analysis takes a seed, sample counts and a [`Control`] (progress callback and cancel
 //! flag). Sample i draws its random numbers from its own generator seeded by (seed, i)
 //! ([`rng_for`]) and results are reduced in index order, so a run is deterministic for a given
-//! seed whatever the number of threads.
+//! seed whatever the number of threads. Each config's `check` names the offending field and
+//! the analyses and their jobs call it first, so the CLI and the app refuse the same inputs.
 
 pub mod design_search;
 pub mod ik;
@@ -96,6 +97,18 @@ impl From<crate::error::Error> for AnalysisError {
     fn from(e: crate::error::Error) -> Self {
         Self::Invalid(e)
     }
+}
+
+/// Refuses a count `value` of field `what` below `min` ("must be at least 1, got 0"), for the
+/// configs' `check`.
+pub(crate) fn at_least(what: &str, value: usize, min: usize) -> Result<(), crate::error::Error> {
+    if value < min {
+        return Err(crate::error::Error::invalid(
+            what,
+            format!("must be at least {min}, got {value}"),
+        ));
+    }
+    Ok(())
 }
 
 /// SplitMix64: decorrelates (seed, index) pairs.

@@ -11,7 +11,8 @@ use serde::Serialize;
 
 use super::manifold::{AscentOptions, ascend_k};
 use super::sampling::{uniform_config, wrap_angle};
-use super::{AnalysisError, Arm, Control, par_map, rng_for};
+use super::{AnalysisError, Arm, Control, at_least, par_map, rng_for};
+use crate::error::Error;
 use crate::model::robot::Robot;
 use crate::reference::kinematics::Kinematics;
 use crate::reference::measures::analyze;
@@ -41,6 +42,21 @@ impl Default for OptimizeConfig {
             max_steps: 3000,
             refine: 4,
         }
+    }
+}
+
+impl OptimizeConfig {
+    /// Checks the sizes: at least one start and one stepper step, a finite ρ ≥ 0 (eq. 8).
+    pub fn check(&self) -> Result<(), Error> {
+        at_least("starts", self.starts, 1)?;
+        at_least("max_steps", self.max_steps, 1)?;
+        if !self.rho.is_finite() {
+            return Err(Error::invalid("rho", "must be a finite number"));
+        }
+        if self.rho < 0.0 {
+            return Err(Error::invalid("rho", "must be ≥ 0"));
+        }
+        Ok(())
     }
 }
 
@@ -113,6 +129,7 @@ pub fn optimize(
     config: &OptimizeConfig,
     control: Control<'_>,
 ) -> Result<OptimizeResult, AnalysisError> {
+    config.check()?;
     let arm = Arm::new(robot.clone());
     let count = config.starts.max(1);
     let stepper_config = StepperConfig {

@@ -18,7 +18,7 @@ use super::job::{Job, coarse_to_fine_grid, grid_ancestor};
 use super::sampling::{haar_rotation, reach_bound};
 use super::trajectory::FollowOptions;
 use super::workspace::{WorkspaceConfig, pose_outcome};
-use super::{AnalysisError, Arm, Control, par_map, rng_for};
+use super::{AnalysisError, Arm, Control, at_least, par_map, rng_for};
 use crate::error::Error;
 use crate::model::robot::Robot;
 use crate::spatial::frame::Frame;
@@ -110,8 +110,8 @@ impl Default for SliceConfig {
 }
 
 impl SliceConfig {
-    /// Checks the sizes: 2 ≤ resolution ≤ 256, 1 ≤ orientations ≤ 1024, a finite offset and
-    /// threshold, a positive finite radius.
+    /// Checks the sizes: 2 ≤ resolution ≤ 256, 1 ≤ orientations ≤ 1024, at least one IK
+    /// start, a finite offset and threshold, a positive finite radius.
     pub fn check(&self) -> Result<(), Error> {
         if !(2..=256).contains(&self.resolution) {
             return Err(Error::invalid("resolution", "must be between 2 and 256"));
@@ -119,6 +119,7 @@ impl SliceConfig {
         if !(1..=1024).contains(&self.orientations) {
             return Err(Error::invalid("orientations", "must be between 1 and 1024"));
         }
+        at_least("ik_starts", self.ik_starts, 1)?;
         if !self.offset.is_finite() {
             return Err(Error::invalid("offset", "must be a finite number"));
         }

@@ -22,7 +22,8 @@ use super::ik::{NewtonOptions, Task, end_frame, newton, solve_from_starts};
 use super::job::{Job, coarse_to_fine, run_to_end};
 use super::manifold::{AscentOptions, TraceOptions, ascend_k, loop_maxima};
 use super::sampling::{config_distance, wrap_angle};
-use super::{AnalysisError, Arm, Control, par_map, rng_for};
+use super::{AnalysisError, Arm, Control, at_least, par_map, rng_for};
+use crate::error::Error;
 use crate::model::robot::Robot;
 use crate::spatial::frame::Frame;
 use crate::spatial::pose_error::rotation_vector;
@@ -165,6 +166,25 @@ impl Default for TrajectoryConfig {
     }
 }
 
+impl TrajectoryConfig {
+    /// Checks the line: step > 0, from ≤ to within ±1000 m, at most 100 000 points, and at
+    /// least one IK start.
+    pub fn check(&self) -> Result<(), Error> {
+        if self.step.is_nan() || self.step <= 0.0 {
+            return Err(Error::invalid("step", "must be > 0"));
+        }
+        if !(self.from <= self.to && self.from.abs() <= 1e3 && self.to.abs() <= 1e3)
+            || (self.to - self.from) / self.step > 100_000.0
+        {
+            return Err(Error::invalid(
+                "from",
+                "needs from ≤ to within ±1000 m and at most 100 000 points",
+            ));
+        }
+        at_least("starts", self.starts, 1)
+    }
+}
+
 /// One point of a trajectory.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct TrajectoryPoint {
@@ -287,6 +307,7 @@ impl TrajectoryJob {
         design: &[f64],
         config: &TrajectoryConfig,
     ) -> Result<Self, AnalysisError> {
+        config.check()?;
         robot.check_theta(design, "design configuration")?;
         let arm = Arm::new(robot.clone());
         let home = end_frame(robot, design);

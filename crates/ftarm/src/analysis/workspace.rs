@@ -31,7 +31,8 @@ use super::ik::{Task, end_frame, solve_from_starts};
 use super::manifold::{AscentOptions, TraceOptions, ascend_k, global_max_k};
 use super::sampling::{haar_rotation, reach_bound, uniform_ball};
 use super::trajectory::{FollowOptions, follow_path};
-use super::{AnalysisError, Arm, Control, mean_se, par_map, rng_for};
+use super::{AnalysisError, Arm, Control, at_least, mean_se, par_map, rng_for};
+use crate::error::Error;
 use crate::model::robot::Robot;
 use crate::spatial::frame::Frame;
 
@@ -79,6 +80,29 @@ impl Default for WorkspaceConfig {
                 ascent_per_substep: 2,
             },
         }
+    }
+}
+
+impl WorkspaceConfig {
+    /// Checks the sizes: at least one position, orientation, IK start and position start, a
+    /// finite γ ≥ 0 and 0 < R_max ≤ 1000 m.
+    pub fn check(&self) -> Result<(), Error> {
+        at_least("positions", self.positions, 1)?;
+        at_least("orientations", self.orientations, 1)?;
+        at_least("ik_starts", self.ik_starts, 1)?;
+        at_least("position_starts", self.position_starts, 1)?;
+        if !self.threshold.is_finite() {
+            return Err(Error::invalid("threshold", "must be a finite number"));
+        }
+        if self.threshold < 0.0 {
+            return Err(Error::invalid("threshold", "must be ≥ 0"));
+        }
+        if let Some(r) = self.radius
+            && !(r > 0.0 && r <= 1e3)
+        {
+            return Err(Error::invalid("radius", "must lie in (0, 1000] m"));
+        }
+        Ok(())
     }
 }
 
@@ -308,6 +332,7 @@ pub fn workspace(
     config: &WorkspaceConfig,
     control: Control<'_>,
 ) -> Result<WorkspaceResult, AnalysisError> {
+    config.check()?;
     robot.check_theta(design, "design configuration")?;
     let arm = Arm::new(robot.clone());
     let radius = config.radius.unwrap_or_else(|| reach_bound(robot));
