@@ -1,6 +1,6 @@
 //! Criterion benchmarks of the reference path and the fast kernel on the same uniform random
 //! configurations of the Table III arm, so speed-ups are ratios within one run:
-//! `cargo bench --bench kernel`.
+//! `cargo bench -p ftarm --bench kernel`.
 
 use std::hint::black_box;
 use std::time::Duration;
@@ -28,10 +28,30 @@ fn configurations() -> Vec<Vec<f64>> {
         .collect()
 }
 
-fn kernel_benches(c: &mut Criterion) {
+/// The Table III arm, its kernel and the shared configurations.
+struct Setup {
+    robot: ftarm::Robot,
+    kernel: FaultKernel,
+    thetas: Vec<Vec<f64>>,
+}
+
+fn setup() -> Setup {
     let robot = preset("optimized").expect("the optimized preset");
     let kernel = FaultKernel::new(&robot);
-    let thetas = configurations();
+    Setup {
+        robot,
+        kernel,
+        thetas: configurations(),
+    }
+}
+
+/// Reference path against the fast kernel, per configuration.
+fn per_configuration(c: &mut Criterion) {
+    let Setup {
+        robot,
+        kernel,
+        thetas,
+    } = setup();
     let mut g = c.benchmark_group("per_configuration");
     g.throughput(Throughput::Elements(CONFIGURATIONS as u64));
     g.measurement_time(Duration::from_secs(3));
@@ -78,7 +98,12 @@ fn kernel_benches(c: &mut Criterion) {
         });
     });
     g.finish();
+}
 
+/// One stepper step, from home, from a random start, on `ftarm bench`'s workload and in the
+/// steady state.
+fn stepper(c: &mut Criterion) {
+    let Setup { robot, thetas, .. } = setup();
     let mut s = c.benchmark_group("stepper");
     s.measurement_time(Duration::from_secs(3));
     s.sample_size(20);
@@ -153,8 +178,11 @@ fn kernel_benches(c: &mut Criterion) {
         );
     });
     s.finish();
+}
 
-    // The parts of one step (per call), for the breakdown in docs/benchmarks.md.
+/// The parts of one step (per call), for the breakdown in docs/benchmarks.md.
+fn stepper_parts(c: &mut Criterion) {
+    let Setup { kernel, thetas, .. } = setup();
     let mut p = c.benchmark_group("stepper_parts");
     p.throughput(Throughput::Elements(CONFIGURATIONS as u64));
     p.measurement_time(Duration::from_secs(2));
@@ -248,5 +276,5 @@ fn kernel_benches(c: &mut Criterion) {
     p.finish();
 }
 
-criterion_group!(benches, kernel_benches);
+criterion_group!(benches, per_configuration, stepper, stepper_parts);
 criterion_main!(benches);

@@ -158,7 +158,10 @@ fn newton_corrects_poses_and_positions_and_holds_locked_joints() {
             }
         }
     }
-    assert!(converged >= 190, "only {converged} of 200 corrections converged");
+    assert!(
+        converged >= 190,
+        "only {converged} of 200 corrections converged"
+    );
 }
 
 /// The hull of several gradients: the min-norm point of three vectors around the origin is

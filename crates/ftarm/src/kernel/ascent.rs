@@ -80,7 +80,7 @@ pub struct AscentAnalysis {
     /// Vectors that bound ρK + I nearby (n > 6 and σ₁ > 0).
     pub probes: Option<Probes>,
     /// The LDLᵀ factors of G = JJᵀ (all n columns) when G is numerically positive definite
-    /// and n > 6: what [`crate::stepper::nullspace::GramSolver::new`] would compute for J.
+    /// and n > 6: what [`crate::solvers::GramSolver::new`] would compute for J.
     pub gram: Option<Ldlt>,
 }
 

@@ -72,7 +72,7 @@ impl FaultKernel {
         self.with_eval(theta, |eval| k_only(&eval.columns[..eval.n]))
     }
 
-    /// Whether K > γ at `theta` (see [`super::threshold`]).
+    /// Whether K > γ at `theta` (see `super::threshold`).
     #[inline]
     pub fn k_exceeds(&self, theta: &[f64], gamma: f64) -> bool {
         self.with_eval(theta, |eval| k_exceeds(&eval.columns[..eval.n], gamma))

@@ -339,7 +339,7 @@ impl RunnerUp {
 pub const PROBE_FAILURES: usize = 4;
 
 /// Unit vectors from an analysis that bound the objective ρK + I at nearby configurations
-/// ([`Probes::objective_upper_bound`]): u₆ of up to [`PROBE_FAILURES`] failures with the
+/// ([`Probes::objective_upper_bound`]): u₆ of up to `PROBE_FAILURES` failures with the
 /// smallest fσm, and u₆ and u₁ of J.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Probes {
@@ -446,7 +446,7 @@ impl Probes {
     }
 }
 
-/// As [`analyze_with_gradients`], with the runner-up failure and the probes of
+/// As `analyze_with_gradients`, with the runner-up failure and the probes of
 /// [`Probes::objective_upper_bound`] (both `None` when n ≤ 6).
 pub fn analyze_with_runner_up(
     eval: &ChainEval,

@@ -4,25 +4,25 @@
 //! [`crate::reference::measures::analyze`] is the reference: it builds J (eq. 1) and runs a full f64 SVD
 //! of J and of every failure Jacobian ᶠJ (eq. 2). This module computes the same numbers as:
 //!
-//! 1. **FK and J** in closed form on fixed-size arrays ([`chain`]), the n `sin_cos` eight at a
-//!    time ([`crate::linalg::sincos`]).
-//! 2. **One Gram matrix** G = JJᵀ ([`crate::linalg::sym6`]); every ᶠJᶠJᵀ is the rank-1 downdate
+//! 1. **FK and J** in closed form on fixed-size arrays (`chain`), the n `sin_cos` eight at a
+//!    time (`linalg::sincos`).
+//! 2. **One Gram matrix** G = JJᵀ (`linalg::sym6`); every ᶠJᶠJᵀ is the rank-1 downdate
 //!    G − j_f j_fᵀ, so fσm² is the smallest eigenvalue of a 6×6 symmetric matrix.
-//! 3. **λ₆ without an eigendecomposition** ([`crate::linalg::tridiagonal`], [`crate::linalg::extreme_eigen`]): Householder
+//! 3. **λ₆ without an eigendecomposition** (`linalg::tridiagonal`, `linalg::extreme_eigen`): Householder
 //!    tridiagonalisation, then Laguerre's iteration on the Sturm sequence from below, which
 //!    converges monotonically and cubically. All n failures (and J) go through it together,
-//!    one per SIMD lane ([`crate::linalg::lanes`]) for [`failure::failure_values`] and the gradients.
-//! 4. **K alone** ([`failure::k_only`]) is a branch and bound on one LDLᵀ of G: failures are
+//!    one per SIMD lane (`linalg::lanes`) for `failure::failure_values` and the gradients.
+//! 4. **K alone** (`failure::k_only`) is a branch and bound on one LDLᵀ of G: failures are
 //!    visited from the smallest det(ᶠJᶠJᵀ) = det G·(1 − j_fᵀG⁻¹j_f) (determinant lemma) and
 //!    skipped when `G − j_f j_fᵀ − τI ≻ 0` for τ just above the best λ₆ so far (Haynsworth:
 //!    one LDLᵀ of G − τI and a triangular solve per failure). The survivors (1.2 per random
 //!    configuration) get inverse iteration through Sherman–Morrison on G's factors, certified
 //!    by Temple's bound with λ₅ ≥ λ₆(G) ≥ 1/tr G⁻¹; the tridiagonal path is its fallback.
-//! 5. **Threshold** ([`threshold`]): K > γ ⇔ every G − j_f j_fᵀ − γ²I ≻ 0 ⇔ G − γ²I ≻ 0 and
+//! 5. **Threshold** (`threshold`): K > γ ⇔ every G − j_f j_fᵀ − γ²I ≻ 0 ⇔ G − γ²I ≻ 0 and
 //!    j_fᵀ(G − γ²I)⁻¹j_f < 1 for all f: one LDLᵀ and n triangular solves.
-//! 6. **Gradients** ([`gradients`]): u from inverse iteration, v = ᶠJᵀu/‖ᶠJᵀu‖, σ₁ of J from a
+//! 6. **Gradients** (`gradients`): u from inverse iteration, v = ᶠJᵀu/‖ᶠJᵀu‖, σ₁ of J from a
 //!    scalar tridiagonal of −G, and the O(n) contraction of eq. 13.
-//! 7. **One stepper step's analysis** ([`ascent`]): K, F, the runner-up failure, I and their
+//! 7. **One stepper step's analysis** (`ascent`): K, F, the runner-up failure, I and their
 //!    gradients without every fσm — the two smallest failures by the branch and bound of 4,
 //!    each solved by a secular iteration `x = (G − ρI)⁻¹j_f` certified by Temple's and the
 //!    Davis–Kahan bounds.
@@ -33,18 +33,18 @@
 //! √λ₆ alone is accurate to ≈ ε·tr G / (2σ²) relatively and to only ≈ √ε·‖J‖ near a
 //! singularity. The kernel therefore
 //!
-//! - returns √λ₆ directly only when λ₆ ≥ [`smallest_singular::DIRECT_RATIO`]·tr G
+//! - returns √λ₆ directly only when λ₆ ≥ `smallest_singular::DIRECT_RATIO`·tr G
 //!   (relative error ≲ 1e-13);
 //! - otherwise recomputes σ = ‖ᶠJᵀu‖ from the unsquared columns with the eigenvector u, an
 //!   error second order in u's angle error, so small and zero fσm come out to ≈ ε‖J‖
 //!   absolute (the PA-10's structurally zero K stays ~1e-16);
-//! - falls back to the exact SVD of ᶠJ ([`fallback`], the reference's own routine) when a
-//!   Sturm count shows λ₅ − λ₆ < [`smallest_singular::GAP_RATIO`]·tr G (u is then not
+//! - falls back to the exact SVD of ᶠJ (`fallback`, the reference's own routine) when a
+//!   Sturm count shows λ₅ − λ₆ < `smallest_singular::GAP_RATIO`·tr G (u is then not
 //!   determined well enough to certify σ), or when anything is non-finite;
 //! - for the gradients, takes the singular vectors from the exact SVD when σ² <
-//!   [`gradients::VECTOR_RATIO`]·tr G, where v = ᶠJᵀu/σ would lose digits.
+//!   `gradients::VECTOR_RATIO`·tr G, where v = ᶠJᵀu/σ would lose digits.
 //!
-//! In [`failure::k_only`] a value from inverse iteration is the Rayleigh quotient ‖ᶠJᵀx‖²
+//! In `failure::k_only` a value from inverse iteration is the Rayleigh quotient ‖ᶠJᵀx‖²
 //! itself, accepted only when Temple's bound puts it within 2e-12 (relative) or 1e-13 (on σ,
 //! absolute) of λ₆. [`FailureValues::fallbacks`] counts the SVD fallbacks. The threshold
 //! test has no fallback: it may disagree with K > γ only where |K² − γ²| ≲ ε·tr G. Ties

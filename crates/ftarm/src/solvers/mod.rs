@@ -10,7 +10,7 @@
 //! - [`newton`]: the Newton pose corrector `Δθ = J⁺e` that brings a configuration back to the
 //!   task, damped Levenberg-style for IK from far away or only near singularities for the
 //!   stepper's small corrections;
-//! - [`min_norm_hull`]: the minimum-norm point of the convex hull of a few projected gradients,
+//! - [`mod@min_norm_hull`]: the minimum-norm point of the convex hull of a few projected gradients,
 //!   the max-min ascent direction at a kink of K = min_f ᶠσm (eq. 3).
 
 pub mod free_joints;
