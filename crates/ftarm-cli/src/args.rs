@@ -3,7 +3,7 @@
 
 use crate::theta_list::parse_list;
 use ftarm::error::{Error, Result};
-use ftarm::model::presets::load_robot;
+use ftarm::io::robot_file::load_robot;
 use ftarm::model::robot::Robot;
 
 /// A clap value parser for finite f64 (clap's own accepts `NaN` and `inf`).

@@ -10,7 +10,7 @@ use serde::Serialize;
 use ftarm::error::{Error, Result};
 use ftarm::kernel::FaultKernel;
 use ftarm::kernel::batch::{k_batch, k_batch_parallel};
-use ftarm::model::presets::load_robot;
+use ftarm::io::robot_file::load_robot;
 use ftarm::model::robot::Robot;
 use ftarm::reference::kinematics::Kinematics;
 use ftarm::reference::measures::analyze;

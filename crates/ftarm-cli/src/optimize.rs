@@ -7,7 +7,7 @@ use clap::Args;
 
 use ftarm::analysis::optimize::{Candidate, OptimizeConfig, OptimizeResult, optimize};
 use ftarm::error::Result;
-use ftarm::model::presets::load_robot;
+use ftarm::io::robot_file::load_robot;
 
 use crate::args::{RunOptions, finite_f64, flag_named, print_json};
 use ftarm::analysis::cell_list;

@@ -72,7 +72,7 @@ pub use error::{Error, Result};
 pub use kernel::{FailureValues, FastAnalysis, FaultKernel};
 pub use model::dh::Convention;
 #[cfg(not(target_arch = "wasm32"))]
-pub use model::presets::load_robot;
+pub use io::robot_file::load_robot;
 pub use model::presets::{PRESETS, preset};
 pub use model::robot::Robot;
 pub use model::spec::{JointSpec, RobotSpec, ToolSpec};

@@ -1,7 +1,5 @@
 //! Robots shipped with ftarm (`assets/robots/`), addressable by name wherever a robot file is.
 
-#[cfg(not(target_arch = "wasm32"))]
-use crate::error::{Error, Result};
 use crate::model::robot::Robot;
 
 /// A built-in robot: its short name and JSON text.
@@ -41,20 +39,4 @@ pub fn preset(key: &str) -> Option<Robot> {
         .iter()
         .find(|p| p.key.eq_ignore_ascii_case(key))
         .and_then(|p| Robot::from_json(p.json, p.key).ok())
-}
-
-/// Loads a robot by preset name or, failing that, from a JSON file.
-#[cfg(not(target_arch = "wasm32"))]
-pub fn load_robot(name_or_path: &str) -> Result<Robot> {
-    if let Some(r) = preset(name_or_path) {
-        return Ok(r);
-    }
-    if !std::path::Path::new(name_or_path).exists() {
-        return Err(Error::invalid(
-            format!("--robot '{name_or_path}'"),
-            format!("not a preset ({}) and no such file", preset_names()),
-        ));
-    }
-    let text = crate::io::text_file::read_limited(name_or_path, "robot")?;
-    Robot::from_json(&text, name_or_path)
 }

@@ -68,6 +68,7 @@ impl NewtonOptions {
 /// the tolerance. Returns the last error norms `(m, rad)` (within the tolerance when it
 /// converged; the caller decides what an unconverged error means), with `eval` holding FK and
 /// J at the final θ; `None` when the error is not finite or a linear step fails.
+#[inline]
 pub fn correct(
     chain: &Chain,
     task: &Task,
@@ -106,6 +107,7 @@ pub fn correct(
 }
 
 /// `dx = J⁺e` on the free joints' task rows, damped as `damping` says; false if it fails.
+#[inline]
 fn linear_step(
     free: &FreeJoints,
     eval: &ChainEval,

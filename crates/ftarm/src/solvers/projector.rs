@@ -127,9 +127,13 @@ impl<'a> GramSolver<'a> {
     fn apply(&self, x: &[f64]) -> [f64; 6] {
         let mut r = [0.0; 6];
         for (c, &xk) in self.columns.iter().zip(x) {
-            for (ri, ci) in r.iter_mut().zip(c).take(self.rows) {
+            for (ri, ci) in r.iter_mut().zip(c) {
                 *ri += ci * xk;
             }
+        }
+        // Rows below the task's are not part of J (a position task): zero, as in G.
+        if self.rows < 6 {
+            r[self.rows..].fill(0.0);
         }
         r
     }
