@@ -8,9 +8,9 @@ use clap::Args;
 use serde::Serialize;
 
 use ftarm::error::{Error, Result};
+use ftarm::io::robot_file::load_robot;
 use ftarm::kernel::FaultKernel;
 use ftarm::kernel::batch::{k_batch, k_batch_parallel};
-use ftarm::io::robot_file::load_robot;
 use ftarm::model::robot::Robot;
 use ftarm::reference::kinematics::Kinematics;
 use ftarm::reference::measures::analyze;

@@ -69,10 +69,10 @@ pub mod workload;
 
 pub use analysis::{AnalysisError, Arm, Control};
 pub use error::{Error, Result};
-pub use kernel::{FailureValues, FastAnalysis, FaultKernel};
-pub use model::dh::Convention;
 #[cfg(not(target_arch = "wasm32"))]
 pub use io::robot_file::load_robot;
+pub use kernel::{FailureValues, FastAnalysis, FaultKernel};
+pub use model::dh::Convention;
 pub use model::presets::{PRESETS, preset};
 pub use model::robot::Robot;
 pub use model::spec::{JointSpec, RobotSpec, ToolSpec};

@@ -4,7 +4,7 @@
 //! a single-threaded browser tab, cancel between units and show partial results as they
 //! refine.
 //!
-//! Units are done in a coarse-to-fine order where the analysis allows it ([`coarse_to_fine`]),
+//! Units are done in a coarse-to-fine order where the analysis allows it (`coarse_to_fine`),
 //! so the first few percent of the work already give a rough picture of the whole.
 
 use super::{AnalysisError, Control};
@@ -38,7 +38,7 @@ pub fn run_to_end(job: &mut dyn Job, control: Control<'_>) -> Result<(), Analysi
 /// The indices `0..n` in coarse-to-fine order: 0, then every 2^k-th index for decreasing k
 /// (n/2, n/4, 3n/4, …), each index once. After the first m entries the indices are spread
 /// evenly over the range, so a partial result is a coarser sampling of the full one.
-pub fn coarse_to_fine(n: usize) -> Vec<usize> {
+pub(crate) fn coarse_to_fine(n: usize) -> Vec<usize> {
     let mut order = Vec::with_capacity(n);
     let mut seen = vec![false; n];
     let mut stride = n.next_power_of_two();
@@ -58,7 +58,7 @@ pub fn coarse_to_fine(n: usize) -> Vec<usize> {
 /// column offsets from the centre cell (`h`/2, `w`/2) truncated towards zero to multiples of
 /// `s`. Truncation towards the centre keeps the ancestor of a cell inside any convex region
 /// around the centre that holds the cell (the ball of a workspace slice).
-pub fn grid_ancestor(w: usize, h: usize, r: usize, c: usize, s: usize) -> usize {
+pub(crate) fn grid_ancestor(w: usize, h: usize, r: usize, c: usize, s: usize) -> usize {
     let trunc = |x: usize, centre: usize| {
         let d = x as isize - centre as isize;
         (centre as isize + d / s as isize * s as isize) as usize
@@ -69,7 +69,7 @@ pub fn grid_ancestor(w: usize, h: usize, r: usize, c: usize, s: usize) -> usize 
 /// The cells of a `w` × `h` grid (row-major indices) in coarse-to-fine order: the centre
 /// cell, then the sub-grids through the centre of spacing 2^k for decreasing k, so after each
 /// level the computed cells form a uniformly spaced sub-grid ([`grid_ancestor`]).
-pub fn coarse_to_fine_grid(w: usize, h: usize) -> Vec<usize> {
+pub(crate) fn coarse_to_fine_grid(w: usize, h: usize) -> Vec<usize> {
     let mut order = Vec::with_capacity(w * h);
     let mut seen = vec![false; w * h];
     let mut stride = w.max(h).next_power_of_two();

@@ -157,7 +157,7 @@ pub fn ascend_k(
 /// The unit null vector of a 6×7 Jacobian by the generalised cross product
 /// `n_i = (−1)^i det(J without column i)`: smooth along the self-motion loop, so its sign
 /// orients the loop consistently. `None` at a singularity.
-pub fn null_vector_7(eval: &ChainEval) -> Option<[f64; 7]> {
+pub(crate) fn null_vector_7(eval: &ChainEval) -> Option<[f64; 7]> {
     if eval.n != 7 {
         return None;
     }
@@ -291,7 +291,7 @@ pub fn trace_loop(
 /// The largest K on each self-motion loop through the configurations `solutions` (all at the
 /// pose `task`): each loop not yet visited is traced and its best point refined by
 /// [`ascend_k`]; one (K, θ) per loop, in the order found. Stops as soon as K > `stop_above`.
-pub fn loop_maxima(
+pub(crate) fn loop_maxima(
     arm: &Arm,
     task: &Task,
     solutions: &[Vec<f64>],
@@ -334,7 +334,7 @@ pub fn loop_maxima(
     out
 }
 
-/// The largest K over [`loop_maxima`], with its configuration.
+/// The largest K over `loop_maxima`, with its configuration.
 pub fn global_max_k(
     arm: &Arm,
     task: &Task,

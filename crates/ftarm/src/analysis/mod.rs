@@ -156,7 +156,7 @@ impl Arm {
 
 /// `f(0) … f(count−1)` in parallel (rayon, native) or sequentially (wasm), in index order,
 /// reporting progress; `Err(AnalysisError::Cancelled)` if the cancel flag was raised.
-pub fn par_map<T: Send>(
+pub(crate) fn par_map<T: Send>(
     count: usize,
     control: Control<'_>,
     f: impl Fn(usize) -> T + Sync + Send,
@@ -182,7 +182,7 @@ pub fn par_map<T: Send>(
 }
 
 /// Mean and standard error of the mean of `xs` (0 for fewer than two values).
-pub fn mean_se(xs: &[f64]) -> (f64, f64) {
+pub(crate) fn mean_se(xs: &[f64]) -> (f64, f64) {
     let n = xs.len();
     if n == 0 {
         return (0.0, 0.0);

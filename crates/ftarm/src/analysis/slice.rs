@@ -4,7 +4,7 @@
 //! orientations per position.
 //!
 //! Each (position, orientation) pose is one unit of a resumable [`Job`]; positions are visited
-//! in coarse-to-fine grid order ([`coarse_to_fine_grid`]), so a partial slice is a coarser
+//! in coarse-to-fine grid order (`coarse_to_fine_grid`), so a partial slice is a coarser
 //! slice of the same plane, which [`SliceResult::filled`] draws by giving each cell not yet
 //! computed the value of its nearest computed coarse-grid ancestor.
 
@@ -244,7 +244,7 @@ impl SliceResult {
     }
 
     /// `quantity` for every cell, cells not yet computed taking the value of their nearest
-    /// computed coarse-grid ancestor ([`grid_ancestor`] at spacing 2^k for the smallest such
+    /// computed coarse-grid ancestor (`grid_ancestor` at spacing 2^k for the smallest such
     /// k); `None` outside the ball or when nothing is
     /// computed yet. The second value says whether the cell's own orientations are all done.
     pub fn filled(&self, quantity: SliceQuantity) -> Vec<Option<(f64, bool)>> {
@@ -460,7 +460,7 @@ impl Job for SliceJob {
     }
 }
 
-/// The whole slice, its poses evaluated in parallel ([`par_map`]); the same result as stepping
+/// The whole slice, its poses evaluated in parallel (`par_map`); the same result as stepping
 /// a [`SliceJob`] to the end.
 pub fn slice(
     robot: &Robot,

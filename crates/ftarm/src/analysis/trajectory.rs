@@ -40,7 +40,7 @@ pub enum Mode {
 
 /// The task at fraction `t` ∈ [0, 1] of the straight path from `a` to `b` (linear in
 /// position, geodesic in orientation).
-pub fn interpolate(a: &Task, b: &Task, t: f64) -> Task {
+pub(crate) fn interpolate(a: &Task, b: &Task, t: f64) -> Task {
     match (a, b) {
         (Task::Pose(fa), Task::Pose(fb)) => {
             let w = rotation_vector(&(fb.rotation * fa.rotation.transpose()));
@@ -55,7 +55,7 @@ pub fn interpolate(a: &Task, b: &Task, t: f64) -> Task {
     }
 }
 
-/// Options of [`follow_path`].
+/// Options of `follow_path`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FollowOptions {
     /// Longest substep in position, m.
@@ -80,7 +80,7 @@ impl Default for FollowOptions {
 /// it on the current self-motion manifold while following ∇K; then ascends to the local
 /// maximum of K at `to`. `None` if the corrector loses the path (a singularity or a pose out of
 /// reach on the way).
-pub fn follow_path(
+pub(crate) fn follow_path(
     arm: &Arm,
     theta: &[f64],
     from: &Task,
@@ -512,7 +512,7 @@ impl Job for TrajectoryJob {
 }
 
 /// Runs the trajectory from `design` (rad) of `robot`; see the module docs. Global mode
-/// computes the points in parallel ([`par_map`]); the result is the same as stepping a
+/// computes the points in parallel (`par_map`); the result is the same as stepping a
 /// [`TrajectoryJob`] to the end.
 pub fn trajectory(
     robot: &Robot,

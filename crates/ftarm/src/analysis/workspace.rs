@@ -15,7 +15,7 @@
 //! - **local** (trajectory tasks, Table IV's "null motion ∇K"): the arm starts at the design
 //!   configuration and is moved along the straight path to the pose (or position) following
 //!   ∇K on its current manifold, then ascends to the local maximum
-//!   ([`super::trajectory::follow_path`]); fault tolerant when that K exceeds γ.
+//!   (`super::trajectory::follow_path`); fault tolerant when that K exceeds γ.
 //!
 //! The 3D volumes are the mean of the per-position indicators (fraction of the ball); the 6D
 //! volumes are the mean over positions of the per-position orientation fractions (fraction of
@@ -186,7 +186,7 @@ pub struct WorkspaceResult {
 }
 
 /// The summary of `samples` under `config`.
-pub fn summarize(samples: &[PositionSample], config: &WorkspaceConfig) -> WorkspaceSummary {
+pub(crate) fn summarize(samples: &[PositionSample], config: &WorkspaceConfig) -> WorkspaceSummary {
     let g = config.threshold;
     let col = |f: &dyn Fn(&PositionSample) -> f64| samples.iter().map(f).collect::<Vec<_>>();
     let ind = |b: bool| if b { 1.0 } else { 0.0 };
@@ -220,7 +220,7 @@ pub struct PoseOutcome {
 /// Evaluates the pose `task` (6D): IK from `seeds` and `config.ik_starts` random starts drawn
 /// from `rng`; the local mode follows the straight path from the design configuration (end
 /// pose `home`); the global mode traces every self-motion loop found.
-pub fn pose_outcome(
+pub(crate) fn pose_outcome(
     arm: &Arm,
     design: &[f64],
     home: &Frame,
