@@ -99,7 +99,7 @@ pub fn configs(a: &DesignSearchArgs) -> Result<(Option<SigmaAveConfig>, Option<B
             rho: a.rho,
             seed: a.run.seed,
             max_steps: a.max_steps,
-            refine: a.refine.max(1),
+            refine: a.refine,
         },
     });
     if let Some(c) = &sigma {

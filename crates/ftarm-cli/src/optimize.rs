@@ -65,7 +65,7 @@ pub fn config(a: &OptimizeArgs) -> Result<OptimizeConfig> {
         rho: a.rho,
         seed: a.run.seed,
         max_steps: a.max_steps,
-        refine: a.refine.max(1),
+        refine: a.refine,
     };
     config.check().map_err(flag_named)?;
     Ok(config)

@@ -237,6 +237,10 @@ fn cli_trajectory_and_optimize_refuse_what_their_checks_refuse() {
         .check(),
     );
     refuses_like_the_core(
+        &["optimize", "--refine", "0"],
+        OptimizeConfig { refine: 0, ..o() }.check(),
+    );
+    refuses_like_the_core(
         &["optimize", "--rho=-1"],
         OptimizeConfig { rho: -1.0, ..o() }.check(),
     );

@@ -82,14 +82,23 @@ impl Default for SigmaAveConfig {
 }
 
 impl SigmaAveConfig {
-    /// Checks: at least one a, every a in (0, 100] m, at least 2 configurations (for the
-    /// standard error).
+    /// Checks: at least one a, every a in (0, 100] m, at least one finite d7 fraction, at
+    /// least 2 configurations (for the standard error).
     pub fn check(&self) -> Result<()> {
         if self.a_values.is_empty() {
             return Err(Error::invalid("a_values", "no values given"));
         }
         for &a in &self.a_values {
             check_a("a_values", a, "every a must lie in (0, 100] m")?;
+        }
+        if self.fractions.is_empty() {
+            return Err(Error::invalid("fractions", "no values given"));
+        }
+        if self.fractions.iter().any(|f| !f.is_finite()) {
+            return Err(Error::invalid(
+                "fractions",
+                "every d7 fraction must be a finite number",
+            ));
         }
         at_least("configs", self.configs, 2)
     }

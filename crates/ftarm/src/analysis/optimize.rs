@@ -49,6 +49,7 @@ impl OptimizeConfig {
     /// Checks the sizes: at least one start and one stepper step, a finite ρ ≥ 0 (eq. 8).
     pub fn check(&self) -> Result<(), Error> {
         at_least("starts", self.starts, 1)?;
+        at_least("refine", self.refine, 1)?;
         at_least("max_steps", self.max_steps, 1)?;
         if !self.rho.is_finite() {
             return Err(Error::invalid("rho", "must be a finite number"));
@@ -131,7 +132,7 @@ pub fn optimize(
 ) -> Result<OptimizeResult, AnalysisError> {
     config.check()?;
     let arm = Arm::new(robot.clone());
-    let count = config.starts.max(1);
+    let count = config.starts;
     let stepper_config = StepperConfig {
         rho: config.rho,
         ..StepperConfig::default()
@@ -171,7 +172,7 @@ pub fn optimize(
     let stepper_best_objective = by(|c| c.objective).unwrap_or(fallback);
     let mut order: Vec<&StartOutcome> = starts.iter().collect();
     order.sort_by(|a, b| b.end.k.total_cmp(&a.end.k));
-    order.truncate(config.refine.max(1));
+    order.truncate(config.refine);
     let refined = par_map(order.len(), control, |r| {
         let asc = ascend_k(
             &arm,
