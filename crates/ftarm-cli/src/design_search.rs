@@ -90,7 +90,7 @@ pub fn configs(a: &DesignSearchArgs) -> Result<(Option<SigmaAveConfig>, Option<B
         seed: a.run.seed,
         ..SigmaAveConfig::default()
     });
-    let best_k = (a.part != Part::Sigma).then(|| BestKConfig {
+    let best_k = (a.part != Part::Sigma).then_some(BestKConfig {
         a: a.a,
         d7_max: a.d7_max,
         d7_step: a.d7_step,
