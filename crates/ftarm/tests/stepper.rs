@@ -266,3 +266,104 @@ fn near_singular_configurations_take_the_svd_path_and_still_step() {
         "only {exercised} near-singular starts moved"
     );
 }
+
+/// Every step of `stepper` until it finishes (at most `max`): the configurations after each
+/// accepted step, checking that ρK + I never falls and the pose holds.
+fn accepted_steps(stepper: &mut Stepper, max: usize) -> Vec<Vec<f64>> {
+    let start_pose = Kinematics::new(stepper.robot(), stepper.theta()).end_effector;
+    let mut last = stepper.objective();
+    let mut out = Vec::new();
+    for _ in 0..max {
+        match stepper.step() {
+            StepOutcome::Moved { objective, .. } => {
+                assert!(objective >= last, "ρK+I fell from {last} to {objective}");
+                last = objective;
+                let now = Kinematics::new(stepper.robot(), stepper.theta()).end_effector;
+                let (ep, eo) = error_norms(&pose_error(&start_pose, &now));
+                assert!(ep <= 1e-8 && eo <= 1e-8, "pose drift {ep} m {eo} rad");
+                out.push(stepper.theta().to_vec());
+            }
+            StepOutcome::Finished(_) => break,
+        }
+    }
+    out
+}
+
+/// Joint limits bind: on the Table III arm from the app's start, the unlimited self-motion
+/// moves the joint that travels furthest past a limit placed 40 % of the way along its
+/// excursion; with that limit in the robot, every accepted step stays within every limit,
+/// the run comes close to the limit and still raises K.
+#[test]
+fn joint_limits_bind_and_every_accepted_step_respects_them() {
+    let robot = preset("optimized").expect("preset");
+    let start_deg = [0.0, -140.0, 150.0, -60.0, -170.0, 40.0, -100.0];
+    let start = common::radians(&start_deg);
+    let mut unlimited =
+        Stepper::new(robot.clone(), start.clone(), &[], StepperConfig::default()).expect("stepper");
+    let path = accepted_steps(&mut unlimited, 5000);
+    assert!(
+        path.len() > 5,
+        "the unlimited run moved {} steps",
+        path.len()
+    );
+    // The joint with the largest excursion from the start, and which way it goes.
+    let (joint, excursion) = (0..7)
+        .map(|j| {
+            let e = path
+                .iter()
+                .map(|t| t[j] - start[j])
+                .max_by(|a, b| a.abs().total_cmp(&b.abs()))
+                .unwrap_or(0.0);
+            (j, e)
+        })
+        .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))
+        .expect("seven joints");
+    assert!(
+        excursion.abs() > 0.2,
+        "joint {} moved only {excursion} rad",
+        joint + 1
+    );
+    let limit = start[joint] + 0.4 * excursion;
+    let far = start[joint] - 0.4 * excursion;
+    let (lo, hi) = (limit.min(far), limit.max(far));
+    let mut spec = robot.spec().clone();
+    spec.joints[joint].limits_deg = Some([lo.to_degrees(), hi.to_degrees()]);
+    spec.home_deg = Some(start_deg.to_vec());
+    let limited_robot = ftarm::Robot::new(spec).expect("limits contain the start");
+    assert!(
+        path.iter().any(|t| !limited_robot.within_limits(t)),
+        "the unlimited run must cross the limit"
+    );
+    let mut limited = Stepper::new(
+        limited_robot.clone(),
+        start.clone(),
+        &[],
+        StepperConfig::default(),
+    )
+    .expect("stepper");
+    let k0 = limited.measures().k;
+    let steps = accepted_steps(&mut limited, 5000);
+    assert!(!steps.is_empty());
+    for t in &steps {
+        assert!(
+            limited_robot.within_limits(t),
+            "joint {} at {}",
+            joint + 1,
+            t[joint]
+        );
+    }
+    let closest = steps
+        .iter()
+        .map(|t| (t[joint] - limit).abs())
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        closest < 0.05,
+        "the limit did not bind: closest {closest} rad"
+    );
+    assert!(
+        limited.measures().k > k0,
+        "K {} → {}",
+        k0,
+        limited.measures().k
+    );
+}
