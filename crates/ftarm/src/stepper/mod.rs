@@ -659,7 +659,78 @@ impl Stepper {
 
 #[cfg(test)]
 mod tests {
-    use super::retry_length;
+    use rand::rngs::SmallRng;
+    use rand::{Rng as _, SeedableRng as _};
+
+    use super::{FAST_SOLVE_SIGMA, Stepper, StepperConfig, kink_reach, norm, retry_length};
+    use crate::model::robot::MAX_JOINTS;
+    use crate::solvers::min_norm_hull::min_norm_segment;
+    use crate::solvers::{GramSolver, NullspaceProjector};
+
+    fn dot(a: &[f64], b: &[f64]) -> f64 {
+        a.iter().zip(b).map(|(x, y)| x * y).sum()
+    }
+
+    /// Near a kink (the runner-up failure f′ within the kink window of K) the first candidate
+    /// direction d is the max-min one: ⟨P∇(ρσ + I), d⟩ ≥ ‖d‖² for both F and f′, so both
+    /// rise at first order, also where the worst failure's own gradient would lower f′.
+    #[test]
+    fn near_a_kink_the_first_direction_raises_both_failures() {
+        let robot = crate::model::presets::preset("optimized").expect("preset");
+        let mut rng = SmallRng::seed_from_u64(5);
+        let (mut kinks, mut conflicts) = (0, 0);
+        for _ in 0..3000 {
+            let theta: Vec<f64> = (0..7)
+                .map(|_| rng.random_range(-std::f64::consts::PI..std::f64::consts::PI))
+                .collect();
+            let s =
+                Stepper::new(robot.clone(), theta, &[], StepperConfig::default()).expect("stepper");
+            let cur = &*s.current;
+            let a = &cur.ascent;
+            let Some(second) = &a.runner_up else { continue };
+            let window = kink_reach(s.step_length) * norm(&a.grad_k[..7]);
+            if second.sigma - a.k > window || a.sigma_min < FAST_SOLVE_SIGMA {
+                continue;
+            }
+            let Some(gram) = GramSolver::new(&cur.eval.columns[..7]) else {
+                continue;
+            };
+            let projector = NullspaceProjector::Gram(gram);
+            let mut out = [[0.0; MAX_JOINTS]; 2];
+            let count = s.directions(&projector, &mut out);
+            let (mut p1, mut p2) = ([0.0; 7], [0.0; 7]);
+            projector.project(&s.free.restrict(1.0, &a.grad_k, &a.grad_i)[..7], &mut p1);
+            let g2 = second.gradient(&cur.eval);
+            projector.project(&s.free.restrict(1.0, &g2, &a.grad_i)[..7], &mut p2);
+            let mut hull = [0.0; 7];
+            if !min_norm_segment(&p1, &p2, &mut hull) || norm(&hull) <= 1e-12 {
+                // A Clarke-stationary kink: nothing raises both, and the stepper tries the
+                // worst failure's direction alone.
+                continue;
+            }
+            assert_eq!(count, 2, "at a kink the max-min direction is tried first");
+            let d = &out[0][..7];
+            let dd = dot(d, d);
+            for (name, p) in [("F", &p1), ("f′", &p2)] {
+                let slope = dot(p, d);
+                assert!(
+                    slope >= dd * (1.0 - 1e-9) - 1e-15,
+                    "{name}: ⟨P∇, d⟩ = {slope:e} < ‖d‖² = {dd:e} (count {count})"
+                );
+            }
+            // Where ⟨P∇σ_f′, P∇σ_F⟩ < ‖P∇σ_F‖², the worst failure's own direction would fail
+            // the test above: only the max-min combination passes it.
+            if dot(&p1, &p2) < dot(&p1, &p1) {
+                conflicts += 1;
+            }
+            kinks += 1;
+        }
+        // Seed 5 gives 624 kinks, 277 of them where the worst failure alone would not do.
+        assert!(
+            kinks >= 300 && conflicts >= 100,
+            "{kinks} kinks, {conflicts} conflicts"
+        );
+    }
 
     /// On an exactly quadratic objective `gain(h) = s·h − c·h²/2`, the retry after a loss at
     /// h lands on its maximiser s/c, and the curvature fitted from any accepted step is c.
