@@ -4,8 +4,7 @@
 use std::fmt::Write as _;
 
 use clap::{Args, ValueEnum};
-
-use crate::theta_list::parse_list;
+use ftarm::analysis::cell_list;
 use ftarm::analysis::design_search::{
     BestKConfig, D7Row, SigmaAveConfig, SigmaAveTable, best_k_search, sigma_ave,
 };
@@ -13,10 +12,9 @@ use ftarm::analysis::optimize::OptimizeConfig;
 use ftarm::error::Result;
 
 use crate::args::{RunOptions, finite_f64, flag_named, print_json};
-use ftarm::analysis::cell_list;
-
 use crate::progress::{with_progress, write_file};
 use crate::svg::{Series, check_plot_path, line_chart, stack, write_plot};
+use crate::theta_list::parse_list;
 
 /// Which parts of §III to run.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

@@ -229,6 +229,10 @@ fn jobs_refuse_what_check_refuses_with_its_error() {
             starts: 0,
             ..TrajectoryConfig::default()
         },
+        TrajectoryConfig {
+            axis: 3,
+            ..TrajectoryConfig::default()
+        },
     ] {
         let e = refused(cfg.check());
         // Before the design configuration is looked at.
@@ -264,6 +268,10 @@ fn jobs_refuse_what_check_refuses_with_its_error() {
         },
         SigmaAveConfig {
             a_values: Vec::new(),
+            ..SigmaAveConfig::default()
+        },
+        SigmaAveConfig {
+            fractions: vec![0.5, f64::NAN],
             ..SigmaAveConfig::default()
         },
     ] {

@@ -167,9 +167,12 @@ impl Default for TrajectoryConfig {
 }
 
 impl TrajectoryConfig {
-    /// Checks the line: step > 0, from ≤ to within ±1000 m, at most 100 000 points, and at
-    /// least one IK start.
+    /// Checks the line: an axis 0–2, step > 0, from ≤ to within ±1000 m, at most 100 000
+    /// points, and at least one IK start.
     pub fn check(&self) -> Result<(), Error> {
+        if self.axis > 2 {
+            return Err(Error::invalid("axis", "must be 0 (x), 1 (y) or 2 (z)"));
+        }
         if self.step.is_nan() || self.step <= 0.0 {
             return Err(Error::invalid("step", "must be > 0"));
         }
@@ -313,7 +316,7 @@ impl TrajectoryJob {
         let home = end_frame(robot, design);
         let offs = offsets(config);
         let mut dir = Vector3::zeros();
-        dir[config.axis.min(2)] = 1.0;
+        dir[config.axis] = 1.0;
         let points = offs
             .iter()
             .map(|&o| {
@@ -468,7 +471,7 @@ impl TrajectoryJob {
     /// the job is finished; before that, K of the best loop found at each computed point).
     pub fn result(&self) -> TrajectoryResult {
         TrajectoryResult {
-            axis: ['x', 'y', 'z'][self.config.axis.min(2)],
+            axis: ['x', 'y', 'z'][self.config.axis],
             mode: self.config.mode,
             design_k: self.arm.k(&self.design),
             points: self

@@ -121,19 +121,14 @@ fn linear_step(
         let c = cols.len();
         match damping {
             Damping::Levenberg => {
-                let tr: f64 = cols
-                    .iter()
-                    .map(|col| col[..m].iter().map(|x| x * x).sum::<f64>())
-                    .sum();
-                let size = e.norm();
-                let lambda2 = (1e-14 + 1e-4 * size.min(1.0).powi(2)) * tr / m as f64;
-                GramSolver::for_rows(cols, m, lambda2)
+                let relative = 1e-14 + 1e-4 * e.norm().min(1.0).powi(2);
+                GramSolver::levenberg(cols, m, relative)
                     .is_some_and(|s| s.solve_min_norm(&e6, &mut dx[..c]))
             }
             Damping::SingularityRobust { well_conditioned } => {
                 let fast = well_conditioned
-                    && m == 6
-                    && GramSolver::new(cols).is_some_and(|s| s.solve_min_norm(&e6, &mut dx[..c]));
+                    && GramSolver::for_rows(cols, m, 0.0)
+                        .is_some_and(|s| s.solve_min_norm(&e6, &mut dx[..c]));
                 if !fast {
                     let x = damped_solve(&task_matrix(cols, m), e);
                     dx[..c].copy_from_slice(x.as_slice());

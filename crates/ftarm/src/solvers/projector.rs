@@ -91,7 +91,22 @@ impl<'a> GramSolver<'a> {
     /// `damping`, 0 for the exact operators); `None` unless it is positive definite.
     #[inline]
     pub fn for_rows(columns: &'a [Column], rows: usize, damping: f64) -> Option<Self> {
-        let mut g = task_gram(columns, rows);
+        Self::damped(columns, rows, task_gram(columns, rows), damping)
+    }
+
+    /// As [`Self::for_rows`] with λ² = `relative`·tr(J_m J_mᵀ)/m, the trace taken from the
+    /// Gram matrix itself (Levenberg–Marquardt scaled to the task's size).
+    #[inline]
+    pub fn levenberg(columns: &'a [Column], rows: usize, relative: f64) -> Option<Self> {
+        let g = task_gram(columns, rows);
+        let m = rows.min(6);
+        let tr: f64 = (0..m).map(|r| g[r][r]).sum();
+        Self::damped(columns, rows, g, relative * tr / m as f64)
+    }
+
+    /// Factors `g + damping·I` on the task rows.
+    #[inline]
+    fn damped(columns: &'a [Column], rows: usize, mut g: Sym6, damping: f64) -> Option<Self> {
         if damping != 0.0 {
             for (r, row) in g.iter_mut().enumerate().take(rows) {
                 row[r] += damping;
