@@ -137,6 +137,9 @@ impl DhDraft {
                 }
             };
             joints.push(JointSpec {
+                // Names and the base and tool orientation are not edited here: they stay
+                // as loaded (by row, for the names).
+                name: self.source.joints.get(r).and_then(|j| j.name.clone()),
                 alpha_deg: vals[0],
                 a: vals[1],
                 d: vals[2],
@@ -160,7 +163,14 @@ impl DhDraft {
             description: self.description.clone(),
             convention: self.convention,
             joints,
-            tool: (tool != [0.0; 3]).then_some(ToolSpec { position: tool }),
+            base: self.source.base,
+            tool: match self.source.tool {
+                Some(t) => Some(ToolSpec {
+                    position: tool,
+                    ..t
+                }),
+                None => (tool != [0.0; 3]).then_some(ToolSpec::at(tool)),
+            },
             home_deg,
         })
     }

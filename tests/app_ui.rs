@@ -238,6 +238,7 @@ fn a_locked_joint_stays_put_while_the_others_self_move() {
             d: 0.5,
             theta_offset_deg: 0.0,
             limits_deg: None,
+            name: None,
         },
     );
     spec.home_deg = Some(vec![30.0, 0.0, 40.0, 100.0, 300.0, 300.0, 250.0, 90.0]);

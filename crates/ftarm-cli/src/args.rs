@@ -3,8 +3,9 @@
 
 use crate::theta_list::parse_list;
 use ftarm::error::{Error, Result};
-use ftarm::io::robot_file::load_robot;
+use ftarm::io::robot_file::load_robot_with;
 use ftarm::model::robot::Robot;
+use ftarm::model::urdf::ChainChoice;
 
 /// A clap value parser for finite f64 (clap's own accepts `NaN` and `inf`).
 pub fn finite_f64(s: &str) -> Result<f64, String> {
@@ -19,10 +20,38 @@ pub fn finite_f64(s: &str) -> Result<f64, String> {
     }
 }
 
-/// The robot named by `--robot` and the configuration of `--theta-deg` (rad); the robot's
-/// home configuration when `--theta-deg` is absent.
-pub fn robot_and_theta(robot: &str, theta_deg: Option<&str>) -> Result<(Robot, Vec<f64>)> {
-    let robot = load_robot(robot)?;
+/// Which chain of a URDF `--robot` to use (`--base`, `--tip`).
+#[derive(Debug, Clone, Default, clap::Args)]
+pub struct ChainArgs {
+    /// URDF only: the chain's base link (default: the root link).
+    #[arg(long)]
+    pub base: Option<String>,
+    /// URDF only: the chain's tip link (default: the end of the longest chain of revolute joints).
+    #[arg(long)]
+    pub tip: Option<String>,
+}
+
+impl ChainArgs {
+    /// The robot `--robot` names (a preset, a robot JSON file or a URDF file) with this chain.
+    pub fn load(&self, robot: &str) -> Result<Robot> {
+        load_robot_with(
+            robot,
+            &ChainChoice {
+                base: self.base.clone(),
+                tip: self.tip.clone(),
+            },
+        )
+    }
+}
+
+/// The robot named by `--robot` (and `--base`/`--tip`) and the configuration of `--theta-deg`
+/// (rad); the robot's home configuration when `--theta-deg` is absent.
+pub fn robot_and_theta(
+    robot: &str,
+    chain: &ChainArgs,
+    theta_deg: Option<&str>,
+) -> Result<(Robot, Vec<f64>)> {
+    let robot = chain.load(robot)?;
     let theta = match theta_deg {
         Some(text) => {
             let theta: Vec<f64> = parse_list(text, "--theta-deg")?
@@ -40,9 +69,12 @@ pub fn robot_and_theta(robot: &str, theta_deg: Option<&str>) -> Result<(Robot, V
 /// The robot and design configuration of an analysis (`--robot`, `--theta-deg`).
 #[derive(Debug, Clone, clap::Args)]
 pub struct DesignArgs {
-    /// Robot JSON file or preset (pa10, modified, optimized).
+    /// A preset (pa10, modified, optimized, panda, iiwa7, …), a robot JSON file or a URDF file.
     #[arg(long, default_value = "optimized")]
     pub robot: String,
+    /// The chain of a URDF robot.
+    #[command(flatten)]
+    pub chain: ChainArgs,
     /// Design configuration in degrees (default: the robot's home, eq. 18 for "optimized").
     #[arg(long, allow_hyphen_values = true)]
     pub theta_deg: Option<String>,
@@ -51,7 +83,7 @@ pub struct DesignArgs {
 impl DesignArgs {
     /// The robot and the design configuration (rad), see [`robot_and_theta`].
     pub fn load(&self) -> Result<(Robot, Vec<f64>)> {
-        robot_and_theta(&self.robot, self.theta_deg.as_deref())
+        robot_and_theta(&self.robot, &self.chain, self.theta_deg.as_deref())
     }
 }
 

@@ -8,7 +8,6 @@ use clap::Args;
 use serde::Serialize;
 
 use ftarm::error::{Error, Result};
-use ftarm::io::robot_file::load_robot;
 use ftarm::kernel::FaultKernel;
 use ftarm::kernel::batch::{k_batch, k_batch_parallel};
 use ftarm::model::robot::Robot;
@@ -21,9 +20,12 @@ use crate::args::{finite_f64, print_json};
 /// Arguments of `ftarm bench`.
 #[derive(Debug, Args)]
 pub struct BenchArgs {
-    /// Robot JSON file or preset (pa10, modified, optimized).
+    /// A preset (pa10, modified, optimized, panda, iiwa7, …), a robot JSON file or a URDF file.
     #[arg(long, default_value = "optimized")]
     pub robot: String,
+    /// The chain of a URDF robot.
+    #[command(flatten)]
+    pub chain: crate::args::ChainArgs,
     /// Number of uniform random configurations in [−π, π)ⁿ.
     #[arg(long, default_value_t = 100_000)]
     pub configurations: usize,
@@ -195,7 +197,7 @@ struct Setup {
 
 /// Loads the robot and the configurations, starts the `--threads` pool and picks the clock.
 fn setup(a: &BenchArgs) -> Result<Setup> {
-    let robot = load_robot(&a.robot)?;
+    let robot = a.chain.load(&a.robot)?;
     let n = robot.dof();
     if !(a.min_time > 0.0 && a.min_time <= 600.0) {
         return Err(Error::invalid("--min-time", "must be in (0, 600] seconds"));

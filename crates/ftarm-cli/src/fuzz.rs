@@ -107,7 +107,7 @@ fn argument_parsing_and_validation_never_panic() {
 }
 
 fn ftarm_args_check(robot: &str, theta: Option<&str>) -> ftarm::error::Result<()> {
-    crate::args::robot_and_theta(robot, theta).map(|_| ())
+    crate::args::robot_and_theta(robot, &crate::args::ChainArgs::default(), theta).map(|_| ())
 }
 
 #[test]

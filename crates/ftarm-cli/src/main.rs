@@ -33,22 +33,31 @@ struct Cli {
 #[derive(Debug, Subcommand)]
 enum Command {
     /// Measures of a robot at one configuration: J, σ, fσm, K, F, I, σave, eq. 4 bound, ∇K, ∇I, pose.
+    #[command(allow_negative_numbers = true)]
     Measure(measure::MeasureArgs),
     /// Measures of a raw 6×n Jacobian read from a file (6 rows of n numbers).
+    #[command(allow_negative_numbers = true)]
     MeasureJacobian(measure::MatrixArgs),
     /// Runs the self-motion stepper of eq. 8 to convergence, holding the end-effector pose.
+    #[command(allow_negative_numbers = true)]
     Selfmotion(selfmotion::SelfmotionArgs),
     /// Throughput of the fast fault-tolerance kernel, the reference path and the stepper.
+    #[command(allow_negative_numbers = true)]
     Bench(bench::BenchArgs),
     /// Multi-start search for the configuration of maximum K and of rho*K + I (§III).
+    #[command(allow_negative_numbers = true)]
     Optimize(optimize::OptimizeArgs),
     /// §III: the sigma_ave table over a and d7, and the best K per d7.
+    #[command(allow_negative_numbers = true)]
     DesignSearch(design_search::DesignSearchArgs),
     /// §IV.A, Table IV: Monte Carlo reachable and fault-tolerant workspace volumes.
+    #[command(allow_negative_numbers = true)]
     Workspace(workspace::WorkspaceArgs),
     /// Figs. 5, 6, 8: reachable and fault-tolerant orientation volume on a grid over a plane.
+    #[command(allow_negative_numbers = true)]
     Slice(slice::SliceArgs),
     /// §IV.B-C, Figs. 4 and 7: max K along a line through the design point.
+    #[command(allow_negative_numbers = true)]
     Trajectory(trajectory::TrajectoryArgs),
 }
 

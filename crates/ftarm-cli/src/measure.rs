@@ -14,9 +14,12 @@ use crate::text::measure_text;
 /// Arguments of `ftarm measure`.
 #[derive(Debug, Args)]
 pub struct MeasureArgs {
-    /// Robot JSON file or preset (pa10, modified, optimized).
+    /// A preset (pa10, modified, optimized, panda, iiwa7, …), a robot JSON file or a URDF file.
     #[arg(long)]
     pub robot: String,
+    /// The chain of a URDF robot.
+    #[command(flatten)]
+    pub chain: crate::args::ChainArgs,
     /// Joint angles in degrees, "t1,...,tn" (default: the robot's home configuration).
     #[arg(long, allow_hyphen_values = true)]
     pub theta_deg: Option<String>,
@@ -38,13 +41,13 @@ pub struct MatrixArgs {
 
 /// Runs `ftarm measure`.
 pub fn run(a: &MeasureArgs) -> Result<()> {
-    let (robot, theta) = robot_and_theta(&a.robot, a.theta_deg.as_deref())?;
+    let (robot, theta) = robot_and_theta(&a.robot, &a.chain, a.theta_deg.as_deref())?;
     emit(&MeasureReport::of_robot(&robot, &theta), a.json)
 }
 
 /// Reads and parses the `--matrix` file (at most 1 MiB).
 pub fn read_matrix(path: &str) -> Result<Jacobian> {
-    let text = read_limited(path, "matrix")?;
+    let text = read_limited(path, "matrix", ftarm::model::spec::MAX_FILE_BYTES)?;
     parse_matrix(&text, path)
 }
 

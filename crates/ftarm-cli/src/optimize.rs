@@ -7,7 +7,6 @@ use clap::Args;
 
 use ftarm::analysis::optimize::{Candidate, OptimizeConfig, OptimizeResult, optimize};
 use ftarm::error::Result;
-use ftarm::io::robot_file::load_robot;
 
 use crate::args::{RunOptions, finite_f64, flag_named, print_json};
 use ftarm::analysis::cell_list;
@@ -17,9 +16,12 @@ use crate::progress::{with_progress, write_file};
 /// Arguments of `ftarm optimize`.
 #[derive(Debug, Args)]
 pub struct OptimizeArgs {
-    /// Robot JSON file or preset (pa10, modified, optimized).
+    /// A preset (pa10, modified, optimized, panda, iiwa7, …), a robot JSON file or a URDF file.
     #[arg(long, default_value = "optimized")]
     pub robot: String,
+    /// The chain of a URDF robot.
+    #[command(flatten)]
+    pub chain: crate::args::ChainArgs,
     /// Uniform random starts.
     #[arg(long, default_value_t = 64)]
     pub starts: usize,
@@ -93,7 +95,7 @@ fn to_csv(res: &OptimizeResult) -> String {
 
 /// Runs `ftarm optimize`.
 pub fn run(a: &OptimizeArgs) -> Result<()> {
-    let robot = load_robot(&a.robot)?;
+    let robot = a.chain.load(&a.robot)?;
     let config = config(a)?;
     let t0 = std::time::Instant::now();
     let res = with_progress("optimize", a.run.threads, |c| optimize(&robot, &config, c))?;

@@ -13,9 +13,12 @@ use crate::args::{finite_f64, print_json, robot_and_theta};
 /// Arguments of `ftarm selfmotion`.
 #[derive(Debug, Args)]
 pub struct SelfmotionArgs {
-    /// Robot JSON file or preset (pa10, modified, optimized).
+    /// A preset (pa10, modified, optimized, panda, iiwa7, …), a robot JSON file or a URDF file.
     #[arg(long)]
     pub robot: String,
+    /// The chain of a URDF robot.
+    #[command(flatten)]
+    pub chain: crate::args::ChainArgs,
     /// Start configuration in degrees, "t1,...,tn" (default: the robot's home configuration).
     #[arg(long, allow_hyphen_values = true)]
     pub theta_deg: Option<String>,
@@ -54,7 +57,7 @@ struct SelfmotionReport {
 
 /// Validates the arguments and builds the stepper with its locked joints (0-based).
 pub fn prepare(a: &SelfmotionArgs) -> Result<(Stepper, Vec<usize>)> {
-    let (robot, theta) = robot_and_theta(&a.robot, a.theta_deg.as_deref())?;
+    let (robot, theta) = robot_and_theta(&a.robot, &a.chain, a.theta_deg.as_deref())?;
     let locked = match &a.lock {
         Some(text) => parse_joints(text, robot.dof(), "--lock")?,
         None => Vec::new(),
@@ -63,7 +66,7 @@ pub fn prepare(a: &SelfmotionArgs) -> Result<(Stepper, Vec<usize>)> {
         rho: a.rho,
         ..StepperConfig::default()
     };
-    let stepper = Stepper::new(robot, theta, &locked, config)?;
+    let stepper = Stepper::new(robot, theta, &locked, config).map_err(crate::args::flag_named)?;
     Ok((stepper, locked))
 }
 

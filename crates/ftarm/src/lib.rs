@@ -70,7 +70,7 @@ pub mod workload;
 pub use analysis::{AnalysisError, Arm, Control};
 pub use error::{Error, Result};
 #[cfg(not(target_arch = "wasm32"))]
-pub use io::robot_file::load_robot;
+pub use io::robot_file::{load_robot, load_robot_with};
 pub use kernel::{FailureValues, FastAnalysis, FaultKernel};
 pub use model::dh::Convention;
 pub use model::presets::{PRESETS, preset};

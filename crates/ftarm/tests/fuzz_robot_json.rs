@@ -132,6 +132,7 @@ fn structured_specs_with_hostile_numbers_are_validated() {
             d,
             theta_offset_deg,
             limits_deg: limits.map(|(lo, hi)| [lo, hi]),
+            name: None,
         });
     let spec = (
         prop::collection::vec(joint, 0..36),
@@ -148,9 +149,8 @@ fn structured_specs_with_hostile_numbers_are_validated() {
                 Convention::Standard
             },
             joints,
-            tool: tool.map(|(x, y, z)| ToolSpec {
-                position: [x, y, z],
-            }),
+            base: None,
+            tool: tool.map(|(x, y, z)| ToolSpec::at([x, y, z])),
             home_deg,
         });
     runner(2)

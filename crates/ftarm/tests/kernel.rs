@@ -49,20 +49,22 @@ fn random_robot(rng: &mut SmallRng, n: usize, convention: Convention) -> Robot {
             },
             theta_offset_deg: rng.random_range(-90.0..90.0),
             limits_deg: None,
+            name: None,
         })
         .collect();
-    let tool = rng.random_bool(0.5).then(|| ToolSpec {
-        position: [
+    let tool = rng.random_bool(0.5).then(|| {
+        ToolSpec::at([
             rng.random_range(-0.3..0.3),
             rng.random_range(-0.3..0.3),
             rng.random_range(0.0..0.5),
-        ],
+        ])
     });
     let spec = RobotSpec {
         name: "random".into(),
         description: None,
         convention,
         joints,
+        base: None,
         tool,
         home_deg: None,
     };

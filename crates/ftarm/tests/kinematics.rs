@@ -49,19 +49,17 @@ fn standard_robot_and_its_modified_rewrite_have_the_same_jacobian() {
             joints.push(JointSpec {
                 alpha_deg,
                 a,
-                ..s.joints[i]
+                ..s.joints[i].clone()
             });
         }
-        let last = s.joints[6];
+        let last = &s.joints[6];
         let tool = s.tool.map_or([0.0; 3], |t| t.position);
         let rx = Rotation3::from_axis_angle(&Vector3::x_axis(), last.alpha_deg.to_radians());
         let t = rx * Vector3::from(tool) + Vector3::new(last.a, 0.0, 0.0);
         let mod_robot = Robot::new(RobotSpec {
             convention: Convention::Modified,
             joints,
-            tool: Some(ToolSpec {
-                position: [t.x, t.y, t.z],
-            }),
+            tool: Some(ToolSpec::at([t.x, t.y, t.z])),
             ..s.clone()
         })
         .expect("valid");

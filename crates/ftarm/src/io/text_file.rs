@@ -1,20 +1,23 @@
-//! Reading a user's input file (robot JSON, a Jacobian matrix) with the 1 MiB size limit,
+//! Reading a user's input file (robot JSON or URDF, a Jacobian matrix) with a size limit,
 //! checked before the file is read.
 
 use crate::error::{Error, Result};
-use crate::model::spec::MAX_FILE_BYTES;
 
-/// The text of `path`; `kind` ("robot", "matrix") names the file in the size error.
-pub fn read_limited(path: &str, kind: &str) -> Result<String> {
+/// The text of `path` if it has at most `limit` bytes; `kind` ("robot", "URDF", "matrix") names
+/// the file in the size error.
+pub fn read_limited(path: &str, kind: &str, limit: usize) -> Result<String> {
     let io = |e: std::io::Error| Error::Io {
         path: path.to_owned(),
         why: e.to_string(),
     };
     let len = std::fs::metadata(path).map_err(io)?.len();
-    if len > MAX_FILE_BYTES as u64 {
+    if len > limit as u64 {
         return Err(Error::invalid(
             path,
-            format!("file is {len} bytes; {kind} files are limited to 1 MiB"),
+            format!(
+                "file is {len} bytes; {kind} files are limited to {} MiB",
+                limit >> 20
+            ),
         ));
     }
     std::fs::read_to_string(path).map_err(io)

@@ -36,7 +36,12 @@ pub struct Chain {
     n: usize,
     convention: Convention,
     rows: [Row; MAX_JOINTS],
+    /// Frame 0 in the world: the columns of its rotation and its origin.
+    base_axes: [Vec3; 3],
+    base_origin: Vec3,
     tool: Vec3,
+    /// The tool frame's rotation (columns), when it is not the identity.
+    tool_axes: Option<[Vec3; 3]>,
 }
 
 /// FK and Jacobian at one configuration: joint axes z_k, levers p_k (eq. 12) and columns.
@@ -44,15 +49,15 @@ pub struct Chain {
 pub struct ChainEval {
     /// Number of joints n.
     pub n: usize,
-    /// Unit axis z_k of joint k in the base frame (entries `n..` are zero).
+    /// Unit axis z_k of joint k in the world frame (entries `n..` are zero).
     pub axes: [Vec3; MAX_JOINTS],
     /// p_k: from a point on joint k's axis to the end effector.
     pub levers: [Vec3; MAX_JOINTS],
     /// Jacobian columns j_k = `[z_k × p_k; z_k]`.
     pub columns: [Column; MAX_JOINTS],
-    /// End-effector position (the tool point) in the base frame.
+    /// End-effector position (the tool point) in the world frame.
     pub end: Vec3,
-    /// End-effector orientation: the x, y and z axes of frame n in the base frame (the
+    /// End-effector orientation: the x, y and z axes of the tool frame in the world (the
     /// columns of its rotation matrix).
     pub rotation: [Vec3; 3],
 }
@@ -71,7 +76,7 @@ impl Default for ChainEval {
 }
 
 impl ChainEval {
-    /// The end-effector frame: orientation of frame n, origin at the tool point (as
+    /// The end-effector frame: frame n composed with the tool frame (as
     /// [`crate::reference::kinematics::Kinematics::end_effector`]).
     pub fn end_effector(&self) -> Frame {
         let [x, y, z] = self.rotation;
@@ -114,12 +119,18 @@ impl Chain {
                 offset: j.theta_offset,
             };
         }
-        let t = robot.tool();
+        let columns = |m: &Matrix3<f64>| [0, 1, 2].map(|c| [m[(0, c)], m[(1, c)], m[(2, c)]]);
+        let base = robot.base();
+        let tool = robot.tool_frame();
+        let t = tool.translation;
         Self {
             n: robot.dof(),
             convention: robot.convention(),
             rows,
+            base_axes: columns(&base.rotation),
+            base_origin: base.translation.into(),
             tool: [t.x, t.y, t.z],
+            tool_axes: (tool.rotation != Matrix3::identity()).then(|| columns(&tool.rotation)),
         }
     }
 
@@ -135,8 +146,8 @@ impl Chain {
         out.n = n;
         // Columns of the running rotation R and its origin p. The origins p_k are kept in
         // `out.levers` until the end effector is known (no scratch arrays to zero).
-        let (mut x, mut y, mut z) = ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]);
-        let mut p = [0.0; 3];
+        let [mut x, mut y, mut z] = self.base_axes;
+        let mut p = self.base_origin;
         let standard = self.convention == Convention::Standard;
         for k0 in (0..n).step_by(LANES) {
             let m = LANES.min(n - k0);
@@ -187,7 +198,13 @@ impl Chain {
             p[2] + x[2] * tl[0] + y[2] * tl[1] + z[2] * tl[2],
         ];
         out.end = end;
-        out.rotation = [x, y, z];
+        out.rotation = match &self.tool_axes {
+            None => [x, y, z],
+            Some(r) => r.map(|c| {
+                let xy = axpby(c[0], &x, c[1], &y);
+                axpby(1.0, &xy, c[2], &z)
+            }),
+        };
         for k in 0..n {
             let point = out.levers[k];
             let lever = [end[0] - point[0], end[1] - point[1], end[2] - point[2]];

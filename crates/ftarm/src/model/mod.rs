@@ -1,7 +1,9 @@
 //! The robot model: a serial arm by its DH table ([`dh`]), validated into a [`robot::Robot`]
-//! from its serialised form ([`spec`]), and the paper's three arms ([`presets`]).
+//! from its serialised form ([`spec`]) or from a URDF file ([`urdf`]), and the presets: the
+//! paper's three arms and ten commercial ones ([`presets`]).
 
 pub mod dh;
 pub mod presets;
 pub mod robot;
 pub mod spec;
+pub mod urdf;

@@ -1,10 +1,11 @@
 //! A validated serial chain of revolute joints (2 ≤ n ≤ 32) built from a [`RobotSpec`].
 
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 
 use crate::error::{Error, Result};
 use crate::model::dh::{Convention, DhJoint};
-use crate::model::spec::RobotSpec;
+use crate::model::spec::{FrameSpec, RobotSpec};
+use crate::spatial::frame::{Frame, rpy_matrix};
 
 /// Fewest joints a robot may have.
 pub const MIN_JOINTS: usize = 2;
@@ -15,12 +16,16 @@ pub const MAX_LENGTH_M: f64 = 1e3;
 /// Largest |angle| accepted in a robot file, degrees.
 pub const MAX_ANGLE_DEG: f64 = 1e4;
 
-/// A validated robot: DH rows in radians, tool point, home configuration.
+/// Largest deviation of a frame matrix from a rotation (`‖RᵀR − I‖` entries, |det − 1|).
+pub const ROTATION_TOLERANCE: f64 = 1e-6;
+
+/// A validated robot: DH rows in radians, base and tool frames, home configuration.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Robot {
     spec: RobotSpec,
     joints: Vec<DhJoint>,
-    tool: Vector3<f64>,
+    base: Frame,
+    tool: Frame,
     home: Vec<f64>,
 }
 
@@ -91,16 +96,18 @@ impl Robot {
             }
             joints.push(joint);
         }
-        let tool = match spec.tool {
-            Some(t) => {
-                let mut v = Vector3::zeros();
-                for (k, &x) in t.position.iter().enumerate() {
-                    v[k] = check_length(&format!("tool.position[{k}]"), x)?;
-                }
-                v
+        for (i, j) in spec.joints.iter().enumerate() {
+            if let Some(name) = &j.name
+                && (name.is_empty() || name.len() > 256)
+            {
+                return Err(Error::invalid(
+                    format!("joints[{i}] (joint {}).name", i + 1),
+                    "must be 1 to 256 bytes",
+                ));
             }
-            None => Vector3::zeros(),
-        };
+        }
+        let base = frame_of(spec.base.as_ref(), "base")?;
+        let tool = frame_of(spec.tool.as_ref(), "tool")?;
         let home = match &spec.home_deg {
             Some(h) => {
                 if h.len() != n {
@@ -130,6 +137,7 @@ impl Robot {
         Ok(Self {
             spec,
             joints,
+            base,
             tool,
             home,
         })
@@ -166,9 +174,28 @@ impl Robot {
         &self.joints
     }
 
-    /// Tool point in the last frame (m).
+    /// Tool point in the last frame (m): the origin of [`Self::tool_frame`].
     pub fn tool(&self) -> &Vector3<f64> {
+        &self.tool.translation
+    }
+
+    /// The end-effector frame in the last DH frame (the spec's `tool`; identity when absent).
+    pub fn tool_frame(&self) -> &Frame {
         &self.tool
+    }
+
+    /// The first DH frame (frame 0) in the world (the spec's `base`; identity when absent).
+    pub fn base(&self) -> &Frame {
+        &self.base
+    }
+
+    /// Joint `i`'s display name (0-based): the spec's name, or "joint i+1".
+    pub fn joint_name(&self, i: usize) -> String {
+        self.spec
+            .joints
+            .get(i)
+            .and_then(|j| j.name.clone())
+            .unwrap_or_else(|| format!("joint {}", i + 1))
     }
 
     /// Home configuration (rad).
@@ -205,4 +232,71 @@ impl Robot {
             .zip(theta)
             .all(|(j, &t)| j.limits.is_none_or(|[lo, hi]| (lo..=hi).contains(&t)))
     }
+}
+
+/// Validates a [`FrameSpec`] named `what` (`base`, `tool`) into a [`Frame`].
+fn frame_of(spec: Option<&FrameSpec>, what: &str) -> Result<Frame> {
+    let Some(f) = spec else {
+        return Ok(Frame::identity());
+    };
+    let mut translation = Vector3::zeros();
+    for (k, &x) in f.position.iter().enumerate() {
+        translation[k] = check_length(&format!("{what}.position[{k}]"), x)?;
+    }
+    let rotation = match (f.rpy_deg, f.matrix) {
+        (Some(_), Some(_)) => {
+            return Err(Error::invalid(
+                what,
+                "give the rotation as rpy_deg or as matrix, not both",
+            ));
+        }
+        (Some(rpy), None) => {
+            let mut rad = [0.0; 3];
+            for (k, &deg) in rpy.iter().enumerate() {
+                rad[k] = check_angle(&format!("{what}.rpy_deg[{k}]"), deg)?;
+            }
+            rpy_matrix(rad)
+        }
+        (None, Some(rows)) => rotation_of(&rows, &format!("{what}.matrix"))?,
+        (None, None) => Matrix3::identity(),
+    };
+    Ok(Frame {
+        rotation,
+        translation,
+    })
+}
+
+/// Checks that `rows` is a rotation matrix to [`ROTATION_TOLERANCE`].
+fn rotation_of(rows: &[[f64; 3]; 3], what: &str) -> Result<Matrix3<f64>> {
+    if let Some(x) = rows.iter().flatten().find(|x| !x.is_finite()) {
+        return Err(Error::invalid(
+            what,
+            format!("must hold finite numbers, got {x}"),
+        ));
+    }
+    let r = Matrix3::from_fn(|i, j| rows[i][j]);
+    let off = (r.transpose() * r - Matrix3::identity()).abs().max();
+    let det = r.determinant();
+    if off > ROTATION_TOLERANCE || (det - 1.0).abs() > ROTATION_TOLERANCE {
+        return Err(Error::invalid(
+            what,
+            format!(
+                "is not a rotation (|RᵀR − I| = {off:.2e}, det = {det:.6}; tolerance {ROTATION_TOLERANCE:e})"
+            ),
+        ));
+    }
+    Ok(nearest_rotation(r))
+}
+
+/// The rotation nearest to an almost-orthonormal `r` (the polar factor, by Newton's iteration
+/// `R ← (R + R⁻ᵀ)/2`, quadratic from `‖RᵀR − I‖ ≤ 1e-6`); an exact rotation is kept as it is.
+fn nearest_rotation(mut r: Matrix3<f64>) -> Matrix3<f64> {
+    for _ in 0..4 {
+        if r.transpose() * r == Matrix3::identity() {
+            break;
+        }
+        let Some(inv) = r.try_inverse() else { break };
+        r = (r + inv.transpose()) * 0.5;
+    }
+    r
 }

@@ -3,10 +3,14 @@
 //! ```json
 //! { "name": "PA-10", "convention": "standard",
 //!   "joints": [ { "alpha_deg": -90, "a": 0, "d": 0, "theta_offset_deg": 0, "limits_deg": [-177, 177] } ],
-//!   "tool": { "position": [0, 0, 0] },
+//!   "base": { "position": [0, 0, 0.5], "rpy_deg": [0, 0, 90] },
+//!   "tool": { "position": [0, 0, 0.1], "matrix": [[1, 0, 0], [0, 1, 0], [0, 0, 1]] },
 //!   "home_deg": [0, 0, 0, 0, 0, 0, 0] }
 //! ```
-//! Unknown keys are an error. [`crate::model::robot::Robot::new`] validates a spec.
+//! `base` places the first DH frame in the world; `tool` is the end-effector frame in the last
+//! DH frame. Each is a position (m) and at most one rotation: `rpy_deg` (URDF's roll–pitch–yaw,
+//! `R = Rz(yaw)·Ry(pitch)·Rx(roll)`) or a 3×3 `matrix` (rows). Both are optional; absent means the
+//! identity. Unknown keys are an error. [`crate::model::robot::Robot::new`] validates a spec.
 
 use serde::{Deserialize, Serialize};
 
@@ -30,7 +34,10 @@ pub struct RobotSpec {
     pub convention: Convention,
     /// One DH row per revolute joint, base to tip.
     pub joints: Vec<JointSpec>,
-    /// Tool offset from the last frame's origin.
+    /// Pose of the first DH frame (frame 0) in the world frame.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub base: Option<FrameSpec>,
+    /// End-effector (tool) frame in the last DH frame.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tool: Option<ToolSpec>,
     /// Home configuration in degrees (zeros when absent).
@@ -39,9 +46,12 @@ pub struct RobotSpec {
 }
 
 /// One DH row of a [`RobotSpec`].
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct JointSpec {
+    /// The joint's name (a URDF joint name, say); "joint i" in displays when absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
     /// Link twist α in degrees (α_{i−1} for modified DH).
     pub alpha_deg: f64,
     /// Link length a in metres (a_{i−1} for modified DH).
@@ -56,13 +66,34 @@ pub struct JointSpec {
     pub limits_deg: Option<[f64; 2]>,
 }
 
-/// Tool offset of a [`RobotSpec`].
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+/// A rigid frame of a [`RobotSpec`] (`base`, `tool`): a position and at most one rotation.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct ToolSpec {
-    /// Tool point in the last DH frame, metres.
+pub struct FrameSpec {
+    /// Origin, metres.
+    #[serde(default)]
     pub position: [f64; 3],
+    /// Rotation as URDF roll, pitch, yaw in degrees: `R = Rz(yaw)·Ry(pitch)·Rx(roll)`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rpy_deg: Option<[f64; 3]>,
+    /// Rotation as a 3×3 matrix, by rows (orthonormal with determinant +1 to 1e-6).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub matrix: Option<[[f64; 3]; 3]>,
 }
+
+impl FrameSpec {
+    /// A pure translation.
+    pub fn at(position: [f64; 3]) -> Self {
+        Self {
+            position,
+            ..Self::default()
+        }
+    }
+}
+
+/// The tool frame of a [`RobotSpec`]: the tool point (and, optionally, its orientation) in the
+/// last DH frame.
+pub type ToolSpec = FrameSpec;
 
 #[expect(
     clippy::trivially_copy_pass_by_ref,
@@ -84,8 +115,17 @@ impl RobotSpec {
                 ),
             ));
         }
-        serde_json::from_str(text)
-            .map_err(|e| Error::invalid(source, format!("invalid robot JSON: {e}")))
+        let de = &mut serde_json::Deserializer::from_str(text);
+        let spec: Self = serde_path_to_error::deserialize(de).map_err(|e| {
+            let path = e.path().to_string();
+            let inner = e.into_inner();
+            if path == "." {
+                Error::invalid(source, format!("invalid robot JSON: {inner}"))
+            } else {
+                Error::invalid(source, format!("{path}: invalid robot JSON: {inner}"))
+            }
+        })?;
+        Ok(spec)
     }
 
     /// Pretty JSON of this spec.

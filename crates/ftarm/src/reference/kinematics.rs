@@ -1,5 +1,7 @@
-//! Forward kinematics of every DH frame and the 6×n geometric Jacobian in the base frame,
-//! linear rows on top and angular rows below (the ordering of eq. 12).
+//! Forward kinematics of every DH frame and the 6×n geometric Jacobian in the world frame,
+//! linear rows on top and angular rows below (the ordering of eq. 12). The robot's base frame
+//! places DH frame 0 in the world and its tool frame the end effector in frame n; neither
+//! changes a singular value (a base rotation turns both row blocks of J alike).
 
 use nalgebra::{Matrix6xX, Vector3};
 
@@ -13,13 +15,13 @@ pub type Jacobian = Matrix6xX<f64>;
 /// Forward kinematics at one configuration: every frame, every joint axis, the end effector.
 #[derive(Debug, Clone)]
 pub struct Kinematics {
-    /// `T_0 … T_n`: the base frame followed by the pose of each DH frame.
+    /// `T_0 … T_n`: the base frame followed by the pose of each DH frame (world frame).
     pub frames: Vec<Frame>,
-    /// Unit rotation axis z_k of joint k (base frame).
+    /// Unit rotation axis z_k of joint k (world frame).
     pub axes: Vec<Vector3<f64>>,
-    /// A point on the axis of joint k (base frame).
+    /// A point on the axis of joint k (world frame).
     pub axis_points: Vec<Vector3<f64>>,
-    /// End-effector frame: orientation of frame n, origin at the tool point.
+    /// End-effector frame: frame n composed with the robot's tool frame.
     pub end_effector: Frame,
 }
 
@@ -32,7 +34,7 @@ impl Kinematics {
         let mut frames = Vec::with_capacity(n + 1);
         let mut axes = Vec::with_capacity(n);
         let mut axis_points = Vec::with_capacity(n);
-        let mut current = Frame::identity();
+        let mut current = *robot.base();
         frames.push(current);
         for (joint, &t) in robot.joints().iter().zip(theta) {
             if convention == Convention::Standard {
@@ -46,10 +48,7 @@ impl Kinematics {
             }
             frames.push(current);
         }
-        let end_effector = Frame {
-            rotation: current.rotation,
-            translation: current.transform_point(robot.tool()),
-        };
+        let end_effector = current.compose(robot.tool_frame());
         Self {
             frames,
             axes,
@@ -68,7 +67,7 @@ impl Kinematics {
         self.end_effector.translation - self.axis_points[k]
     }
 
-    /// The geometric Jacobian in the base frame.
+    /// The geometric Jacobian in the world frame.
     pub fn jacobian(&self) -> Jacobian {
         let n = self.dof();
         let mut j = Jacobian::zeros(n);
@@ -82,16 +81,13 @@ impl Kinematics {
     }
 }
 
-/// The end-effector frame (the rotation of frame n, the origin at the tool point) by composing
-/// the DH transforms, without allocation.
+/// The end-effector frame in the world (base · T_1 ⋯ T_n · tool) by composing the DH
+/// transforms, without allocation.
 pub fn end_frame(robot: &Robot, theta: &[f64]) -> Frame {
     let conv = robot.convention();
-    let mut f = Frame::identity();
+    let mut f = *robot.base();
     for (j, &t) in robot.joints().iter().zip(theta) {
         f = f.compose(&j.transform(conv, t));
     }
-    Frame {
-        rotation: f.rotation,
-        translation: f.transform_point(robot.tool()),
-    }
+    f.compose(robot.tool_frame())
 }

@@ -42,6 +42,7 @@ pub fn random_robot(rng: &mut SmallRng, n: usize, convention: Convention) -> Rob
             d: rng.random_range(-1.0..1.0),
             theta_offset_deg: rng.random_range(-30.0..30.0),
             limits_deg: None,
+            name: None,
         })
         .collect();
     let spec = RobotSpec {
@@ -49,9 +50,8 @@ pub fn random_robot(rng: &mut SmallRng, n: usize, convention: Convention) -> Rob
         description: None,
         convention,
         joints,
-        tool: Some(ToolSpec {
-            position: [0, 1, 2].map(|_| rng.random_range(-0.5..0.5)),
-        }),
+        base: None,
+        tool: Some(ToolSpec::at([0, 1, 2].map(|_| rng.random_range(-0.5..0.5)))),
         home_deg: None,
     };
     Robot::new(spec).expect("random robot is valid")

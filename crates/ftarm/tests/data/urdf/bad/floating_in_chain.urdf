@@ -1,0 +1,7 @@
+<?xml version="1.0"?>
+<robot name="floating">
+<link name="l0"/><link name="l1"/><link name="l2"/><link name="l3"/>
+<joint name="float" type="floating"><parent link="l0"/><child link="l1"/></joint>
+<joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+<joint name="j3" type="revolute"><parent link="l2"/><child link="l3"/><origin xyz="0 0 0.4" rpy="1.5708 0 0"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+</robot>
