@@ -3,6 +3,7 @@
 mod args;
 mod bench;
 mod design_search;
+mod export;
 #[cfg(test)]
 mod fuzz;
 mod measure;
@@ -59,6 +60,8 @@ enum Command {
     /// §IV.B-C, Figs. 4 and 7: max K along a line through the design point.
     #[command(allow_negative_numbers = true)]
     Trajectory(trajectory::TrajectoryArgs),
+    /// Writes a robot as URDF (for ROS, MoveIt, Pinocchio, the Robotics Toolbox) or robot JSON.
+    Export(export::ExportArgs),
 }
 
 fn main() -> ExitCode {
@@ -77,6 +80,7 @@ fn main() -> ExitCode {
         Command::Workspace(a) => workspace::run(a),
         Command::Slice(a) => slice::run(a),
         Command::Trajectory(a) => trajectory::run(a),
+        Command::Export(a) => export::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

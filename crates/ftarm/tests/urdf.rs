@@ -10,8 +10,9 @@ use nalgebra::{Matrix6xX, Vector3};
 use rand::rngs::SmallRng;
 use rand::{Rng, SeedableRng};
 
+use ftarm::model::urdf::to_urdf;
 use ftarm::model::urdf::{ChainChoice, UrdfChain, UrdfDocument, robot_from_urdf};
-use ftarm::{Frame, Kinematics, Robot, analyze, preset};
+use ftarm::{Frame, Kinematics, PRESETS, Robot, analyze, preset};
 
 fn path(name: &str) -> String {
     format!("{}/tests/data/urdf/{name}", env!("CARGO_MANIFEST_DIR"))
@@ -230,4 +231,180 @@ fn imported_files_give_the_oracle_values_of_the_published_tables() {
             );
         }
     }
+}
+
+/// A random arm of either convention with a random base and a random tool frame.
+fn random_framed_robot(rng: &mut SmallRng, convention: ftarm::Convention) -> Robot {
+    let mut spec = common::random_robot(rng, 7, convention).spec().clone();
+    let frame = |rng: &mut SmallRng| ftarm::model::spec::FrameSpec {
+        position: [0, 1, 2].map(|_| rng.random_range(-0.5..0.5)),
+        rpy_deg: Some([0, 1, 2].map(|_| rng.random_range(-180.0..180.0))),
+        matrix: None,
+    };
+    spec.base = Some(frame(rng));
+    spec.tool = Some(frame(rng));
+    for j in &mut spec.joints {
+        if rng.random_bool(0.5) {
+            j.limits_deg = Some([-150.0, 120.0]);
+        }
+    }
+    Robot::new(spec).expect("valid")
+}
+
+/// Any robot written as URDF and read back is the same robot: the same world FK (tool frame
+/// included) and J to 1e-12 at 1,000 configurations, the same limits and names.
+#[test]
+fn every_robot_round_trips_through_urdf() {
+    let mut rng = SmallRng::seed_from_u64(19);
+    let mut robots: Vec<Robot> = PRESETS
+        .iter()
+        .map(|p| preset(p.key).expect("preset"))
+        .collect();
+    for c in [ftarm::Convention::Standard, ftarm::Convention::Modified] {
+        for _ in 0..4 {
+            robots.push(random_framed_robot(&mut rng, c));
+        }
+    }
+    for robot in robots {
+        let text = to_urdf(&robot);
+        let again = robot_from_urdf(&text, "exported.urdf", &ChainChoice::default())
+            .unwrap_or_else(|e| panic!("{}: {e}", robot.name()));
+        assert_eq!(again.dof(), robot.dof());
+        let mut worst = 0.0_f64;
+        for _ in 0..1000 {
+            let q = random_q(&mut rng, robot.dof());
+            let (a, b) = (Kinematics::new(&robot, &q), Kinematics::new(&again, &q));
+            worst = worst
+                .max((a.jacobian() - b.jacobian()).abs().max())
+                .max(
+                    (a.end_effector.translation - b.end_effector.translation)
+                        .abs()
+                        .max(),
+                )
+                .max(
+                    (a.end_effector.rotation - b.end_effector.rotation)
+                        .abs()
+                        .max(),
+                );
+        }
+        assert!(
+            worst < 1e-12,
+            "{}: round trip differs by {worst:e}",
+            robot.name()
+        );
+        for (i, (x, y)) in robot.joints().iter().zip(again.joints()).enumerate() {
+            match (x.limits, y.limits) {
+                (None, None) => {}
+                (Some(l), Some(m)) => {
+                    assert!((l[0] - m[0]).abs() < 1e-12 && (l[1] - m[1]).abs() < 1e-12);
+                }
+                other => panic!("{}: joint {i} limits {other:?}", robot.name()),
+            }
+        }
+    }
+}
+
+/// The base and tool frames move and turn the poses but change no singular value, and the fast
+/// kernel's end-effector frame equals the reference FK with both frames.
+#[test]
+fn base_and_tool_frames_move_the_pose_but_not_k() {
+    let mut rng = SmallRng::seed_from_u64(23);
+    for c in [ftarm::Convention::Standard, ftarm::Convention::Modified] {
+        let framed = random_framed_robot(&mut rng, c);
+        let mut bare_spec = framed.spec().clone();
+        bare_spec.base = None;
+        bare_spec.tool = Some(ftarm::ToolSpec::at((*framed.tool()).into()));
+        let bare = Robot::new(bare_spec).expect("valid");
+        let kernel = ftarm::FaultKernel::new(&framed);
+        for _ in 0..200 {
+            let q = random_q(&mut rng, 7);
+            let (a, b) = (Kinematics::new(&framed, &q), Kinematics::new(&bare, &q));
+            let (ma, mb) = (
+                analyze(&a.jacobian()).measures,
+                analyze(&b.jacobian()).measures,
+            );
+            assert!((ma.k - mb.k).abs() < 1e-12 && (ma.isotropy - mb.isotropy).abs() < 1e-12);
+            // world pose = base · (bare pose) · tool rotation.
+            let expect = framed.base().compose(&Frame {
+                rotation: b.end_effector.rotation * framed.tool_frame().rotation,
+                translation: b.end_effector.translation,
+            });
+            assert!(
+                (a.end_effector.translation - expect.translation)
+                    .abs()
+                    .max()
+                    < 1e-12
+            );
+            assert!((a.end_effector.rotation - expect.rotation).abs().max() < 1e-12);
+            let fast = kernel.chain().evaluate(&q).end_effector();
+            assert!((fast.translation - a.end_effector.translation).abs().max() < 1e-12);
+            assert!((fast.rotation - a.end_effector.rotation).abs().max() < 1e-12);
+        }
+    }
+}
+
+#[test]
+fn the_default_chain_is_the_longest_and_ambiguity_names_the_candidates() {
+    let tip = |file: &str| {
+        let doc = UrdfDocument::parse(&read(file), file).expect("parses");
+        UrdfChain::new(&doc, &ChainChoice::default()).map(|c| (c.base, c.tip, c.axes.len()))
+    };
+    assert_eq!(
+        tip("fr3.urdf").expect("unique"),
+        ("world".into(), "fr3_hand_tcp".into(), 7),
+        "fixed joints after the last joint are followed while the way is unique; the prismatic fingers are ignored"
+    );
+    assert_eq!(
+        tip("sawyer.urdf").expect("unique"),
+        ("right_link0".into(), "right_flange".into(), 7),
+        "the one-joint head_pan branch is not the longest chain"
+    );
+    for (file, names) in [
+        (
+            "iiwa14.urdf",
+            &["'iiwa_flange'", "'iiwa_link_ee_kuka'", "'iiwa_link_ee'"][..],
+        ),
+        ("baxter.urdf", &["'left_flange'", "'right_flange'"][..]),
+        (
+            "jaco2_7dof.urdf",
+            &[
+                "'j2s7s300_link_finger_tip_1'",
+                "'j2s7s300_link_finger_tip_3'",
+            ][..],
+        ),
+    ] {
+        let msg = tip(file).expect_err("ambiguous").to_string();
+        for n in names {
+            assert!(msg.contains(n), "{file}: {msg}");
+        }
+    }
+    // The picker's list: every link with ≥ 2 turning joints above it, most first.
+    let doc = UrdfDocument::parse(&read("jaco2_7dof.urdf"), "j").expect("parses");
+    let c = ftarm::model::urdf::tip_candidates(&doc, None).expect("tree");
+    assert_eq!(c[0].joints, 9);
+    assert!(
+        c.iter()
+            .any(|t| t.link == "j2s7s300_flange" && t.joints == 7)
+    );
+}
+
+#[test]
+fn limits_names_and_axes_come_from_the_file() {
+    let r = robot_from_urdf(&read("quirks.urdf"), "quirks.urdf", &ChainChoice::default())
+        .expect("imports");
+    assert_eq!(r.dof(), 4);
+    let names: Vec<String> = (0..4).map(|i| r.joint_name(i)).collect();
+    assert_eq!(names, ["arm/j1", "arm/j2", "arm/j3", "arm/j4"]);
+    let limits: Vec<Option<[f64; 2]>> = r.joints().iter().map(|j| j.limits).collect();
+    // No <limit>, a 0/0 <limit> and a continuous joint are unlimited; j4 keeps its radians.
+    assert_eq!(&limits[..3], &[None, None, None]);
+    let [lo, hi] = limits[3].expect("limited");
+    assert!((lo + 2.0).abs() < 1e-15 && (hi - 1.5).abs() < 1e-15);
+    let spec = r.spec();
+    assert!(spec.base.is_some() && spec.tool.is_some());
+    assert!(
+        spec.description
+            .as_deref()
+            .is_some_and(|d| d.contains("world → arm/tcp"))
+    );
 }

@@ -68,7 +68,8 @@ impl Plane {
 pub struct SliceConfig {
     /// The plane.
     pub plane: Plane,
-    /// Its distance from the base origin along the normal axis, m.
+    /// Its distance from the origin of DH frame 0 (the world origin unless the robot has a base
+    /// frame) along the normal axis, m.
     pub offset: f64,
     /// Cells per side of the square grid covering [−R_max, R_max]².
     pub resolution: usize,
@@ -352,6 +353,9 @@ impl SliceJob {
         let n = config.resolution;
         let h = 2.0 * radius / n as f64;
         let (a, b, normal) = config.plane.axes();
+        // Plane coordinates are about the origin of DH frame 0 (the world origin unless the
+        // robot has a base frame); `position` is in the world.
+        let centre = robot.base().translation;
         let cells: Vec<SliceCell> = (0..n * n)
             .map(|i| {
                 let (r, c) = (i / n, i % n);
@@ -364,7 +368,7 @@ impl SliceJob {
                 SliceCell {
                     u,
                     v,
-                    position: p,
+                    position: (centre + Vector3::from(p)).into(),
                     inside: Vector3::from(p).norm() <= radius,
                     evaluated: 0,
                     reachable: 0,

@@ -265,7 +265,9 @@ fn sample(
     // the number of starts.
     let mut rng_pose = rng_for(config.seed, 0x3D, i as u64);
     let mut rng = rng_for(config.seed, 0x1C, i as u64);
-    let p = uniform_ball(radius, &mut rng_pose);
+    // The ball is about the origin of DH frame 0 (the world origin unless the robot has a
+    // base frame), where `reach_bound` holds.
+    let p = arm.robot.base().translation + uniform_ball(radius, &mut rng_pose);
     let home = end_frame(&arm.robot, design);
     let pos_task = Task::Position(p);
     let mut sols3 = solve_from_starts(arm, &pos_task, &[], config.position_starts, &mut rng, 1e-3);
