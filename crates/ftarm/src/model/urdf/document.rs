@@ -172,14 +172,21 @@ fn parse_joint(doc: &Document<'_>, node: Node<'_, '_>) -> Result<UrdfJoint> {
     let axis = match child(node, "axis").and_then(|a| a.attribute("xyz")) {
         Some(t) => {
             let v = numbers::<3>(t, &here(".axis.xyz"))?;
-            let norm = v.iter().map(|x| x * x).sum::<f64>().sqrt();
-            if kind.turns() && norm < 1e-9 {
+            // Scaled first, so that 1e308 does not overflow the norm.
+            let big = v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+            if kind.turns() && big < 1e-9 {
                 return Err(Error::invalid(
                     here(".axis.xyz"),
                     format!("'{t}' is not a direction (zero length)"),
                 ));
             }
-            if norm > 0.0 { v.map(|x| x / norm) } else { v }
+            if big > 0.0 {
+                let u = v.map(|x| x / big);
+                let norm = u.iter().map(|x| x * x).sum::<f64>().sqrt();
+                u.map(|x| x / norm)
+            } else {
+                v
+            }
         }
         None => [1.0, 0.0, 0.0],
     };
