@@ -137,7 +137,7 @@ fn mutated_test_files_never_panic() {
 fn number() -> impl Strategy<Value = String> {
     prop_oneof![
         400 => (-2.0..2.0f64).prop_map(|x| format!("{x}")),
-        100 => prop::sample::select(vec![0.0, 1.0, -1.0, 1.5707963267948966, 3.1416]).prop_map(|x| format!("{x}")),
+        100 => prop::sample::select(vec!["0", "1", "-1", "1.5707963267948966", "3.1416", "1.5708"]).prop_map(str::to_owned),
         2 => prop::sample::select(vec!["nan", "inf", "1e308", "-1e308", "1e-320", "abc", "", "1 2", "0x10", "1e999"]).prop_map(str::to_owned),
     ]
 }
