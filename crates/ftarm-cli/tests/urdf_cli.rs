@@ -274,6 +274,26 @@ fn bad_urdf_files_are_refused_by_file_and_element() {
         &[&big, "URDF files are limited to 8 MiB"],
     );
     std::fs::remove_file(&big).ok();
+    // A 5 MB chain of 30,000 joints is read in one pass (line numbers are counted once, not
+    // rescanned per element) and refused by its joint count.
+    let long = temp_path("long.urdf");
+    let mut text = String::from("<?xml version=\"1.0\"?>\n<robot name=\"long\">\n");
+    for i in 0..=30_000 {
+        text.push_str(&format!("<link name=\"l{i}\"/>\n"));
+    }
+    for i in 0..30_000 {
+        text.push_str(&format!(
+            "<joint name=\"j{i}\" type=\"revolute\"><parent link=\"l{i}\"/><child link=\"l{}\"/><origin xyz=\"0.01 0 0\" rpy=\"0.3 0 0\"/><axis xyz=\"0 0 1\"/></joint>\n",
+            i + 1
+        ));
+    }
+    text.push_str("</robot>\n");
+    std::fs::write(&long, text).expect("write");
+    refused(
+        &["measure", "--robot", &long],
+        &[&long, "2 to 32 joints, got 30000"],
+    );
+    std::fs::remove_file(&long).ok();
 }
 
 #[test]

@@ -131,8 +131,34 @@ fn child<'a, 'i>(node: Node<'a, 'i>, tag: &str) -> Option<Node<'a, 'i>> {
         .find(|c| c.is_element() && c.tag_name().name() == tag)
 }
 
-fn parse_joint(doc: &Document<'_>, node: Node<'_, '_>) -> Result<UrdfJoint> {
-    let line = doc.text_pos_at(node.range().start).row;
+/// Line numbers of increasing byte offsets, counted once through the text (roxmltree's
+/// `text_pos_at` rescans from the start, quadratic over a long file).
+struct Lines<'t> {
+    text: &'t str,
+    at: usize,
+    line: u32,
+}
+
+impl Lines<'_> {
+    fn of(&mut self, pos: usize) -> u32 {
+        let pos = pos.min(self.text.len());
+        if pos < self.at {
+            self.at = 0;
+            self.line = 1;
+        }
+        let newlines = self.text.as_bytes()[self.at..pos]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count();
+        self.line = self
+            .line
+            .saturating_add(u32::try_from(newlines).unwrap_or(u32::MAX));
+        self.at = pos;
+        self.line
+    }
+}
+
+fn parse_joint(node: Node<'_, '_>, line: u32) -> Result<UrdfJoint> {
     let name = node
         .attribute("name")
         .ok_or_else(|| Error::invalid(format!("joint (line {line})"), "has no name attribute"))?
@@ -250,6 +276,11 @@ impl UrdfDocument {
         let doc =
             Document::parse(text).map_err(|e| Error::invalid("", format!("not valid XML: {e}")))?;
         let root = doc.root_element();
+        let mut lines = Lines {
+            text,
+            at: 0,
+            line: 1,
+        };
         if root.tag_name().name() != "robot" {
             return Err(Error::invalid(
                 "",
@@ -265,13 +296,13 @@ impl UrdfDocument {
         for node in root.children().filter(Node::is_element) {
             match node.tag_name().name() {
                 "link" => {
-                    let line = doc.text_pos_at(node.range().start).row;
+                    let line = lines.of(node.range().start);
                     let link = node.attribute("name").ok_or_else(|| {
                         Error::invalid(format!("link (line {line})"), "has no name attribute")
                     })?;
                     links.push(link.to_owned());
                 }
-                "joint" => joints.push(parse_joint(&doc, node)?),
+                "joint" => joints.push(parse_joint(node, lines.of(node.range().start))?),
                 _ => {}
             }
         }
