@@ -6,6 +6,7 @@ mod design_search;
 mod export;
 #[cfg(test)]
 mod fuzz;
+mod manifold;
 mod measure;
 mod optimize;
 mod progress;
@@ -60,6 +61,9 @@ enum Command {
     /// §IV.B-C, Figs. 4 and 7: max K along a line through the design point.
     #[command(allow_negative_numbers = true)]
     Trajectory(trajectory::TrajectoryArgs),
+    /// The whole self-motion manifold through a configuration: K along it, other components.
+    #[command(allow_negative_numbers = true)]
+    Manifold(manifold::ManifoldArgs),
     /// Writes a robot as URDF (for ROS, MoveIt, Pinocchio, the Robotics Toolbox) or robot JSON.
     Export(export::ExportArgs),
 }
@@ -81,6 +85,7 @@ fn main() -> ExitCode {
         Command::Slice(a) => slice::run(a),
         Command::Trajectory(a) => trajectory::run(a),
         Command::Export(a) => export::run(a),
+        Command::Manifold(a) => manifold::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

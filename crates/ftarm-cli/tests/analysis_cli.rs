@@ -291,3 +291,31 @@ fn cli_design_search_refuses_what_its_checks_refuse() {
         .check(),
     );
 }
+
+#[test]
+fn manifold_json_has_the_loop_and_the_steppers_end() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_ftarm"))
+        .args(["manifold", "--robot", "optimized", "--json"])
+        .output()
+        .expect("runs");
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    let c = &v["components"][0];
+    assert_eq!(c["closed"], true);
+    assert!(c["points"].as_u64().expect("points") > 50);
+    let k_max = c["k_max"].as_f64().expect("k_max");
+    assert!(k_max >= 0.366_752 && c["length"].as_f64().expect("length") > 1.0);
+    assert_eq!(c["theta_deg_at_k_max"].as_array().map(Vec::len), Some(7));
+    let stepper = v["stepper"]["k"].as_f64().expect("stepper k");
+    assert!(k_max >= stepper - 1e-7, "{k_max} vs {stepper}");
+    let bad = std::process::Command::new(env!("CARGO_BIN_EXE_ftarm"))
+        .args(["manifold", "--robot", "optimized", "--step", "2"])
+        .output()
+        .expect("runs");
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--step"));
+}

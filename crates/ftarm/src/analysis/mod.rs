@@ -23,6 +23,7 @@ pub mod job;
 pub mod manifold;
 pub mod optimize;
 pub mod sampling;
+pub mod self_motion_manifold;
 pub mod slice;
 pub mod trajectory;
 pub mod workspace;
