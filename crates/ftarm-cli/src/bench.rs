@@ -1,6 +1,8 @@
 //! `ftarm bench`: throughput of the fast kernel (K, K > γ, measures + ∇K + ∇I), of the
 //! reference path and of one eq. 8 stepper step, in operations per second.
 
+use ftarm::analysis::Control;
+use ftarm::analysis::self_motion_manifold::{ManifoldConfig, trace_manifold};
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
@@ -75,6 +77,11 @@ struct BenchReport {
     stepper_step_single: f64,
     /// The reference `measures::analyze` (FK + J + n + 1 SVDs), single thread.
     reference_k_single: f64,
+    /// One trace of the whole self-motion manifold through the robot's home configuration
+    /// (`ftarm manifold`, default resolution), milliseconds, single thread.
+    manifold_trace_ms: f64,
+    /// Points on that trace.
+    manifold_points: usize,
     /// Fraction of configurations with K > γ.
     fraction_above_gamma: f64,
     /// fσm that took the exact-SVD fallback, per configuration.
@@ -278,6 +285,13 @@ fn measure(a: &BenchArgs, s: &Setup) -> (BenchReport, Vec<f64>) {
         }
     });
     let stepper_step_single = stepper_rate(robot, thetas, min_time, clock);
+    let manifold_config = ManifoldConfig::default();
+    let trace = || trace_manifold(robot, robot.home(), &manifold_config, Control::silent());
+    let manifold_points = trace().map_or(0, |m| m.components[0].points.len());
+    let manifold_trace_ms = 1e3
+        / rate(1, min_time, clock, || {
+            black_box(trace().is_ok());
+        });
     let fallbacks: u64 = thetas
         .chunks_exact(n)
         .map(|t| u64::from(kernel.failure_values(t).fallbacks))
@@ -295,6 +309,8 @@ fn measure(a: &BenchArgs, s: &Setup) -> (BenchReport, Vec<f64>) {
         grad_single,
         stepper_step_single,
         reference_k_single,
+        manifold_trace_ms,
+        manifold_points,
         fraction_above_gamma: above as f64 / count as f64,
         fallbacks_per_configuration: fallbacks as f64 / count as f64,
         mean_k: ks.iter().sum::<f64>() / count as f64,
@@ -320,6 +336,10 @@ fn print_text(report: &BenchReport) {
     for (name, ops) in rows {
         println!("{name:<38} {ops:>14.0} /s {:>10.3} µs", us(ops));
     }
+    println!(
+        "{:<38} {:>14} pt {:>10.3} ms",
+        "self-motion manifold trace (1 thread)", report.manifold_points, report.manifold_trace_ms
+    );
     println!(
         "speed-up of the fast K over the reference: {:.1}×; fallbacks per configuration: {:.4}",
         report.k_eval_single / report.reference_k_single,

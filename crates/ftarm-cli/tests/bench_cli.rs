@@ -38,6 +38,7 @@ fn json_report_has_every_key() {
         "threshold_single",
         "grad_single",
         "stepper_step_single",
+        "manifold_trace_ms",
     ] {
         let x = v[key].as_f64().unwrap_or(-1.0);
         assert!(x > 0.0, "{key} = {x}");
