@@ -59,7 +59,7 @@ fn validation_names_the_field() {
     );
     assert!(
         err(r#"{"name":"x","joints":[{"alpha_deg":1e999,"a":1,"d":0}]}"#)
-            .contains("r.json: invalid robot JSON")
+            .contains("r.json: joints[0].alpha_deg: invalid robot JSON: number out of range")
     );
     assert!(err(r#"{"joints":[]}"#).contains("missing field `name`"));
     let huge = format!(r#"{{"name":"{}","joints":[]}}"#, "x".repeat(1 << 20));
