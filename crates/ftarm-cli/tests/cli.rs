@@ -159,13 +159,16 @@ fn bad_input_exits_2_with_a_message_naming_it() {
     let bad = temp_file("bad.json", "{\"name\": \"x\", \"joints\": [");
     fails_with(
         &["measure", "--robot", &bad],
-        "bad.json: invalid robot JSON",
+        "bad.json: joints: invalid robot JSON: EOF while parsing a list",
     );
     let unknown = temp_file(
         "unknown.json",
         r#"{"name":"x","joints":[{"alpha_deg":0,"a":1,"d":0,"colour":"red"},{"alpha_deg":0,"a":1,"d":0}]}"#,
     );
-    fails_with(&["measure", "--robot", &unknown], "unknown field `colour`");
+    fails_with(
+        &["measure", "--robot", &unknown],
+        "joints[0].colour: invalid robot JSON: unknown field `colour`",
+    );
     let long = temp_file(
         "long.json",
         r#"{"name":"x","joints":[{"alpha_deg":0,"a":1,"d":0},{"alpha_deg":0,"a":5000,"d":0}]}"#,
