@@ -292,7 +292,9 @@ fn short_arms_have_zero_k() {
 
 #[test]
 fn parallel_batches_equal_sequential_ones() {
-    use ftarm::kernel::batch::{count_exceeding_parallel, k_batch, k_batch_parallel};
+    use ftarm::kernel::batch::{
+        count_exceeding_parallel, k_batch, k_batch_parallel, k_exceeds_batch_parallel,
+    };
     let robot = preset("optimized").expect("preset");
     let kernel = FaultKernel::new(&robot);
     let mut rng = SmallRng::seed_from_u64(9);
@@ -307,6 +309,14 @@ fn parallel_batches_equal_sequential_ones() {
     assert_eq!(seq, par);
     let above = seq.iter().filter(|&&k| k > 0.05).count();
     assert_eq!(count_exceeding_parallel(&kernel, &thetas, 0.05), above);
+    let mut flags = vec![false; count];
+    k_exceeds_batch_parallel(&kernel, &thetas, 0.05, &mut flags);
+    let per_config: Vec<bool> = thetas
+        .chunks_exact(7)
+        .map(|t| kernel.k_exceeds(t, 0.05))
+        .collect();
+    assert_eq!(flags, per_config);
+    assert_eq!(flags.iter().filter(|&&b| b).count(), above);
 }
 
 /// The runner-up failure f′ (the stepper's kink partner) and ∇(f′σm) equal the reference's

@@ -353,6 +353,12 @@ impl Stepper {
         &self.current.analysis().measures
     }
 
+    /// K (eq. 3) and I (eq. 7) at the current configuration, from the fast kernel: the two
+    /// parts of the objective ρK + I, without the reference analysis of [`Self::measures`].
+    pub fn k_and_isotropy(&self) -> (f64, f64) {
+        (self.current.ascent.k, self.current.ascent.isotropy)
+    }
+
     /// ρK + I at the current configuration.
     pub fn objective(&self) -> f64 {
         self.current.objective

@@ -1,0 +1,56 @@
+//! The rayon pools behind `threads=`: rayon's global pool (every core) when `threads` is
+//! `None`, else one pool per thread count, built once and kept (a new pool costs 60–85 µs).
+
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, OnceLock};
+
+use pyo3::PyResult;
+use rayon::{ThreadPool, ThreadPoolBuilder};
+
+use crate::errors::invalid;
+
+/// Most worker threads one pool may have.
+const MAX_THREADS: usize = 1024;
+
+/// Where a batch or a study runs.
+#[derive(Clone)]
+pub struct Workers(Option<Arc<ThreadPool>>);
+
+impl Workers {
+    /// The pool for `threads` (`None`: every core); 0 or more than 1024 is a `ValueError`.
+    pub fn new(threads: Option<usize>) -> PyResult<Self> {
+        let Some(t) = threads else {
+            return Ok(Self(None));
+        };
+        if !(1..=MAX_THREADS).contains(&t) {
+            return Err(invalid(
+                "threads",
+                format!("must be between 1 and {MAX_THREADS} (or None for every core), got {t}"),
+            ));
+        }
+        static POOLS: OnceLock<Mutex<HashMap<usize, Arc<ThreadPool>>>> = OnceLock::new();
+        let mut pools = POOLS
+            .get_or_init(Mutex::default)
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        if let Some(p) = pools.get(&t) {
+            return Ok(Self(Some(Arc::clone(p))));
+        }
+        let pool = ThreadPoolBuilder::new()
+            .num_threads(t)
+            .thread_name(|i| format!("ftarm-{i}"))
+            .build()
+            .map_err(|e| invalid("threads", format!("cannot start the thread pool: {e}")))?;
+        let pool = Arc::new(pool);
+        pools.insert(t, Arc::clone(&pool));
+        Ok(Self(Some(pool)))
+    }
+
+    /// Runs `f` inside the pool, so that the core's rayon code spreads over its threads.
+    pub fn install<R: Send>(&self, f: impl FnOnce() -> R + Send) -> R {
+        match &self.0 {
+            Some(pool) => pool.install(f),
+            None => f(),
+        }
+    }
+}

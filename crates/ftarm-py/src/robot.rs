@@ -1,0 +1,398 @@
+//! `ftarm.Robot`: a validated robot (the core's [`ftarm::Robot`] with its fast kernel) and
+//! every per-configuration and batch method on it. Angles are radians throughout.
+
+use numpy::{IntoPyArray, PyArray1, PyArray2};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyString};
+
+use ftarm::model::presets::{PRESETS, preset_names};
+use ftarm::reference::kinematics::Kinematics;
+use ftarm::{Arm, Convention, JointSpec, RobotSpec, ToolSpec};
+
+use crate::arrays::{configuration, configurations, numbers};
+use crate::errors::{invalid, to_py};
+use crate::measures::{Measures, Report, jacobian_array};
+use crate::pools::Workers;
+use crate::{batch, selfmotion};
+
+/// A serial arm of 2–32 revolute joints described by DH rows (lengths in metres; every angle
+/// the Python API takes or returns is in radians).
+///
+/// Build one with `Robot.preset`, `Robot.from_json`, `Robot.from_dh` or `Robot.from_rtb`.
+#[pyclass(module = "ftarm", name = "Robot", frozen)]
+pub struct PyRobot {
+    pub arm: Arm,
+}
+
+impl PyRobot {
+    fn new(robot: ftarm::Robot) -> Self {
+        Self {
+            arm: Arm::new(robot),
+        }
+    }
+
+    /// The robot's home configuration when `q` is None, else `q` checked as one configuration.
+    fn theta_or_home(&self, q: Option<&Bound<'_, PyAny>>, what: &str) -> PyResult<Vec<f64>> {
+        match q {
+            Some(q) => configuration(q, self.arm.dof(), what),
+            None => Ok(self.arm.robot.home().to_vec()),
+        }
+    }
+}
+
+/// A path-like (str or os.PathLike) as a string.
+fn path_text(obj: &Bound<'_, PyAny>) -> PyResult<String> {
+    if obj.is_instance_of::<PyString>() {
+        return obj.extract();
+    }
+    let fspath = obj.py().import("os")?.getattr("fspath")?;
+    fspath.call1((obj,))?.extract()
+}
+
+/// DH rows from radians (the core stores the degrees of a robot file).
+fn joint_specs(
+    alpha: &[f64],
+    a: &[f64],
+    d: &[f64],
+    offset: Option<&[f64]>,
+    limits: Option<&[Option<[f64; 2]>]>,
+) -> PyResult<Vec<JointSpec>> {
+    let n = alpha.len();
+    for (what, len) in [("a", a.len()), ("d", d.len())]
+        .into_iter()
+        .chain(offset.map(|o| ("offset", o.len())))
+        .chain(limits.map(|l| ("limits", l.len())))
+    {
+        if len != n {
+            return Err(invalid(
+                what,
+                format!("has {len} entries but alpha has {n} (one per joint)"),
+            ));
+        }
+    }
+    Ok((0..n)
+        .map(|i| JointSpec {
+            alpha_deg: alpha[i].to_degrees(),
+            a: a[i],
+            d: d[i],
+            theta_offset_deg: offset.map_or(0.0, |o| o[i].to_degrees()),
+            limits_deg: limits
+                .and_then(|l| l[i])
+                .map(|[lo, hi]| [lo.to_degrees(), hi.to_degrees()]),
+        })
+        .collect())
+}
+
+/// `limits` as one optional (min, max) pair per joint (rad).
+fn limit_pairs(limits: &Bound<'_, PyAny>) -> PyResult<Vec<Option<[f64; 2]>>> {
+    let mut out = Vec::new();
+    for (i, row) in limits.try_iter()?.enumerate() {
+        let row = row?;
+        if row.is_none() {
+            out.push(None);
+            continue;
+        }
+        let pair = numbers(&row, &format!("limits[{i}]"))?;
+        let [lo, hi] = pair[..] else {
+            return Err(invalid(
+                &format!("limits[{i}]"),
+                format!("must be a (min, max) pair or None, got {} numbers", pair.len()),
+            ));
+        };
+        out.push(Some([lo, hi]));
+    }
+    Ok(out)
+}
+
+#[pymethods]
+impl PyRobot {
+    /// A shipped robot: "pa10" (Table I), "modified" (Table II, a2 = a4 = 2 m, d7 = 1 m) or
+    /// "optimized" (Table III, d7 = 1.1 m, home = the design configuration of eq. 18).
+    #[staticmethod]
+    fn preset(name: &str) -> PyResult<Self> {
+        ftarm::preset(name).map(Self::new).ok_or_else(|| {
+            invalid(
+                &format!("preset '{name}'"),
+                format!("unknown; the presets are {}", preset_names()),
+            )
+        })
+    }
+
+    /// A robot from robot JSON (the `ftarm` file format: degrees and metres): `path_or_text`
+    /// is the JSON text itself when it starts with "{", else a path (str or os.PathLike).
+    #[staticmethod]
+    fn from_json(path_or_text: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let text = path_text(path_or_text)?;
+        if text.trim_start().starts_with('{') {
+            return ftarm::Robot::from_json(&text, "robot JSON")
+                .map(Self::new)
+                .map_err(to_py);
+        }
+        let body = ftarm::io::text_file::read_limited(&text, "robot").map_err(to_py)?;
+        ftarm::Robot::from_json(&body, &text)
+            .map(Self::new)
+            .map_err(to_py)
+    }
+
+    /// A robot from DH columns, angles in radians (as numpy users write them): link twists
+    /// `alpha`, lengths `a` and offsets `d` (m), optional joint offsets `offset` (rad), the
+    /// `convention` "standard" (distal, the paper's tables) or "modified" (Craig: row i holds
+    /// α_{i−1}, a_{i−1}, d_i), optional `limits` (one (min, max) pair in rad or None per
+    /// joint), a `tool` point (m, in the last frame) and a `home` configuration (rad).
+    #[staticmethod]
+    #[pyo3(signature = (alpha, a, d, offset=None, convention="standard", limits=None, tool=None, home=None, name="DH robot"))]
+    #[expect(clippy::too_many_arguments, reason = "the Python signature of the issue")]
+    fn from_dh(
+        alpha: &Bound<'_, PyAny>,
+        a: &Bound<'_, PyAny>,
+        d: &Bound<'_, PyAny>,
+        offset: Option<&Bound<'_, PyAny>>,
+        convention: &str,
+        limits: Option<&Bound<'_, PyAny>>,
+        tool: Option<&Bound<'_, PyAny>>,
+        home: Option<&Bound<'_, PyAny>>,
+        name: &str,
+    ) -> PyResult<Self> {
+        let convention = match convention {
+            "standard" => Convention::Standard,
+            "modified" => Convention::Modified,
+            other => {
+                return Err(invalid(
+                    "convention",
+                    format!("must be 'standard' or 'modified', got '{other}'"),
+                ));
+            }
+        };
+        let offset = offset.map(|o| numbers(o, "offset")).transpose()?;
+        let limits = limits.map(limit_pairs).transpose()?;
+        let joints = joint_specs(
+            &numbers(alpha, "alpha")?,
+            &numbers(a, "a")?,
+            &numbers(d, "d")?,
+            offset.as_deref(),
+            limits.as_deref(),
+        )?;
+        let tool = match tool {
+            Some(t) => {
+                let p = numbers(t, "tool")?;
+                let [x, y, z] = p[..] else {
+                    return Err(invalid("tool", format!("must have 3 coordinates, got {}", p.len())));
+                };
+                Some(ToolSpec {
+                    position: [x, y, z],
+                })
+            }
+            None => None,
+        };
+        let home_deg = home
+            .map(|h| numbers(h, "home"))
+            .transpose()?
+            .map(|h| h.iter().map(|t| t.to_degrees()).collect());
+        let spec = RobotSpec {
+            name: name.to_owned(),
+            description: None,
+            convention,
+            joints,
+            tool,
+            home_deg,
+        };
+        ftarm::Robot::new(spec).map(Self::new).map_err(to_py)
+    }
+
+    /// A robot from a Robotics Toolbox for Python `DHRobot` (`roboticstoolbox` is not
+    /// imported: anything with `links` carrying `a`, `d`, `alpha`, `offset` (rad), `qlim` and a
+    /// boolean `mdh` will do): its DH columns, limits, convention and tool point. The base
+    /// transform and the tool rotation are ignored (K and I do not depend on them); joints
+    /// whose zero lies outside their limits start at the middle of their range.
+    #[staticmethod]
+    fn from_rtb<'py>(dhrobot: &Bound<'py, PyAny>) -> PyResult<Self> {
+        let py = dhrobot.py();
+        let kwargs = py
+            .import("ftarm._rtb")?
+            .getattr("dh_arguments")?
+            .call1((dhrobot,))?
+            .cast_into::<PyDict>()?;
+        let get = |key: &str| -> PyResult<Option<Bound<'py, PyAny>>> {
+            Ok(kwargs.get_item(key)?.filter(|v| !v.is_none()))
+        };
+        let (alpha, a, d) = (get("alpha")?, get("a")?, get("d")?);
+        let (Some(alpha), Some(a), Some(d)) = (alpha, a, d) else {
+            return Err(invalid("dhrobot", "the RTB adapter returned no DH columns"));
+        };
+        let convention: String = get("convention")?.map_or(Ok("standard".to_owned()), |c| c.extract())?;
+        let name: String = get("name")?.map_or(Ok("RTB robot".to_owned()), |c| c.extract())?;
+        Self::from_dh(
+            &alpha,
+            &a,
+            &d,
+            get("offset")?.as_ref(),
+            &convention,
+            get("limits")?.as_ref(),
+            get("tool")?.as_ref(),
+            get("home")?.as_ref(),
+            &name,
+        )
+    }
+
+    /// The robot as `ftarm` robot JSON (degrees and metres), readable by `Robot.from_json`,
+    /// the CLI and the app.
+    fn to_json(&self) -> String {
+        self.arm.robot.spec().to_json()
+    }
+
+    /// Display name.
+    #[getter]
+    fn name(&self) -> &str {
+        self.arm.robot.name()
+    }
+
+    /// Number of joints n.
+    #[getter]
+    fn dof(&self) -> usize {
+        self.arm.dof()
+    }
+
+    /// "standard" or "modified" DH.
+    #[getter]
+    fn convention(&self) -> &'static str {
+        self.arm.robot.convention().name()
+    }
+
+    /// The home configuration (rad), an (n,) array.
+    #[getter]
+    fn home<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, self.arm.robot.home())
+    }
+
+    /// Joint limits (rad) as an (n, 2) array; −inf/inf for a joint without limits.
+    #[getter]
+    fn limits<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let joints = self.arm.robot.joints();
+        numpy::ndarray::Array2::from_shape_fn((joints.len(), 2), |(i, s)| {
+            joints[i].limits.map_or(
+                if s == 0 { f64::NEG_INFINITY } else { f64::INFINITY },
+                |l| l[s],
+            )
+        })
+        .into_pyarray(py)
+    }
+
+    /// The measures at `q` (rad; the home configuration when omitted) on the reference path,
+    /// bit-equal to `ftarm measure --json`: K (eq. 3), F, I (eq. 7), σave (eq. 6), the bound of
+    /// eq. 4, fσm (eq. 2), σ₁…σ₆, J (eq. 1), ∇K (eq. 11), ∇I (eq. 17) and the pose.
+    #[pyo3(signature = (q=None))]
+    fn measure(&self, q: Option<&Bound<'_, PyAny>>) -> PyResult<Measures> {
+        let theta = self.theta_or_home(q, "q")?;
+        Ok(Measures::new(Report::of(&self.arm.robot, &theta)))
+    }
+
+    /// (∇K, ∇I) at `q` per radian (eqs. 11 and 17), two (n,) arrays. Where two failures tie,
+    /// ∇K is the gradient of the lowest-index worst failure (a one-sided derivative).
+    #[pyo3(signature = (q=None))]
+    fn gradients<'py>(
+        &self,
+        py: Python<'py>,
+        q: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>)> {
+        let theta = self.theta_or_home(q, "q")?;
+        let kin = Kinematics::new(&self.arm.robot, &theta);
+        let g = ftarm::gradients(&kin, &ftarm::analyze(&kin.jacobian()));
+        Ok((g.grad_k.into_pyarray(py), g.grad_i.into_pyarray(py)))
+    }
+
+    /// The 6×n geometric Jacobian at `q` (eq. 1): linear rows on top, base frame.
+    #[pyo3(signature = (q=None))]
+    fn jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        q: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let theta = self.theta_or_home(q, "q")?;
+        let j = Kinematics::new(&self.arm.robot, &theta).jacobian();
+        Ok(jacobian_array(&j).into_pyarray(py))
+    }
+
+    /// K = min_f fσm (eq. 3) by the fast kernel for an (N, n) array of configurations (rad):
+    /// an (N,) float64 array; a float for one configuration of shape (n,). The GIL is
+    /// released and the rows are spread over `threads` workers (None: every core). Agrees with
+    /// `measure(q).k` to about 1e-12 (the kernel falls back to the SVD where it must).
+    #[pyo3(signature = (q, threads=None))]
+    fn k<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        threads: Option<usize>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let workers = Workers::new(threads)?;
+        let q = configurations(q, self.arm.dof(), "q", true)?;
+        batch::k(py, &self.arm, &q, &workers)
+    }
+
+    /// Whether K > `gamma` (eq. 3's threshold test, one LDLᵀ and n solves, without K itself)
+    /// for an (N, n) array: a bool (N,) array; a bool for one configuration. GIL released.
+    #[pyo3(signature = (q, gamma, threads=None))]
+    fn k_above<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        gamma: f64,
+        threads: Option<usize>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        if !gamma.is_finite() {
+            return Err(invalid("gamma", format!("must be a finite number, got {gamma}")));
+        }
+        let workers = Workers::new(threads)?;
+        let q = configurations(q, self.arm.dof(), "q", true)?;
+        batch::k_above(py, &self.arm, &q, gamma, &workers)
+    }
+
+    /// The reference measures of every row of an (N, n) array, each exactly `measure(q[i])`:
+    /// a dict of arrays "k", "worst_joint" (1-based), "isotropy", "sigma_ave", "bound" (N,),
+    /// "sigma_fail", "grad_k", "grad_i" (N, n), "singular_values" (N, 6), "position" (N, 3),
+    /// "rotation" (N, 3, 3) and, with `jacobian=True`, "jacobian" (N, 6, n). GIL released.
+    #[pyo3(signature = (q, threads=None, jacobian=false))]
+    fn measure_batch<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        threads: Option<usize>,
+        jacobian: bool,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let workers = Workers::new(threads)?;
+        let q = configurations(q, self.arm.dof(), "q", false)?;
+        batch::measure_batch(py, &self.arm, &q, jacobian, &workers)
+    }
+
+    /// Self-motion (eq. 8) from `q`: the stepper moves along the self-motion manifold to raise
+    /// ρK + I while the end-effector pose holds still, until it converges or `max_steps`.
+    /// `locked` lists joints (0-based indices into q) that must not move. Returns a dict:
+    /// "q" (final configuration), "k" and "isotropy" (their history, start first, one entry
+    /// per accepted step), "steps", "converged", "finish" (the reason) and "max_pose_error"
+    /// ((m, rad), the largest drift of the held pose). Ctrl-C stops it with KeyboardInterrupt.
+    #[pyo3(signature = (q=None, rho=1.0, max_steps=100_000, locked=Vec::new()))]
+    fn selfmotion<'py>(
+        &self,
+        py: Python<'py>,
+        q: Option<&Bound<'py, PyAny>>,
+        rho: f64,
+        max_steps: usize,
+        locked: Vec<i64>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let theta = self.theta_or_home(q, "q")?;
+        selfmotion::run(py, &self.arm.robot, theta, rho, max_steps, &locked)
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Robot('{}', dof={}, convention='{}')",
+            self.arm.robot.name(),
+            self.arm.dof(),
+            self.arm.robot.convention().name()
+        )
+    }
+}
+
+/// The names of the shipped presets.
+pub fn preset_keys() -> Vec<&'static str> {
+    PRESETS.iter().map(|p| p.key).collect()
+}

@@ -1,0 +1,100 @@
+//! Running one of the core's studies from Python: on a worker thread inside the rayon pool of
+//! `threads=`, while the calling thread (GIL released between polls) forwards progress to the
+//! Python callback and turns Ctrl-C, or an exception raised by the callback, into the core's
+//! cancel flag ([`ftarm::Control`]), then re-raises it once the study has stopped.
+
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::time::Duration;
+
+use pyo3::prelude::*;
+
+use ftarm::{AnalysisError, Control};
+
+use crate::errors::to_py;
+use crate::pools::Workers;
+
+/// How often the calling thread wakes to report progress and look for Ctrl-C.
+const POLL: Duration = Duration::from_millis(50);
+
+/// Progress the worker publishes for the calling thread.
+#[derive(Default)]
+struct Shared {
+    done: AtomicUsize,
+    total: AtomicUsize,
+    cancel: AtomicBool,
+}
+
+/// Runs `study` with a [`Control`] wired to `progress` (called as `progress(done, total)` on
+/// the calling thread) and to KeyboardInterrupt.
+pub fn run_study<T: Send>(
+    py: Python<'_>,
+    threads: Option<usize>,
+    progress: Option<&Bound<'_, PyAny>>,
+    study: impl FnOnce(Control<'_>) -> Result<T, AnalysisError> + Send,
+) -> PyResult<T> {
+    let workers = Workers::new(threads)?;
+    let shared = Shared::default();
+    let caller = std::thread::current();
+    let mut reported = (usize::MAX, usize::MAX);
+    let mut raised: Option<PyErr> = None;
+    let outcome = std::thread::scope(|scope| {
+        let worker = scope.spawn(|| {
+            let publish = |done: usize, total: usize| {
+                shared.total.store(total, Ordering::Relaxed);
+                shared.done.fetch_max(done, Ordering::Relaxed);
+            };
+            let out = workers.install(|| {
+                study(Control {
+                    progress: &publish,
+                    cancel: &shared.cancel,
+                })
+            });
+            caller.unpark();
+            out
+        });
+        let mut report = || -> PyResult<()> {
+            let now = (
+                shared.done.load(Ordering::Relaxed),
+                shared.total.load(Ordering::Relaxed),
+            );
+            if let Some(cb) = progress
+                && now.1 > 0
+                && now != reported
+            {
+                reported = now;
+                cb.call1(now)?;
+            }
+            Ok(())
+        };
+        while !worker.is_finished() {
+            py.detach(|| std::thread::park_timeout(POLL));
+            if raised.is_none()
+                && let Err(e) = py.check_signals().and_then(|()| report())
+            {
+                shared.cancel.store(true, Ordering::Relaxed);
+                raised = Some(e);
+            }
+        }
+        let joined = worker.join();
+        if raised.is_none()
+            && let Err(e) = report()
+        {
+            raised = Some(e);
+        }
+        joined
+    });
+    let result = match outcome {
+        Ok(r) => r,
+        // A panic inside the study reaches Python as ftarm.PanicException, never an abort.
+        Err(payload) => std::panic::resume_unwind(payload),
+    };
+    if let Some(e) = raised {
+        return Err(e);
+    }
+    result.map_err(|e| match e {
+        AnalysisError::Invalid(e) => to_py(e),
+        AnalysisError::Cancelled => {
+            pyo3::exceptions::PyKeyboardInterrupt::new_err("the study was cancelled")
+        }
+    })
+}

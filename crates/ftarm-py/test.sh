@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# The Python package's CI step: a clean virtual environment (target/py/venv, made anew each
+# run), maturin, numpy and pytest from PyPI, the abi3 wheel built with maturin, pip-installed,
+# and its pytest suite (crates/ftarm-py/tests/). The bit-equality tests compare with the CLI
+# binary: $FTARM_CLI, or the debug `ftarm` built here (cargo test --workspace builds it first).
+# Idempotent; `target/py` keeps the Rust build between runs.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+start=$SECONDS
+
+if ! python3 -c "import ensurepip, venv" 2>/dev/null; then
+    apt-get update -qq && apt-get install -y -qq python3-venv python3-dev
+fi
+
+venv=target/py/venv
+rm -rf "$venv"
+python3 -m venv "$venv"
+"$venv/bin/pip" install --quiet --upgrade pip
+"$venv/bin/pip" install --quiet "maturin>=1.16,<2" numpy pytest
+
+# Its own target folder: pyo3's build script reruns when PYO3_* or VIRTUAL_ENV change, so
+# sharing target/ with cargo test would rebuild pyo3 at every switch (python-wheel.md).
+rm -rf target/py/wheels
+VIRTUAL_ENV="$PWD/$venv" PATH="$PWD/$venv/bin:$PATH" \
+    maturin build --release --quiet -m crates/ftarm-py/Cargo.toml \
+    --target-dir target/py/build -o target/py/wheels
+"$venv/bin/pip" install --quiet target/py/wheels/ftarm-*.whl
+
+if [ -z "${FTARM_CLI:-}" ]; then
+    cargo build --quiet -p ftarm-cli --bin ftarm
+    FTARM_CLI="$PWD/target/debug/ftarm"
+fi
+export FTARM_CLI
+
+# Run from the tests folder so that `import ftarm` is the installed wheel, not the source.
+python="$PWD/$venv/bin/python"
+(cd crates/ftarm-py/tests && "$python" -m pytest -q -p no:cacheprovider .)
+echo "ftarm-py: wheel built, installed and tested in $((SECONDS - start)) s"
