@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Side-by-side benchmark of K = min_f fσm (eq. 3 of Ben-Gharbia et al., ICRA 2015) on the
 Table III arm: numpy (vectorised batch), Robotics Toolbox (jacob0 + numpy SVD), Pinocchio
-(Jacobian + numpy SVD) and `ftarm bench`, all on one set of random configurations.
+(Jacobian + numpy SVD), `ftarm bench` and the ftarm Python package (ftarm-py: `robot.k(Q)` on
+the whole array, and what a Python loop pays per `robot.measure(q)` / `robot.k(q)` call), all
+on one set of random configurations.
 
 Run through bench/run.sh, which makes the virtual environment. Every peer runs on one thread
 (BLAS/OpenMP threads are pinned to 1 before numpy is imported); ftarm also reports its
@@ -133,6 +135,37 @@ def run_ftarm(binary, thetas, threads, clock):
         return report, np.loadtxt(kout)
 
 
+def run_ftarm_py(thetas, threads, loop_configurations=20_000):
+    """ftarm-py from Python: the batch K on one thread and on every core (wall clock, the
+    GIL released), and Python loops of one-configuration calls (the per-call overhead)."""
+    import ftarm
+
+    robot = ftarm.Robot.preset("optimized")
+    robot.k(thetas[:1000], threads=1)  # warm up
+    start = CLOCK()
+    k1 = robot.k(thetas, threads=1)
+    t1 = CLOCK() - start
+    start = time.perf_counter()
+    kall = robot.k(thetas, threads=threads or None)
+    tall = time.perf_counter() - start
+    assert np.array_equal(k1, kall)
+    rows = thetas[:loop_configurations]
+    start = CLOCK()
+    for q in rows:
+        robot.measure(q)
+    t_measure = CLOCK() - start
+    start = CLOCK()
+    for q in rows:
+        robot.k(q)
+    t_k = CLOCK() - start
+    return k1, {
+        "ftarm-py robot.k(Q), 1 thread": len(thetas) / t1,
+        f"ftarm-py robot.k(Q), {'all' if not threads else threads} threads (wall)": len(thetas) / tall,
+        "ftarm-py robot.k(q) in a Python loop": len(rows) / t_k,
+        "ftarm-py robot.measure(q) in a Python loop (reference + ∇)": len(rows) / t_measure,
+    }
+
+
 def cpu_name():
     try:
         with open("/proc/cpuinfo") as f:
@@ -177,6 +210,12 @@ def main():
     print(f"  pinocchio done ({t_pin:.2f} s)", flush=True)
     report, k_ft = run_ftarm(a.ftarm, thetas, a.threads, a.clock)
     print("  ftarm done", flush=True)
+    try:
+        k_py, py_rows = run_ftarm_py(thetas, a.threads)
+        print("  ftarm-py done", flush=True)
+    except ImportError as e:
+        k_py, py_rows = None, {}
+        print(f"  ftarm-py not installed ({e}); bench/run.sh builds it", flush=True)
 
     # Agreement on K: every peer against ftarm's fast kernel (and numpy) on the same configurations.
     checks = {
@@ -184,6 +223,8 @@ def main():
         "roboticstoolbox": np.abs(k_rtb - k_ft[:m_rtb]).max(),
         "pinocchio": np.abs(k_pin - k_ft[:m_pin]).max(),
     }
+    if k_py is not None:
+        checks["ftarm-py"] = np.abs(k_py - k_ft).max()
     home_k = k_ft[0]
 
     rates = {
@@ -199,7 +240,7 @@ def main():
         ("ftarm K > 0.2 test, 1 thread", report["threshold_single"]),
         ("ftarm measures + ∇K + ∇I, 1 thread", report["grad_single"]),
         ("ftarm stepper step, 1 thread", report["stepper_step_single"]),
-    ]
+    ] + list(py_rows.items())
     short = ["numpy", "RTB", "Pinocchio"]
     header = "| implementation | evals/s | µs/eval | " + " | ".join(f"× {s}" for s in short) + " |"
     lines = [header, "|" + "---|" * (3 + len(short))]

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every test of ftarm: formatting, lints, the workspace's Rust tests (the core crate's math
 # tests, the CLI's, the app's egui_kittest tests), doc tests and rustdoc with warnings denied,
-# the core's dependency contract and, when web/test.sh exists, the web build in headless
+# the core's dependency contract, the Python package's pytest suite and, when web/test.sh exists, the web build in headless
 # Chromium, the native app under Xvfb and the core crate built for wasm32. Installs what it
 # needs (idempotent), so it works on a fresh machine.
 set -euo pipefail
@@ -26,6 +26,10 @@ cargo test --workspace --doc
 
 step "cargo doc --workspace --no-deps (warnings denied)"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
+
+step "the Python package: abi3 wheel in a clean venv, pytest (crates/ftarm-py/test.sh)"
+# The bit-equality tests compare with the debug CLI that `cargo test --all-targets` built.
+FTARM_CLI="${FTARM_CLI:-$PWD/target/debug/ftarm}" bash crates/ftarm-py/test.sh
 
 if [[ -f web/test.sh ]]; then
   step "web build, browser tests and native Xvfb test (web/test.sh)"

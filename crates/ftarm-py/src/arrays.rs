@@ -22,7 +22,11 @@ fn shape_text(shape: &[usize]) -> String {
         [one] => format!("({one},)"),
         _ => format!(
             "({})",
-            shape.iter().map(ToString::to_string).collect::<Vec<_>>().join(", ")
+            shape
+                .iter()
+                .map(ToString::to_string)
+                .collect::<Vec<_>>()
+                .join(", ")
         ),
     }
 }
@@ -35,7 +39,10 @@ pub fn configurations(
     allow_single: bool,
 ) -> PyResult<Configurations> {
     let array: PyArrayLikeDyn<'_, f64, AllowTypeChange> = q.extract().map_err(|e| {
-        invalid(what, format!("expected an array of joint angles (rad): {e}"))
+        invalid(
+            what,
+            format!("expected an array of joint angles (rad): {e}"),
+        )
     })?;
     let shape = array.shape().to_vec();
     let expected = if allow_single {
@@ -49,7 +56,10 @@ pub fn configurations(
         _ => {
             return Err(invalid(
                 what,
-                format!("{expected} for this {n}-joint robot, got shape {}", shape_text(&shape)),
+                format!(
+                    "{expected} for this {n}-joint robot, got shape {}",
+                    shape_text(&shape)
+                ),
             ));
         }
     };
@@ -69,7 +79,10 @@ pub fn configurations(
 /// One configuration of `n` joints (shape (n,)).
 pub fn configuration(q: &Bound<'_, PyAny>, n: usize, what: &str) -> PyResult<Vec<f64>> {
     let array: PyArrayLikeDyn<'_, f64, AllowTypeChange> = q.extract().map_err(|e| {
-        invalid(what, format!("expected an array of joint angles (rad): {e}"))
+        invalid(
+            what,
+            format!("expected an array of joint angles (rad): {e}"),
+        )
     })?;
     if array.shape() != [n] {
         return Err(invalid(
@@ -82,7 +95,10 @@ pub fn configuration(q: &Bound<'_, PyAny>, n: usize, what: &str) -> PyResult<Vec
     }
     let theta: Vec<f64> = array.as_array().iter().copied().collect();
     if let Some(i) = theta.iter().position(|x| !x.is_finite()) {
-        return Err(invalid(&format!("{what}[{i}]"), format!("{} is not finite", theta[i])));
+        return Err(invalid(
+            &format!("{what}[{i}]"),
+            format!("{} is not finite", theta[i]),
+        ));
     }
     Ok(theta)
 }
@@ -95,12 +111,18 @@ pub fn numbers(q: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<f64>> {
     if array.ndim() != 1 {
         return Err(invalid(
             what,
-            format!("must be one-dimensional, got shape {}", shape_text(array.shape())),
+            format!(
+                "must be one-dimensional, got shape {}",
+                shape_text(array.shape())
+            ),
         ));
     }
     let xs: Vec<f64> = array.as_array().iter().copied().collect();
     if let Some(i) = xs.iter().position(|x| !x.is_finite()) {
-        return Err(invalid(&format!("{what}[{i}]"), format!("{} is not finite", xs[i])));
+        return Err(invalid(
+            &format!("{what}[{i}]"),
+            format!("{} is not finite", xs[i]),
+        ));
     }
     Ok(xs)
 }

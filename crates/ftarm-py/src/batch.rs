@@ -9,7 +9,7 @@ use pyo3::types::PyDict;
 use rayon::prelude::*;
 
 use ftarm::Arm;
-use ftarm::kernel::batch::{k_batch_parallel, k_exceeds_batch_parallel};
+use ftarm::kernel::batch::{k_batch, k_batch_parallel, k_exceeds_batch, k_exceeds_batch_parallel};
 
 use crate::arrays::Configurations;
 use crate::measures::Report;
@@ -24,7 +24,13 @@ pub fn k<'py>(
     workers: &Workers,
 ) -> PyResult<Bound<'py, PyAny>> {
     let mut out = vec![0.0; q.rows];
-    py.detach(|| workers.install(|| k_batch_parallel(&arm.kernel, &q.data, &mut out)));
+    py.detach(|| {
+        if workers.single() {
+            k_batch(&arm.kernel, &q.data, &mut out);
+        } else {
+            workers.install(|| k_batch_parallel(&arm.kernel, &q.data, &mut out));
+        }
+    });
     if q.single {
         return out[0].into_bound_py_any(py);
     }
@@ -42,7 +48,11 @@ pub fn k_above<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let mut out = vec![false; q.rows];
     py.detach(|| {
-        workers.install(|| k_exceeds_batch_parallel(&arm.kernel, &q.data, gamma, &mut out));
+        if workers.single() {
+            k_exceeds_batch(&arm.kernel, &q.data, gamma, &mut out);
+        } else {
+            workers.install(|| k_exceeds_batch_parallel(&arm.kernel, &q.data, gamma, &mut out));
+        }
     });
     if q.single {
         return out[0].into_bound_py_any(py);
@@ -62,6 +72,13 @@ pub fn measure_batch<'py>(
     let n = arm.dof();
     let robot = &arm.robot;
     let reports: Vec<Report> = py.detach(|| {
+        if workers.single() {
+            return q
+                .data
+                .chunks(n.max(1))
+                .map(|theta| Report::of(robot, theta))
+                .collect();
+        }
         workers.install(|| {
             q.data
                 .par_chunks(n.max(1))

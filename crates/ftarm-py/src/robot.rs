@@ -96,7 +96,10 @@ fn limit_pairs(limits: &Bound<'_, PyAny>) -> PyResult<Vec<Option<[f64; 2]>>> {
         let [lo, hi] = pair[..] else {
             return Err(invalid(
                 &format!("limits[{i}]"),
-                format!("must be a (min, max) pair or None, got {} numbers", pair.len()),
+                format!(
+                    "must be a (min, max) pair or None, got {} numbers",
+                    pair.len()
+                ),
             ));
         };
         out.push(Some([lo, hi]));
@@ -141,7 +144,10 @@ impl PyRobot {
     /// joint), a `tool` point (m, in the last frame) and a `home` configuration (rad).
     #[staticmethod]
     #[pyo3(signature = (alpha, a, d, offset=None, convention="standard", limits=None, tool=None, home=None, name="DH robot"))]
-    #[expect(clippy::too_many_arguments, reason = "the Python signature of the issue")]
+    #[expect(
+        clippy::too_many_arguments,
+        reason = "the Python signature of the issue"
+    )]
     fn from_dh(
         alpha: &Bound<'_, PyAny>,
         a: &Bound<'_, PyAny>,
@@ -176,7 +182,10 @@ impl PyRobot {
             Some(t) => {
                 let p = numbers(t, "tool")?;
                 let [x, y, z] = p[..] else {
-                    return Err(invalid("tool", format!("must have 3 coordinates, got {}", p.len())));
+                    return Err(invalid(
+                        "tool",
+                        format!("must have 3 coordinates, got {}", p.len()),
+                    ));
                 };
                 Some(ToolSpec {
                     position: [x, y, z],
@@ -219,7 +228,8 @@ impl PyRobot {
         let (Some(alpha), Some(a), Some(d)) = (alpha, a, d) else {
             return Err(invalid("dhrobot", "the RTB adapter returned no DH columns"));
         };
-        let convention: String = get("convention")?.map_or(Ok("standard".to_owned()), |c| c.extract())?;
+        let convention: String =
+            get("convention")?.map_or(Ok("standard".to_owned()), |c| c.extract())?;
         let name: String = get("name")?.map_or(Ok("RTB robot".to_owned()), |c| c.extract())?;
         Self::from_dh(
             &alpha,
@@ -270,7 +280,11 @@ impl PyRobot {
         let joints = self.arm.robot.joints();
         numpy::ndarray::Array2::from_shape_fn((joints.len(), 2), |(i, s)| {
             joints[i].limits.map_or(
-                if s == 0 { f64::NEG_INFINITY } else { f64::INFINITY },
+                if s == 0 {
+                    f64::NEG_INFINITY
+                } else {
+                    f64::INFINITY
+                },
                 |l| l[s],
             )
         })
@@ -339,7 +353,10 @@ impl PyRobot {
         threads: Option<usize>,
     ) -> PyResult<Bound<'py, PyAny>> {
         if !gamma.is_finite() {
-            return Err(invalid("gamma", format!("must be a finite number, got {gamma}")));
+            return Err(invalid(
+                "gamma",
+                format!("must be a finite number, got {gamma}"),
+            ));
         }
         let workers = Workers::new(threads)?;
         let q = configurations(q, self.arm.dof(), "q", true)?;

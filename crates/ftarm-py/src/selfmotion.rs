@@ -25,7 +25,10 @@ pub fn run<'py>(
         .iter()
         .map(|&l| {
             usize::try_from(l).map_err(|_| {
-                invalid("locked", format!("joint indices are 0-based and ≥ 0, got {l}"))
+                invalid(
+                    "locked",
+                    format!("joint indices are 0-based and ≥ 0, got {l}"),
+                )
             })
         })
         .collect::<PyResult<_>>()?;
@@ -33,8 +36,8 @@ pub fn run<'py>(
         rho,
         ..StepperConfig::default()
     };
-    let mut stepper = Stepper::new(robot.clone(), theta, &locked, config)
-        .map_err(|e| to_py(rename_lock(e)))?;
+    let mut stepper =
+        Stepper::new(robot.clone(), theta, &locked, config).map_err(|e| to_py(rename_lock(e)))?;
     let (k0, i0) = stepper.k_and_isotropy();
     let (mut ks, mut is) = (vec![k0], vec![i0]);
     let mut finish = None;

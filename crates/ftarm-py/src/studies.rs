@@ -49,7 +49,10 @@ fn modes(mode: &str, both: bool) -> PyResult<(bool, bool)> {
 /// "end", "steps", "converged")}.
 #[pyfunction]
 #[pyo3(signature = (robot, *, starts=64, rho=1.0, max_steps=3000, refine=4, seed=1, threads=None, progress=None))]
-#[expect(clippy::too_many_arguments, reason = "the CLI's parameters as keywords")]
+#[expect(
+    clippy::too_many_arguments,
+    reason = "the CLI's parameters as keywords"
+)]
 pub fn optimize<'py>(
     py: Python<'py>,
     robot: &PyRobot,
@@ -81,7 +84,10 @@ pub fn optimize<'py>(
 /// "summary", "convergence", "samples" (columns per position)}; volumes in percent.
 #[pyfunction]
 #[pyo3(signature = (robot, *, design=None, threshold=0.2, mode="both", positions=200, orientations=8, position_starts=32, ik_starts=6, radius=None, seed=1, threads=None, progress=None))]
-#[expect(clippy::too_many_arguments, reason = "the CLI's parameters as keywords")]
+#[expect(
+    clippy::too_many_arguments,
+    reason = "the CLI's parameters as keywords"
+)]
 pub fn workspace<'py>(
     py: Python<'py>,
     robot: &PyRobot,
@@ -126,7 +132,10 @@ pub fn workspace<'py>(
 /// the table or None, "k": the rows or None}.
 #[pyfunction]
 #[pyo3(signature = (*, part="both", configs=100_000, a_values=None, a=2.0, d7_max=2.0, d7_step=0.1, starts=32, refine=64, rho=1.0, max_steps=3000, seed=1, threads=None, progress=None))]
-#[expect(clippy::too_many_arguments, reason = "the CLI's parameters as keywords")]
+#[expect(
+    clippy::too_many_arguments,
+    reason = "the CLI's parameters as keywords"
+)]
 pub fn design_search<'py>(
     py: Python<'py>,
     part: &str,
@@ -207,7 +216,10 @@ pub fn design_search<'py>(
 /// "theta_deg", "solutions")}.
 #[pyfunction]
 #[pyo3(signature = (robot, *, design=None, axis="x", mode="global", from_=-6.0, to=3.0, step=0.1, starts=24, seed=1, threads=None, progress=None))]
-#[expect(clippy::too_many_arguments, reason = "the CLI's parameters as keywords")]
+#[expect(
+    clippy::too_many_arguments,
+    reason = "the CLI's parameters as keywords"
+)]
 pub fn trajectory<'py>(
     py: Python<'py>,
     robot: &PyRobot,
@@ -270,7 +282,10 @@ pub fn trajectory<'py>(
 /// Returns {"plane", "offset", "resolution", "radius", …, "cells" (columns per cell)}.
 #[pyfunction]
 #[pyo3(signature = (robot, *, design=None, plane="xz", offset=0.0, resolution=24, orientations=8, ik_starts=6, threshold=0.2, mode="both", radius=None, seed=1, threads=None, progress=None))]
-#[expect(clippy::too_many_arguments, reason = "the CLI's parameters as keywords")]
+#[expect(
+    clippy::too_many_arguments,
+    reason = "the CLI's parameters as keywords"
+)]
 pub fn workspace_slice<'py>(
     py: Python<'py>,
     robot: &PyRobot,

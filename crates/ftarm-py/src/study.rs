@@ -3,7 +3,8 @@
 //! Python callback and turns Ctrl-C, or an exception raised by the callback, into the core's
 //! cancel flag ([`ftarm::Control`]), then re-raises it once the study has stopped.
 
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Duration;
 
 use pyo3::prelude::*;
@@ -19,9 +20,31 @@ const POLL: Duration = Duration::from_millis(50);
 /// Progress the worker publishes for the calling thread.
 #[derive(Default)]
 struct Shared {
-    done: AtomicUsize,
-    total: AtomicUsize,
+    /// (done, total) of the current phase (a study may run several, each with its own total).
+    progress: Mutex<(usize, usize)>,
     cancel: AtomicBool,
+}
+
+impl Shared {
+    /// Records a report from a worker: reports of one phase may arrive out of order.
+    fn publish(&self, done: usize, total: usize) {
+        let mut p = self
+            .progress
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        *p = if p.1 == total {
+            (p.0.max(done), total)
+        } else {
+            (done, total)
+        };
+    }
+
+    fn now(&self) -> (usize, usize) {
+        *self
+            .progress
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+    }
 }
 
 /// Runs `study` with a [`Control`] wired to `progress` (called as `progress(done, total)` on
@@ -39,10 +62,7 @@ pub fn run_study<T: Send>(
     let mut raised: Option<PyErr> = None;
     let outcome = std::thread::scope(|scope| {
         let worker = scope.spawn(|| {
-            let publish = |done: usize, total: usize| {
-                shared.total.store(total, Ordering::Relaxed);
-                shared.done.fetch_max(done, Ordering::Relaxed);
-            };
+            let publish = |done: usize, total: usize| shared.publish(done, total);
             let out = workers.install(|| {
                 study(Control {
                     progress: &publish,
@@ -53,10 +73,7 @@ pub fn run_study<T: Send>(
             out
         });
         let mut report = || -> PyResult<()> {
-            let now = (
-                shared.done.load(Ordering::Relaxed),
-                shared.total.load(Ordering::Relaxed),
-            );
+            let now = shared.now();
             if let Some(cb) = progress
                 && now.1 > 0
                 && now != reported

@@ -13,7 +13,10 @@ use serde_json::{Map, Value};
 use crate::errors::invalid;
 
 /// `value` serialised and converted by the rules of the module docs.
-pub fn to_python<'py>(py: Python<'py>, value: &impl serde::Serialize) -> PyResult<Bound<'py, PyAny>> {
+pub fn to_python<'py>(
+    py: Python<'py>,
+    value: &impl serde::Serialize,
+) -> PyResult<Bound<'py, PyAny>> {
     let v = serde_json::to_value(value).map_err(|e| invalid("result", e))?;
     convert(py, &v)
 }
@@ -87,7 +90,12 @@ fn array<'py>(py: Python<'py>, items: &[Value]) -> PyResult<Bound<'py, PyAny>> {
 fn number_rows(items: &[Value]) -> Option<Array2<f64>> {
     let rows: Vec<Vec<f64>> = items
         .iter()
-        .map(|v| v.as_array()?.iter().map(number).collect::<Option<Vec<f64>>>())
+        .map(|v| {
+            v.as_array()?
+                .iter()
+                .map(number)
+                .collect::<Option<Vec<f64>>>()
+        })
         .collect::<Option<_>>()?;
     let width = rows.iter().map(Vec::len).max().unwrap_or(0);
     Some(Array2::from_shape_fn((rows.len(), width), |(r, c)| {

@@ -28,7 +28,7 @@ def test_wrong_shapes_name_the_expected_shape(robot):
 
 
 def test_non_numbers_and_nan_are_refused(robot):
-    with pytest.raises(ValueError, match=r"q\[1, 2\]: nan is not finite"):
+    with pytest.raises(ValueError, match=r"q\[1, 2\]: NaN is not finite"):
         q = np.zeros((3, 7))
         q[1, 2] = np.nan
         robot.k(q)
@@ -65,7 +65,7 @@ def test_bad_dh_columns():
         ftarm.Robot.from_dh(np.zeros(7), np.zeros(6), np.zeros(7))
     with pytest.raises(ValueError, match=r"convention: must be 'standard' or 'modified', got 'craig'"):
         ftarm.Robot.from_dh(np.zeros(7), np.zeros(7), np.zeros(7), convention="craig")
-    with pytest.raises(ValueError, match=r"d\[1\]: nan is not finite"):
+    with pytest.raises(ValueError, match=r"d\[1\]: NaN is not finite"):
         ftarm.Robot.from_dh(np.zeros(7), np.zeros(7), [0, np.nan, 0, 0, 0, 0, 0])
     with pytest.raises(ValueError, match=r"joints: a robot needs 2 to 32 joints, got 1"):
         ftarm.Robot.from_dh([0.0], [1.0], [0.0])

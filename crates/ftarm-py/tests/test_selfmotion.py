@@ -26,5 +26,5 @@ def test_locked_joints_and_step_limit():
     r = robot.selfmotion(START, locked=[3], max_steps=5)
     assert r["steps"] <= 5 and r["q"][3] == START[3]
     assert r["finish"] == "stopped after the step limit of 5" or not r["converged"]
-    r = robot.selfmotion(START, locked=[0, 1])
+    r = robot.selfmotion(START, locked=[0])  # six free joints: no self-motion
     assert not r["converged"] and "no nullspace" in r["finish"]

@@ -31,8 +31,10 @@ def test_optimize_equals_the_cli(cli, robot):
     assert r["starts"]["index"].tolist() == list(range(6))
     assert int(r["starts"]["converged"].sum()) == ref["converged_starts"]
     assert r["refined_best_k"]["k"] >= r["stepper_best_k"]["k"]
-    assert calls and calls[-1][0] == calls[-1][1]
-    assert all(a[0] <= b[0] for a, b in zip(calls, calls[1:]))
+    # Two phases (the stepper starts, then the refinement), each counting up to its total.
+    assert calls and calls[-1] == (2, 2)
+    assert all(a[0] <= b[0] for a, b in zip(calls, calls[1:]) if a[1] == b[1])
+    assert {t for _, t in calls} <= {6, 2}
     again = ftarm.optimize(robot, starts=6, refine=2, max_steps=300, seed=3, threads=1)
     assert np.array_equal(again["starts"]["end"]["k"], r["starts"]["end"]["k"])
 

@@ -39,7 +39,12 @@ pub fn k_exceeds_batch(kernel: &FaultKernel, thetas: &[f64], gamma: f64, out: &m
 
 /// [`k_exceeds_batch`] on rayon's global pool (or the pool it is installed in).
 #[cfg(not(target_arch = "wasm32"))]
-pub fn k_exceeds_batch_parallel(kernel: &FaultKernel, thetas: &[f64], gamma: f64, out: &mut [bool]) {
+pub fn k_exceeds_batch_parallel(
+    kernel: &FaultKernel,
+    thetas: &[f64],
+    gamma: f64,
+    out: &mut [bool],
+) {
     use rayon::prelude::*;
     let n = kernel.dof();
     debug_assert_eq!(thetas.len(), n * out.len(), "thetas and out disagree");
