@@ -9,11 +9,15 @@ use ftarm::Error;
 /// The Python exception for a core [`Error`].
 pub fn to_py(e: Error) -> PyErr {
     match e {
-        Error::Invalid { .. } => PyValueError::new_err(e.to_string()),
-        Error::Io { ref path, .. } if !std::path::Path::new(path).exists() => {
-            PyFileNotFoundError::new_err((2_i32, e.to_string(), path.clone()))
+        Error::Invalid { what, why } => PyValueError::new_err(format!("{what}: {why}")),
+        Error::Io { path, why } => {
+            let message = format!("cannot read '{path}': {why}");
+            if std::path::Path::new(&path).exists() {
+                PyOSError::new_err(message)
+            } else {
+                PyFileNotFoundError::new_err((2_i32, message, path))
+            }
         }
-        Error::Io { .. } => PyOSError::new_err(e.to_string()),
     }
 }
 

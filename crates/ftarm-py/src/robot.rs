@@ -15,6 +15,9 @@ use crate::measures::{Measures, Report, jacobian_array};
 use crate::pools::Workers;
 use crate::{batch, selfmotion};
 
+/// (∇K, ∇I) as two numpy arrays.
+type GradientArrays<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
+
 /// A serial arm of 2–32 revolute joints described by DH rows (lengths in metres; every angle
 /// the Python API takes or returns is in radians).
 ///
@@ -307,7 +310,7 @@ impl PyRobot {
         &self,
         py: Python<'py>,
         q: Option<&Bound<'py, PyAny>>,
-    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>)> {
+    ) -> PyResult<GradientArrays<'py>> {
         let theta = self.theta_or_home(q, "q")?;
         let kin = Kinematics::new(&self.arm.robot, &theta);
         let g = ftarm::gradients(&kin, &ftarm::analyze(&kin.jacobian()));
@@ -396,7 +399,7 @@ impl PyRobot {
         locked: Vec<i64>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let theta = self.theta_or_home(q, "q")?;
-        selfmotion::run(py, &self.arm.robot, theta, rho, max_steps, &locked)
+        selfmotion::run(py, &self.arm.robot, theta, rho, max_steps, locked)
     }
 
     fn __repr__(&self) -> String {

@@ -19,11 +19,11 @@ pub fn run<'py>(
     theta: Vec<f64>,
     rho: f64,
     max_steps: usize,
-    locked: &[i64],
+    locked: Vec<i64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let locked: Vec<usize> = locked
-        .iter()
-        .map(|&l| {
+        .into_iter()
+        .map(|l| {
             usize::try_from(l).map_err(|_| {
                 invalid(
                     "locked",
