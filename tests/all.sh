@@ -12,6 +12,13 @@ step() { printf '\n== %s\n' "$*"; }
 step "cargo fmt --check"
 cargo fmt --all --check
 
+# crates/ftarm-py: pyo3 links libpython into `cargo test`'s test binaries, and its test.sh
+# makes a virtual environment.
+if ! dpkg -s python3-dev python3-venv >/dev/null 2>&1; then
+  step "apt-get install python3-dev python3-venv"
+  apt-get update -qq && apt-get install -y -qq python3-dev python3-venv
+fi
+
 step "cargo clippy --workspace --all-targets -- -D warnings"
 cargo clippy --workspace --all-targets -- -D warnings
 

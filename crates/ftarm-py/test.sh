@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 start=$SECONDS
 
-if ! python3 -c "import ensurepip, venv" 2>/dev/null; then
+if ! python3 -c "import ensurepip, venv" 2>/dev/null || ! dpkg -s python3-dev >/dev/null 2>&1; then
     apt-get update -qq && apt-get install -y -qq python3-venv python3-dev
 fi
 
