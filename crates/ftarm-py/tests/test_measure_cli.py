@@ -68,3 +68,10 @@ def test_to_json_round_trips():
     assert again.to_json() == robot.to_json()
     assert np.array_equal(again.home, robot.home)
     assert again.measure().k == robot.measure().k
+
+
+def test_the_package_docstring_example_runs():
+    import doctest
+
+    result = doctest.testmod(ftarm)
+    assert result.attempted >= 4 and result.failed == 0
