@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every test of ftarm: formatting, lints, the workspace's Rust tests (the core crate's math
 # tests, the CLI's, the app's egui_kittest tests), doc tests and rustdoc with warnings denied,
-# the core's dependency contract and, when web/test.sh exists, the web build in headless
+# the core's dependency contract, the Python package's pytest suite and, when web/test.sh exists, the web build in headless
 # Chromium, the native app under Xvfb and the core crate built for wasm32. Installs what it
 # needs (idempotent), so it works on a fresh machine.
 set -euo pipefail
@@ -11,6 +11,13 @@ step() { printf '\n== %s\n' "$*"; }
 
 step "cargo fmt --check"
 cargo fmt --all --check
+
+# crates/ftarm-py: pyo3 links libpython into `cargo test`'s test binaries, and its test.sh
+# makes a virtual environment.
+if ! dpkg -s python3-dev python3-venv >/dev/null 2>&1; then
+  step "apt-get install python3-dev python3-venv"
+  apt-get update -qq && apt-get install -y -qq python3-dev python3-venv
+fi
 
 step "cargo clippy --workspace --all-targets -- -D warnings"
 cargo clippy --workspace --all-targets -- -D warnings
@@ -26,6 +33,10 @@ cargo test --workspace --doc
 
 step "cargo doc --workspace --no-deps (warnings denied)"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
+
+step "the Python package: abi3 wheel in a clean venv, pytest (crates/ftarm-py/test.sh)"
+# The bit-equality tests compare with the debug CLI that `cargo test --all-targets` built.
+FTARM_CLI="${FTARM_CLI:-$PWD/target/debug/ftarm}" bash crates/ftarm-py/test.sh
 
 if [[ -f web/test.sh ]]; then
   step "web build, browser tests and native Xvfb test (web/test.sh)"
