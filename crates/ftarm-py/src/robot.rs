@@ -75,6 +75,7 @@ fn joint_specs(
     }
     Ok((0..n)
         .map(|i| JointSpec {
+            name: None,
             alpha_deg: alpha[i].to_degrees(),
             a: a[i],
             d: d[i],
@@ -134,8 +135,40 @@ impl PyRobot {
                 .map(Self::new)
                 .map_err(to_py);
         }
-        let body = ftarm::io::text_file::read_limited(&text, "robot").map_err(to_py)?;
+        let body =
+            ftarm::io::text_file::read_limited(&text, "robot", ftarm::model::spec::MAX_FILE_BYTES)
+                .map_err(to_py)?;
         ftarm::Robot::from_json(&body, &text)
+            .map(Self::new)
+            .map_err(to_py)
+    }
+
+    /// A robot from a URDF file (a path, or the URDF text itself when it starts with "<"):
+    /// the chain of revolute joints from `base` (default: the root link) to `tip` (default: the
+    /// end of the longest chain; a ValueError lists the candidates when that is not unique),
+    /// written exactly as standard DH rows with base and tool frames. θ = 0 is the file's zero
+    /// pose; limits, joint names and axis senses come from the file.
+    #[staticmethod]
+    #[pyo3(signature = (path_or_text, base=None, tip=None))]
+    fn from_urdf(
+        path_or_text: &Bound<'_, PyAny>,
+        base: Option<String>,
+        tip: Option<String>,
+    ) -> PyResult<Self> {
+        let text = path_text(path_or_text)?;
+        let choice = ftarm::model::urdf::ChainChoice { base, tip };
+        if text.trim_start().starts_with('<') {
+            return ftarm::model::urdf::robot_from_urdf(&text, "URDF text", &choice)
+                .map(Self::new)
+                .map_err(to_py);
+        }
+        let body = ftarm::io::text_file::read_limited(
+            &text,
+            "URDF",
+            ftarm::model::urdf::document::MAX_URDF_BYTES,
+        )
+        .map_err(to_py)?;
+        ftarm::model::urdf::robot_from_urdf(&body, &text, &choice)
             .map(Self::new)
             .map_err(to_py)
     }
@@ -190,9 +223,7 @@ impl PyRobot {
                         format!("must have 3 coordinates, got {}", p.len()),
                     ));
                 };
-                Some(ToolSpec {
-                    position: [x, y, z],
-                })
+                Some(ToolSpec::at([x, y, z]))
             }
             None => None,
         };
@@ -205,6 +236,7 @@ impl PyRobot {
             description: None,
             convention,
             joints,
+            base: None,
             tool,
             home_deg,
         };

@@ -43,7 +43,7 @@ def test_non_numbers_and_nan_are_refused(robot):
 def test_unknown_presets_and_bad_json(tmp_path):
     with pytest.raises(ValueError, match=r"preset 'pa11': unknown; the presets are pa10, modified, optimized"):
         ftarm.Robot.preset("pa11")
-    with pytest.raises(ValueError, match="robot JSON: invalid robot JSON"):
+    with pytest.raises(ValueError, match="robot JSON: joints: invalid robot JSON: EOF while parsing"):
         ftarm.Robot.from_json('{"name": "x", "joints": [')
     bad = json.loads(ftarm.Robot.preset("pa10").to_json())
     bad["joints"][2]["a"] = 1e9
@@ -53,7 +53,7 @@ def test_unknown_presets_and_bad_json(tmp_path):
     bad["wheels"] = 4
     path = tmp_path / "bad.json"
     path.write_text(json.dumps(bad))
-    with pytest.raises(ValueError, match=r"bad\.json: invalid robot JSON: unknown field `wheels`"):
+    with pytest.raises(ValueError, match=r"bad\.json: wheels: invalid robot JSON: unknown field `wheels`"):
         ftarm.Robot.from_json(path)
     with pytest.raises(FileNotFoundError) as e:
         ftarm.Robot.from_json(tmp_path / "missing.json")
