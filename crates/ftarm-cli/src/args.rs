@@ -91,6 +91,9 @@ pub struct RunOptions {
     /// Worker threads (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
+    /// Sharding: do shard I of N of the work (0 ≤ I < N), see `crate::sharding`.
+    #[command(flatten)]
+    pub shard: crate::sharding::ShardArgs,
 }
 
 #[cfg(test)]

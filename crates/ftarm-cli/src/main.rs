@@ -6,11 +6,13 @@ mod design_search;
 #[cfg(test)]
 mod fuzz;
 mod measure;
+mod merge;
 mod optimize;
 mod progress;
 mod raster;
 mod report;
 mod selfmotion;
+mod sharding;
 mod slice;
 mod svg;
 mod text;
@@ -50,6 +52,8 @@ enum Command {
     Slice(slice::SliceArgs),
     /// §IV.B-C, Figs. 4 and 7: max K along a line through the design point.
     Trajectory(trajectory::TrajectoryArgs),
+    /// Merges the partial files of a sharded study (--shard I/N --partial FILE) into the single run's outputs.
+    Merge(merge::MergeArgs),
 }
 
 fn main() -> ExitCode {
@@ -68,6 +72,7 @@ fn main() -> ExitCode {
         Command::Workspace(a) => workspace::run(a),
         Command::Slice(a) => slice::run(a),
         Command::Trajectory(a) => trajectory::run(a),
+        Command::Merge(a) => merge::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -4,13 +4,17 @@ use std::fmt::Write as _;
 
 use clap::{Args, ValueEnum};
 
+use ftarm::analysis::merge::Merged;
+use ftarm::analysis::partial::StudyId;
 use ftarm::analysis::workspace::{
     Estimate, PositionSample, WorkspaceConfig, WorkspaceResult, WorkspaceSummary, workspace,
+    workspace_result, workspace_samples,
 };
 use ftarm::error::Result;
 
 use crate::args::{DesignArgs, RunOptions, finite_f64, flag_named, print_json};
 use crate::progress::{with_progress, write_file};
+use crate::sharding::{Outputs, write_partial};
 use crate::svg::{check_plot_path, heat_scatter, stack, write_plot};
 
 /// Which maximisation of K to use.
@@ -170,16 +174,21 @@ fn plot(res: &WorkspaceResult, config: &WorkspaceConfig) -> String {
 }
 
 /// The `--json` summary.
-fn to_json(a: &WorkspaceArgs, robot: &str, res: &WorkspaceResult, secs: f64) -> serde_json::Value {
+fn to_json(
+    c: &WorkspaceConfig,
+    robot: &str,
+    res: &WorkspaceResult,
+    secs: f64,
+) -> serde_json::Value {
     serde_json::json!({
         "robot": robot,
-        "seed": a.run.seed,
+        "seed": c.seed,
         "radius_m": res.radius,
         "threshold": res.threshold,
-        "positions": a.positions,
+        "positions": c.positions,
         "orientations": res.orientations,
-        "ik_starts": a.ik_starts,
-        "position_starts": a.position_starts,
+        "ik_starts": c.ik_starts,
+        "position_starts": c.position_starts,
         "seconds": secs,
         "summary": res.summary,
         "convergence": res.convergence,
@@ -187,10 +196,10 @@ fn to_json(a: &WorkspaceArgs, robot: &str, res: &WorkspaceResult, secs: f64) -> 
 }
 
 /// The text report: Table IV's volumes for N/8 … N positions.
-fn print_text(a: &WorkspaceArgs, robot: &str, res: &WorkspaceResult, secs: f64) {
+fn print_text(c: &WorkspaceConfig, robot: &str, res: &WorkspaceResult, secs: f64) {
     println!(
         "robot {}  R_max {:.3} m  K > {}  N = {} positions x M = {} orientations  ({secs:.1} s)",
-        robot, res.radius, res.threshold, a.positions, a.orientations
+        robot, res.radius, res.threshold, c.positions, c.orientations
     );
     println!("volumes in % (± standard error); paper: 100, 49, 78, 10, 63, 1.3");
     println!(
@@ -208,25 +217,64 @@ fn print_text(a: &WorkspaceArgs, robot: &str, res: &WorkspaceResult, secs: f64) 
     );
 }
 
-/// Runs `ftarm workspace`.
+/// Writes the outputs of a workspace result (the run's or the merge's).
+fn render(
+    out: &Outputs,
+    robot: &str,
+    config: &WorkspaceConfig,
+    res: &WorkspaceResult,
+) -> Result<()> {
+    if let Some(path) = &out.csv {
+        write_file("--csv", path, &to_csv(res))?;
+    }
+    if let Some(path) = &out.plot {
+        write_plot(path, &plot(res, config))?;
+    }
+    if out.json {
+        return print_json(&to_json(config, robot, res, out.seconds));
+    }
+    print_text(config, robot, res, out.seconds);
+    Ok(())
+}
+
+/// Runs `ftarm workspace`: the whole study, or one shard of it into a partial file.
 pub fn run(a: &WorkspaceArgs) -> Result<()> {
     let (robot, design) = a.design.load()?;
     let config = config(a)?;
     check_plot_path(a.plot.as_deref())?;
+    let mut out = Outputs {
+        json: a.json,
+        csv: a.csv.clone(),
+        plot: a.plot.clone(),
+        seconds: 0.0,
+    };
     let t0 = std::time::Instant::now();
+    if let Some((shard, path)) = a.run.shard.plan(&out)? {
+        let range = shard.range(config.positions);
+        let samples = with_progress("workspace", a.run.threads, |c| {
+            workspace_samples(&robot, &design, &config, range, c)
+        })?;
+        let id = StudyId::new(STUDY, Some(robot.spec()), Some(&design), &config)?;
+        let units = (shard, config.positions);
+        return write_partial(&path, id, units, &samples, t0, a.run.threads);
+    }
     let res = with_progress("workspace", a.run.threads, |c| {
         workspace(&robot, &design, &config, c)
     })?;
-    let secs = t0.elapsed().as_secs_f64();
-    if let Some(path) = &a.csv {
-        write_file("--csv", path, &to_csv(&res))?;
-    }
-    if let Some(path) = &a.plot {
-        write_plot(path, &plot(&res, &config))?;
-    }
-    if a.json {
-        return print_json(&to_json(a, robot.name(), &res, secs));
-    }
-    print_text(a, robot.name(), &res, secs);
-    Ok(())
+    out.seconds = a.run.shard.seconds(t0);
+    render(&out, robot.name(), &config, &res)
+}
+
+/// The study's name in partial files.
+pub const STUDY: &str = "workspace";
+
+/// The outputs of merged workspace shards: the same as the single run's (the estimates of
+/// the positions present when shards are missing).
+pub fn merged(m: &Merged, out: &Outputs) -> Result<()> {
+    let robot = m.robot()?;
+    let config: WorkspaceConfig = m.config()?;
+    config.check().map_err(|e| e.within("the parts' config"))?;
+    let samples: Vec<PositionSample> = m.decode()?.into_iter().flatten().collect();
+    let res = workspace_result(&robot, &config, samples);
+    render(out, robot.name(), &config, &res)
 }

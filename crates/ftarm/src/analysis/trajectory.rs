@@ -56,7 +56,8 @@ pub(crate) fn interpolate(a: &Task, b: &Task, t: f64) -> Task {
 }
 
 /// Options of `follow_path`.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct FollowOptions {
     /// Longest substep in position, m.
     pub substep_m: f64,

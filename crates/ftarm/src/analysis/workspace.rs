@@ -25,7 +25,9 @@
 //! holds sample by sample. "Any sampled orientation" 3D variants are also reported: they are
 //! lower bounds that grow with M.
 
-use serde::Serialize;
+use std::ops::Range;
+
+use serde::{Deserialize, Serialize};
 
 use super::ik::{Task, end_frame, solve_from_starts};
 use super::manifold::{AscentOptions, TraceOptions, ascend_k, global_max_k};
@@ -37,7 +39,8 @@ use crate::model::robot::Robot;
 use crate::spatial::frame::Frame;
 
 /// Parameters of [`workspace`].
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct WorkspaceConfig {
     /// Number of positions N.
     pub positions: usize,
@@ -107,7 +110,7 @@ impl WorkspaceConfig {
 }
 
 /// What was found at one position.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PositionSample {
     /// Position, m.
     pub position: [f64; 3],
@@ -325,20 +328,33 @@ fn sample(
     }
 }
 
-/// Runs the Monte Carlo estimate for `robot` with design configuration `design` (rad).
-pub fn workspace(
+/// The positions `range` of the study (the units of a shard, [`super::shard`]): position i
+/// draws from its own generators whatever the range, so they are the single run's samples.
+pub fn workspace_samples(
     robot: &Robot,
     design: &[f64],
     config: &WorkspaceConfig,
+    range: Range<usize>,
     control: Control<'_>,
-) -> Result<WorkspaceResult, AnalysisError> {
+) -> Result<Vec<PositionSample>, AnalysisError> {
     config.check()?;
     robot.check_theta(design, "design configuration")?;
     let arm = Arm::new(robot.clone());
     let radius = config.radius.unwrap_or_else(|| reach_bound(robot));
-    let samples = par_map(config.positions, control, |i| {
-        sample(&arm, design, config, radius, i)
-    })?;
+    let start = range.start;
+    par_map(range.len(), control, |i| {
+        sample(&arm, design, config, radius, start + i)
+    })
+}
+
+/// The result of `samples` (in sample order): the summary, the convergence rows and the
+/// samples themselves.
+pub fn workspace_result(
+    robot: &Robot,
+    config: &WorkspaceConfig,
+    samples: Vec<PositionSample>,
+) -> WorkspaceResult {
+    let radius = config.radius.unwrap_or_else(|| reach_bound(robot));
     let n = samples.len();
     let mut convergence = Vec::new();
     for d in [8, 4, 2, 1] {
@@ -347,12 +363,23 @@ pub fn workspace(
             convergence.push(summarize(&samples[..k], config));
         }
     }
-    Ok(WorkspaceResult {
+    WorkspaceResult {
         radius,
         threshold: config.threshold,
         orientations: config.orientations,
         summary: summarize(&samples, config),
         convergence,
         samples,
-    })
+    }
+}
+
+/// Runs the Monte Carlo estimate for `robot` with design configuration `design` (rad).
+pub fn workspace(
+    robot: &Robot,
+    design: &[f64],
+    config: &WorkspaceConfig,
+    control: Control<'_>,
+) -> Result<WorkspaceResult, AnalysisError> {
+    let samples = workspace_samples(robot, design, config, 0..config.positions, control)?;
+    Ok(workspace_result(robot, config, samples))
 }

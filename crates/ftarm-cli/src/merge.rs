@@ -1,0 +1,112 @@
+//! `ftarm merge`: the partial files of a sharded study ([`ftarm::analysis::merge`]) → the same
+//! `--json`, `--csv`, `--plot` and text outputs as the single-process run; `--status DIR`
+//! lists the done and missing shards and the estimate so far.
+
+use clap::Args;
+
+use ftarm::analysis::merge::{Merged, list, merge, parts_in, read_parts};
+use ftarm::analysis::partial::Partial;
+use ftarm::error::{Error, Result};
+
+use crate::sharding::Outputs;
+use crate::svg::check_plot_path;
+
+/// Arguments of `ftarm merge`.
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// The partial files of the shards (written by a study's --partial).
+    #[arg(required_unless_present = "status")]
+    pub parts: Vec<String>,
+    /// Merge the shards present: say which are missing on stderr and report the estimates
+    /// (with their standard errors) from the shards present.
+    #[arg(long)]
+    pub allow_partial: bool,
+    /// List the done and missing shards of the partial files (*.json) in DIR and the
+    /// combined estimate so far.
+    #[arg(long, value_name = "DIR", conflicts_with = "parts")]
+    pub status: Option<String>,
+    /// Print the study's JSON summary on stdout.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the study's CSV to this file.
+    #[arg(long)]
+    pub csv: Option<String>,
+    /// Draw the study's plot into this file (SVG, or PNG by its extension).
+    #[arg(long)]
+    pub plot: Option<String>,
+    /// Report 0 seconds (the merge reports the sum of the shards' times otherwise).
+    #[arg(long)]
+    pub no_timings: bool,
+}
+
+/// The study's outputs of `m`.
+fn render(m: &Merged, out: &Outputs) -> Result<()> {
+    match m.id.study.as_str() {
+        crate::workspace::STUDY => crate::workspace::merged(m, out),
+        other => Err(Error::invalid(
+            "merge",
+            format!("the parts are of study '{other}', which this ftarm cannot merge"),
+        )),
+    }
+}
+
+/// `--status DIR`: the readable parts, the unreadable files named.
+fn status(dir: &str, out: &Outputs) -> Result<()> {
+    let mut parts = Vec::new();
+    for path in parts_in(dir)? {
+        match Partial::read(&path) {
+            Ok(p) => parts.push((path, p)),
+            Err(e) => println!("unreadable: {e}"),
+        }
+    }
+    if parts.is_empty() {
+        return Err(Error::invalid(
+            "--status",
+            format!("no partial files (*.json) in '{dir}'"),
+        ));
+    }
+    let m = merge(parts, true)?;
+    println!(
+        "study {}: {} of {} shards done, {} missing",
+        m.id.study,
+        m.present.len(),
+        m.count,
+        m.missing.len()
+    );
+    println!("done: {}", list(&m.present));
+    println!("missing: {}", list(&m.missing));
+    println!(
+        "shard time: {:.2} s in all, {:.2} s the longest",
+        m.seconds(),
+        m.timings.iter().map(|t| t.1).fold(0.0, f64::max)
+    );
+    println!("estimate so far:");
+    render(&m, out)
+}
+
+/// Runs `ftarm merge`.
+pub fn run(a: &MergeArgs) -> Result<()> {
+    check_plot_path(a.plot.as_deref())?;
+    let mut out = Outputs {
+        json: a.json,
+        csv: a.csv.clone(),
+        plot: a.plot.clone(),
+        seconds: 0.0,
+    };
+    if let Some(dir) = &a.status {
+        return status(dir, &out);
+    }
+    let m = merge(read_parts(&a.parts)?, a.allow_partial)?;
+    if !m.complete() {
+        eprintln!(
+            "warning: merged {} of {} shards; missing shards: {} (estimates from the shards present)",
+            m.present.len(),
+            m.count,
+            list(&m.missing)
+        );
+    }
+    if !a.no_timings {
+        out.seconds = m.seconds();
+    }
+    render(&m, &out)
+}

@@ -1,0 +1,101 @@
+//! `--shard I/N`, `--partial FILE.json` and `--no-timings` of every study: a shard runs its
+//! block of the study's units ([`ftarm::analysis::shard`]) and writes them to a partial file
+//! for `ftarm merge`; the outputs (`--json`, `--csv`, `--plot`) are the merge's.
+
+use std::time::Instant;
+
+use serde::Serialize;
+
+use ftarm::analysis::partial::{Partial, StudyId};
+use ftarm::analysis::shard::Shard;
+use ftarm::error::{Error, Result};
+
+/// The sharding options of a study.
+#[derive(Debug, Clone, clap::Args)]
+pub struct ShardArgs {
+    /// Do shard I of N of the work (0 ≤ I < N, for example $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT);
+    /// needs --partial. The shards of a study use the single run's per-sample seeds, so
+    /// `ftarm merge` of all N gives exactly the single run.
+    #[arg(long, value_parser = parse_shard, requires = "partial")]
+    pub shard: Option<Shard>,
+    /// Write this shard's results (configuration, seed, robot, shard, per-unit results,
+    /// timing) to FILE.json for `ftarm merge` instead of printing the study's outputs.
+    #[arg(long, value_name = "FILE.json")]
+    pub partial: Option<String>,
+    /// Report 0 seconds in the outputs, so two runs (or a run and a merge) compare byte for byte.
+    #[arg(long)]
+    pub no_timings: bool,
+}
+
+fn parse_shard(s: &str) -> std::result::Result<Shard, String> {
+    Shard::parse(s).map_err(|e| match e {
+        Error::Invalid { why, .. } => why,
+        Error::Io { why, .. } => why,
+    })
+}
+
+/// What the outputs of a study (its run or its merge) go to.
+#[derive(Debug, Clone, Default)]
+pub struct Outputs {
+    /// `--json`: print JSON instead of text.
+    pub json: bool,
+    /// `--csv FILE`.
+    pub csv: Option<String>,
+    /// `--plot FILE`.
+    pub plot: Option<String>,
+    /// Seconds to report.
+    pub seconds: f64,
+}
+
+impl ShardArgs {
+    /// The shard to run and its partial file, or `None` for an ordinary run. A partial run
+    /// refuses the outputs (`--json`, `--csv`, `--plot`: they are the merge's).
+    pub fn plan(&self, outputs: &Outputs) -> Result<Option<(Shard, String)>> {
+        let Some(path) = &self.partial else {
+            return Ok(None);
+        };
+        if outputs.json || outputs.csv.is_some() || outputs.plot.is_some() {
+            return Err(Error::invalid(
+                "--partial",
+                "a shard writes its partial file only: give --json, --csv and --plot to `ftarm merge`",
+            ));
+        }
+        Ok(Some((self.shard.unwrap_or(Shard::WHOLE), path.clone())))
+    }
+
+    /// Seconds since `t0`, or 0 with `--no-timings`.
+    pub fn seconds(&self, t0: Instant) -> f64 {
+        if self.no_timings {
+            0.0
+        } else {
+            t0.elapsed().as_secs_f64()
+        }
+    }
+}
+
+/// Writes the partial file of `shard` (results `data` of its units out of `units`) to `path`
+/// (through a temporary file renamed into place, so a killed shard leaves no partial file)
+/// and says so on stderr.
+pub fn write_partial<T: Serialize>(
+    path: &str,
+    id: StudyId,
+    (shard, units): (Shard, usize),
+    data: &[T],
+    t0: Instant,
+    threads: Option<usize>,
+) -> Result<()> {
+    let seconds = t0.elapsed().as_secs_f64();
+    let threads = threads.unwrap_or_else(rayon::current_num_threads);
+    let part = Partial::new(id, shard, units, data, seconds, threads)?;
+    let tmp = format!("{path}.tmp{}", std::process::id());
+    let fail =
+        |e: std::io::Error| Error::invalid("--partial", format!("cannot write '{path}': {e}"));
+    std::fs::write(&tmp, part.to_json()).map_err(fail)?;
+    std::fs::rename(&tmp, path).map_err(fail)?;
+    let r = shard.range(units);
+    eprintln!(
+        "shard {shard}: units {}..{} of {units} written to {path} ({seconds:.2} s)",
+        r.start, r.end
+    );
+    Ok(())
+}
