@@ -6,13 +6,17 @@ use std::fmt::Write as _;
 use clap::{Args, ValueEnum};
 use ftarm::analysis::cell_list;
 use ftarm::analysis::design_search::{
-    BestKConfig, D7Row, SigmaAveConfig, SigmaAveTable, best_k_search, sigma_ave,
+    BestKConfig, D7Row, DesignSearchConfig, DesignUnit, SigmaAveConfig, SigmaAveTable,
+    best_k_search, sigma_ave,
 };
+use ftarm::analysis::merge::Merged;
 use ftarm::analysis::optimize::OptimizeConfig;
-use ftarm::error::Result;
+use ftarm::analysis::partial::StudyId;
+use ftarm::error::{Error, Result};
 
 use crate::args::{RunOptions, finite_f64, flag_named, print_json};
 use crate::progress::{with_progress, write_file};
+use crate::sharding::{Outputs, write_partial};
 use crate::svg::{Series, check_plot_path, line_chart, stack, write_plot};
 use crate::theta_list::parse_list;
 
@@ -199,10 +203,10 @@ fn print_sigma(t: &SigmaAveTable, secs: f64) {
 }
 
 /// The text report of the best K per d7.
-fn print_best_k(a: &DesignSearchArgs, rows: &[D7Row], secs: f64) {
+fn print_best_k(c: &BestKConfig, rows: &[D7Row], secs: f64) {
     println!(
         "best K per d7 (a = {}, {} starts, {} refined, rho = {})  ({secs:.1} s)",
-        a.a, a.starts, a.refine, a.rho
+        c.a, c.optimize.starts, c.optimize.refine, c.optimize.rho
     );
     println!(
         "    d7   K(stepper best)     I   rho*K+I best   K(refined)  theta of stepper best [deg]"
@@ -225,56 +229,162 @@ fn print_best_k(a: &DesignSearchArgs, rows: &[D7Row], secs: f64) {
     }
 }
 
-/// Runs `ftarm design-search`.
+/// The results of a design search, with the seconds of each part.
+struct Found {
+    sigma: Option<SigmaAveTable>,
+    rows: Option<Vec<D7Row>>,
+    t_sigma: f64,
+    t_k: f64,
+}
+
+/// Writes the outputs of a design search (the run's or the merge's).
+fn render(a: &Rendering, config: &DesignSearchConfig, f: &Found) -> Result<()> {
+    if let (Some(path), Some(t)) = (&a.out.csv, &f.sigma) {
+        write_file("--csv", path, &t.to_csv())?;
+    }
+    if let (Some(path), Some(rows)) = (&a.csv_k, &f.rows) {
+        write_file("--csv-k", path, &k_csv(rows))?;
+    }
+    if let Some(path) = &a.out.plot {
+        let svg = plot(
+            config.sigma.as_ref().zip(f.sigma.as_ref()),
+            config.best_k.as_ref().zip(f.rows.as_deref()),
+        );
+        write_plot(path, &svg)?;
+    }
+    let seed = config
+        .sigma
+        .as_ref()
+        .map(|c| c.seed)
+        .or(config.best_k.as_ref().map(|c| c.optimize.seed))
+        .unwrap_or_default();
+    let k = config.best_k.as_ref();
+    if a.out.json {
+        let v = serde_json::json!({
+            "seed": seed,
+            "sigma_ave": f.sigma,
+            "sigma_seconds": f.t_sigma,
+            "best_k_per_d7": f.rows,
+            "best_k_seconds": f.t_k,
+            "starts": k.map(|k| k.optimize.starts),
+            "refine": k.map(|k| k.optimize.refine),
+            "rho": k.map(|k| k.optimize.rho),
+        });
+        return print_json(&v);
+    }
+    if let Some(t) = &f.sigma {
+        print_sigma(t, f.t_sigma);
+    }
+    if let (Some(rows), Some(k)) = (&f.rows, k) {
+        print_best_k(k, rows, f.t_k);
+    }
+    Ok(())
+}
+
+/// The outputs of a design search and the `--csv-k` file.
+pub struct Rendering {
+    /// `--json`, `--csv`, `--plot`.
+    pub out: Outputs,
+    /// `--csv-k`.
+    pub csv_k: Option<String>,
+}
+
+/// The study's name in partial files.
+pub const STUDY: &str = "design-search";
+
+/// Runs `ftarm design-search`: the whole search, or one shard of its units (σave chunks,
+/// then d7 rows) into a partial file.
 pub fn run(a: &DesignSearchArgs) -> Result<()> {
     let (sigma_config, k_config) = configs(a)?;
     check_plot_path(a.plot.as_deref())?;
+    let config = DesignSearchConfig {
+        sigma: sigma_config,
+        best_k: k_config,
+    };
+    let out = Outputs {
+        json: a.json,
+        csv: a.csv.clone(),
+        plot: a.plot.clone(),
+        seconds: 0.0,
+    };
     let t0 = std::time::Instant::now();
-    let sigma = match &sigma_config {
+    if let Some((shard, path)) = a.run.shard.plan(&out)? {
+        if a.csv_k.is_some() {
+            return Err(Error::invalid("--partial", "give --csv-k to `ftarm merge`"));
+        }
+        let units = with_progress("design search", a.run.threads, |ctl| {
+            config.run_units(shard.range(config.units()), ctl)
+        })?;
+        let sigma_chunks = units
+            .iter()
+            .filter(|u| matches!(u, DesignUnit::SigmaChunk(_)))
+            .count();
+        let id = StudyId::new(STUDY, None, None, &config)?;
+        let secs = t0.elapsed().as_secs_f64();
+        // The σave chunks come first; their share of the time is not measured apart.
+        let parts = if sigma_chunks == units.len() {
+            vec![secs, 0.0]
+        } else {
+            vec![0.0, secs]
+        };
+        return write_partial(
+            &path,
+            id,
+            (shard, config.units()),
+            &units,
+            t0,
+            a.run.threads,
+            parts,
+        );
+    }
+    let sigma = match &config.sigma {
         Some(c) => Some(with_progress("sigma_ave", a.run.threads, |ctl| {
             sigma_ave(c, ctl)
         })?),
         None => None,
     };
-    let t_sigma = t0.elapsed().as_secs_f64();
-    let rows = match &k_config {
+    let t_sigma = a.run.shard.seconds(t0);
+    let rows = match &config.best_k {
         Some(c) => Some(with_progress("best K per d7", a.run.threads, |ctl| {
             best_k_search(c, ctl)
         })?),
         None => None,
     };
-    let t_k = t0.elapsed().as_secs_f64() - t_sigma;
-    if let (Some(path), Some(t)) = (&a.csv, &sigma) {
-        write_file("--csv", path, &t.to_csv())?;
-    }
-    if let (Some(path), Some(rows)) = (&a.csv_k, &rows) {
-        write_file("--csv-k", path, &k_csv(rows))?;
-    }
-    if let Some(path) = &a.plot {
-        let svg = plot(
-            sigma_config.as_ref().zip(sigma.as_ref()),
-            k_config.as_ref().zip(rows.as_deref()),
-        );
-        write_plot(path, &svg)?;
-    }
-    if a.json {
-        let v = serde_json::json!({
-            "seed": a.run.seed,
-            "sigma_ave": sigma,
-            "sigma_seconds": t_sigma,
-            "best_k_per_d7": rows,
-            "best_k_seconds": t_k,
-            "starts": a.starts,
-            "refine": a.refine,
-            "rho": a.rho,
-        });
-        return print_json(&v);
-    }
-    if let Some(t) = &sigma {
-        print_sigma(t, t_sigma);
-    }
-    if let Some(rows) = &rows {
-        print_best_k(a, rows, t_k);
-    }
-    Ok(())
+    let t_k = a.run.shard.seconds(t0) - t_sigma;
+    let found = Found {
+        sigma,
+        rows,
+        t_sigma,
+        t_k,
+    };
+    render(
+        &Rendering {
+            out,
+            csv_k: a.csv_k.clone(),
+        },
+        &config,
+        &found,
+    )
+}
+
+/// The outputs of merged design-search shards: the single run's.
+pub fn merged(m: &Merged, r: &Rendering) -> Result<()> {
+    let config: DesignSearchConfig = m.config()?;
+    config.check().map_err(|e| e.within("the parts' config"))?;
+    let units: Vec<Option<DesignUnit>> = m.decode()?;
+    let (sigma, rows) = config.result(&units)?;
+    let t = |i: usize| {
+        if r.out.seconds > 0.0 {
+            m.part_seconds.get(i).copied().unwrap_or(0.0)
+        } else {
+            0.0
+        }
+    };
+    let found = Found {
+        sigma,
+        rows,
+        t_sigma: t(0),
+        t_k: t(1),
+    };
+    render(r, &config, &found)
 }

@@ -31,6 +31,9 @@ pub struct MergeArgs {
     /// Write the study's CSV to this file.
     #[arg(long)]
     pub csv: Option<String>,
+    /// Write design-search's best-K-per-d7 table to this CSV file.
+    #[arg(long)]
+    pub csv_k: Option<String>,
     /// Draw the study's plot into this file (SVG, or PNG by its extension).
     #[arg(long)]
     pub plot: Option<String>,
@@ -40,9 +43,17 @@ pub struct MergeArgs {
 }
 
 /// The study's outputs of `m`.
-fn render(m: &Merged, out: &Outputs) -> Result<()> {
+fn render(m: &Merged, out: &Outputs, csv_k: Option<&String>) -> Result<()> {
     match m.id.study.as_str() {
+        crate::design_search::STUDY => crate::design_search::merged(
+            m,
+            &crate::design_search::Rendering {
+                out: out.clone(),
+                csv_k: csv_k.cloned(),
+            },
+        ),
         crate::workspace::STUDY => crate::workspace::merged(m, out),
+        crate::slice::STUDY => crate::slice::merged(m, out),
         other => Err(Error::invalid(
             "merge",
             format!("the parts are of study '{other}', which this ftarm cannot merge"),
@@ -81,7 +92,7 @@ fn status(dir: &str, out: &Outputs) -> Result<()> {
         m.timings.iter().map(|t| t.1).fold(0.0, f64::max)
     );
     println!("estimate so far:");
-    render(&m, out)
+    render(&m, out, None)
 }
 
 /// Runs `ftarm merge`.
@@ -108,5 +119,5 @@ pub fn run(a: &MergeArgs) -> Result<()> {
     if !a.no_timings {
         out.seconds = m.seconds();
     }
-    render(&m, &out)
+    render(&m, &out, a.csv_k.as_ref())
 }

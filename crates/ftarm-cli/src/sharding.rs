@@ -75,7 +75,7 @@ impl ShardArgs {
 
 /// Writes the partial file of `shard` (results `data` of its units out of `units`) to `path`
 /// (through a temporary file renamed into place, so a killed shard leaves no partial file)
-/// and says so on stderr.
+/// and says so on stderr; `part_seconds` are the seconds of each part of a study in parts.
 pub fn write_partial<T: Serialize>(
     path: &str,
     id: StudyId,
@@ -83,10 +83,12 @@ pub fn write_partial<T: Serialize>(
     data: &[T],
     t0: Instant,
     threads: Option<usize>,
+    part_seconds: Vec<f64>,
 ) -> Result<()> {
     let seconds = t0.elapsed().as_secs_f64();
     let threads = threads.unwrap_or_else(rayon::current_num_threads);
-    let part = Partial::new(id, shard, units, data, seconds, threads)?;
+    let mut part = Partial::new(id, shard, units, data, seconds, threads)?;
+    part.part_seconds = part_seconds;
     let tmp = format!("{path}.tmp{}", std::process::id());
     let fail =
         |e: std::io::Error| Error::invalid("--partial", format!("cannot write '{path}': {e}"));

@@ -3,11 +3,18 @@
 
 use clap::{Args, ValueEnum};
 
-use ftarm::analysis::slice::{Plane, SliceConfig, SliceQuantity, SliceResult, slice};
-use ftarm::error::Result;
+use ftarm::analysis::merge::Merged;
+use ftarm::analysis::partial::StudyId;
+use ftarm::analysis::slice::{
+    Plane, SliceConfig, SliceQuantity, SliceResult, slice, slice_outcomes, slice_result,
+    slice_units,
+};
+use ftarm::analysis::workspace::PoseOutcome;
+use ftarm::error::{Error, Result};
 
 use crate::args::{DesignArgs, RunOptions, finite_f64, flag_named, print_json};
 use crate::progress::{with_progress, write_file};
+use crate::sharding::{Outputs, write_partial};
 use crate::svg::{check_plot_path, heat_scatter, stack, write_plot};
 use crate::workspace::WorkspaceMode;
 
@@ -135,7 +142,7 @@ fn plot(res: &SliceResult, quantities: &[SliceQuantity]) -> String {
 
 /// The `--json` summary, with the mean of each quantity in `means`.
 fn to_json(
-    a: &SliceArgs,
+    config: &SliceConfig,
     robot: &str,
     res: &SliceResult,
     means: &[(SliceQuantity, f64, usize)],
@@ -149,7 +156,7 @@ fn to_json(
     };
     serde_json::json!({
         "robot": robot,
-        "seed": a.run.seed,
+        "seed": config.seed,
         "plane": res.plane,
         "offset_m": res.offset,
         "radius_m": res.radius,
@@ -187,22 +194,14 @@ fn print_text(robot: &str, res: &SliceResult, means: &[(SliceQuantity, f64, usiz
     }
 }
 
-/// Runs `ftarm slice`.
-pub fn run(a: &SliceArgs) -> Result<()> {
-    let (robot, design) = a.design.load()?;
-    let config = config(a)?;
-    check_plot_path(a.plot.as_deref())?;
-    let t0 = std::time::Instant::now();
-    let res = with_progress("slice", a.run.threads, |c| {
-        slice(&robot, &design, &config, c)
-    })?;
-    let secs = t0.elapsed().as_secs_f64();
-    if let Some(path) = &a.csv {
+/// Writes the outputs of a slice (the run's or the merge's).
+fn render(out: &Outputs, robot: &str, config: &SliceConfig, res: &SliceResult) -> Result<()> {
+    if let Some(path) = &out.csv {
         write_file("--csv", path, &res.to_csv())?;
     }
-    let quantities = quantities(&config);
-    if let Some(path) = &a.plot {
-        write_plot(path, &plot(&res, &quantities))?;
+    let quantities = quantities(config);
+    if let Some(path) = &out.plot {
+        write_plot(path, &plot(res, &quantities))?;
     }
     let means: Vec<(SliceQuantity, f64, usize)> = quantities
         .iter()
@@ -211,9 +210,59 @@ pub fn run(a: &SliceArgs) -> Result<()> {
             (q, m, n)
         })
         .collect();
-    if a.json {
-        return print_json(&to_json(a, robot.name(), &res, &means, secs));
+    if out.json {
+        return print_json(&to_json(config, robot, res, &means, out.seconds));
     }
-    print_text(robot.name(), &res, &means, secs);
+    print_text(robot, res, &means, out.seconds);
     Ok(())
+}
+
+/// The study's name in partial files.
+pub const STUDY: &str = "slice";
+
+/// Runs `ftarm slice`: the whole slice, or one shard of its poses into a partial file.
+pub fn run(a: &SliceArgs) -> Result<()> {
+    let (robot, design) = a.design.load()?;
+    let config = config(a)?;
+    check_plot_path(a.plot.as_deref())?;
+    let mut out = Outputs {
+        json: a.json,
+        csv: a.csv.clone(),
+        plot: a.plot.clone(),
+        seconds: 0.0,
+    };
+    let t0 = std::time::Instant::now();
+    if let Some((shard, path)) = a.run.shard.plan(&out)? {
+        let units = slice_units(&robot, &design, &config)
+            .map_err(|e| Error::invalid("slice", e.to_string()))?;
+        let outcomes = with_progress("slice", a.run.threads, |c| {
+            slice_outcomes(&robot, &design, &config, shard.range(units), c)
+        })?;
+        let id = StudyId::new(STUDY, Some(robot.spec()), Some(&design), &config)?;
+        return write_partial(
+            &path,
+            id,
+            (shard, units),
+            &outcomes,
+            t0,
+            a.run.threads,
+            Vec::new(),
+        );
+    }
+    let res = with_progress("slice", a.run.threads, |c| {
+        slice(&robot, &design, &config, c)
+    })?;
+    out.seconds = a.run.shard.seconds(t0);
+    render(&out, robot.name(), &config, &res)
+}
+
+/// The outputs of merged slice shards: the single run's (cells of missing shards incomplete).
+pub fn merged(m: &Merged, out: &Outputs) -> Result<()> {
+    let robot = m.robot()?;
+    let design = m.design()?;
+    let config: SliceConfig = m.config()?;
+    let outcomes: Vec<Option<PoseOutcome>> = m.decode()?;
+    let res = slice_result(&robot, &design, &config, &outcomes)
+        .map_err(|e| Error::invalid("the parts' slice", e.to_string()))?;
+    render(out, robot.name(), &config, &res)
 }

@@ -256,7 +256,7 @@ pub fn run(a: &WorkspaceArgs) -> Result<()> {
         })?;
         let id = StudyId::new(STUDY, Some(robot.spec()), Some(&design), &config)?;
         let units = (shard, config.positions);
-        return write_partial(&path, id, units, &samples, t0, a.run.threads);
+        return write_partial(&path, id, units, &samples, t0, a.run.threads, Vec::new());
     }
     let res = with_progress("workspace", a.run.threads, |c| {
         workspace(&robot, &design, &config, c)

@@ -7,7 +7,9 @@
 use std::fmt::Write as _;
 
 use nalgebra::{Matrix6, Matrix6xX};
-use serde::Serialize;
+use std::ops::Range;
+
+use serde::{Deserialize, Serialize};
 
 use super::job::Job;
 use super::optimize::{Candidate, OptimizeConfig, optimize};
@@ -58,7 +60,8 @@ fn check_a(what: &str, a: f64, why: &str) -> Result<()> {
 }
 
 /// Parameters of step 1 ([`sigma_ave`], [`SigmaAveJob`]): the robots (a, d7 = fraction·a).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct SigmaAveConfig {
     /// a2 = a4 = a, m (the paper: 1, 2, 3).
     pub a_values: Vec<f64>,
@@ -105,7 +108,8 @@ impl SigmaAveConfig {
 }
 
 /// Parameters of step 2 ([`best_k_search`]): d7 from 0 to `d7_max` in steps of `d7_step`.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct BestKConfig {
     /// a2 = a4 = a, m (the paper: 2).
     pub a: f64,
@@ -234,6 +238,8 @@ pub struct SigmaAveJob {
     /// Per robot: Σ σave and Σ σave² over the configurations done.
     sums: Vec<(f64, f64)>,
     chunks_done: usize,
+    /// Configurations in the chunks added.
+    configs_added: usize,
 }
 
 impl SigmaAveJob {
@@ -268,6 +274,7 @@ impl SigmaAveJob {
             configs: config.configs,
             seed: config.seed,
             chunks_done: 0,
+            configs_added: 0,
         })
     }
 
@@ -286,17 +293,19 @@ impl SigmaAveJob {
         sums
     }
 
-    fn add(&mut self, sums: &[(f64, f64)]) {
+    /// Adds the sums of chunk `c`.
+    fn add(&mut self, c: usize, sums: &[(f64, f64)]) {
         for (t, s) in self.sums.iter_mut().zip(sums) {
             t.0 += s.0;
             t.1 += s.1;
         }
         self.chunks_done += 1;
+        self.configs_added += ((c + 1) * CHUNK).min(self.configs) - c * CHUNK;
     }
 
     /// Configurations evaluated so far.
     pub fn configs_done(&self) -> usize {
-        (self.chunks_done * CHUNK).min(self.configs)
+        self.configs_added
     }
 
     /// The table over the configurations done so far.
@@ -347,7 +356,7 @@ impl Job for SigmaAveJob {
     fn step(&mut self) -> bool {
         if self.chunks_done < self.total() {
             let s = self.chunk_sums(self.chunks_done);
-            self.add(&s);
+            self.add(self.chunks_done, &s);
         }
         !self.finished()
     }
@@ -381,14 +390,14 @@ pub fn sigma_ave(
 ) -> std::result::Result<SigmaAveTable, AnalysisError> {
     let mut job = SigmaAveJob::with_config(config)?;
     let partial = par_map(job.total(), control, |c| job.chunk_sums(c))?;
-    for p in &partial {
-        job.add(p);
+    for (c, p) in partial.iter().enumerate() {
+        job.add(c, p);
     }
     Ok(job.table())
 }
 
 /// One row of step 2.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct D7Row {
     /// d7, m.
     pub d7: f64,
@@ -419,29 +428,161 @@ pub fn best_k_per_d7(
     check_a("a", a, "must lie in (0, 100] m")?;
     config.check()?;
     let mut rows = Vec::with_capacity(d7s.len());
-    for (r, &d7) in d7s.iter().enumerate() {
-        let robot = modified_arm(a, d7)?;
-        let cfg = OptimizeConfig {
-            seed: config.seed.wrapping_add(r as u64),
-            ..config.clone()
-        };
-        let inner = |done: usize, total: usize| {
-            (control.progress)(r * total + done, d7s.len() * total);
-        };
-        let res = optimize(
-            &robot,
-            &cfg,
-            Control {
-                progress: &inner,
-                cancel: control.cancel,
-            },
-        )?;
-        rows.push(D7Row {
-            d7,
-            stepper_best_k: res.stepper_best_k,
-            stepper_best_objective: res.stepper_best_objective,
-            refined_best_k: res.refined_best_k,
-        });
+    for r in 0..d7s.len() {
+        rows.push(best_k_row(a, d7s, r, config, control)?);
     }
     Ok(rows)
+}
+
+/// Row `r` of step 2: [`optimize`] on the arm a2 = a4 = `a`, d7 = `d7s[r]`, seeded by the
+/// seed plus `r`.
+fn best_k_row(
+    a: f64,
+    d7s: &[f64],
+    r: usize,
+    config: &OptimizeConfig,
+    control: Control<'_>,
+) -> std::result::Result<D7Row, AnalysisError> {
+    let d7 = d7s[r];
+    let robot = modified_arm(a, d7)?;
+    let cfg = OptimizeConfig {
+        seed: config.seed.wrapping_add(r as u64),
+        ..config.clone()
+    };
+    let inner = |done: usize, total: usize| {
+        (control.progress)(r * total + done, d7s.len() * total);
+    };
+    let res = optimize(
+        &robot,
+        &cfg,
+        Control {
+            progress: &inner,
+            cancel: control.cancel,
+        },
+    )?;
+    Ok(D7Row {
+        d7,
+        stepper_best_k: res.stepper_best_k,
+        stepper_best_objective: res.stepper_best_objective,
+        refined_best_k: res.refined_best_k,
+    })
+}
+
+/// The parts of a design search that run: step 1, step 2 or both.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DesignSearchConfig {
+    /// Step 1, if run.
+    pub sigma: Option<SigmaAveConfig>,
+    /// Step 2, if run.
+    pub best_k: Option<BestKConfig>,
+}
+
+/// One unit of a sharded design search: a chunk of [`CHUNK`] σave configurations (Σ σave and
+/// Σ σave² per robot of the table) or one d7 row of step 2.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DesignUnit {
+    /// Sums of one chunk of step 1.
+    SigmaChunk(Vec<(f64, f64)>),
+    /// One row of step 2.
+    BestK(D7Row),
+}
+
+impl DesignSearchConfig {
+    fn chunks(&self) -> usize {
+        self.sigma.as_ref().map_or(0, |c| c.configs.div_ceil(CHUNK))
+    }
+
+    fn d7s(&self) -> Vec<f64> {
+        self.best_k.as_ref().map_or_else(Vec::new, BestKConfig::d7s)
+    }
+
+    /// Checks both parts.
+    pub fn check(&self) -> Result<()> {
+        if let Some(c) = &self.sigma {
+            c.check()?;
+        }
+        if let Some(c) = &self.best_k {
+            c.check()?;
+        }
+        Ok(())
+    }
+
+    /// Units: the chunks of step 1, then the rows of step 2.
+    pub fn units(&self) -> usize {
+        self.chunks() + self.d7s().len()
+    }
+
+    /// The units `range` (those of a shard, [`super::shard`]): chunks seeded by their
+    /// configurations' indices and rows by the seed plus the row, as in the single run.
+    pub fn run_units(
+        &self,
+        range: Range<usize>,
+        control: Control<'_>,
+    ) -> std::result::Result<Vec<DesignUnit>, AnalysisError> {
+        self.check()?;
+        let chunks = self.chunks();
+        let mut out = Vec::with_capacity(range.len());
+        if let Some(c) = &self.sigma {
+            let job = SigmaAveJob::with_config(c)?;
+            let (lo, hi) = (range.start.min(chunks), range.end.min(chunks));
+            let sums = par_map(hi - lo, control, |k| job.chunk_sums(lo + k))?;
+            out.extend(sums.into_iter().map(DesignUnit::SigmaChunk));
+        }
+        if let Some(c) = &self.best_k {
+            let d7s = c.d7s();
+            for r in range.start.max(chunks)..range.end {
+                let row = best_k_row(c.a, &d7s, r - chunks, &c.optimize, control)?;
+                out.push(DesignUnit::BestK(row));
+            }
+        }
+        Ok(out)
+    }
+
+    /// The σave table and the d7 rows of `units` (one per unit, `None` where not computed:
+    /// the table then counts the configurations present and the rows are those present).
+    pub fn result(
+        &self,
+        units: &[Option<DesignUnit>],
+    ) -> Result<(Option<SigmaAveTable>, Option<Vec<D7Row>>)> {
+        let bad = |k: usize| Error::invalid(format!("unit {k}"), "of the wrong part");
+        let chunks = self.chunks();
+        if units.len() != self.units() {
+            return Err(Error::invalid(
+                "units",
+                "count does not match the configuration",
+            ));
+        }
+        let table = match &self.sigma {
+            Some(c) => {
+                let mut job = SigmaAveJob::with_config(c)
+                    .map_err(|e| Error::invalid("sigma", e.to_string()))?;
+                for (k, u) in units[..chunks].iter().enumerate() {
+                    match u {
+                        Some(DesignUnit::SigmaChunk(s)) => job.add(k, s),
+                        None => {}
+                        Some(_) => return Err(bad(k)),
+                    }
+                }
+                Some(job.table())
+            }
+            None => None,
+        };
+        let rows = match &self.best_k {
+            Some(_) => {
+                let mut rows = Vec::new();
+                for (k, u) in units.iter().enumerate().skip(chunks) {
+                    match u {
+                        Some(DesignUnit::BestK(r)) => rows.push(r.clone()),
+                        None => {}
+                        Some(_) => return Err(bad(k)),
+                    }
+                }
+                Some(rows)
+            }
+            None => None,
+        };
+        Ok((table, rows))
+    }
 }

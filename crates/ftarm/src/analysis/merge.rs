@@ -25,6 +25,9 @@ pub struct Merged {
     pub units: Vec<Option<serde_json::Value>>,
     /// Per shard present: (index, seconds, threads).
     pub timings: Vec<(usize, f64, usize)>,
+    /// The sums over the shards of their seconds per part of the study (see
+    /// [`Partial::part_seconds`]).
+    pub part_seconds: Vec<f64>,
 }
 
 /// `xs` as "0, 3, 5" (at most 20, then "… (k more)").
@@ -52,6 +55,7 @@ pub fn merge(parts: Vec<(String, Partial)>, allow_partial: bool) -> Result<Merge
     let mut owner: Vec<Option<String>> = vec![None; count];
     let mut units: Vec<Option<serde_json::Value>> = vec![None; total];
     let mut timings = Vec::new();
+    let mut part_seconds: Vec<f64> = Vec::new();
     for (name, p) in parts {
         if let Some(d) = p.id.difference(&id) {
             return Err(Error::invalid(
@@ -76,6 +80,12 @@ pub fn merge(parts: Vec<(String, Partial)>, allow_partial: bool) -> Result<Merge
         }
         owner[p.shard.index] = Some(name.clone());
         timings.push((p.shard.index, p.seconds, p.threads));
+        if part_seconds.len() < p.part_seconds.len() {
+            part_seconds.resize(p.part_seconds.len(), 0.0);
+        }
+        for (t, s) in part_seconds.iter_mut().zip(&p.part_seconds) {
+            *t += s;
+        }
         for (k, v) in p.data.into_iter().enumerate() {
             units[p.first + k] = Some(v);
         }
@@ -99,6 +109,7 @@ pub fn merge(parts: Vec<(String, Partial)>, allow_partial: bool) -> Result<Merge
         missing,
         units,
         timings,
+        part_seconds,
     })
 }
 

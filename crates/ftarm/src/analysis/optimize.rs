@@ -19,7 +19,8 @@ use crate::reference::measures::analyze;
 use crate::stepper::{Stepper, StepperConfig};
 
 /// Parameters of [`optimize`].
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct OptimizeConfig {
     /// Number of uniform random starts.
     pub starts: usize,
@@ -62,7 +63,7 @@ impl OptimizeConfig {
 }
 
 /// A configuration with its measures.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
 pub struct Candidate {
     /// Configuration, degrees, wrapped to (−180, 180].
     pub theta_deg: Vec<f64>,
@@ -97,7 +98,7 @@ impl Candidate {
 }
 
 /// One start of [`optimize`].
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
 pub struct StartOutcome {
     /// Start index.
     pub index: usize,

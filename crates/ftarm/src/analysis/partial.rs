@@ -125,6 +125,9 @@ pub struct Partial {
     pub seconds: f64,
     /// Worker threads it ran on.
     pub threads: usize,
+    /// For a study in several parts (the design search's two steps), the seconds of each.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub part_seconds: Vec<f64>,
     /// Per-unit results of units `first ..`, in order.
     pub data: Vec<serde_json::Value>,
 }
@@ -164,6 +167,7 @@ impl Partial {
             first: range.start,
             seconds,
             threads,
+            part_seconds: Vec::new(),
             data,
         })
     }

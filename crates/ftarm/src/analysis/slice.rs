@@ -11,20 +11,22 @@
 use std::fmt::Write as _;
 
 use nalgebra::Vector3;
-use serde::Serialize;
+use std::ops::Range;
+
+use serde::{Deserialize, Serialize};
 
 use super::ik::{Task, end_frame};
 use super::job::{Job, coarse_to_fine_grid, grid_ancestor};
 use super::sampling::{haar_rotation, reach_bound};
 use super::trajectory::FollowOptions;
-use super::workspace::{WorkspaceConfig, pose_outcome};
+use super::workspace::{PoseOutcome, WorkspaceConfig, pose_outcome};
 use super::{AnalysisError, Arm, Control, at_least, par_map, rng_for};
 use crate::error::Error;
 use crate::model::robot::Robot;
 use crate::spatial::frame::Frame;
 
 /// The plane of a slice, named by the two axes it spans.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Plane {
     /// The x–y plane at z = offset (Fig. 5's view from above).
@@ -64,7 +66,8 @@ impl Plane {
 }
 
 /// Parameters of a slice.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct SliceConfig {
     /// The plane.
     pub plane: Plane,
@@ -406,7 +409,7 @@ impl SliceJob {
     }
 
     /// Evaluates unit `k`.
-    fn evaluate(&self, k: usize) -> super::workspace::PoseOutcome {
+    fn evaluate(&self, k: usize) -> PoseOutcome {
         let (cell, j) = self.unit(k);
         let index = (cell * self.config.orientations + j) as u64;
         let mut rng_pose = rng_for(self.config.seed, 0x5A, index);
@@ -426,7 +429,7 @@ impl SliceJob {
         )
     }
 
-    fn record(&mut self, k: usize, o: super::workspace::PoseOutcome) {
+    fn record(&mut self, k: usize, o: PoseOutcome) {
         let (cell, _) = self.unit(k);
         let c = &mut self.result.cells[cell];
         c.evaluated += 1;
@@ -475,5 +478,56 @@ pub fn slice(
         job.record(k, o);
     }
     job.done = total;
+    Ok(job.result)
+}
+
+/// The poses `range` of the slice (its units in [`SliceJob`] order: the units of a shard,
+/// [`super::shard`]); the single run's outcomes, each pose seeded by its cell and orientation.
+pub fn slice_outcomes(
+    robot: &Robot,
+    design: &[f64],
+    config: &SliceConfig,
+    range: Range<usize>,
+    control: Control<'_>,
+) -> Result<Vec<PoseOutcome>, AnalysisError> {
+    let job = SliceJob::new(robot, design, config)?;
+    if range.end > job.total() {
+        return Err(Error::invalid("range", "beyond the slice's poses").into());
+    }
+    let start = range.start;
+    par_map(range.len(), control, |k| job.evaluate(start + k))
+}
+
+/// The units of the slice: its poses inside the ball.
+pub fn slice_units(
+    robot: &Robot,
+    design: &[f64],
+    config: &SliceConfig,
+) -> Result<usize, AnalysisError> {
+    Ok(SliceJob::new(robot, design, config)?.total())
+}
+
+/// The slice of the pose outcomes `outcomes` (one per unit, `None` for a pose not computed:
+/// its cell stays incomplete).
+pub fn slice_result(
+    robot: &Robot,
+    design: &[f64],
+    config: &SliceConfig,
+    outcomes: &[Option<PoseOutcome>],
+) -> Result<SliceResult, AnalysisError> {
+    let mut job = SliceJob::new(robot, design, config)?;
+    if outcomes.len() != job.total() {
+        return Err(Error::invalid(
+            "outcomes",
+            format!("{} for a slice of {} poses", outcomes.len(), job.total()),
+        )
+        .into());
+    }
+    for (k, o) in outcomes.iter().enumerate() {
+        if let Some(o) = o {
+            job.record(k, *o);
+        }
+    }
+    job.done = job.total();
     Ok(job.result)
 }

@@ -210,7 +210,8 @@ pub(crate) fn summarize(samples: &[PositionSample], config: &WorkspaceConfig) ->
 }
 
 /// What was found for one pose.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(from = "u8", into = "u8")]
 pub struct PoseOutcome {
     /// Pose IK succeeded (or the local path reached it).
     pub reachable: bool,
@@ -218,6 +219,23 @@ pub struct PoseOutcome {
     pub ft_global: bool,
     /// Fault tolerant in the local mode: K after following the path from the design > γ.
     pub ft_local: bool,
+}
+
+/// One byte in partial files: bit 0 reachable, bit 1 global, bit 2 local.
+impl From<PoseOutcome> for u8 {
+    fn from(o: PoseOutcome) -> Self {
+        u8::from(o.reachable) | u8::from(o.ft_global) << 1 | u8::from(o.ft_local) << 2
+    }
+}
+
+impl From<u8> for PoseOutcome {
+    fn from(b: u8) -> Self {
+        Self {
+            reachable: b & 1 != 0,
+            ft_global: b & 2 != 0,
+            ft_local: b & 4 != 0,
+        }
+    }
 }
 
 /// Evaluates the pose `task` (6D): IK from `seeds` and `config.ik_starts` random starts drawn
