@@ -54,6 +54,8 @@ fn render(m: &Merged, out: &Outputs, csv_k: Option<&String>) -> Result<()> {
         ),
         crate::workspace::STUDY => crate::workspace::merged(m, out),
         crate::slice::STUDY => crate::slice::merged(m, out),
+        crate::optimize::STUDY => crate::optimize::merged(m, out),
+        crate::trajectory::STUDY => crate::trajectory::merged(m, out),
         other => Err(Error::invalid(
             "merge",
             format!("the parts are of study '{other}', which this ftarm cannot merge"),

@@ -5,7 +5,12 @@ use std::fmt::Write as _;
 
 use clap::Args;
 
-use ftarm::analysis::optimize::{Candidate, OptimizeConfig, OptimizeResult, optimize};
+use ftarm::analysis::merge::Merged;
+use ftarm::analysis::optimize::{
+    Candidate, OptimizeConfig, OptimizeResult, OptimizeUnit, optimize, optimize_result,
+    optimize_units,
+};
+use ftarm::analysis::partial::StudyId;
 use ftarm::error::Result;
 use ftarm::io::robot_file::load_robot;
 
@@ -13,6 +18,7 @@ use crate::args::{RunOptions, finite_f64, flag_named, print_json};
 use ftarm::analysis::cell_list;
 
 use crate::progress::{with_progress, write_file};
+use crate::sharding::{Outputs, write_partial};
 
 /// Arguments of `ftarm optimize`.
 #[derive(Debug, Args)]
@@ -91,22 +97,18 @@ fn to_csv(res: &OptimizeResult) -> String {
     s
 }
 
-/// Runs `ftarm optimize`.
-pub fn run(a: &OptimizeArgs) -> Result<()> {
-    let robot = load_robot(&a.robot)?;
-    let config = config(a)?;
-    let t0 = std::time::Instant::now();
-    let res = with_progress("optimize", a.run.threads, |c| optimize(&robot, &config, c))?;
-    let secs = t0.elapsed().as_secs_f64();
-    if let Some(path) = &a.csv {
-        write_file("--csv", path, &to_csv(&res))?;
+/// Writes the outputs of an optimisation (the run's or the merge's).
+fn render(out: &Outputs, robot: &str, config: &OptimizeConfig, res: &OptimizeResult) -> Result<()> {
+    let secs = out.seconds;
+    if let Some(path) = &out.csv {
+        write_file("--csv", path, &to_csv(res))?;
     }
-    if a.json {
+    if out.json {
         let v = serde_json::json!({
-            "robot": robot.name(),
+            "robot": robot,
             "rho": res.rho,
-            "starts": a.starts,
-            "seed": a.run.seed,
+            "starts": config.starts,
+            "seed": config.seed,
             "seconds": secs,
             "stepper_best_k": res.stepper_best_k,
             "stepper_best_objective": res.stepper_best_objective,
@@ -117,9 +119,7 @@ pub fn run(a: &OptimizeArgs) -> Result<()> {
     }
     println!(
         "robot {}  starts {}  rho {}  ({secs:.1} s)",
-        robot.name(),
-        a.starts,
-        a.rho
+        robot, config.starts, config.rho
     );
     println!("{}", line("stepper best K", &res.stepper_best_k));
     println!(
@@ -128,4 +128,41 @@ pub fn run(a: &OptimizeArgs) -> Result<()> {
     );
     println!("{}", line("refined best K", &res.refined_best_k));
     Ok(())
+}
+
+/// The study's name in partial files.
+pub const STUDY: &str = "optimize";
+
+/// Runs `ftarm optimize`: every start, or one shard of the starts (with its best `--refine`
+/// refined) into a partial file.
+pub fn run(a: &OptimizeArgs) -> Result<()> {
+    let robot = load_robot(&a.robot)?;
+    let config = config(a)?;
+    let mut out = Outputs {
+        json: a.json,
+        csv: a.csv.clone(),
+        ..Outputs::default()
+    };
+    let t0 = std::time::Instant::now();
+    if let Some((shard, path)) = a.run.shard.plan(&out)? {
+        let units = with_progress("optimize", a.run.threads, |c| {
+            optimize_units(&robot, &config, shard.range(config.starts), c)
+        })?;
+        let id = StudyId::new(STUDY, Some(robot.spec()), None, &config)?;
+        let total = (shard, config.starts);
+        return write_partial(&path, id, total, &units, t0, a.run.threads, Vec::new());
+    }
+    let res = with_progress("optimize", a.run.threads, |c| optimize(&robot, &config, c))?;
+    out.seconds = a.run.shard.seconds(t0);
+    render(&out, robot.name(), &config, &res)
+}
+
+/// The outputs of merged optimize shards: the single run's (the starts present otherwise).
+pub fn merged(m: &Merged, out: &Outputs) -> Result<()> {
+    let robot = m.robot()?;
+    let config: OptimizeConfig = m.config()?;
+    config.check().map_err(|e| e.within("the parts' config"))?;
+    let units: Vec<OptimizeUnit> = m.decode()?.into_iter().flatten().collect();
+    let res = optimize_result(&robot, &config, units)?;
+    render(out, robot.name(), &config, &res)
 }

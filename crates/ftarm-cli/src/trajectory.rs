@@ -2,13 +2,17 @@
 
 use clap::{Args, ValueEnum};
 
+use ftarm::analysis::merge::Merged;
+use ftarm::analysis::partial::StudyId;
 use ftarm::analysis::trajectory::{
-    Mode, TrajectoryConfig, TrajectoryPoint, TrajectoryResult, trajectory,
+    Mode, PointMaxima, TrajectoryConfig, TrajectoryPoint, TrajectoryResult, trajectory,
+    trajectory_maxima, trajectory_result, trajectory_units,
 };
-use ftarm::error::Result;
+use ftarm::error::{Error, Result};
 
 use crate::args::{DesignArgs, RunOptions, finite_f64, flag_named, print_json};
 use crate::progress::{with_progress, write_file};
+use crate::sharding::{Outputs, write_partial};
 use crate::svg::{Series, check_plot_path, line_chart, stack, write_plot};
 
 /// Axis of motion.
@@ -153,7 +157,7 @@ impl<'a> Summary<'a> {
 
 /// The `--json` summary, with every point.
 fn to_json(
-    a: &TrajectoryArgs,
+    config: &TrajectoryConfig,
     robot: &str,
     res: &TrajectoryResult,
     secs: f64,
@@ -161,7 +165,7 @@ fn to_json(
     let s = Summary::of(res);
     serde_json::json!({
         "robot": robot,
-        "seed": a.run.seed,
+        "seed": config.seed,
         "seconds": secs,
         "axis": res.axis,
         "mode": res.mode,
@@ -206,25 +210,72 @@ fn print_text(robot: &str, res: &TrajectoryResult, secs: f64) {
     }
 }
 
-/// Runs `ftarm trajectory`.
+/// Writes the outputs of a trajectory (the run's or the merge's).
+fn render(
+    out: &Outputs,
+    robot: &str,
+    config: &TrajectoryConfig,
+    res: &TrajectoryResult,
+) -> Result<()> {
+    if let Some(path) = &out.csv {
+        write_file("--csv", path, &res.to_csv())?;
+    }
+    if let Some(path) = &out.plot {
+        write_plot(path, &plot(res))?;
+    }
+    if out.json {
+        return print_json(&to_json(config, robot, res, out.seconds));
+    }
+    print_text(robot, res, out.seconds);
+    Ok(())
+}
+
+/// The study's name in partial files.
+pub const STUDY: &str = "trajectory";
+
+/// Runs `ftarm trajectory`: the whole line, or (global mode) one shard of its points into a
+/// partial file.
 pub fn run(a: &TrajectoryArgs) -> Result<()> {
     let (robot, design) = a.design.load()?;
     let config = config(a)?;
     check_plot_path(a.plot.as_deref())?;
+    let mut out = Outputs {
+        json: a.json,
+        csv: a.csv.clone(),
+        plot: a.plot.clone(),
+        seconds: 0.0,
+    };
     let t0 = std::time::Instant::now();
+    if let Some((shard, path)) = a.run.shard.plan(&out)? {
+        let units = trajectory_units(&config)?;
+        let maxima = with_progress("trajectory", a.run.threads, |c| {
+            trajectory_maxima(&robot, &design, &config, shard.range(units), c)
+        })?;
+        let id = StudyId::new(STUDY, Some(robot.spec()), Some(&design), &config)?;
+        return write_partial(
+            &path,
+            id,
+            (shard, units),
+            &maxima,
+            t0,
+            a.run.threads,
+            Vec::new(),
+        );
+    }
     let res = with_progress("trajectory", a.run.threads, |c| {
         trajectory(&robot, &design, &config, c)
     })?;
-    let secs = t0.elapsed().as_secs_f64();
-    if let Some(path) = &a.csv {
-        write_file("--csv", path, &res.to_csv())?;
-    }
-    if let Some(path) = &a.plot {
-        write_plot(path, &plot(&res))?;
-    }
-    if a.json {
-        return print_json(&to_json(a, robot.name(), &res, secs));
-    }
-    print_text(robot.name(), &res, secs);
-    Ok(())
+    out.seconds = a.run.shard.seconds(t0);
+    render(&out, robot.name(), &config, &res)
+}
+
+/// The outputs of merged trajectory shards: the single run's (missing points left out).
+pub fn merged(m: &Merged, out: &Outputs) -> Result<()> {
+    let robot = m.robot()?;
+    let design = m.design()?;
+    let config: TrajectoryConfig = m.config()?;
+    let maxima: Vec<Option<PointMaxima>> = m.decode()?;
+    let res = trajectory_result(&robot, &design, &config, maxima)
+        .map_err(|e| Error::invalid("the parts' trajectory", e.to_string()))?;
+    render(out, robot.name(), &config, &res)
 }

@@ -7,6 +7,8 @@
 //! by K are then refined by the max-min bundle ascent of [`super::manifold::ascend_k`] in free
 //! joint space, which never lowers K: the refined K is ≥ the stepper's best K.
 
+use std::ops::Range;
+
 use serde::Serialize;
 
 use super::manifold::{AscentOptions, ascend_k};
@@ -125,43 +127,108 @@ pub struct OptimizeResult {
     pub starts: Vec<StartOutcome>,
 }
 
-/// Runs the multi-start search on `robot`; see the module docs.
-pub fn optimize(
+/// One start of a sharded [`optimize`]: the start and, when it is among its shard's best
+/// `refine` starts by K, its max-min refinement. The global best `refine` starts are among
+/// their shards' best (a stable order by K), so the merge has every refinement it needs.
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
+pub struct OptimizeUnit {
+    /// The start.
+    pub start: StartOutcome,
+    /// Its refinement, if among the shard's best.
+    pub refined: Option<Candidate>,
+}
+
+/// The positions in `starts` of the best `refine` by K (stable: ties in index order).
+fn best_by_k(starts: &[StartOutcome], refine: usize) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..starts.len()).collect();
+    order.sort_by(|&a, &b| starts[b].end.k.total_cmp(&starts[a].end.k));
+    order.truncate(refine);
+    order
+}
+
+/// Start `i`: the stepper from a uniform configuration seeded by (seed, i).
+fn run_start(
     robot: &Robot,
     config: &OptimizeConfig,
+    i: usize,
     control: Control<'_>,
-) -> Result<OptimizeResult, AnalysisError> {
-    config.check()?;
-    let arm = Arm::new(robot.clone());
-    let count = config.starts;
+) -> StartOutcome {
     let stepper_config = StepperConfig {
         rho: config.rho,
         ..StepperConfig::default()
     };
-    let starts = par_map(count, control, |i| {
-        let mut rng = rng_for(config.seed, 0x0971, i as u64);
-        let theta0 = uniform_config(robot, &mut rng);
-        match Stepper::new(robot.clone(), theta0.clone(), &[], stepper_config.clone()) {
-            Ok(mut s) => {
-                let run = s.run(config.max_steps, |_| control.cancelled());
-                StartOutcome {
-                    index: i,
-                    end: Candidate::at(robot, s.theta(), config.rho),
-                    steps: run.steps,
-                    converged: run.finish.is_some_and(|f| f.is_converged()),
-                }
-            }
-            Err(_) => StartOutcome {
+    let mut rng = rng_for(config.seed, 0x0971, i as u64);
+    let theta0 = uniform_config(robot, &mut rng);
+    match Stepper::new(robot.clone(), theta0.clone(), &[], stepper_config) {
+        Ok(mut s) => {
+            let run = s.run(config.max_steps, |_| control.cancelled());
+            StartOutcome {
                 index: i,
-                end: Candidate::at(robot, &theta0, config.rho),
-                steps: 0,
-                converged: false,
-            },
+                end: Candidate::at(robot, s.theta(), config.rho),
+                steps: run.steps,
+                converged: run.finish.is_some_and(|f| f.is_converged()),
+            }
         }
+        Err(_) => StartOutcome {
+            index: i,
+            end: Candidate::at(robot, &theta0, config.rho),
+            steps: 0,
+            converged: false,
+        },
+    }
+}
+
+/// The starts `range` (a shard's units, [`super::shard`]), the best `refine` of them refined.
+pub fn optimize_units(
+    robot: &Robot,
+    config: &OptimizeConfig,
+    range: Range<usize>,
+    control: Control<'_>,
+) -> Result<Vec<OptimizeUnit>, AnalysisError> {
+    config.check()?;
+    let arm = Arm::new(robot.clone());
+    let start = range.start;
+    let starts = par_map(range.len(), control, |k| {
+        run_start(robot, config, start + k, control)
     })?;
     if control.cancelled() {
         return Err(AnalysisError::Cancelled);
     }
+    let best = best_by_k(&starts, config.refine);
+    let refined = par_map(best.len(), control, |r| {
+        let asc = ascend_k(
+            &arm,
+            None,
+            starts[best[r]].end.theta(),
+            AscentOptions {
+                max_iterations: 2000,
+                ..AscentOptions::default()
+            },
+            None,
+        );
+        Candidate::at(robot, &asc.theta, config.rho)
+    })?;
+    let mut units: Vec<OptimizeUnit> = starts
+        .into_iter()
+        .map(|start| OptimizeUnit {
+            start,
+            refined: None,
+        })
+        .collect();
+    for (r, c) in best.into_iter().zip(refined) {
+        units[r].refined = Some(c);
+    }
+    Ok(units)
+}
+
+/// The result of the starts `units` (in index order): the best by K and by ρK + I, and the
+/// best refinement of the best `refine` starts by K.
+pub fn optimize_result(
+    robot: &Robot,
+    config: &OptimizeConfig,
+    units: Vec<OptimizeUnit>,
+) -> Result<OptimizeResult, Error> {
+    let starts: Vec<StartOutcome> = units.iter().map(|u| u.start.clone()).collect();
     let by = |key: fn(&Candidate) -> f64| {
         starts
             .iter()
@@ -171,26 +238,16 @@ pub fn optimize(
     let fallback = Candidate::at(robot, robot.home(), config.rho);
     let stepper_best_k = by(|c| c.k).unwrap_or_else(|| fallback.clone());
     let stepper_best_objective = by(|c| c.objective).unwrap_or(fallback);
-    let mut order: Vec<&StartOutcome> = starts.iter().collect();
-    order.sort_by(|a, b| b.end.k.total_cmp(&a.end.k));
-    order.truncate(config.refine);
-    let refined = par_map(order.len(), control, |r| {
-        let asc = ascend_k(
-            &arm,
-            None,
-            order[r].end.theta(),
-            AscentOptions {
-                max_iterations: 2000,
-                ..AscentOptions::default()
-            },
-            None,
-        );
-        Candidate::at(robot, &asc.theta, config.rho)
-    })?;
     let mut refined_best_k = stepper_best_k.clone();
-    for c in refined {
+    for r in best_by_k(&starts, config.refine) {
+        let c = units[r].refined.as_ref().ok_or_else(|| {
+            Error::invalid(
+                format!("start {}", starts[r].index),
+                "among the best by K but not refined (not from optimize_units)",
+            )
+        })?;
         if c.k > refined_best_k.k {
-            refined_best_k = c;
+            refined_best_k = c.clone();
         }
     }
     Ok(OptimizeResult {
@@ -200,4 +257,14 @@ pub fn optimize(
         refined_best_k,
         starts,
     })
+}
+
+/// Runs the multi-start search on `robot`; see the module docs.
+pub fn optimize(
+    robot: &Robot,
+    config: &OptimizeConfig,
+    control: Control<'_>,
+) -> Result<OptimizeResult, AnalysisError> {
+    let units = optimize_units(robot, config, 0..config.starts, control)?;
+    Ok(optimize_result(robot, config, units)?)
 }

@@ -14,6 +14,7 @@
 //! ‖Δθ‖ uses joint differences wrapped to (−π, π].
 
 use std::fmt::Write as _;
+use std::ops::Range;
 
 use nalgebra::{Rotation3, Vector3};
 use serde::Serialize;
@@ -29,7 +30,7 @@ use crate::spatial::frame::Frame;
 use crate::spatial::pose_error::rotation_vector;
 
 /// How K is maximised at each point.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Mode {
     /// Over all self-motion manifolds (Fig. 4, Table IV's "global measure").
@@ -132,7 +133,8 @@ pub(crate) fn follow_path(
 }
 
 /// Parameters of [`trajectory`].
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct TrajectoryConfig {
     /// Axis of motion: 0 = x, 1 = y, 2 = z.
     pub axis: usize,
@@ -536,5 +538,77 @@ pub fn trajectory(
         }
         Mode::Local => run_to_end(&mut job, control)?,
     }
+    Ok(job.result())
+}
+
+/// The IK solutions found at one point of a global-mode trajectory and the maxima of K on
+/// their loops (K, configuration): the unit of a sharded trajectory.
+pub type PointMaxima = (usize, Vec<(f64, Vec<f64>)>);
+
+/// Refuses a local-mode trajectory: one walk, each point started from the previous one.
+fn global_only(config: &TrajectoryConfig) -> Result<(), Error> {
+    if config.mode == Mode::Local {
+        return Err(Error::invalid(
+            "--shard",
+            "a local-mode trajectory is one walk along the line (each point starts from the \
+             previous one) and cannot be sharded; run it whole",
+        ));
+    }
+    Ok(())
+}
+
+/// The points of a global-mode trajectory (its units).
+pub fn trajectory_units(config: &TrajectoryConfig) -> Result<usize, Error> {
+    config.check()?;
+    global_only(config)?;
+    Ok(offsets(config).len())
+}
+
+/// Global mode, the points `range` (a shard's units, [`super::shard`]): each seeded by its
+/// index, the single run's values.
+pub fn trajectory_maxima(
+    robot: &Robot,
+    design: &[f64],
+    config: &TrajectoryConfig,
+    range: Range<usize>,
+    control: Control<'_>,
+) -> Result<Vec<PointMaxima>, AnalysisError> {
+    global_only(config)?;
+    let job = TrajectoryJob::new(robot, design, config)?;
+    if range.end > job.total() {
+        return Err(Error::invalid("range", "beyond the trajectory's points").into());
+    }
+    let start = range.start;
+    par_map(range.len(), control, |k| job.point_maxima(start + k))
+}
+
+/// The global-mode trajectory of the points' maxima `maxima` (one per point, `None` where not
+/// computed: such points are left out).
+pub fn trajectory_result(
+    robot: &Robot,
+    design: &[f64],
+    config: &TrajectoryConfig,
+    maxima: Vec<Option<PointMaxima>>,
+) -> Result<TrajectoryResult, AnalysisError> {
+    global_only(config)?;
+    let mut job = TrajectoryJob::new(robot, design, config)?;
+    if maxima.len() != job.total() {
+        return Err(Error::invalid(
+            "points",
+            format!(
+                "{} for a trajectory of {} points",
+                maxima.len(),
+                job.total()
+            ),
+        )
+        .into());
+    }
+    for (i, m) in maxima.into_iter().enumerate() {
+        if let Some(m) = m {
+            job.record_global(i, m);
+        }
+    }
+    job.done = job.total();
+    job.finalize();
     Ok(job.result())
 }
