@@ -24,6 +24,13 @@ cargo test --workspace --all-targets
 step "cargo test --workspace --doc"
 cargo test --workspace --doc
 
+step "sharded studies on a real single-node Slurm (scale/slurm/ci/test.sh; ~20 s + apt install)"
+cargo build -p ftarm-cli --quiet
+time bash scale/slurm/ci/test.sh
+
+step "Kubernetes manifests validated offline (scale/k8s/validate.sh; ~15 s + pip install)"
+time bash scale/k8s/validate.sh
+
 step "cargo doc --workspace --no-deps (warnings denied)"
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
 

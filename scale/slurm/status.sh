@@ -58,7 +58,8 @@ for ((i = 0; i < N; i++)); do
     *)
       failed+=("$i")
       line+=" (exit ${code[$i]:-?}); log $dir/logs/shard-$i.out"
-      last=$(grep -v '^\s*$' "$dir/logs/shard-$i.out" 2>/dev/null | tail -1 || true)
+      last=$(grep -m1 '^error' "$dir/logs/shard-$i.out" 2>/dev/null ||
+        grep -v '^\s*$' "$dir/logs/shard-$i.out" 2>/dev/null | tail -1 || true)
       [ -z "$last" ] || line+=": $last"
       ;;
   esac
