@@ -163,6 +163,6 @@ pub fn merged(m: &Merged, out: &Outputs) -> Result<()> {
     let config: OptimizeConfig = m.config()?;
     config.check().map_err(|e| e.within("the parts' config"))?;
     let units: Vec<OptimizeUnit> = m.decode()?.into_iter().flatten().collect();
-    let res = optimize_result(&robot, &config, units)?;
+    let res = optimize_result(&robot, &config, &units)?;
     render(out, robot.name(), &config, &res)
 }

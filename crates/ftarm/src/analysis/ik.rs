@@ -46,15 +46,44 @@ pub fn solve_from_starts(
     distinct: f64,
 ) -> Vec<Vec<f64>> {
     let mut found: Vec<Vec<f64>> = Vec::new();
+    solve_until(arm, task, extra, starts, rng, distinct, &mut found, |_| {
+        true
+    });
+    found
+}
+
+/// [`solve_from_starts`] appending to `found` (which may hold solutions already), calling
+/// `more(found)` after each new solution and stopping as soon as it returns false. Every
+/// random start is drawn from `rng` whether or not it is used, so `rng` ends in the same state
+/// and `found` is a prefix of what the full search finds.
+#[expect(
+    clippy::too_many_arguments,
+    reason = "solve_from_starts' arguments and the stop rule"
+)]
+pub fn solve_until(
+    arm: &Arm,
+    task: &Task,
+    extra: &[Vec<f64>],
+    starts: usize,
+    rng: &mut impl Rng,
+    distinct: f64,
+    found: &mut Vec<Vec<f64>>,
+    mut more: impl FnMut(&[Vec<f64>]) -> bool,
+) {
     let randoms: Vec<Vec<f64>> = (0..starts)
         .map(|_| uniform_config(&arm.robot, rng))
         .collect();
+    let first = found.len();
     for start in extra.iter().chain(&randoms) {
         if let Some(sol) = newton(arm, task, start.clone(), NewtonOptions::SOLVE)
-            && found.iter().all(|f| config_distance(f, &sol) > distinct)
+            && found[first..]
+                .iter()
+                .all(|f| config_distance(f, &sol) > distinct)
         {
             found.push(sol);
+            if !more(found) {
+                return;
+            }
         }
     }
-    found
 }

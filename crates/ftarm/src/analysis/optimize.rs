@@ -226,7 +226,7 @@ pub fn optimize_units(
 pub fn optimize_result(
     robot: &Robot,
     config: &OptimizeConfig,
-    units: Vec<OptimizeUnit>,
+    units: &[OptimizeUnit],
 ) -> Result<OptimizeResult, Error> {
     let starts: Vec<StartOutcome> = units.iter().map(|u| u.start.clone()).collect();
     let by = |key: fn(&Candidate) -> f64| {
@@ -266,5 +266,5 @@ pub fn optimize(
     control: Control<'_>,
 ) -> Result<OptimizeResult, AnalysisError> {
     let units = optimize_units(robot, config, 0..config.starts, control)?;
-    Ok(optimize_result(robot, config, units)?)
+    Ok(optimize_result(robot, config, &units)?)
 }

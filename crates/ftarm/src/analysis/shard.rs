@@ -88,7 +88,7 @@ mod tests {
             for count in [1, 2, 3, 7, 13] {
                 let mut next = 0;
                 for index in 0..count {
-                    let r = Shard::new(index, count).unwrap().range(units);
+                    let r = Shard::new(index, count).expect("valid").range(units);
                     assert_eq!(r.start, next);
                     assert!(r.len() <= units.div_ceil(count));
                     next = r.end;
@@ -100,15 +100,18 @@ mod tests {
 
     #[test]
     fn parses_and_refuses() {
-        assert_eq!(Shard::parse("2/7").unwrap(), Shard::new(2, 7).unwrap());
-        assert_eq!(Shard::parse(" 0 / 1 ").unwrap(), Shard::WHOLE);
+        assert_eq!(
+            Shard::parse("2/7").expect("2/7"),
+            Shard::new(2, 7).expect("2/7")
+        );
+        assert_eq!(Shard::parse(" 0 / 1 ").expect("0/1"), Shard::WHOLE);
         for bad in ["7/7", "1/0", "x/3", "3", "-1/3", "1/2/3", ""] {
-            let e = Shard::parse(bad).unwrap_err().to_string();
+            let e = Shard::parse(bad).expect_err(bad).to_string();
             assert!(e.starts_with("--shard: "), "{bad}: {e}");
         }
         assert!(
             Shard::parse("7/7")
-                .unwrap_err()
+                .expect_err("7/7")
                 .to_string()
                 .contains("0-based")
         );

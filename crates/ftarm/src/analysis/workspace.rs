@@ -29,7 +29,7 @@ use std::ops::Range;
 
 use serde::{Deserialize, Serialize};
 
-use super::ik::{Task, end_frame, solve_from_starts};
+use super::ik::{Task, end_frame, solve_from_starts, solve_until};
 use super::manifold::{AscentOptions, TraceOptions, ascend_k, global_max_k};
 use super::sampling::{haar_rotation, reach_bound, uniform_ball};
 use super::trajectory::{FollowOptions, follow_path};
@@ -289,7 +289,11 @@ fn sample(
     let p = uniform_ball(radius, &mut rng_pose);
     let home = end_frame(&arm.robot, design);
     let pos_task = Task::Position(p);
-    let mut sols3 = solve_from_starts(arm, &pos_task, &[], config.position_starts, &mut rng, 1e-3);
+    // The local mode's solution first, then the IK solutions in start order, each ascended as
+    // soon as it is found; the search stops once a K above γ is found and the two solutions
+    // that seed the pose IK are known: the single full search's k3_global, reach3 and seeds
+    // exactly (its ascents stop at the same solution), without the IK of the later starts.
+    let mut sols3: Vec<Vec<f64>> = Vec::new();
     let mut k3_local = 0.0;
     if config.local
         && let Some((th, k)) = follow_path(
@@ -301,25 +305,38 @@ fn sample(
         )
     {
         k3_local = k;
-        sols3.insert(0, th);
+        sols3.push(th);
     }
-    let reach3 = !sols3.is_empty();
     let mut k3_global = 0.0_f64;
-    if config.global {
-        for s in &sols3 {
+    let mut ascended = 0;
+    let mut ascend_new = |sols: &[Vec<f64>]| {
+        while config.global && ascended < sols.len() && k3_global <= g {
             let a = ascend_k(
                 arm,
                 Some(&pos_task),
-                s.clone(),
+                sols[ascended].clone(),
                 AscentOptions::default(),
                 Some(g),
             );
             k3_global = k3_global.max(a.k);
-            if k3_global > g {
-                break;
-            }
+            ascended += 1;
         }
+        !((k3_global > g || !config.global) && sols.len() >= 2)
+    };
+    if ascend_new(&sols3) {
+        let rng = &mut rng;
+        solve_until(
+            arm,
+            &pos_task,
+            &[],
+            config.position_starts,
+            rng,
+            1e-3,
+            &mut sols3,
+            ascend_new,
+        );
     }
+    let reach3 = !sols3.is_empty();
     let m = config.orientations.max(1);
     let (mut reach, mut ftg, mut ftl) = (0_usize, 0_usize, 0_usize);
     let seeds: Vec<Vec<f64>> = sols3.iter().take(2).cloned().collect();
