@@ -9,7 +9,10 @@ VENV=${K8S_VALIDATE_VENV:-target/k8s-validate-venv}
 K8S_VERSION=${K8S_VERSION:-1.31.0}
 if [ ! -x "$VENV/bin/kubernetes-validate" ]; then
   python3 -m venv "$VENV" 2>/dev/null || {
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get -o DPkg::Lock::Timeout=300 update >/dev/null
     apt-get -o DPkg::Lock::Timeout=300 install -y --no-install-recommends python3-venv >/dev/null
+    rm -rf "$VENV"
     python3 -m venv "$VENV"
   }
   "$VENV/bin/pip" install --quiet --disable-pip-version-check 'kubernetes-validate>=1.31'
