@@ -8,11 +8,13 @@ mod export;
 mod fuzz;
 mod manifold;
 mod measure;
+mod merge;
 mod optimize;
 mod progress;
 mod raster;
 mod report;
 mod selfmotion;
+mod sharding;
 mod slice;
 mod svg;
 mod text;
@@ -66,6 +68,8 @@ enum Command {
     Manifold(manifold::ManifoldArgs),
     /// Writes a robot as URDF (for ROS, MoveIt, Pinocchio, the Robotics Toolbox) or robot JSON.
     Export(export::ExportArgs),
+    /// Merges the partial files of a sharded study (--shard I/N --partial FILE) into the single run's outputs.
+    Merge(merge::MergeArgs),
 }
 
 fn main() -> ExitCode {
@@ -86,6 +90,7 @@ fn main() -> ExitCode {
         Command::Trajectory(a) => trajectory::run(a),
         Command::Export(a) => export::run(a),
         Command::Manifold(a) => manifold::run(a),
+        Command::Merge(a) => merge::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -25,9 +25,11 @@
 //! holds sample by sample. "Any sampled orientation" 3D variants are also reported: they are
 //! lower bounds that grow with M.
 
-use serde::Serialize;
+use std::ops::Range;
 
-use super::ik::{Task, end_frame, solve_from_starts};
+use serde::{Deserialize, Serialize};
+
+use super::ik::{Task, end_frame, solve_from_starts, solve_until};
 use super::manifold::{AscentOptions, TraceOptions, ascend_k, global_max_k};
 use super::sampling::{haar_rotation, reach_bound, uniform_ball};
 use super::trajectory::{FollowOptions, follow_path};
@@ -37,7 +39,8 @@ use crate::model::robot::Robot;
 use crate::spatial::frame::Frame;
 
 /// Parameters of [`workspace`].
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct WorkspaceConfig {
     /// Number of positions N.
     pub positions: usize,
@@ -107,7 +110,7 @@ impl WorkspaceConfig {
 }
 
 /// What was found at one position.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PositionSample {
     /// Position, m.
     pub position: [f64; 3],
@@ -207,7 +210,8 @@ pub(crate) fn summarize(samples: &[PositionSample], config: &WorkspaceConfig) ->
 }
 
 /// What was found for one pose.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(from = "u8", into = "u8")]
 pub struct PoseOutcome {
     /// Pose IK succeeded (or the local path reached it).
     pub reachable: bool,
@@ -215,6 +219,23 @@ pub struct PoseOutcome {
     pub ft_global: bool,
     /// Fault tolerant in the local mode: K after following the path from the design > γ.
     pub ft_local: bool,
+}
+
+/// One byte in partial files: bit 0 reachable, bit 1 global, bit 2 local.
+impl From<PoseOutcome> for u8 {
+    fn from(o: PoseOutcome) -> Self {
+        u8::from(o.reachable) | u8::from(o.ft_global) << 1 | u8::from(o.ft_local) << 2
+    }
+}
+
+impl From<u8> for PoseOutcome {
+    fn from(b: u8) -> Self {
+        Self {
+            reachable: b & 1 != 0,
+            ft_global: b & 2 != 0,
+            ft_local: b & 4 != 0,
+        }
+    }
 }
 
 /// Evaluates the pose `task` (6D): IK from `seeds` and `config.ik_starts` random starts drawn
@@ -270,7 +291,11 @@ fn sample(
     let p = arm.robot.base().translation + uniform_ball(radius, &mut rng_pose);
     let home = end_frame(&arm.robot, design);
     let pos_task = Task::Position(p);
-    let mut sols3 = solve_from_starts(arm, &pos_task, &[], config.position_starts, &mut rng, 1e-3);
+    // The local mode's solution first, then the IK solutions in start order, each ascended as
+    // soon as it is found; the search stops once a K above γ is found and the two solutions
+    // that seed the pose IK are known: the single full search's k3_global, reach3 and seeds
+    // exactly (its ascents stop at the same solution), without the IK of the later starts.
+    let mut sols3: Vec<Vec<f64>> = Vec::new();
     let mut k3_local = 0.0;
     if config.local
         && let Some((th, k)) = follow_path(
@@ -282,25 +307,38 @@ fn sample(
         )
     {
         k3_local = k;
-        sols3.insert(0, th);
+        sols3.push(th);
     }
-    let reach3 = !sols3.is_empty();
     let mut k3_global = 0.0_f64;
-    if config.global {
-        for s in &sols3 {
+    let mut ascended = 0;
+    let mut ascend_new = |sols: &[Vec<f64>]| {
+        while config.global && ascended < sols.len() && k3_global <= g {
             let a = ascend_k(
                 arm,
                 Some(&pos_task),
-                s.clone(),
+                sols[ascended].clone(),
                 AscentOptions::default(),
                 Some(g),
             );
             k3_global = k3_global.max(a.k);
-            if k3_global > g {
-                break;
-            }
+            ascended += 1;
         }
+        !((k3_global > g || !config.global) && sols.len() >= 2)
+    };
+    if ascend_new(&sols3) {
+        let rng = &mut rng;
+        solve_until(
+            arm,
+            &pos_task,
+            &[],
+            config.position_starts,
+            rng,
+            1e-3,
+            &mut sols3,
+            ascend_new,
+        );
     }
+    let reach3 = !sols3.is_empty();
     let m = config.orientations.max(1);
     let (mut reach, mut ftg, mut ftl) = (0_usize, 0_usize, 0_usize);
     let seeds: Vec<Vec<f64>> = sols3.iter().take(2).cloned().collect();
@@ -327,20 +365,33 @@ fn sample(
     }
 }
 
-/// Runs the Monte Carlo estimate for `robot` with design configuration `design` (rad).
-pub fn workspace(
+/// The positions `range` of the study (the units of a shard, [`super::shard`]): position i
+/// draws from its own generators whatever the range, so they are the single run's samples.
+pub fn workspace_samples(
     robot: &Robot,
     design: &[f64],
     config: &WorkspaceConfig,
+    range: Range<usize>,
     control: Control<'_>,
-) -> Result<WorkspaceResult, AnalysisError> {
+) -> Result<Vec<PositionSample>, AnalysisError> {
     config.check()?;
     robot.check_theta(design, "design configuration")?;
     let arm = Arm::new(robot.clone());
     let radius = config.radius.unwrap_or_else(|| reach_bound(robot));
-    let samples = par_map(config.positions, control, |i| {
-        sample(&arm, design, config, radius, i)
-    })?;
+    let start = range.start;
+    par_map(range.len(), control, |i| {
+        sample(&arm, design, config, radius, start + i)
+    })
+}
+
+/// The result of `samples` (in sample order): the summary, the convergence rows and the
+/// samples themselves.
+pub fn workspace_result(
+    robot: &Robot,
+    config: &WorkspaceConfig,
+    samples: Vec<PositionSample>,
+) -> WorkspaceResult {
+    let radius = config.radius.unwrap_or_else(|| reach_bound(robot));
     let n = samples.len();
     let mut convergence = Vec::new();
     for d in [8, 4, 2, 1] {
@@ -349,12 +400,23 @@ pub fn workspace(
             convergence.push(summarize(&samples[..k], config));
         }
     }
-    Ok(WorkspaceResult {
+    WorkspaceResult {
         radius,
         threshold: config.threshold,
         orientations: config.orientations,
         summary: summarize(&samples, config),
         convergence,
         samples,
-    })
+    }
+}
+
+/// Runs the Monte Carlo estimate for `robot` with design configuration `design` (rad).
+pub fn workspace(
+    robot: &Robot,
+    design: &[f64],
+    config: &WorkspaceConfig,
+    control: Control<'_>,
+) -> Result<WorkspaceResult, AnalysisError> {
+    let samples = workspace_samples(robot, design, config, 0..config.positions, control)?;
+    Ok(workspace_result(robot, config, samples))
 }
