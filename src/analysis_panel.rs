@@ -496,7 +496,7 @@ impl AnalysisPanel {
                 ))
                 .small(),
             );
-            ui.label(RichText::new(&run.label).small());
+            ui.label(RichText::new(super::shown_text::shown(ui, &run.label)).small());
         }
         match &self.export {
             Some(Ok(m)) => {

@@ -1,6 +1,8 @@
-//! Geometry of the arm from its DH frames (f32, glam): links as cylinders along the DH d and
-//! a offsets, each joint as a cylinder along its axis z_{k} coloured by its fσm (eq. 2;
-//! worst red → green), the base, a ground grid and the end-effector triad.
+//! Geometry of the arm from its frames (f32, glam): the base frame and the DH frames of the
+//! reference kinematics (`ftarm::Kinematics`, world frame), links as cylinders along the DH d
+//! and a offsets, each joint as a cylinder along its axis z_{k} coloured by its fσm (eq. 2;
+//! worst red → green), the base, a ground grid scaled to the arm, and the end-effector triad
+//! (the tool frame).
 
 use bytemuck::{Pod, Zeroable};
 use glam::{Mat3, Mat4, Quat, Vec3};
@@ -113,19 +115,42 @@ fn col(f: &Frame, i: usize) -> Vec3 {
     v3(&f.rotation.column(i).into_owned())
 }
 
-/// The robot's reach: the sum of its link lengths, offsets and tool offset (at least 0.1 m).
+/// The robot's reach: the distance from the world origin to the base frame plus the sum of
+/// its link lengths, offsets and the tool offset (at least 0.1 m).
 pub fn reach(model: &ArmModel) -> f32 {
     let r = model.robot();
-    let sum: f64 = r
-        .joints()
-        .iter()
-        .map(|j| j.a.abs() + j.d.abs())
-        .sum::<f64>()
+    let sum: f64 = r.base().translation.norm()
+        + r.joints()
+            .iter()
+            .map(|j| j.a.abs() + j.d.abs())
+            .sum::<f64>()
         + r.tool().norm();
     (sum as f32).max(0.1)
 }
 
-/// Builds the scene of `model`; `frames` adds a small triad at every DH frame.
+/// Whether the world origin is the arm's mounting point (a commercial or URDF arm: joint 2 sits
+/// well above it) rather than inside its shoulder (the paper's arms, whose frame 0 is at the
+/// intersection of joints 1 and 2).
+pub fn is_mounted(model: &ArmModel, reach: f32) -> bool {
+    model
+        .kinematics()
+        .axis_points
+        .get(1)
+        .is_some_and(|p| p.z as f32 > 0.05 * reach)
+}
+
+/// The floor's height: the mounting point (z = 0) for a mounted arm, a quarter reach below
+/// the shoulder for the paper's arms.
+pub fn ground(model: &ArmModel, reach: f32) -> f32 {
+    if is_mounted(model, reach) {
+        0.0
+    } else {
+        -0.25 * reach
+    }
+}
+
+/// Builds the scene of `model`; `frames` adds a small triad at the base frame and at every
+/// DH frame.
 pub fn build(model: &ArmModel, frames: bool) -> Scene {
     let reach = reach(model);
     let kin = model.kinematics();
@@ -134,8 +159,12 @@ pub fn build(model: &ArmModel, frames: bool) -> Scene {
     let mut cyl = Vec::new();
     links(&mut cyl, model, 0.022 * reach);
     joints(&mut cyl, model, joint_r, joint_len);
-    let ground = -0.25 * reach;
-    base(&mut cyl, reach, ground, joint_r, joint_len);
+    let ground = ground(model, reach);
+    if is_mounted(model, reach) {
+        mount(&mut cyl, model, reach, joint_r);
+    } else {
+        base(&mut cyl, reach, ground, joint_r, joint_len);
+    }
     // End-effector triad (x red, y green, z blue).
     triad(&mut cyl, &kin.end_effector, 0.16 * reach, 0.008 * reach);
     if frames {
@@ -236,6 +265,28 @@ fn greyed(color: [f32; 3]) -> [f32; 3] {
     ]
 }
 
+/// A mounted arm's foot on the floor at the world origin, and a post from there to the base
+/// frame when the base frame is elsewhere (a URDF's root link below the arm's first joint).
+fn mount(cyl: &mut Vec<Cylinder>, model: &ArmModel, reach: f32, joint_r: f32) {
+    cyl.push(Cylinder {
+        from: Vec3::ZERO,
+        to: Vec3::new(0.0, 0.0, 0.02 * reach),
+        radius: joint_r * 2.6,
+        color: palette::BASE,
+        part: Part::Base,
+    });
+    let base = v3(&model.robot().base().translation);
+    if base.length() > 1e-6 {
+        cyl.push(Cylinder {
+            from: Vec3::ZERO,
+            to: base,
+            radius: joint_r * 1.1,
+            color: palette::BASE,
+            part: Part::Base,
+        });
+    }
+}
+
 /// The base pedestal from the `ground` to just under joint 1, on a wide foot.
 fn base(cyl: &mut Vec<Cylinder>, reach: f32, ground: f32, joint_r: f32, joint_len: f32) {
     cyl.push(Cylinder {
@@ -268,8 +319,9 @@ fn triad(cyl: &mut Vec<Cylinder>, f: &Frame, len: f32, r: f32) {
     }
 }
 
-/// A "nice" grid spacing (1, 2 or 5 × 10ⁿ) of about a tenth of `reach`.
-fn spacing(reach: f32) -> f32 {
+/// A "nice" grid spacing (1, 2 or 5 × 10ⁿ) of about an eighth of `reach`: the grid scales
+/// with the arm.
+pub fn spacing(reach: f32) -> f32 {
     let raw = reach / 8.0;
     let p = 10f32.powf(raw.log10().floor());
     let m = raw / p;

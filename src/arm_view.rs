@@ -64,9 +64,52 @@ pub struct ArmView {
     pub camera: OrbitCamera,
     /// Draw a triad at every DH frame.
     pub show_frames: bool,
+    /// Frame the arm on the next draw (after a load, a preset switch or a reset).
+    fit_pending: bool,
+    /// How much of the view the arm filled last frame (see [`OrbitCamera::extent`]).
+    extent: f32,
+}
+
+/// The points the camera frames: both ends of every cylinder of the arm (links, joints, base,
+/// triads), the grid left out.
+pub fn arm_points(scene: &Scene) -> Vec<Vec3> {
+    scene
+        .cylinders
+        .iter()
+        .flat_map(|c| [c.from, c.to])
+        .collect()
 }
 
 impl ArmView {
+    /// A view that frames the arm on its first draw.
+    pub fn framing() -> Self {
+        Self {
+            fit_pending: true,
+            ..Self::default()
+        }
+    }
+
+    /// Frames the whole arm on the next draw.
+    pub fn request_fit(&mut self) {
+        self.fit_pending = true;
+    }
+
+    /// Keeps the camera as it is (a restored camera) instead of framing the arm.
+    pub fn cancel_fit(&mut self) {
+        self.fit_pending = false;
+    }
+
+    /// Whether the arm will be framed on the next draw.
+    pub fn fit_pending(&self) -> bool {
+        self.fit_pending
+    }
+
+    /// The largest |x| or |y| of the arm's points in the view last frame, in normalised
+    /// device coordinates (1 = the edge of the view; [`crate::camera::FILL`] right after a fit).
+    pub fn extent(&self) -> f32 {
+        self.extent
+    }
+
     /// Draws the view into the rest of `ui`; `gpu` says whether a wgpu renderer is installed.
     pub fn show(&mut self, ui: &mut Ui, model: &ArmModel, gpu: bool) {
         let rect = ui.available_rect_before_wrap();
@@ -74,6 +117,12 @@ impl ArmView {
         self.interact(ui, &resp, rect);
         let scene = arm_mesh::build(model, self.show_frames);
         let aspect = rect.width() / rect.height().max(1.0);
+        let points = arm_points(&scene);
+        if self.fit_pending {
+            self.camera = OrbitCamera::framing(&points, scene.reach, aspect);
+            self.fit_pending = false;
+        }
+        self.extent = self.camera.extent(&points, scene.reach, aspect);
         let view_proj = self.camera.view_proj(scene.reach, aspect);
         let painter = ui.painter_at(rect);
         painter.rect_filled(rect, 0.0, Color32::from_rgb(28, 30, 36));
@@ -136,7 +185,7 @@ impl ArmView {
             }
         }
         if resp.double_clicked() {
-            self.camera = OrbitCamera::default();
+            self.request_fit();
         }
     }
 
@@ -154,16 +203,16 @@ impl ArmView {
         child.style_mut().visuals = egui::Visuals::dark();
         if child
             .button("Reset view")
-            .on_hover_text("or double-click the view")
+            .on_hover_text("frame the whole arm (or double-click the view)")
             .clicked()
         {
-            self.camera = OrbitCamera::default();
+            self.request_fit();
         }
         child.checkbox(&mut self.show_frames, "frame triads");
         child.label(
             egui::RichText::new(format!(
                 "{} · drag: orbit · right/shift-drag: pan · wheel/pinch: zoom",
-                model.robot().name()
+                super::shown_text::shown(ui, model.robot().name())
             ))
             .small()
             .color(Color32::from_gray(170)),

@@ -1,11 +1,16 @@
-//! Orbit camera of the 3D view (Z up, like the DH base frame): yaw and pitch about a target,
-//! a distance, all relative to the robot's reach so a preset switch keeps a sensible view.
+//! Orbit camera of the 3D view (Z up, like the world frame): yaw and pitch about a target, a
+//! distance, all relative to the robot's reach so a preset switch keeps a sensible view, and
+//! [`OrbitCamera::framing`], which frames a set of points (the whole arm) in the view.
 
 use glam::{Mat4, Vec2, Vec3};
 use serde::{Deserialize, Serialize};
 
 /// Vertical field of view, radians.
 const FOV_Y: f32 = 0.6;
+
+/// How much of the view a framed arm fills: its farthest point from the centre lies at this
+/// fraction of the half-width or half-height.
+pub const FILL: f32 = 0.85;
 
 /// An orbit camera. Lengths are in units of the robot's reach.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -77,6 +82,68 @@ impl OrbitCamera {
             dist * 20.0,
         );
         proj * view
+    }
+
+    /// The largest |x| or |y| of the points in normalised device coordinates (1 = the edge
+    /// of the view) for a robot of reach `reach` in a view of `aspect`; infinite when a point
+    /// is behind the camera.
+    pub fn extent(&self, points: &[Vec3], reach: f32, aspect: f32) -> f32 {
+        let vp = self.view_proj(reach, aspect);
+        points
+            .iter()
+            .map(|p| {
+                let c = vp * p.extend(1.0);
+                if c.w <= 1e-6 {
+                    f32::INFINITY
+                } else {
+                    (c.x / c.w).abs().max((c.y / c.w).abs())
+                }
+            })
+            .fold(0.0, f32::max)
+    }
+
+    /// The camera that looks at the centre of `points`' bounding box from the default
+    /// direction, at the distance where the farthest point lies at [`FILL`] of the view
+    /// (a 1 m arm and a 5 m arm fill it alike).
+    pub fn framing(points: &[Vec3], reach: f32, aspect: f32) -> Self {
+        let d = Self::default();
+        let reach = if reach.is_finite() && reach > 0.0 {
+            reach
+        } else {
+            1.0
+        };
+        let finite: Vec<Vec3> = points.iter().copied().filter(|p| p.is_finite()).collect();
+        let Some(first) = finite.first() else {
+            return d;
+        };
+        let (lo, hi) = finite
+            .iter()
+            .fold((*first, *first), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
+        let centre = (lo + hi) * 0.5;
+        let radius = finite
+            .iter()
+            .map(|p| p.distance(centre))
+            .fold(0.0, f32::max)
+            .max(1e-3 * reach);
+        // Start where the bounding sphere fits the narrower field of view, then scale the
+        // distance by the measured extent (exact for points at the target's depth).
+        let half = (FOV_Y * 0.5).min(((FOV_Y * 0.5).tan() * aspect.max(0.01)).atan());
+        let min_distance = 1.05 * radius / reach;
+        let mut cam = Self {
+            target: (centre / reach).to_array(),
+            distance: (radius / half.sin() / reach).max(min_distance),
+            ..d
+        };
+        for _ in 0..8 {
+            let e = cam.extent(&finite, reach, aspect);
+            let scale = if e.is_finite() { e / FILL } else { 2.0 };
+            cam.distance = (cam.distance * scale).max(min_distance);
+            if (scale - 1.0).abs() < 1e-3 {
+                break;
+            }
+        }
+        cam.distance = cam.distance.clamp(0.2, 30.0);
+        cam
     }
 
     /// Orbits by a drag of `delta` points.

@@ -1,16 +1,84 @@
 //! Failure chart: a bar of fσm (the smallest singular value of J with column f removed,
 //! eq. 2) for every joint f = 1..n, the worst failure F highlighted, a line at
-//! K = min_f fσm (eq. 3) and a line at the optimal bound σ·√((n−m)/n) of eq. 4.
+//! K = min_f fσm (eq. 3) and a line at the optimal bound σ·√((n−m)/n) of eq. 4. Each bar is
+//! labelled with its joint: the joint number, or the joint's name (a URDF joint name) when the
+//! robot has names and they fit under the bars.
 
 use egui::Ui;
-use egui_plot::{Bar, BarChart, HLine, Legend, Plot};
+use egui_plot::{AxisHints, Bar, BarChart, GridMark, HLine, Legend, Plot};
 
 use super::palette;
+use ftarm::model::robot::Robot;
 use ftarm::reference::measures::FaultMeasures;
 
-/// Draws the bar chart of fσm.
-pub fn show(ui: &mut Ui, m: &FaultMeasures, height: f32) {
+/// The longest prefix that every name shares, cut back to end at a separator (`_`, `-`, `/`,
+/// `.`, ` `) so that `left_s0`, `left_e1` give `left_`, and `panda_joint1` … `panda_joint7`
+/// give `panda_`.
+fn common_prefix(names: &[String]) -> &str {
+    let Some(first) = names.first() else {
+        return "";
+    };
+    let mut len = first.len();
+    for n in &names[1..] {
+        len = len.min(
+            first
+                .bytes()
+                .zip(n.bytes())
+                .take_while(|(a, b)| a == b)
+                .count(),
+        );
+    }
+    while !first.is_char_boundary(len) {
+        len -= 1;
+    }
+    let prefix = &first[..len];
+    match prefix.rfind(['_', '-', '/', '.', ' ']) {
+        Some(i) => &prefix[..=i],
+        None => "",
+    }
+}
+
+/// The bar labels of `robot`: its joint names when every joint has one (the shared prefix
+/// dropped when the full names do not `fit`), else the joint numbers 1…n.
+pub fn bar_labels(robot: &Robot, fits: impl Fn(&str) -> bool) -> Vec<String> {
+    let n = robot.dof();
+    let numbers = || (1..=n).map(|i| i.to_string()).collect();
+    let named = robot.spec().joints.iter().all(|j| j.name.is_some());
+    if !named {
+        return numbers();
+    }
+    let names: Vec<String> = (0..n).map(|i| robot.joint_name(i)).collect();
+    if names.iter().all(|s| fits(s)) {
+        return names;
+    }
+    let prefix = common_prefix(&names);
+    let short: Vec<String> = names.iter().map(|s| s[prefix.len()..].to_owned()).collect();
+    if short.iter().all(|s| !s.is_empty() && fits(s)) {
+        short
+    } else {
+        numbers()
+    }
+}
+
+/// Draws the bar chart of fσm, the bars labelled by [`bar_labels`].
+pub fn show(ui: &mut Ui, m: &FaultMeasures, robot: &Robot, height: f32) {
     let n = m.sigma_fail.len();
+    // Bars sit at 1…n in a range of n + 0.2: each has about this much width (the y axis takes
+    // some 50 points).
+    let per_bar = (ui.available_width() - 50.0) / (n as f32 + 0.2);
+    let font = egui::TextStyle::Body.resolve(ui.style());
+    let fits = |s: &str| {
+        let w = ui
+            .painter()
+            .layout_no_wrap(s.to_owned(), font.clone(), egui::Color32::WHITE)
+            .size()
+            .x;
+        w + 6.0 <= per_bar
+    };
+    let ticks: Vec<String> = bar_labels(robot, fits)
+        .iter()
+        .map(|l| super::shown_text::shown(ui, l))
+        .collect();
     let max = palette::best_failure(m);
     let bars: Vec<Bar> = m
         .sigma_fail
@@ -19,9 +87,15 @@ pub fn show(ui: &mut Ui, m: &FaultMeasures, height: f32) {
         .map(|(f, &s)| {
             let s = if s.is_finite() { s } else { 0.0 };
             let t = palette::rank(s, m.k, max);
+            let name = if robot.spec().joints.get(f).is_some_and(|j| j.name.is_some()) {
+                let joint = super::shown_text::shown(ui, &robot.joint_name(f));
+                format!("joint {} ({joint})", f + 1)
+            } else {
+                format!("joint {}", f + 1)
+            };
             let mut bar = Bar::new((f + 1) as f64, s)
                 .width(0.7)
-                .name(format!("joint {}", f + 1))
+                .name(name)
                 .fill(palette::gradient32(t).gamma_multiply(0.85));
             if f == m.worst {
                 bar = bar.stroke(egui::Stroke::new(2.5, egui::Color32::WHITE));
@@ -45,15 +119,29 @@ pub fn show(ui: &mut Ui, m: &FaultMeasures, height: f32) {
         .include_y(top)
         .include_x(0.4)
         .include_x(n as f64 + 0.6)
-        .x_axis_label("failed joint f")
-        .y_axis_label("fσm")
-        .x_axis_formatter(|mark, _| {
-            if mark.value.fract().abs() < 1e-9 && mark.value >= 1.0 {
-                format!("{}", mark.value as usize)
-            } else {
-                String::new()
-            }
+        .custom_x_axes(vec![
+            AxisHints::new_x()
+                .label("failed joint f")
+                // One tick per bar, labelled even when the bars are narrow.
+                .label_spacing(1.0..=2.0)
+                .formatter(move |mark, _| {
+                    let i = mark.value.round();
+                    if (mark.value - i).abs() < 1e-9 && i >= 1.0 {
+                        ticks.get(i as usize - 1).cloned().unwrap_or_default()
+                    } else {
+                        String::new()
+                    }
+                }),
+        ])
+        .x_grid_spacer(move |_| {
+            (1..=n)
+                .map(|i| GridMark {
+                    value: i as f64,
+                    step_size: 1.0,
+                })
+                .collect()
         })
+        .y_axis_label("fσm")
         .show(ui, |plot_ui| {
             plot_ui.bar_chart(chart);
             if m.k.is_finite() {

@@ -1,6 +1,16 @@
-//! Loading and saving robot JSON: a native file dialog (rfd) on the desktop, a file picker
-//! and a download in the browser. Loads arrive asynchronously on the web, so the app polls
+//! Loading and saving robot files (JSON or URDF): a native file dialog (rfd) on the desktop, a
+//! file picker and a download in the browser, and files dropped onto the window or the page
+//! ([`read_dropped`]). Loads arrive asynchronously on the web, so the app polls
 //! [`FileIo::take_loaded`] every frame.
+
+use ftarm::model::urdf::document::MAX_URDF_BYTES;
+
+/// Largest file read for loading (the URDF limit; robot JSON has its own, smaller limit,
+/// checked by the parser).
+pub const MAX_READ_BYTES: usize = MAX_URDF_BYTES;
+
+/// The extensions the Load dialog offers.
+pub const LOAD_EXTENSIONS: [&str; 4] = ["json", "urdf", "xml", "xacro"];
 
 /// A loaded file: its name and text.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -25,6 +35,8 @@ pub struct FileIo {
 pub enum TextKind {
     /// A robot file.
     RobotJson,
+    /// A robot as URDF.
+    Urdf,
     /// Analysis results.
     Csv,
 }
@@ -34,6 +46,7 @@ impl TextKind {
     pub fn extension(self) -> &'static str {
         match self {
             Self::RobotJson => "json",
+            Self::Urdf => "urdf",
             Self::Csv => "csv",
         }
     }
@@ -42,6 +55,7 @@ impl TextKind {
     pub fn filter_name(self) -> &'static str {
         match self {
             Self::RobotJson => "robot JSON",
+            Self::Urdf => "URDF",
             Self::Csv => "CSV",
         }
     }
@@ -50,13 +64,19 @@ impl TextKind {
     pub fn mime(self) -> &'static str {
         match self {
             Self::RobotJson => "application/json",
+            Self::Urdf => "application/xml",
             Self::Csv => "text/csv",
         }
     }
 }
 
-/// A file name for a robot called `name`.
+/// A JSON file name for a robot called `name`.
 pub fn file_name(name: &str) -> String {
+    file_name_as(name, TextKind::RobotJson)
+}
+
+/// A file name of `kind` for a robot called `name`.
+pub fn file_name_as(name: &str, kind: TextKind) -> String {
     let slug: String = name
         .chars()
         .map(|c| {
@@ -74,10 +94,58 @@ pub fn file_name(name: &str) -> String {
         }
     }
     let slug = squeezed.trim_matches('_');
+    let ext = kind.extension();
     if slug.is_empty() {
-        "robot.json".to_owned()
+        format!("robot.{ext}")
     } else {
-        format!("{slug}.json")
+        format!("{slug}.{ext}")
+    }
+}
+
+/// Text of a file's bytes: UTF-8 (a byte-order mark dropped), at most [`MAX_READ_BYTES`].
+pub fn text_of(bytes: Vec<u8>) -> Result<String, String> {
+    if bytes.len() > MAX_READ_BYTES {
+        return Err(format!(
+            "file is {} bytes; robot files are limited to {} MiB",
+            bytes.len(),
+            MAX_READ_BYTES >> 20
+        ));
+    }
+    let text = String::from_utf8(bytes).map_err(|e| {
+        format!(
+            "not a text file (invalid UTF-8 at byte {})",
+            e.utf8_error().valid_up_to()
+        )
+    })?;
+    Ok(match text.strip_prefix('\u{feff}') {
+        Some(t) => t.to_owned(),
+        None => text,
+    })
+}
+
+/// The name shown for a dropped file: its file name (the path's last part).
+fn dropped_name(file: &egui::DroppedFileHandle) -> String {
+    let path = file.path();
+    path.file_name().map_or_else(
+        || path.display().to_string(),
+        |n| n.to_string_lossy().into_owned(),
+    )
+}
+
+/// Reads a file dropped onto the window (natively, from its path).
+#[cfg(not(target_arch = "wasm32"))]
+pub fn read_dropped(file: &egui::DroppedFileHandle) -> Loaded {
+    let size = std::fs::metadata(file.path()).map(|m| m.len());
+    let text = match size {
+        Ok(n) if n > MAX_READ_BYTES as u64 => Err(format!(
+            "file is {n} bytes; robot files are limited to {} MiB",
+            MAX_READ_BYTES >> 20
+        )),
+        _ => file.bytes().and_then(text_of),
+    };
+    Loaded {
+        name: dropped_name(file),
+        text,
     }
 }
 
@@ -86,20 +154,33 @@ impl FileIo {
     /// Asks for a robot file to open.
     pub fn open(&mut self, _ctx: &egui::Context) {
         let Some(path) = rfd::FileDialog::new()
-            .add_filter("robot JSON", &["json"])
+            .add_filter("robot JSON or URDF", &LOAD_EXTENSIONS)
             .pick_file()
         else {
             return;
         };
         let name = path.display().to_string();
         let text = match std::fs::metadata(&path) {
-            Ok(m) if m.len() > ftarm::model::spec::MAX_FILE_BYTES as u64 => Err(format!(
-                "file is {} bytes; robot files are limited to 1 MiB",
-                m.len()
+            Ok(m) if m.len() > MAX_READ_BYTES as u64 => Err(format!(
+                "file is {} bytes; robot files are limited to {} MiB",
+                m.len(),
+                MAX_READ_BYTES >> 20
             )),
-            _ => std::fs::read_to_string(&path).map_err(|e| e.to_string()),
+            _ => std::fs::read(&path)
+                .map_err(|e| e.to_string())
+                .and_then(text_of),
         };
         self.pending = Some(Loaded { name, text });
+    }
+
+    /// Queues a file read elsewhere (a drop, a test): the next [`Self::take_loaded`] returns it.
+    pub fn push(&mut self, loaded: Loaded) {
+        self.pending = Some(loaded);
+    }
+
+    /// Reads a dropped file and queues it.
+    pub fn push_dropped(&mut self, _ctx: &egui::Context, file: &egui::DroppedFileHandle) {
+        self.pending = Some(read_dropped(file));
     }
 
     /// The file opened since the last call, if any.
@@ -107,9 +188,15 @@ impl FileIo {
         self.pending.take()
     }
 
-    /// Asks where to save `text` and writes it; returns a status message.
-    pub fn save(&mut self, suggested: &str, text: &str) -> Option<Result<String, String>> {
-        save_text(TextKind::RobotJson, suggested, text)
+    /// Asks where to save `text` (a robot file of `kind`) and writes it; returns a status
+    /// message.
+    pub fn save(
+        &mut self,
+        kind: TextKind,
+        suggested: &str,
+        text: &str,
+    ) -> Option<Result<String, String>> {
+        save_text(kind, suggested, text)
     }
 }
 
@@ -144,7 +231,7 @@ impl FileIo {
             return;
         };
         input.set_type("file");
-        input.set_accept(".json,application/json");
+        input.set_accept(".json,.urdf,.xml,.xacro,application/json");
         // Some browsers only open the picker for an input that is in the document.
         let _ = input.set_attribute("style", "display:none");
         if let Some(body) = document.body() {
@@ -160,10 +247,10 @@ impl FileIo {
                 return;
             };
             let name = file.name();
-            if file.size() > ftarm::model::spec::MAX_FILE_BYTES as f64 {
+            if file.size() > MAX_READ_BYTES as f64 {
                 *pending.borrow_mut() = Some(Loaded {
                     name,
-                    text: Err("file is larger than 1 MiB".to_owned()),
+                    text: Err(format!("file is larger than {} MiB", MAX_READ_BYTES >> 20)),
                 });
                 ctx.request_repaint();
                 return;
@@ -187,9 +274,33 @@ impl FileIo {
         self.pending.borrow_mut().take()
     }
 
-    /// Offers `text` as a download called `suggested`; returns a status message.
-    pub fn save(&mut self, suggested: &str, text: &str) -> Option<Result<String, String>> {
-        save_text(TextKind::RobotJson, suggested, text)
+    /// Queues a file read elsewhere (a test): the next [`Self::take_loaded`] returns it.
+    pub fn push(&mut self, loaded: Loaded) {
+        *self.pending.borrow_mut() = Some(loaded);
+    }
+
+    /// Reads a file dropped onto the page (its bytes arrive asynchronously) and queues it.
+    pub fn push_dropped(&mut self, ctx: &egui::Context, file: &egui::DroppedFileHandle) {
+        let pending = self.pending.clone();
+        let ctx = ctx.clone();
+        let file = file.clone();
+        wasm_bindgen_futures::spawn_local(async move {
+            let name = dropped_name(&file);
+            let text = file.bytes_async().await.and_then(text_of);
+            *pending.borrow_mut() = Some(Loaded { name, text });
+            ctx.request_repaint();
+        });
+    }
+
+    /// Offers `text` (a robot file of `kind`) as a download called `suggested`; returns a
+    /// status message.
+    pub fn save(
+        &mut self,
+        kind: TextKind,
+        suggested: &str,
+        text: &str,
+    ) -> Option<Result<String, String>> {
+        save_text(kind, suggested, text)
     }
 }
 

@@ -1,6 +1,7 @@
 //! Joint panel: one slider per joint in degrees (with numeric entry, inside the joint's limits
-//! or ±360° for joints without limits) and a lock toggle per joint; locked joints are frozen
-//! and excluded from the self-motion of eq. 8.
+//! or ±360° for joints without limits), labelled θi and the joint's name when it has one (a
+//! URDF joint name), and a lock toggle per joint; locked joints are frozen and excluded from
+//! the self-motion of eq. 8.
 
 use egui::{RichText, Slider, Ui};
 
@@ -32,6 +33,36 @@ pub fn lock_name(i: usize) -> String {
     format!("lock joint {}", i + 1)
 }
 
+/// Longest joint name shown beside a slider, in characters (longer ones are cut, with the
+/// whole name on hover).
+pub const MAX_NAME_CHARS: usize = 18;
+
+/// The label of joint `i`'s (0-based) slider: `θi`, followed by the joint's name when it has one.
+pub fn slider_label(robot: &ftarm::model::robot::Robot, i: usize) -> String {
+    match robot.spec().joints.get(i).and_then(|j| j.name.as_deref()) {
+        Some(name) if name.chars().count() > MAX_NAME_CHARS => {
+            let cut: String = name.chars().take(MAX_NAME_CHARS - 1).collect();
+            format!("θ{} {cut}…", i + 1)
+        }
+        Some(name) => format!("θ{} {name}", i + 1),
+        None => format!("θ{}", i + 1),
+    }
+}
+
+/// A slider value `deg` snapped to the range's end when it is within the display's rounding
+/// (0.05°) of it: the slider rounds to 0.1°, so its end would otherwise be 166.0° for a limit
+/// of 166.0031° (or even outside the range, −4.0° for −3.9992°).
+pub fn snap_to_range(deg: f64, [lo, hi]: [f64; 2]) -> f64 {
+    const HALF_STEP: f64 = 0.05 + 1e-9;
+    if (deg - hi).abs() <= HALF_STEP {
+        hi
+    } else if (deg - lo).abs() <= HALF_STEP {
+        lo
+    } else {
+        deg
+    }
+}
+
 /// Draws the joint sliders and lock toggles; returns what changed.
 pub fn show(ui: &mut Ui, model: &mut ArmModel, running: bool) -> JointEdits {
     let mut edits = JointEdits::default();
@@ -39,7 +70,14 @@ pub fn show(ui: &mut Ui, model: &mut ArmModel, running: bool) -> JointEdits {
     let worst = model.measures().worst;
     // Leave room for the lock toggle, the label and the value box so the row never grows
     // the panel (which would widen the slider again on the next frame).
-    let width = (ui.available_width() - 200.0).clamp(80.0, 600.0);
+    let mono = egui::TextStyle::Monospace.resolve(ui.style());
+    let labels: Vec<String> = (0..n)
+        .map(|i| super::shown_text::shown_as(ui, &slider_label(model.robot(), i), &mono))
+        .collect();
+    let label_chars = labels.iter().map(|l| l.chars().count()).max().unwrap_or(2);
+    // About 8 points per monospace character beyond the "θi" that the 200 points include.
+    let width = (ui.available_width() - 200.0 - 8.0 * label_chars.saturating_sub(3) as f32)
+        .clamp(80.0, 600.0);
     let previous = ui.spacing().slider_width;
     ui.spacing_mut().slider_width = width;
     for i in 0..n {
@@ -63,14 +101,21 @@ pub fn show(ui: &mut Ui, model: &mut ArmModel, running: bool) -> JointEdits {
                 model.set_locked(i, lock);
                 edits.locks_changed = true;
             }
-            let mut label = RichText::new(format!("θ{}", i + 1)).monospace();
+            let mut label = RichText::new(labels[i].as_str()).monospace();
             if i == worst {
                 label = label.color(palette::WORST);
             }
             if locked {
                 label = label.color(palette::LOCKED_TEXT);
             }
-            ui.label(label);
+            let name = super::shown_text::shown(ui, &model.robot().joint_name(i));
+            // A column as wide as the longest label keeps the sliders aligned.
+            let size = egui::vec2(8.0 * label_chars as f32, ui.spacing().interact_size.y);
+            ui.allocate_ui_with_layout(
+                size,
+                egui::Layout::left_to_right(egui::Align::Center),
+                |ui| ui.label(label).on_hover_text(name),
+            );
             let resp = ui
                 .add_enabled(
                     !locked,
@@ -88,6 +133,7 @@ pub fn show(ui: &mut Ui, model: &mut ArmModel, running: bool) -> JointEdits {
             }
             // The slider may round-trip θ through degrees (250° ↦ 250.00000000000003°):
             // only a real change counts as the user moving the joint.
+            let deg = snap_to_range(deg, [lo, hi]);
             if resp.changed() && deg.is_finite() && (deg - shown).abs() > 1e-9 {
                 model.set_joint_deg(i, deg);
                 edits.moved = Some(i);

@@ -12,6 +12,7 @@ pub mod arm_mesh;
 pub mod arm_renderer;
 pub mod arm_view;
 pub mod camera;
+pub mod chain_picker;
 pub mod dh_editor;
 pub mod failure_chart;
 pub mod file_io;
@@ -22,9 +23,11 @@ pub mod palette;
 pub mod permalink;
 pub mod persistence;
 pub mod readouts;
+pub mod robot_file;
 pub mod robot_panel;
 pub mod selfmotion;
 pub mod selfmotion_panel;
+pub mod shown_text;
 pub mod web_status;
 
 use egui::{RichText, Ui};
@@ -102,7 +105,7 @@ impl FtApp {
             analyses_button: None,
             model,
             selfmotion: SelfMotion::default(),
-            view: ArmView::default(),
+            view: ArmView::framing(),
             renderer: "none".to_owned(),
             gpu: false,
             notice: None,
@@ -164,6 +167,7 @@ impl FtApp {
         self.selfmotion.steps_per_frame = s.steps_per_frame;
         self.selfmotion.takeover = s.takeover;
         self.view.camera = s.camera;
+        self.view.cancel_fit();
         self.view.show_frames = s.show_frames;
     }
 
@@ -182,10 +186,13 @@ impl FtApp {
         }
     }
 
+    /// Switches to `model` (a load, a preset, a permalink): the editor shows its robot and the
+    /// camera frames it.
     fn set_model(&mut self, model: ArmModel) {
         self.robot_panel.sync(model.robot());
         self.model = model;
         self.selfmotion.clear();
+        self.view.request_fit();
     }
 
     /// The arm.
@@ -212,6 +219,21 @@ impl FtApp {
     /// The robot panel (its DH draft).
     pub fn robot_panel(&self) -> &RobotPanel {
         &self.robot_panel
+    }
+
+    /// The robot panel, mutably (tests hand it files this way, as a drop does).
+    pub fn robot_panel_mut(&mut self) -> &mut RobotPanel {
+        &mut self.robot_panel
+    }
+
+    /// The 3D view (camera and options).
+    pub fn view(&self) -> &ArmView {
+        &self.view
+    }
+
+    /// The 3D view, mutably.
+    pub fn view_mut(&mut self) -> &mut ArmView {
+        &mut self.view
     }
 
     /// The Analyses window.
@@ -263,6 +285,17 @@ impl FtApp {
             ctx.request_repaint();
         }
         self.analyses.on_frame(ctx, dt);
+        // A robot file dropped onto the window or the page loads like one from Load….
+        let dropped = ctx.input(|i| i.raw.dropped_files.clone());
+        if let Some(file) = dropped.first() {
+            self.robot_panel.offer_dropped(ctx, file);
+            if dropped.len() > 1 {
+                self.notice = Some(format!(
+                    "{} files dropped; loading the first only",
+                    dropped.len()
+                ));
+            }
+        }
     }
 
     /// Lays out the panels, the 3D view and the Analyses window; applies the user's edits.
@@ -294,6 +327,15 @@ impl FtApp {
             .show(ui, |ui| {
                 let rect = ui.available_rect_before_wrap();
                 self.view.show(ui, &self.model, self.gpu);
+                if ui.input(|i| !i.raw.hovered_files.is_empty()) {
+                    ui.painter().text(
+                        rect.center(),
+                        egui::Align2::CENTER_CENTER,
+                        "Drop a robot JSON or URDF file to load it",
+                        egui::FontId::proportional(22.0),
+                        egui::Color32::WHITE,
+                    );
+                }
                 rect
             })
             .inner;
@@ -321,7 +363,7 @@ impl FtApp {
     /// The failure chart, the readouts and the robot panel.
     fn right_panel(&mut self, ui: &mut Ui) {
         ui.heading("Failure tolerance fσm (eqs. 2–4)");
-        failure_chart::show(ui, self.model.measures(), 200.0);
+        failure_chart::show(ui, self.model.measures(), self.model.robot(), 200.0);
         readouts::show(ui, self.model.measures());
         ui.separator();
         ui.heading("Robot");
@@ -341,6 +383,7 @@ impl FtApp {
     fn build_status(&self, rects: &FrameRects) -> Status {
         let analysis_rects = self.analyses.rects();
         let m = self.model.measures();
+        let robot = self.model.robot();
         Status {
             k: finite(m.k),
             worst_joint: m.worst + 1,
@@ -353,7 +396,19 @@ impl FtApp {
             frame_ms: self.frame_dt * 1e3,
             ui_ms: self.last_ui_ms,
             frames: self.frames,
-            robot: self.model.robot().name().to_owned(),
+            robot: robot.name().to_owned(),
+            robot_source: robot.spec().description.clone(),
+            joint_names: (0..robot.dof()).map(|i| robot.joint_name(i)).collect(),
+            ranges_deg: (0..robot.dof()).map(|i| self.model.range_deg(i)).collect(),
+            link: permalink::encode(&self.model),
+            view_extent: self.view.extent(),
+            chain_picker: self.robot_panel.picker().map(|p| web_status::PickerStatus {
+                file: p.file().to_owned(),
+                base: p.base().to_owned(),
+                tips: p.tips().iter().map(|t| t.link.clone()).collect(),
+                tip: p.tip().map(str::to_owned),
+                error: p.error().map(str::to_owned),
+            }),
             renderer: self.renderer.clone(),
             sliders: rects.sliders.iter().map(|r| rect_px(*r)).collect(),
             play: Some(rect_px(rects.play)),
@@ -447,6 +502,7 @@ impl FtApp {
         });
         if let Some(n) = self.notice.clone() {
             ui.horizontal(|ui| {
+                let n = shown_text::shown(ui, &n);
                 ui.colored_label(palette::K_LINE, format!("Note: {n}"));
                 if ui.small_button("dismiss").clicked() {
                     self.notice = None;

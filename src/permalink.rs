@@ -1,8 +1,9 @@
 //! Permalinks: the URL hash `#robot=<preset or JSON>&theta=<deg,…>&lock=<joints>` reopens
 //! the same robot, configuration and locks. A robot equal to a preset is written by name;
-//! any other robot as percent-encoded JSON.
+//! any other robot (a URDF import included: its joint names, base and tool frames are part
+//! of the robot JSON) as percent-encoded JSON.
 
-use ftarm::model::presets::{PRESETS, preset};
+use ftarm::model::presets::preset;
 use ftarm::model::robot::Robot;
 use ftarm::model::spec::RobotSpec;
 
@@ -79,13 +80,10 @@ fn fmt_deg(x: f64) -> String {
 /// The hash (without `#`) for the model's robot, θ and locks.
 pub fn encode(model: &ArmModel) -> String {
     let spec = model.robot().spec();
-    let robot = PRESETS
-        .iter()
-        .find(|p| preset(p.key).is_some_and(|r| r.spec() == spec))
-        .map_or_else(
-            || format!("json:{}", percent_encode(&compact_json(spec))),
-            |p| p.key.to_owned(),
-        );
+    let robot = super::robot_panel::preset_key_of(model.robot()).map_or_else(
+        || format!("json:{}", percent_encode(&compact_json(spec))),
+        str::to_owned,
+    );
     let theta: Vec<String> = model.theta_deg().into_iter().map(fmt_deg).collect();
     let mut out = format!("robot={robot}&theta={}", theta.join(","));
     let locked = model.locked_indices();

@@ -1,13 +1,30 @@
-//! Robot panel: the presets (PA-10 of Table I, the modified arm of Table II, the optimized
-//! arm of Table III), loading and saving robot JSON, and the DH table editor.
+//! Robot panel: the presets in two groups (the paper's arms of Tables I–III and ten commercial
+//! arms, each with its source), loading robot JSON or URDF (the Load… button or a file dropped
+//! onto the window), the URDF chain picker, saving as JSON or URDF, and the DH table editor.
+
+use std::sync::OnceLock;
 
 use egui::{RichText, Ui};
 
+use super::chain_picker::{ChainPicker, PickerAction};
 use super::dh_editor::DhDraft;
-use super::file_io::{FileIo, file_name};
+use super::file_io::{FileIo, Loaded, TextKind, file_name_as};
 use super::palette;
-use ftarm::model::presets::PRESETS;
+use super::robot_file::{self, Outcome};
+use super::shown_text::shown;
+use ftarm::model::presets::{PRESETS, Preset, PresetGroup};
 use ftarm::model::robot::Robot;
+use ftarm::model::spec::RobotSpec;
+use ftarm::model::urdf::to_urdf;
+
+/// Accessible name (and text) of the load button.
+pub const LOAD: &str = "Load…";
+/// Accessible name (and text) of the save-as-JSON button.
+pub const SAVE_JSON: &str = "Save JSON…";
+/// Accessible name (and text) of the save-as-URDF button.
+pub const SAVE_URDF: &str = "Save as URDF…";
+/// Accessible name (and text) of the button that reopens the chain picker.
+pub const CHOOSE_CHAIN: &str = "Choose chain…";
 
 /// Display names of the presets, by key.
 pub fn preset_label(key: &str) -> &'static str {
@@ -15,17 +32,52 @@ pub fn preset_label(key: &str) -> &'static str {
         "pa10" => "PA-10 (Table I)",
         "modified" => "Modified (Table II)",
         "optimized" => "Optimized (Table III)",
+        "panda" => "Panda",
+        "fr3" => "FR3",
+        "iiwa7" => "iiwa 7 R800",
+        "iiwa14" => "iiwa 14 R820",
+        "gen3" => "Gen3",
+        "jaco2_7dof" => "Jaco2 7-DOF",
+        "sawyer" => "Sawyer",
+        "baxter_left" => "Baxter (left arm)",
+        "xarm7" => "xArm 7",
+        "wam7" => "WAM",
         _ => "preset",
     }
 }
 
+/// Every preset with its parsed spec (parsed once).
+fn preset_specs() -> &'static [(&'static Preset, RobotSpec)] {
+    static SPECS: OnceLock<Vec<(&'static Preset, RobotSpec)>> = OnceLock::new();
+    SPECS.get_or_init(|| {
+        PRESETS
+            .iter()
+            .filter_map(|p| ftarm::model::presets::preset(p.key).map(|r| (p, r.spec().clone())))
+            .collect()
+    })
+}
+
 /// The key of the preset whose spec equals `robot`'s, if any.
 pub fn preset_key_of(robot: &Robot) -> Option<&'static str> {
-    PRESETS.iter().find_map(|p| {
-        ftarm::model::presets::preset(p.key)
-            .filter(|r| r.spec() == robot.spec())
-            .map(|_| p.key)
-    })
+    preset_specs()
+        .iter()
+        .find(|(_, s)| s == robot.spec())
+        .map(|(p, _)| p.key)
+}
+
+/// The presets of `group`, in their order.
+pub fn presets_of(group: PresetGroup) -> impl Iterator<Item = &'static Preset> {
+    PRESETS.iter().filter(move |p| p.group == group)
+}
+
+/// The text of `robot` as a file of `kind` (what Save JSON… and Save as URDF… write) and its
+/// suggested file name.
+pub fn robot_file(robot: &Robot, kind: TextKind) -> (String, String) {
+    let text = match kind {
+        TextKind::Urdf => to_urdf(robot),
+        _ => robot.spec().to_json(),
+    };
+    (file_name_as(robot.name(), kind), text)
 }
 
 /// State of the robot panel.
@@ -35,8 +87,11 @@ pub struct RobotPanel {
     pub draft: DhDraft,
     files: FileIo,
     status: Option<Result<String, String>>,
-    button_rects: Option<[egui::Rect; 2]>,
+    button_rects: Option<[egui::Rect; 3]>,
     preset_rects: Vec<egui::Rect>,
+    /// The URDF file of the robot shown (or being chosen from).
+    picker: Option<ChainPicker>,
+    picker_open: bool,
 }
 
 /// What the robot panel asks the app to do.
@@ -57,6 +112,8 @@ impl RobotPanel {
             status: None,
             button_rects: None,
             preset_rects: Vec::new(),
+            picker: None,
+            picker_open: false,
         }
     }
 
@@ -65,8 +122,8 @@ impl RobotPanel {
         self.draft = DhDraft::from_spec(robot.spec());
     }
 
-    /// Where the load and save buttons were drawn last frame.
-    pub fn button_rects(&self) -> Option<[egui::Rect; 2]> {
+    /// Where the Load…, Save JSON… and Save as URDF… buttons were drawn last frame.
+    pub fn button_rects(&self) -> Option<[egui::Rect; 3]> {
         self.button_rects
     }
 
@@ -85,77 +142,197 @@ impl RobotPanel {
         self.status = Some(status);
     }
 
+    /// The chain picker, while it is open.
+    pub fn picker(&self) -> Option<&ChainPicker> {
+        self.picker.as_ref().filter(|_| self.picker_open)
+    }
+
+    /// The chain picker, while it is open, mutably.
+    pub fn picker_mut(&mut self) -> Option<&mut ChainPicker> {
+        self.picker.as_mut().filter(|_| self.picker_open)
+    }
+
+    /// Hands the panel a file read elsewhere (a drop onto the window, a test): it is read on
+    /// the next frame exactly like a file from the Load… button.
+    pub fn offer(&mut self, loaded: Loaded) {
+        self.files.push(loaded);
+    }
+
+    /// Reads a file dropped onto the window or the page (the page's bytes arrive later).
+    pub fn offer_dropped(&mut self, ctx: &egui::Context, file: &egui::DroppedFileHandle) {
+        self.files.push_dropped(ctx, file);
+    }
+
+    /// Reads a loaded file: a robot to switch to, a picker to open, or an error to show.
+    fn receive(&mut self, loaded: Loaded) -> Option<Robot> {
+        match robot_file::read(loaded) {
+            Outcome::Robot {
+                robot,
+                status,
+                picker,
+            } => {
+                self.status = Some(Ok(status));
+                self.picker = picker;
+                self.picker_open = false;
+                Some(robot)
+            }
+            Outcome::Pick { error, picker } => {
+                self.status = Some(Err(format!("{error} — choose the chain below")));
+                self.picker = Some(picker);
+                self.picker_open = true;
+                None
+            }
+            Outcome::Error(e) => {
+                self.status = Some(Err(e));
+                None
+            }
+        }
+    }
+
     /// Draws the panel; returns the robot to switch to, if any.
     pub fn show(&mut self, ui: &mut Ui, robot: &Robot) -> Option<RobotAction> {
         let mut action = None;
-        if let Some(loaded) = self.files.take_loaded() {
-            match loaded
-                .text
-                .map_err(|e| format!("{}: {e}", loaded.name))
-                .and_then(|t| Robot::from_json(&t, &loaded.name).map_err(|e| e.to_string()))
-            {
-                Ok(r) => {
-                    self.status = Some(Ok(format!("loaded {}", loaded.name)));
-                    action = Some(RobotAction::Load(r));
-                }
-                Err(e) => self.status = Some(Err(e)),
-            }
+        if let Some(loaded) = self.files.take_loaded()
+            && let Some(r) = self.receive(loaded)
+        {
+            action = Some(RobotAction::Load(r));
         }
-        let current = preset_key_of(robot);
-        self.preset_rects.clear();
-        ui.horizontal_wrapped(|ui| {
-            for p in PRESETS {
-                let resp = ui.selectable_label(current == Some(p.key), preset_label(p.key));
-                self.preset_rects.push(resp.rect);
-                if resp.clicked()
-                    && let Some(r) = ftarm::model::presets::preset(p.key)
-                {
-                    self.status = None;
-                    action = Some(RobotAction::Load(r));
-                }
-            }
-        });
-        ui.horizontal(|ui| {
-            let load = ui.button("Load JSON…");
-            if load.clicked() {
-                self.files.open(ui.ctx());
-            }
-            let save = ui.button("Save JSON…");
-            if save.clicked()
-                && let Some(s) = self
-                    .files
-                    .save(&file_name(robot.name()), &robot.spec().to_json())
-            {
-                self.status = Some(s);
-            }
-            self.button_rects = Some([load.rect, save.rect]);
-        });
+        if let Some(r) = self.presets(ui, robot) {
+            action = Some(RobotAction::Load(r));
+        }
+        self.file_buttons(ui, robot);
         ui.label(
             RichText::new(format!(
                 "{} — {} joints, {} DH",
-                robot.name(),
+                shown(ui, robot.name()),
                 robot.dof(),
                 robot.convention().name()
             ))
             .small(),
         );
+        if let Some(d) = &robot.spec().description {
+            ui.label(
+                RichText::new(format!("Source: {}", shown(ui, d)))
+                    .small()
+                    .weak(),
+            );
+        }
         match &self.status {
             Some(Ok(s)) => {
-                ui.label(RichText::new(s).small());
+                ui.label(RichText::new(shown(ui, s)).small());
             }
             Some(Err(e)) => {
-                ui.colored_label(palette::WORST, format!("Error: {e}"));
+                ui.colored_label(palette::WORST, format!("Error: {}", shown(ui, e)));
             }
             None => {}
+        }
+        if self.picker_open
+            && let Some(p) = self.picker.as_mut()
+        {
+            ui.group(|ui| match p.show(ui) {
+                Some(PickerAction::Load(r)) => {
+                    self.status = Some(Ok(robot_file::urdf_status(p.file(), &r)));
+                    self.picker_open = false;
+                    action = Some(RobotAction::Load(r));
+                }
+                Some(PickerAction::Close) => self.picker_open = false,
+                None => {}
+            });
         }
         ui.separator();
         egui::CollapsingHeader::new("DH table")
             .default_open(true)
             .show(ui, |ui| {
+                if robot.spec().base.is_some() {
+                    ui.label(
+                        RichText::new(
+                            "The base frame (and the tool's orientation) are kept as loaded.",
+                        )
+                        .small()
+                        .weak(),
+                    );
+                }
                 if let Some(r) = self.draft.show(ui) {
                     action = Some(RobotAction::Edit(r));
                 }
             });
         action
+    }
+
+    /// The preset buttons, grouped; returns the preset clicked.
+    fn presets(&mut self, ui: &mut Ui, robot: &Robot) -> Option<Robot> {
+        let current = preset_key_of(robot);
+        let mut chosen = None;
+        self.preset_rects.clear();
+        for group in [PresetGroup::Paper, PresetGroup::Commercial] {
+            ui.label(RichText::new(group.name()).strong())
+                .on_hover_text(match group {
+                    PresetGroup::Paper => {
+                        "the arms of Ben-Gharbia, Maciejewski, Roberts (Tables I–III)"
+                    }
+                    PresetGroup::Commercial => {
+                        "commercial 7-joint arms from their published kinematics"
+                    }
+                });
+            ui.horizontal_wrapped(|ui| {
+                for p in presets_of(group) {
+                    let source = preset_specs()
+                        .iter()
+                        .find(|(q, _)| q.key == p.key)
+                        .and_then(|(_, s)| s.description.as_deref())
+                        .map(|d| shown(ui, d))
+                        .unwrap_or_default();
+                    let resp = ui
+                        .selectable_label(current == Some(p.key), preset_label(p.key))
+                        .on_hover_text(source);
+                    self.preset_rects.push(resp.rect);
+                    if resp.clicked()
+                        && let Some(r) = ftarm::model::presets::preset(p.key)
+                    {
+                        chosen = Some(r);
+                    }
+                }
+            });
+        }
+        if chosen.is_some() {
+            self.status = None;
+            self.picker = None;
+            self.picker_open = false;
+        }
+        chosen
+    }
+
+    /// Load…, Save JSON…, Save as URDF… and, for a URDF robot, Choose chain….
+    fn file_buttons(&mut self, ui: &mut Ui, robot: &Robot) {
+        ui.horizontal_wrapped(|ui| {
+            let load = ui
+                .button(LOAD)
+                .on_hover_text("a robot JSON or a URDF file (or drop one onto the window)");
+            if load.clicked() {
+                self.files.open(ui.ctx());
+            }
+            let mut save = |ui: &mut Ui, label: &str, kind: TextKind| {
+                let resp = ui.button(label);
+                if resp.clicked() {
+                    let (name, text) = robot_file(robot, kind);
+                    if let Some(s) = self.files.save(kind, &name, &text) {
+                        self.status = Some(s);
+                    }
+                }
+                resp.rect
+            };
+            let json = save(ui, SAVE_JSON, TextKind::RobotJson);
+            let urdf = save(ui, SAVE_URDF, TextKind::Urdf);
+            self.button_rects = Some([load.rect, json, urdf]);
+            if self.picker.is_some()
+                && !self.picker_open
+                && ui
+                    .button(CHOOSE_CHAIN)
+                    .on_hover_text("import another chain of the same URDF file")
+                    .clicked()
+            {
+                self.picker_open = true;
+            }
+        });
     }
 }

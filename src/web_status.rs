@@ -36,6 +36,19 @@ pub struct Status {
     pub frames: u64,
     /// Robot name.
     pub robot: String,
+    /// The robot's description: its source (a preset's table, an imported URDF file).
+    pub robot_source: Option<String>,
+    /// Each joint's name (a URDF joint name, or "joint i").
+    pub joint_names: Vec<String>,
+    /// Each slider's range in degrees (the joint limits, ±360° for unlimited joints).
+    pub ranges_deg: Vec<[f64; 2]>,
+    /// The permalink hash of the robot, θ and locks (what *Copy link* copies, without `#`).
+    pub link: String,
+    /// How much of the 3D view the arm fills: the largest |x| or |y| of its points in
+    /// normalised device coordinates (1 = the edge of the view).
+    pub view_extent: f32,
+    /// The URDF chain picker, while it is open.
+    pub chain_picker: Option<PickerStatus>,
     /// `"wgpu:<backend>"` or `"none"` (flat fallback).
     pub renderer: String,
     /// Screen rectangles of the joint sliders, in CSS pixels.
@@ -48,8 +61,8 @@ pub struct Status {
     pub locks: Vec<RectPx>,
     /// Screen rectangles of the preset buttons.
     pub presets: Vec<RectPx>,
-    /// Screen rectangles of the "Load JSON…" and "Save JSON…" buttons.
-    pub files: Option<[RectPx; 2]>,
+    /// Screen rectangles of the "Load…", "Save JSON…" and "Save as URDF…" buttons.
+    pub files: Option<[RectPx; 3]>,
     /// The robot panel's status line (`Ok` text or `Err` text).
     pub file_status: Option<String>,
     /// Kernel throughput, when the page asked for it with `?kernelbench`.
@@ -66,6 +79,21 @@ pub struct Status {
     pub analysis_cancel: Option<RectPx>,
     /// The last analysis run, if any.
     pub analysis: Option<AnalysisStatus>,
+}
+
+/// The URDF chain picker's state.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct PickerStatus {
+    /// The URDF file.
+    pub file: String,
+    /// The chosen base link.
+    pub base: String,
+    /// The tip links offered, most joints first.
+    pub tips: Vec<String>,
+    /// The chosen tip link.
+    pub tip: Option<String>,
+    /// Why the last chosen chain did not load.
+    pub error: Option<String>,
 }
 
 /// Where the last analysis run stands.

@@ -4,6 +4,11 @@
 //  * checks the canvas shows the arm (not blank; red and green joints present);
 //  * drags joint 2's slider and sees θ2 and K change;
 //  * Load JSON (file picker) loads a robot file, Save JSON downloads it back;
+//  * Load… with a URDF (panda.urdf of the core's test data) draws the arm framed in the view,
+//    the sliders span the file's limits (a drag past the end stops there), the joint names and
+//    K show (K equal to the native CLI's `ftarm measure` on the same file and θ when a CLI
+//    binary is built); a URDF dropped onto the canvas loads; Save as URDF downloads; the
+//    permalink of the URDF robot reopens it;
 //  * plays the self-motion for a few seconds and sees K rise;
 //  * a reload restores the saved state, a broken saved state gives defaults and a notice;
 //  * fails on any console error, page error or panic;
@@ -19,6 +24,7 @@ import { spawn } from "node:child_process";
 import { mkdtempSync, rmSync, statSync, writeFileSync, readFileSync, mkdirSync, existsSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join, dirname } from "node:path";
+import { execFileSync } from "node:child_process";
 import { fileURLToPath } from "node:url";
 import { decodePng, imageStats } from "./png.mjs";
 import { COMMON_FLAGS, MODE_FLAGS, freePort, sleep, status, waitFor } from "./harness.mjs";
@@ -29,6 +35,152 @@ const modes = (process.env.FTARM_BROWSER_MODES || "webgl,webgpu,nographics").spl
 const shots = process.env.FTARM_SHOTS || "";
 const centre = ([x, y, w, h]) => [x + w / 2, y + h / 2];
 const START = "robot=optimized&theta=0,40,100,300,300,250,90";
+const urdfDir = join(here, "..", "..", "crates", "ftarm", "tests", "data", "urdf");
+// The native CLI that cargo test builds, for a cross-check of K (skipped when absent).
+const cli = [process.env.FTARM_CLI, join(here, "..", "..", "target", "debug", "ftarm"),
+  join(here, "..", "..", "target", "release", "ftarm")].find((p) => p && existsSync(p));
+
+// Revolute joint limits (degrees) of a URDF's joints, in file order.
+function urdfLimitsDeg(text) {
+  const out = [];
+  for (const m of text.matchAll(/<joint name="([^"]+)" type="revolute">.*?<limit lower="([^"]+)" upper="([^"]+)"/g)) {
+    out.push({ name: m[1], deg: [Number(m[2]) * 180 / Math.PI, Number(m[3]) * 180 / Math.PI] });
+  }
+  return out;
+}
+
+// Clicks the button at status.files[index] until a file chooser opens (egui acts on a click in
+// its next frame, which can take a second on a software renderer).
+async function openChooser(page, index, [vx, vy, vw, vh]) {
+  for (let attempt = 0; attempt < 5; attempt++) {
+    await page.mouse.move(vx + vw / 2, vy + vh / 2);
+    await sleep(300);
+    const [lx, ly, lw, lh] = (await status(page)).files[index];
+    const fc = page.waitForEvent("filechooser", { timeout: 8000 }).catch(() => null);
+    await page.mouse.click(lx + lw / 2, ly + lh / 2);
+    const chooser = await fc;
+    if (chooser) return chooser;
+  }
+  return null;
+}
+
+// Whether a screenshot of the 3D view shows an arm (many colours, red and green joints).
+async function viewShowsArm(page, [vx, vy, vw, vh], shot) {
+  const png = await page.screenshot({ clip: { x: vx, y: vy + 30, width: vw, height: vh - 30 } });
+  if (shot) writeFileSync(shot, png);
+  const st = imageStats(decodePng(png));
+  return { ok: st.distinct >= 40 && st.farShare >= 0.02 && st.redShare >= 0.0003 && st.greenShare >= 0.0003, st };
+}
+
+// Load… a URDF, drop another onto the canvas, Save as URDF, and reopen the URDF robot from its
+// permalink (issue 13).
+async function urdfChecks(page, context, port, profile, view, errors) {
+  const out = {};
+  const pandaText = readFileSync(join(urdfDir, "panda.urdf"), "utf8");
+  const limits = urdfLimitsDeg(pandaText);
+  const chooser = await openChooser(page, 0, view);
+  if (!chooser) throw new Error("Load… did not open a file picker for the URDF");
+  await chooser.setFiles(join(urdfDir, "panda.urdf"));
+  const su = await waitFor(async () => {
+    await page.mouse.move(view[0] + view[2] / 2, view[1] + view[3] / 2 + Math.random() * 4);
+    const s = await status(page);
+    return s && s.robot === "panda" ? s : null;
+  }, "the URDF robot", 15000);
+  if (su.joint_names.join(",") !== limits.map((l) => l.name).join(",")) {
+    throw new Error(`joint names ${su.joint_names} vs the file's ${limits.map((l) => l.name)}`);
+  }
+  limits.forEach((l, i) => {
+    const r = su.ranges_deg[i];
+    if (Math.abs(r[0] - l.deg[0]) > 1e-9 || Math.abs(r[1] - l.deg[1]) > 1e-9) {
+      throw new Error(`slider ${i + 1} spans ${r}, the file says ${l.deg}`);
+    }
+  });
+  if (!(su.k > 0 && Number.isFinite(su.k))) throw new Error(`K readout ${su.k}`);
+  if (!/panda\.urdf/.test(su.robot_source || "")) throw new Error(`source ${su.robot_source}`);
+  await sleep(500);
+  const shown = await viewShowsArm(page, su.view, shots && join(shots, "urdf-panda.png"));
+  if (!shown.ok) throw new Error(`the URDF arm is not drawn: ${JSON.stringify(shown.st)}`);
+  if (Math.abs(su.view_extent - 0.85) > 0.02) throw new Error(`the Panda fills ${su.view_extent} of the view, not 0.85`);
+  out.load = { robot: su.robot, k: su.k, extent: su.view_extent, canvas: shown.st };
+  // Native K on the same file and θ (the CLI's reference path; wasm and native agree to 1e-9).
+  if (cli) {
+    const m = JSON.parse(execFileSync(cli, ["measure", "--robot", join(urdfDir, "panda.urdf"),
+      "--theta-deg", su.theta_deg.join(","), "--json"], { encoding: "utf8" }));
+    if (Math.abs(m.k - su.k) > 1e-9) throw new Error(`K in the browser ${su.k}, native ${m.k}`);
+    out.native_k = m.k;
+  } else {
+    out.native_k = "skipped (no target/debug/ftarm)";
+  }
+  // A drag of joint 1's slider past its right end stops at the file's upper limit.
+  {
+    const [sx, sy, sw, sh] = su.sliders[0];
+    await page.mouse.move(sx + sw * 0.5, sy + sh / 2);
+    await page.mouse.down();
+    for (let i = 1; i <= 10; i++) await page.mouse.move(sx + sw * (0.5 + 0.1 * i), sy + sh / 2);
+    await page.mouse.up();
+    const sd = await waitFor(async () => {
+      const s = await status(page);
+      return s && Math.abs(s.theta_deg[0] - limits[0].deg[1]) < 1e-6 ? s : null;
+    }, "θ1 at the file's upper limit", 15000).catch(async () => status(page));
+    if (Math.abs(sd.theta_deg[0] - limits[0].deg[1]) > 1e-6) {
+      throw new Error(`θ1 = ${sd.theta_deg[0]} after a drag past the end, limit ${limits[0].deg[1]}`);
+    }
+    out.slider_end = sd.theta_deg[0];
+  }
+  // Save as URDF downloads the robot as URDF.
+  {
+    let download = null;
+    for (let attempt = 0; attempt < 3 && !download; attempt++) {
+      await page.mouse.move(view[0] + view[2] / 2, view[1] + view[3] / 2);
+      await sleep(300);
+      const [x, y, w, h] = (await status(page)).files[2];
+      const dl = page.waitForEvent("download", { timeout: 8000 }).catch(() => null);
+      await page.mouse.click(x + w / 2, y + h / 2);
+      download = await dl;
+    }
+    if (!download) throw new Error("Save as URDF did not download");
+    const text = readFileSync(await download.path(), "utf8");
+    const revolute = (text.match(/type="revolute"/g) || []).length;
+    if (!text.includes("<robot") || revolute !== 7) throw new Error(`downloaded URDF with ${revolute} revolute joints`);
+    out.saved = download.suggestedFilename();
+  }
+  // The permalink of the URDF robot reopens it in a new page.
+  {
+    const s = await status(page);
+    const p2 = await context.newPage();
+    p2.on("console", (m) => { if (m.type() === "error") errors.push(`console.error: ${m.text()}`); });
+    p2.on("pageerror", (e) => errors.push(`page error: ${e.message}`));
+    await p2.goto(`http://127.0.0.1:${port}/?permalink#${s.link}`);
+    const r = await frameAfter(p2, 3);
+    if (r.robot !== "panda" || r.joint_names.join(",") !== s.joint_names.join(",")) {
+      throw new Error(`the permalink opened ${r.robot} ${r.joint_names}`);
+    }
+    const dTheta = Math.max(...r.theta_deg.map((t, i) => Math.abs(t - s.theta_deg[i])));
+    if (dTheta > 1e-4 || Math.abs(r.k - s.k) > 1e-6) throw new Error(`the permalink gives θ off by ${dTheta}, K ${r.k} vs ${s.k}`);
+    out.permalink = { chars: s.link.length, k: r.k };
+    await p2.close();
+  }
+  // A URDF dropped onto the canvas loads (the bytes come with the drop).
+  {
+    const text = readFileSync(join(urdfDir, "xarm7.urdf"), "utf8");
+    await page.evaluate((text) => {
+      const dt = new DataTransfer();
+      dt.items.add(new File([text], "xarm7.urdf", { type: "application/xml" }));
+      const canvas = document.getElementById("ftarm_canvas");
+      for (const type of ["dragenter", "dragover", "drop"]) {
+        canvas.dispatchEvent(new DragEvent(type, { dataTransfer: dt, bubbles: true, cancelable: true }));
+      }
+    }, text);
+    const sd = await waitFor(async () => {
+      await page.mouse.move(view[0] + view[2] / 2, view[1] + view[3] / 2 + Math.random() * 4);
+      const s = await status(page);
+      return s && s.robot === "xarm7" ? s : null;
+    }, "the dropped URDF", 15000);
+    if (sd.joint_names[0] !== "joint1") throw new Error(`dropped robot joints ${sd.joint_names}`);
+    out.dropped = { robot: sd.robot, status: sd.file_status };
+  }
+  return out;
+}
 
 
 async function frameAfter(page, frames) {
@@ -209,6 +361,9 @@ async function runMode(mode, port) {
       }
       result.files = { loaded: sl.robot, status: sl.file_status, downloaded: download.suggestedFilename() };
     }
+
+    // 3c. URDF in and out (issue 13).
+    result.urdf = await urdfChecks(page, context, port, profile, [vx, vy, vw, vh], errors);
 
     // 4. Benchmark: fresh page at speed 2000 steps/frame, steps/s while drawing; timed after the
     //    kernel benchmark (which blocks frame 3 for about 2.5 s) has finished.
