@@ -44,7 +44,7 @@ pub struct ChainPicker {
 #[derive(Debug)]
 pub enum PickerAction {
     /// Load this robot (the chosen chain).
-    Load(Robot),
+    Load(Box<Robot>),
     /// Close the picker.
     Close,
 }
@@ -237,7 +237,7 @@ impl ChainPicker {
             if load.clicked()
                 && let Ok(robot) = self.load()
             {
-                action = Some(PickerAction::Load(robot));
+                action = Some(PickerAction::Load(Box::new(robot)));
             }
             if ui.button("Close").accessible_name(CLOSE).clicked() {
                 action = Some(PickerAction::Close);

@@ -80,7 +80,7 @@ pub fn show(ui: &mut Ui, model: &mut ArmModel, running: bool) -> JointEdits {
         .clamp(80.0, 600.0);
     let previous = ui.spacing().slider_width;
     ui.spacing_mut().slider_width = width;
-    for i in 0..n {
+    for (i, text) in labels.iter().enumerate() {
         let [lo, hi] = model.range_deg(i);
         let locked = model.locked()[i];
         let shown = model.theta()[i].to_degrees();
@@ -101,7 +101,7 @@ pub fn show(ui: &mut Ui, model: &mut ArmModel, running: bool) -> JointEdits {
                 model.set_locked(i, lock);
                 edits.locks_changed = true;
             }
-            let mut label = RichText::new(labels[i].as_str()).monospace();
+            let mut label = RichText::new(text.as_str()).monospace();
             if i == worst {
                 label = label.color(palette::WORST);
             }

@@ -16,18 +16,18 @@ pub enum Outcome {
     /// A robot, with the status line to show.
     Robot {
         /// The robot.
-        robot: Robot,
+        robot: Box<Robot>,
         /// What was loaded ("loaded panda.urdf (…)").
         status: String,
         /// For a URDF file, the picker to choose another chain of it later.
-        picker: Option<ChainPicker>,
+        picker: Option<Box<ChainPicker>>,
     },
     /// A URDF whose default chain failed: the error, and a picker over its chains.
     Pick {
         /// Why the default chain failed.
         error: String,
         /// The picker.
-        picker: ChainPicker,
+        picker: Box<ChainPicker>,
     },
     /// The file is not a valid robot.
     Error(String),
@@ -48,11 +48,11 @@ pub fn read(loaded: Loaded) -> Outcome {
         Err(e) => return Outcome::Error(format!("{name}: {e}")),
     };
     if is_urdf(&name, &text) {
-        read_urdf(name, text)
+        read_urdf(&name, text)
     } else {
         match Robot::from_json(&text, &name) {
             Ok(robot) => Outcome::Robot {
-                robot,
+                robot: Box::new(robot),
                 status: format!("loaded {name}"),
                 picker: None,
             },
@@ -71,21 +71,21 @@ pub fn urdf_status(name: &str, robot: &Robot) -> String {
     )
 }
 
-fn read_urdf(name: String, text: String) -> Outcome {
+fn read_urdf(name: &str, text: String) -> Outcome {
     // A document that does not parse, or a tree that is not one, has no chain to pick.
-    let doc = match UrdfDocument::parse(&text, &name) {
+    let doc = match UrdfDocument::parse(&text, name) {
         Ok(d) => d,
         Err(e) => return Outcome::Error(e.to_string()),
     };
     if let Err(e) = urdf::tip_candidates(&doc, None) {
-        return Outcome::Error(e.within(&name).to_string());
+        return Outcome::Error(e.within(name).to_string());
     }
-    let result = urdf::robot_from_urdf(&text, &name, &ChainChoice::default());
-    let picker = ChainPicker::new(name.clone(), text, &doc);
+    let result = urdf::robot_from_urdf(&text, name, &ChainChoice::default());
+    let picker = Box::new(ChainPicker::new(name.to_owned(), text, &doc));
     match result {
         Ok(robot) => Outcome::Robot {
-            status: urdf_status(&name, &robot),
-            robot,
+            status: urdf_status(name, &robot),
+            robot: Box::new(robot),
             picker: Some(picker),
         },
         Err(e) if picker.is_empty() => Outcome::Error(e.to_string()),

@@ -90,7 +90,7 @@ pub struct RobotPanel {
     button_rects: Option<[egui::Rect; 3]>,
     preset_rects: Vec<egui::Rect>,
     /// The URDF file of the robot shown (or being chosen from).
-    picker: Option<ChainPicker>,
+    picker: Option<Box<ChainPicker>>,
     picker_open: bool,
 }
 
@@ -144,12 +144,13 @@ impl RobotPanel {
 
     /// The chain picker, while it is open.
     pub fn picker(&self) -> Option<&ChainPicker> {
-        self.picker.as_ref().filter(|_| self.picker_open)
+        self.picker.as_deref().filter(|_| self.picker_open)
     }
 
     /// The chain picker, while it is open, mutably.
     pub fn picker_mut(&mut self) -> Option<&mut ChainPicker> {
-        self.picker.as_mut().filter(|_| self.picker_open)
+        let open = self.picker_open;
+        self.picker.as_deref_mut().filter(|_| open)
     }
 
     /// Hands the panel a file read elsewhere (a drop onto the window, a test): it is read on
@@ -174,7 +175,7 @@ impl RobotPanel {
                 self.status = Some(Ok(status));
                 self.picker = picker;
                 self.picker_open = false;
-                Some(robot)
+                Some(*robot)
             }
             Outcome::Pick { error, picker } => {
                 self.status = Some(Err(format!("{error} — choose the chain below")));
@@ -233,7 +234,7 @@ impl RobotPanel {
                 Some(PickerAction::Load(r)) => {
                     self.status = Some(Ok(robot_file::urdf_status(p.file(), &r)));
                     self.picker_open = false;
-                    action = Some(RobotAction::Load(r));
+                    action = Some(RobotAction::Load(*r));
                 }
                 Some(PickerAction::Close) => self.picker_open = false,
                 None => {}

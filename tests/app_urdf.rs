@@ -452,9 +452,11 @@ fn presets_are_grouped_paper_and_commercial_with_their_source() {
         let at = y(preset_label(p.key));
         match p.group {
             PresetGroup::Paper => {
-                assert!(paper < at && at < commercial, "{} not under Paper", p.key)
+                assert!(paper < at && at < commercial, "{} not under Paper", p.key);
             }
-            PresetGroup::Commercial => assert!(commercial < at, "{} not under Commercial", p.key),
+            PresetGroup::Commercial => {
+                assert!(commercial < at, "{} not under Commercial", p.key);
+            }
         }
     }
     let mut h = h;
