@@ -158,9 +158,11 @@ pub fn build(model: &ArmModel, frames: bool) -> Scene {
     let joint_len = 0.11 * reach;
     let mut cyl = Vec::new();
     links(&mut cyl, model, 0.022 * reach);
-    joints(&mut cyl, model, joint_r, joint_len);
+    let mounted = is_mounted(model, reach);
+    let foot = 0.02 * reach;
+    joints(&mut cyl, model, joint_r, joint_len, mounted.then_some(foot));
     let ground = ground(model, reach);
-    if is_mounted(model, reach) {
+    if mounted {
         mount(&mut cyl, model, reach, joint_r);
     } else {
         base(&mut cyl, reach, ground, joint_r, joint_len);
@@ -208,8 +210,16 @@ fn links(cyl: &mut Vec<Cylinder>, model: &ArmModel, link_r: f32) {
     cyl.push(link(last, ee));
 }
 
-/// The joints along their axes, coloured by fσm; a locked joint greyed with a collar.
-fn joints(cyl: &mut Vec<Cylinder>, model: &ArmModel, joint_r: f32, joint_len: f32) {
+/// The joints along their axes, coloured by fσm; a locked joint greyed with a collar. A
+/// near-vertical joint that would reach below `floor` (a mounted arm's foot) slides up its
+/// axis onto it.
+fn joints(
+    cyl: &mut Vec<Cylinder>,
+    model: &ArmModel,
+    joint_r: f32,
+    joint_len: f32,
+    floor: Option<f32>,
+) {
     let kin = model.kinematics();
     let m = model.measures();
     let robot = model.robot();
@@ -228,6 +238,12 @@ fn joints(cyl: &mut Vec<Cylinder>, model: &ArmModel, joint_r: f32, joint_len: f3
                 .any(|(q, b)| q.distance(p) < joint_len * 0.9 && a.dot(*b).abs() > 0.95)
             {
                 p += a * joint_len * 1.1 * dir;
+            }
+        }
+        if let Some(z) = floor {
+            let low = p.z - 0.5 * joint_len * a.z.abs();
+            if a.z.abs() > 0.95 && low < z && p.z >= -1e-6 {
+                p += a * ((z - low) / a.z);
             }
         }
         placed.push((p, a));

@@ -604,3 +604,42 @@ fn the_camera_frames_a_small_and_a_large_arm_alike() {
     h.run_steps(3);
     assert!((fill(&h) - camera::FILL).abs() < 0.01);
 }
+
+/// A commercial or URDF arm stands on the floor at its mounting point (nothing of it below the
+/// grid at its zero pose); the paper's arms, whose world origin is inside the shoulder, on a
+/// pedestal a quarter reach below it.
+#[test]
+fn mounted_arms_stand_on_the_floor_and_the_papers_arms_on_a_pedestal() {
+    let text = read("panda.urdf");
+    let imported =
+        ftarm::model::urdf::robot_from_urdf(&text, "panda.urdf", &ChainChoice::default())
+            .expect("imports");
+    for robot in [
+        imported,
+        preset("panda").expect("preset"),
+        preset("iiwa7").expect("preset"),
+    ] {
+        let model =
+            ftarm_app::model::ArmModel::with_theta(robot.clone(), &vec![0.0; 7]).expect("valid");
+        let reach = arm_mesh::reach(&model);
+        assert!(arm_mesh::is_mounted(&model, reach), "{}", robot.name());
+        assert_eq!(arm_mesh::ground(&model, reach), 0.0);
+        let scene = arm_mesh::build(&model, true);
+        let low = scene
+            .cylinders
+            .iter()
+            .flat_map(|c| [c.from.z, c.to.z])
+            .fold(f32::INFINITY, f32::min);
+        assert!(
+            low > -1e-4,
+            "{}: part of the arm at z = {low}",
+            robot.name()
+        );
+    }
+    for key in ["pa10", "optimized"] {
+        let model = ftarm_app::model::ArmModel::new(preset(key).expect("preset"));
+        let reach = arm_mesh::reach(&model);
+        assert!(!arm_mesh::is_mounted(&model, reach), "{key}");
+        assert_eq!(arm_mesh::ground(&model, reach), -0.25 * reach);
+    }
+}

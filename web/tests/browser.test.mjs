@@ -95,18 +95,34 @@ async function urdfChecks(page, context, port, profile, view, errors) {
       throw new Error(`slider ${i + 1} spans ${r}, the file says ${l.deg}`);
     }
   });
-  if (!(su.k > 0 && Number.isFinite(su.k))) throw new Error(`K readout ${su.k}`);
+  if (!(su.k >= 0 && Number.isFinite(su.k))) throw new Error(`K readout ${su.k}`);
   if (!/panda\.urdf/.test(su.robot_source || "")) throw new Error(`source ${su.robot_source}`);
   await sleep(500);
   const shown = await viewShowsArm(page, su.view, shots && join(shots, "urdf-panda.png"));
   if (!shown.ok) throw new Error(`the URDF arm is not drawn: ${JSON.stringify(shown.st)}`);
   if (Math.abs(su.view_extent - 0.85) > 0.02) throw new Error(`the Panda fills ${su.view_extent} of the view, not 0.85`);
   out.load = { robot: su.robot, k: su.k, extent: su.view_extent, canvas: shown.st };
+  // The file's zero pose is singular (K = 0): drag joints 2 and 4 away from it until K > 0.01.
+  let sk = su;
+  for (let attempt = 0; attempt < 4 && !(sk.k > 0.01); attempt++) {
+    for (const [j, to] of [[1, 0.75], [3, 0.4]]) {
+      const [sx, sy, sw, sh] = sk.sliders[j];
+      await page.mouse.move(sx + sw * 0.5, sy + sh / 2);
+      await page.mouse.down();
+      for (let i = 1; i <= 8; i++) await page.mouse.move(sx + sw * (0.5 + (to - 0.5) * i / 8), sy + sh / 2);
+      await page.mouse.up();
+      await sleep(300);
+    }
+    sk = await waitFor(async () => { const s = await status(page); return s && s.k > 0.01 ? s : null; },
+      "K > 0.01 after the drags", 10000).catch(async () => status(page));
+  }
+  if (!(sk.k > 0.01)) throw new Error(`K = ${sk.k} after dragging joints 2 and 4 (θ ${sk.theta_deg})`);
+  out.k_after_drag = sk.k;
   // Native K on the same file and θ (the CLI's reference path; wasm and native agree to 1e-9).
   if (cli) {
     const m = JSON.parse(execFileSync(cli, ["measure", "--robot", join(urdfDir, "panda.urdf"),
-      "--theta-deg", su.theta_deg.join(","), "--json"], { encoding: "utf8" }));
-    if (Math.abs(m.k - su.k) > 1e-9) throw new Error(`K in the browser ${su.k}, native ${m.k}`);
+      "--theta-deg", sk.theta_deg.join(","), "--json"], { encoding: "utf8" }));
+    if (Math.abs(m.k - sk.k) > 1e-9) throw new Error(`K in the browser ${sk.k}, native ${m.k}`);
     out.native_k = m.k;
   } else {
     out.native_k = "skipped (no target/debug/ftarm)";
@@ -156,7 +172,7 @@ async function urdfChecks(page, context, port, profile, view, errors) {
       throw new Error(`the permalink opened ${r.robot} ${r.joint_names}`);
     }
     const dTheta = Math.max(...r.theta_deg.map((t, i) => Math.abs(t - s.theta_deg[i])));
-    if (dTheta > 1e-4 || Math.abs(r.k - s.k) > 1e-6) throw new Error(`the permalink gives θ off by ${dTheta}, K ${r.k} vs ${s.k}`);
+    if (!(s.k > 0.01) || dTheta > 1e-4 || Math.abs(r.k - s.k) > 1e-6) throw new Error(`the permalink gives θ off by ${dTheta}, K ${r.k} vs ${s.k}`);
     out.permalink = { chars: s.link.length, k: r.k };
     await p2.close();
   }
