@@ -620,7 +620,7 @@ fn mounted_arms_stand_on_the_floor_and_the_papers_arms_on_a_pedestal() {
         preset("iiwa7").expect("preset"),
     ] {
         let model =
-            ftarm_app::model::ArmModel::with_theta(robot.clone(), &vec![0.0; 7]).expect("valid");
+            ftarm_app::model::ArmModel::with_theta(robot.clone(), &[0.0; 7]).expect("valid");
         let reach = arm_mesh::reach(&model);
         assert!(arm_mesh::is_mounted(&model, reach), "{}", robot.name());
         assert_eq!(arm_mesh::ground(&model, reach), 0.0);
