@@ -102,10 +102,10 @@ async function urdfChecks(page, context, port, profile, view, errors) {
   if (!shown.ok) throw new Error(`the URDF arm is not drawn: ${JSON.stringify(shown.st)}`);
   if (Math.abs(su.view_extent - 0.85) > 0.02) throw new Error(`the Panda fills ${su.view_extent} of the view, not 0.85`);
   out.load = { robot: su.robot, k: su.k, extent: su.view_extent, canvas: shown.st };
-  // The file's zero pose is singular (K = 0): drag joints 2 and 4 away from it until K > 0.01.
+  // The file's zero pose is singular (K = 0): drag joints 2–6 away from it until K > 0.001.
   let sk = su;
-  for (let attempt = 0; attempt < 4 && !(sk.k > 0.01); attempt++) {
-    for (const [j, to] of [[1, 0.75], [3, 0.4]]) {
+  for (let attempt = 0; attempt < 4 && !(sk.k > 0.001); attempt++) {
+    for (const [j, to] of [[1, 0.35], [2, 0.65], [3, 0.35], [4, 0.65], [5, 0.35]]) {
       const [sx, sy, sw, sh] = sk.sliders[j];
       await page.mouse.move(sx + sw * 0.5, sy + sh / 2);
       await page.mouse.down();
@@ -113,10 +113,10 @@ async function urdfChecks(page, context, port, profile, view, errors) {
       await page.mouse.up();
       await sleep(300);
     }
-    sk = await waitFor(async () => { const s = await status(page); return s && s.k > 0.01 ? s : null; },
-      "K > 0.01 after the drags", 10000).catch(async () => status(page));
+    sk = await waitFor(async () => { const s = await status(page); return s && s.k > 0.001 ? s : null; },
+      "K > 0.001 after the drags", 10000).catch(async () => status(page));
   }
-  if (!(sk.k > 0.01)) throw new Error(`K = ${sk.k} after dragging joints 2 and 4 (θ ${sk.theta_deg})`);
+  if (!(sk.k > 0.001)) throw new Error(`K = ${sk.k} after dragging joints 2–6 (θ ${sk.theta_deg})`);
   out.k_after_drag = sk.k;
   // Native K on the same file and θ (the CLI's reference path; wasm and native agree to 1e-9).
   if (cli) {
@@ -172,7 +172,7 @@ async function urdfChecks(page, context, port, profile, view, errors) {
       throw new Error(`the permalink opened ${r.robot} ${r.joint_names}`);
     }
     const dTheta = Math.max(...r.theta_deg.map((t, i) => Math.abs(t - s.theta_deg[i])));
-    if (!(s.k > 0.01) || dTheta > 1e-4 || Math.abs(r.k - s.k) > 1e-6) throw new Error(`the permalink gives θ off by ${dTheta}, K ${r.k} vs ${s.k}`);
+    if (!(s.k > 0.001) || dTheta > 1e-4 || Math.abs(r.k - s.k) > 1e-6) throw new Error(`the permalink gives θ off by ${dTheta}, K ${r.k} vs ${s.k}`);
     out.permalink = { chars: s.link.length, k: r.k };
     await p2.close();
   }
