@@ -55,6 +55,39 @@ fn offer(h: &mut Harness<'static, FtApp>, file: Loaded) {
     h.run_steps(2);
 }
 
+/// `a` and `b` are the same robot up to JSON's last digit: names, source, convention and
+/// limits equal, every length and angle, the base and tool frames within 1e-12, and the same
+/// fσm at q_test to 1e-12. (serde_json's default float parser, without `float_roundtrip`, may
+/// read a number one ulp away from what it wrote: 0.36441999999999997 → 0.36442.)
+fn assert_same_robot(a: &Robot, b: &Robot) {
+    let (sa, sb) = (a.spec(), b.spec());
+    assert_eq!(sa.name, sb.name);
+    assert_eq!(sa.description, sb.description);
+    assert_eq!(sa.convention, sb.convention);
+    assert_eq!(sa.joints.len(), sb.joints.len());
+    let close = |x: f64, y: f64| (x - y).abs() <= 1e-12 * x.abs().max(1.0);
+    for (ja, jb) in sa.joints.iter().zip(&sb.joints) {
+        assert_eq!(ja.name, jb.name);
+        assert!(close(ja.alpha_deg, jb.alpha_deg) && close(ja.a, jb.a) && close(ja.d, jb.d));
+        assert!(close(ja.theta_offset_deg, jb.theta_offset_deg));
+        assert_eq!(ja.limits_deg.is_some(), jb.limits_deg.is_some());
+        if let (Some(la), Some(lb)) = (ja.limits_deg, jb.limits_deg) {
+            assert!(
+                close(la[0], lb[0]) && close(la[1], lb[1]),
+                "{la:?} vs {lb:?}"
+            );
+        }
+    }
+    for (fa, fb) in [(a.base(), b.base()), (a.tool_frame(), b.tool_frame())] {
+        assert!((fa.translation - fb.translation).abs().max() < 1e-12);
+        assert!((fa.rotation - fb.rotation).abs().max() < 1e-12);
+    }
+    assert_eq!(sa.base.is_some(), sb.base.is_some());
+    for (x, y) in fail_sigmas(a, &Q_TEST).iter().zip(fail_sigmas(b, &Q_TEST)) {
+        assert!((x - y).abs() < 1e-12, "fσm {x} vs {y}");
+    }
+}
+
 fn fail_sigmas(robot: &Robot, theta: &[f64]) -> Vec<f64> {
     analyze(&Kinematics::new(robot, theta).jacobian())
         .measures
@@ -525,10 +558,17 @@ fn a_urdf_robot_permalink_reopens_it() {
     assert!(hash.starts_with("robot=json:"), "{hash}");
     let back = permalink::to_model(permalink::decode(&hash).expect("ok").expect("some"));
     // Names, base and tool frames and the source survive.
-    assert_eq!(back.robot().spec(), app.model().robot().spec());
+    assert_same_robot(back.robot(), app.model().robot());
     assert_eq!(back.locked(), app.model().locked());
     for (a, b) in back.theta_deg().iter().zip(app.model().theta_deg()) {
         assert!((a - b).abs() < 1e-4, "θ {a} vs {b}");
+    }
+    // The saved state (a reload) keeps it too.
+    let restored = ftarm_app::persistence::parse(&ftarm_app::persistence::to_text(&app.stored()))
+        .expect("restores");
+    assert_same_robot(restored.model.robot(), app.model().robot());
+    for (a, b) in restored.model.theta().iter().zip(app.model().theta()) {
+        assert!((a - b).abs() < 1e-12, "θ {a} vs {b} (stored in degrees)");
     }
     let again = FtApp::with_model(back);
     let h2 = harness(again);
