@@ -212,7 +212,7 @@ def main():
         "max |K − K_ftarm| (on each peer's configurations): "
         + ", ".join(f"{k} {v:.1e}" for k, v in checks.items())
         + ("  → all agree to 1e-9" if agree else "  → DISAGREEMENT above 1e-9"),
-        f"K at the design configuration (eq. 18): {home_k:.6f} (paper: 0.366752)",
+        f"K at the design configuration (eq. 18): {home_k:.6f} (the paper prints 0.3672; 0.366752 is ftarm's own reference SVD value)",
         f"ftarm fallbacks to the exact SVD per configuration: {report['fallbacks_per_configuration']:.4f}",
         f"peers timed on {a.configurations} (numpy), {m_rtb} (RTB), {m_pin} (Pinocchio) configurations; "
         f"ftarm on all {report['configurations']}; {a.clock} clock, load average {load:.2f}",

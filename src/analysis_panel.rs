@@ -201,6 +201,25 @@ impl AnalysisPanel {
         self.error.as_deref()
     }
 
+    /// What stopped the last run, if it failed while running (a panic in a unit, no thread).
+    pub fn failure(&self) -> Option<String> {
+        self.run.as_ref().and_then(|r| r.runner.failure())
+    }
+
+    /// Starts `job` as the current run (replacing and stopping the one in progress), as
+    /// [`Self::start`] does with the selected analysis; for tests.
+    #[doc(hidden)]
+    pub fn start_job(&mut self, job: AnyJob, ctx: &egui::Context) {
+        self.run = None;
+        self.export = None;
+        self.error = None;
+        self.run = Some(Run {
+            kind: self.kind,
+            runner: Runner::start(job, self.threaded, ctx),
+            label: "a test job".to_owned(),
+        });
+    }
+
     /// Where the buttons were drawn last frame (none while the window is closed).
     pub fn rects(&self) -> PanelRects {
         // `show` runs (and refreshes them) only while the window is open.
@@ -497,6 +516,9 @@ impl AnalysisPanel {
                 .small(),
             );
             ui.label(RichText::new(&run.label).small());
+            if let Some(failure) = run.runner.failure() {
+                ui.colored_label(palette::WORST, failure);
+            }
         }
         match &self.export {
             Some(Ok(m)) => {

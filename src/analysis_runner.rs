@@ -75,6 +75,10 @@ pub enum AnyJob {
     Slice(SliceJob),
     /// The σave table.
     SigmaAve(SigmaAveJob),
+    /// A job that panics in its unit number `units` (counted from 0): the tests' way to check
+    /// that a panic on the analysis thread is caught and shown ([`AnyJob::panicking_after`]).
+    #[doc(hidden)]
+    Panicking(Box<AnyJob>, usize),
 }
 
 impl AnyJob {
@@ -88,11 +92,26 @@ impl AnyJob {
         })
     }
 
-    fn job(&mut self) -> &mut dyn Job {
+    /// This job, made to panic in unit number `units` (for tests of the panic path).
+    #[doc(hidden)]
+    #[must_use]
+    pub fn panicking_after(self, units: usize) -> Self {
+        Self::Panicking(Box::new(self), units)
+    }
+
+    /// Runs one unit; false once every unit is done.
+    fn step(&mut self) -> bool {
         match self {
-            Self::Trajectory(j) => j,
-            Self::Slice(j) => j,
-            Self::SigmaAve(j) => j,
+            Self::Trajectory(j) => j.step(),
+            Self::Slice(j) => j.step(),
+            Self::SigmaAve(j) => j.step(),
+            Self::Panicking(j, units) => {
+                if *units == 0 {
+                    panic!("injected failure in an analysis unit");
+                }
+                *units -= 1;
+                j.step()
+            }
         }
     }
 
@@ -101,6 +120,7 @@ impl AnyJob {
             Self::Trajectory(j) => (j.done(), j.total()),
             Self::Slice(j) => (j.done(), j.total()),
             Self::SigmaAve(j) => (j.done(), j.total()),
+            Self::Panicking(j, _) => j.progress(),
         }
     }
 
@@ -110,8 +130,22 @@ impl AnyJob {
             Self::Trajectory(j) => Outcome::Trajectory(j.result()),
             Self::Slice(j) => Outcome::Slice(j.result().clone()),
             Self::SigmaAve(j) => Outcome::SigmaAve(j.table()),
+            Self::Panicking(j, _) => j.outcome(),
         }
     }
+}
+
+/// One unit of `job`, with a panic caught and turned into its message (natively; a panic in
+/// wasm aborts and the page shows it).
+fn step_caught(job: &mut AnyJob) -> Result<bool, String> {
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| job.step())).map_err(|e| {
+        let what = e
+            .downcast_ref::<&str>()
+            .map(|s| (*s).to_owned())
+            .or_else(|| e.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "unknown panic".to_owned());
+        format!("the analysis failed: {what}")
+    })
 }
 
 /// Where a run stands.
@@ -123,6 +157,9 @@ pub enum RunState {
     Finished,
     /// Stopped by the user; the partial result stays.
     Cancelled,
+    /// Stopped by an error (a panic in a unit, or no thread could be started); the partial
+    /// result stays and [`Runner::failure`] says what went wrong.
+    Failed,
 }
 
 impl RunState {
@@ -132,6 +169,7 @@ impl RunState {
             Self::Running => "running",
             Self::Finished => "finished",
             Self::Cancelled => "cancelled",
+            Self::Failed => "failed",
         }
     }
 }
@@ -142,6 +180,15 @@ struct Snapshot {
     total: usize,
     outcome: Outcome,
     state: RunState,
+    failure: Option<String>,
+}
+
+impl Snapshot {
+    fn fail(&mut self, message: String) {
+        log::error!("{message}");
+        self.state = RunState::Failed;
+        self.failure = Some(message);
+    }
 }
 
 #[derive(Debug)]
@@ -172,6 +219,7 @@ impl Runner {
             total,
             outcome: job.outcome(),
             state: RunState::Running,
+            failure: None,
         }));
         #[cfg(not(target_arch = "wasm32"))]
         let backend = if threaded {
@@ -210,7 +258,16 @@ impl Runner {
                     }
                     break;
                 }
-                let more = job.job().step();
+                let more = match step_caught(&mut job) {
+                    Ok(more) => more,
+                    Err(message) => {
+                        if let Ok(mut s) = out.lock() {
+                            s.fail(message);
+                        }
+                        ctx.request_repaint();
+                        break;
+                    }
+                };
                 if !more || last.elapsed().as_secs_f64() * 1e3 >= SNAPSHOT_MS {
                     last = web_time::Instant::now();
                     let (done, total) = job.progress();
@@ -232,10 +289,9 @@ impl Runner {
             .name("ftarm-analysis".to_owned())
             .spawn(body)
         {
-            // No thread: report it as a cancelled run rather than blocking the UI.
-            log::error!("cannot start the analysis thread: {e}");
+            // No thread: a failed run with the reason, rather than blocking the UI.
             if let Ok(mut s) = shared.lock() {
-                s.state = RunState::Cancelled;
+                s.fail(format!("cannot start the analysis thread: {e}"));
             }
         }
         Backend::Thread(cancel)
@@ -249,9 +305,9 @@ impl Runner {
             && running
         {
             let t0 = web_time::Instant::now();
-            let mut more = true;
-            while more {
-                more = job.job().step();
+            let mut more = Ok(true);
+            while more == Ok(true) {
+                more = step_caught(job);
                 if t0.elapsed().as_secs_f64() * 1e3 >= budget_ms {
                     break;
                 }
@@ -260,8 +316,10 @@ impl Runner {
             let outcome = job.outcome();
             if let Ok(mut s) = self.shared.lock() {
                 (s.done, s.total, s.outcome) = (done, total, outcome);
-                if !more {
-                    s.state = RunState::Finished;
+                match more {
+                    Ok(true) => {}
+                    Ok(false) => s.state = RunState::Finished,
+                    Err(message) => s.fail(message),
                 }
             }
         }
@@ -288,6 +346,11 @@ impl Runner {
     /// Where the run stands.
     pub fn state(&self) -> RunState {
         self.shared.lock().map_or(RunState::Cancelled, |s| s.state)
+    }
+
+    /// What stopped a [`RunState::Failed`] run.
+    pub fn failure(&self) -> Option<String> {
+        self.shared.lock().ok().and_then(|s| s.failure.clone())
     }
 
     /// Units done and in all.

@@ -107,6 +107,12 @@ impl FileIo {
         self.pending.take()
     }
 
+    /// Hands `loaded` to the next frame as if the file dialog had opened it (tests).
+    #[doc(hidden)]
+    pub fn deliver(&mut self, loaded: Loaded) {
+        self.pending = Some(loaded);
+    }
+
     /// Asks where to save `text` and writes it; returns a status message.
     pub fn save(&mut self, suggested: &str, text: &str) -> Option<Result<String, String>> {
         save_text(TextKind::RobotJson, suggested, text)

@@ -126,35 +126,50 @@ impl FtApp {
             app.renderer = format!("wgpu:{:?}", rs.adapter.get_info().backend).to_lowercase();
         }
         if let Some(text) = cc.storage.and_then(|s| s.get_string(persistence::KEY)) {
-            match persistence::parse(&text) {
-                Ok(r) => app.restore(r),
-                Err(e) => {
-                    app.notice = Some(format!("Saved state discarded, using defaults: {e}"));
-                }
-            }
+            app.load_saved(&text);
         }
         let hash = permalink::current_hash().or_else(|| std::env::args().nth(1));
-        if let Some(hash) = hash.filter(|h| !h.trim_start_matches('#').is_empty()) {
-            match permalink::decode(&hash) {
-                Ok(Some(link)) => {
-                    let (speed, play, repeat) = (link.speed, link.play, link.repeat);
-                    app.set_model(permalink::to_model(link));
-                    if let Some(s) = speed {
-                        app.selfmotion.steps_per_frame = s;
-                    }
-                    app.selfmotion.repeat = repeat;
-                    if play {
-                        app.selfmotion.play(&app.model);
-                    }
-                }
-                Ok(None) => {}
-                Err(e) => app.notice = Some(format!("Link ignored: {e}")),
-            }
+        if let Some(hash) = hash {
+            app.open_link(&hash);
         }
         app.exit_after = std::env::var(EXIT_AFTER_ENV)
             .ok()
             .and_then(|v| v.parse().ok());
         app
+    }
+
+    /// Restores the saved state `text` (eframe storage); unreadable or outdated state leaves
+    /// the defaults and shows a notice.
+    pub fn load_saved(&mut self, text: &str) {
+        match persistence::parse(text) {
+            Ok(r) => self.restore(r),
+            Err(e) => {
+                self.notice = Some(format!("Saved state discarded, using defaults: {e}"));
+            }
+        }
+    }
+
+    /// Opens a permalink hash (it wins over the saved state); a malformed one is ignored with
+    /// a notice, and an empty one does nothing.
+    pub fn open_link(&mut self, hash: &str) {
+        if hash.trim_start_matches('#').is_empty() {
+            return;
+        }
+        match permalink::decode(hash) {
+            Ok(Some(link)) => {
+                let (speed, play, repeat) = (link.speed, link.play, link.repeat);
+                self.set_model(permalink::to_model(link));
+                if let Some(s) = speed {
+                    self.selfmotion.steps_per_frame = s;
+                }
+                self.selfmotion.repeat = repeat;
+                if play {
+                    self.selfmotion.play(&self.model);
+                }
+            }
+            Ok(None) => {}
+            Err(e) => self.notice = Some(format!("Link ignored: {e}")),
+        }
     }
 
     fn restore(&mut self, r: persistence::Restored) {
@@ -212,6 +227,12 @@ impl FtApp {
     /// The robot panel (its DH draft).
     pub fn robot_panel(&self) -> &RobotPanel {
         &self.robot_panel
+    }
+
+    /// The robot panel, mutably.
+    #[doc(hidden)]
+    pub fn robot_panel_mut(&mut self) -> &mut RobotPanel {
+        &mut self.robot_panel
     }
 
     /// The Analyses window.

@@ -65,6 +65,12 @@ impl RobotPanel {
         self.draft = DhDraft::from_spec(robot.spec());
     }
 
+    /// The panel's file operations (tests deliver a loaded file through it).
+    #[doc(hidden)]
+    pub fn files_mut(&mut self) -> &mut FileIo {
+        &mut self.files
+    }
+
     /// Where the load and save buttons were drawn last frame.
     pub fn button_rects(&self) -> Option<[egui::Rect; 2]> {
         self.button_rects

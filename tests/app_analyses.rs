@@ -232,3 +232,130 @@ fn bad_parameters_are_refused_by_name() {
     .expect_err("refused");
     assert!(e.to_string().contains("design configuration"), "{e}");
 }
+
+/// Draws frames (sleeping a little between them) until `done` units are done.
+fn run_until_units(h: &mut Harness<'static, FtApp>, done: usize) {
+    let t0 = Instant::now();
+    while h.state().analyses().progress().0 < done {
+        assert_eq!(h.state().analyses().state(), Some(RunState::Running));
+        assert!(
+            t0.elapsed() < Duration::from_secs(120),
+            "{done} units not reached"
+        );
+        h.run_steps(1);
+        std::thread::sleep(Duration::from_millis(2));
+    }
+}
+
+/// Cancel after several units (threaded and time-sliced): the run stops within one unit of
+/// the cancel, stays stopped, and keeps those units.
+#[test]
+fn cancelling_after_some_units_stops_within_one_unit() {
+    for threaded in [true, false] {
+        let mut app = at_design();
+        app.analyses_mut().set_threaded(threaded);
+        app.analyses_mut().set_kind(Kind::Slice);
+        let mut h = harness(app);
+        open_and_run(&mut h);
+        run_until_units(&mut h, 5);
+        let at_cancel = h.state().analyses().progress().0;
+        h.state_mut().analyses_mut().cancel();
+        assert_eq!(
+            run_until_done(&mut h, Duration::from_secs(30)),
+            RunState::Cancelled
+        );
+        let (done, total) = h.state().analyses().progress();
+        assert!(
+            done >= at_cancel && done <= at_cancel + 1,
+            "threaded {threaded}: {at_cancel} at the cancel, {done} after"
+        );
+        assert!(done < total);
+        std::thread::sleep(Duration::from_millis(100));
+        h.run_steps(3);
+        assert_eq!(h.state().analyses().progress().0, done, "it stays stopped");
+    }
+}
+
+/// A panic in a unit, on the thread and time-sliced, ends the run as Failed with the message
+/// shown in the window; the partial result stays and the UI keeps drawing.
+#[test]
+fn a_panic_in_the_analysis_is_caught_and_shown() {
+    for threaded in [true, false] {
+        let mut app = at_design();
+        app.analyses_mut().set_threaded(threaded);
+        let mut h = harness(app);
+        h.get_by_label(OPEN).click();
+        h.run_steps(2);
+        let robot = preset("optimized").expect("preset");
+        let spec = Spec::Trajectory(TrajectoryConfig {
+            step: 0.25,
+            starts: 2,
+            ..TrajectoryConfig::default()
+        });
+        let job = AnyJob::new(&spec, &robot, robot.home())
+            .expect("job")
+            .panicking_after(3);
+        let ctx = h.ctx.clone();
+        h.state_mut().analyses_mut().start_job(job, &ctx);
+        let state = run_until_done(&mut h, Duration::from_secs(60));
+        assert_eq!(state, RunState::Failed, "threaded {threaded}");
+        let failure = h.state().analyses().failure().expect("a failure message");
+        assert!(
+            failure.contains("injected failure in an analysis unit"),
+            "{failure}"
+        );
+        assert_eq!(h.state().analyses().progress().0, 3);
+        assert!(
+            h.query_by_label_contains("the analysis failed").is_some(),
+            "the failure is shown"
+        );
+        let status = h.state().status().expect("status");
+        assert_eq!(status.analysis.as_ref().expect("status").state, "failed");
+        let frames = status.frames;
+        h.run_steps(2);
+        assert!(h.state().status().expect("status").frames > frames);
+    }
+}
+
+/// A new run replaces (and stops) the old one, and closing the window lets a run go on:
+/// reopening shows it further along.
+#[test]
+fn a_new_run_replaces_the_old_and_a_closed_window_keeps_running() {
+    let mut app = at_design();
+    app.analyses_mut().set_threaded(false);
+    app.analyses_mut().set_kind(Kind::Slice);
+    let mut h = harness(app);
+    open_and_run(&mut h);
+    run_until_units(&mut h, 3);
+    // Close the window: the time-sliced run still advances frame by frame.
+    h.state_mut().analyses_mut().open = false;
+    h.run_steps(1);
+    let closed_at = h.state().analyses().progress().0;
+    for _ in 0..10 {
+        h.run_steps(1);
+    }
+    let later = h.state().analyses().progress().0;
+    assert!(
+        later > closed_at,
+        "{closed_at} → {later} units with the window closed"
+    );
+    assert_eq!(h.state().analyses().state(), Some(RunState::Running));
+    h.get_by_label(OPEN).click();
+    h.run_steps(2);
+    assert!(h.query_by_label_contains("units in").is_some());
+    // A second run (σave) replaces the slice.
+    h.state_mut().analyses_mut().set_kind(Kind::SigmaAve);
+    let model = h.state().model().clone();
+    let ctx = h.ctx.clone();
+    h.state_mut().analyses_mut().start(&model, &ctx);
+    assert_eq!(h.state().analyses().run_kind(), Some(Kind::SigmaAve));
+    assert_eq!(h.state().analyses().progress().0, 0);
+    assert_eq!(
+        run_until_done(&mut h, Duration::from_secs(120)),
+        RunState::Finished
+    );
+    assert!(matches!(
+        h.state().analyses().outcome(),
+        Some(Outcome::SigmaAve(_))
+    ));
+}

@@ -49,22 +49,93 @@ fn bad_permalinks_are_errors_not_panics() {
     assert!(permalink::decode("").expect("ok").is_none());
 }
 
+/// Everything saved comes back: robot, θ, locks, ρ, speed, what a drag does, camera and frame
+/// triads (each set away from its default, so a field that is not restored fails).
 #[test]
 fn stored_state_round_trips_and_broken_state_is_rejected() {
+    use ftarm_app::selfmotion::TakeOver;
     let app = FtApp::default();
-    let text = persistence::to_text(&app.stored());
-    let restored = persistence::parse(&text).expect("round trip");
-    assert_eq!(restored.model.robot(), app.model().robot());
+    let mut stored = app.stored();
+    let defaults = stored.clone();
+    stored.robot = preset("modified").expect("preset").spec().clone();
+    stored.theta_deg = vec![10.0, -20.0, 30.5, -40.0, 50.0, -60.0, 70.0];
+    stored.locked = vec![false, true, false, false, true, false, false];
+    stored.rho = 0.375;
+    stored.steps_per_frame = 7;
+    stored.takeover = TakeOver::Continue;
+    stored.camera.yaw = 1.25;
+    stored.camera.pitch = 0.5;
+    stored.camera.distance = 3.5;
+    stored.camera.target = [0.1, -0.2, 0.3];
+    stored.show_frames = !defaults.show_frames;
+    for (name, changed) in [
+        ("robot", stored.robot != defaults.robot),
+        ("theta", stored.theta_deg != defaults.theta_deg),
+        ("locks", stored.locked != defaults.locked),
+        ("rho", stored.rho != defaults.rho),
+        ("speed", stored.steps_per_frame != defaults.steps_per_frame),
+        ("takeover", stored.takeover != defaults.takeover),
+        ("camera", stored.camera != defaults.camera),
+    ] {
+        assert!(changed, "{name} is set away from its default");
+    }
+    let text = persistence::to_text(&stored);
+    let mut restored = FtApp::default();
+    restored.load_saved(&text);
+    assert_eq!(restored.notice(), None);
+    let back = restored.stored();
+    assert_eq!(back.robot, stored.robot);
+    for (a, b) in back.theta_deg.iter().zip(&stored.theta_deg) {
+        assert!((a - b).abs() < 1e-9, "θ {a} vs {b}");
+    }
+    assert_eq!(back.locked, stored.locked);
+    assert_eq!(back.rho, stored.rho);
+    assert_eq!(back.steps_per_frame, stored.steps_per_frame);
+    assert_eq!(back.takeover, stored.takeover);
+    assert_eq!(back.camera, stored.camera);
+    assert_eq!(back.show_frames, stored.show_frames);
+    assert_eq!(restored.model().robot().spec(), &stored.robot);
     for bad in [
         "",
         "not json",
         "{\"version\": 99}",
         &text.replace("\"version\":1", "\"version\":0"),
-        &text.replace("\"rho\":1.0", "\"rho\":-1.0"),
+        &text.replace("\"rho\":0.375", "\"rho\":-1.0"),
         &text.replace("\"locked\":[false,", "\"locked\":["),
     ] {
         assert!(persistence::parse(bad).is_err(), "accepted {bad}");
+        // The app keeps its defaults and says why.
+        let mut app = FtApp::default();
+        app.load_saved(bad);
+        let notice = app.notice().expect("a notice");
+        assert!(notice.starts_with("Saved state discarded"), "{notice}");
+        assert_eq!(app.stored(), defaults);
     }
+}
+
+/// A malformed permalink is ignored with a notice that says why, and the app keeps its robot
+/// and θ; a good one wins over the saved state.
+#[test]
+fn a_malformed_permalink_shows_a_notice_and_keeps_the_state() {
+    for bad in ["#robot=nosuch", "#robot=pa10&theta=1,2", "#robot=json:%7B"] {
+        let mut app = FtApp::default();
+        let before = app.stored();
+        app.open_link(bad);
+        let notice = app.notice().expect("a notice");
+        assert!(notice.starts_with("Link ignored: "), "{bad}: {notice}");
+        assert_eq!(app.stored(), before, "{bad} changed the state");
+    }
+    let mut app = FtApp::default();
+    app.open_link("#");
+    assert_eq!(app.notice(), None);
+    let mut saved = app.stored();
+    saved.theta_deg = vec![1.0; 7];
+    app.load_saved(&persistence::to_text(&saved));
+    app.open_link("#robot=pa10&theta=0,30,0,-90,0,0,0&lock=2");
+    assert_eq!(app.notice(), None);
+    assert_eq!(app.model().robot().name(), "PA-10");
+    assert!((app.model().theta_deg()[1] - 30.0).abs() < 1e-9);
+    assert!(app.model().locked()[1]);
 }
 
 #[test]
@@ -90,19 +161,4 @@ fn robot_file_names_are_tidy() {
     );
     assert_eq!(file_name("PA-10"), "pa_10.json");
     assert_eq!(file_name("  "), "robot.json");
-}
-
-/// The app's `?kernelbench` times the same workload as `ftarm bench` (`ftarm::workload`).
-#[test]
-fn app_kernel_bench_reports_every_figure() {
-    let robot = preset("optimized").expect("preset");
-    let b = ftarm_app::kernel_bench::run(&robot);
-    for (name, x) in [
-        ("k_per_s", b.k_per_s),
-        ("threshold_per_s", b.threshold_per_s),
-        ("stepper_step_per_s", b.stepper_step_per_s),
-    ] {
-        assert!(x > 0.0 && x.is_finite(), "{name} = {x}");
-    }
-    assert_eq!(b.configurations, 20_000);
 }

@@ -114,8 +114,24 @@ fn a_preset_switch_loads_the_robot_at_home() {
         .map(|t| t.to_degrees())
         .collect();
     assert_eq!(app.model().theta_deg(), home);
-    // PA-10 at home: K = 0 is not expected; the readout is finite.
-    assert!(app.model().measures().k.is_finite());
+    // PA-10 has K ≡ 0 (Table I: joint 4's column is needed everywhere), F = 4, at home and
+    // after a slider moves it off the home singularity; the readout says K = 0.0000.
+    let m = app.model().measures();
+    assert!(m.k.abs() < 1e-12, "PA-10 K at home = {}", m.k);
+    assert!(h.query_by_label_contains("K = 0.0000").is_some());
+    h.state_mut().model_mut().set_joint_deg(1, 30.0);
+    h.state_mut().model_mut().set_joint_deg(3, -60.0);
+    h.state_mut().model_mut().set_joint_deg(5, 40.0);
+    h.run_steps(2);
+    let m = h.state().model().measures().clone();
+    assert!(
+        m.singular_values[5] > 1e-3,
+        "not singular: σ6 = {}",
+        m.singular_values[5]
+    );
+    assert!(m.k.abs() < 1e-12, "PA-10 K = {}", m.k);
+    assert_eq!(m.worst, 3, "F = 4 on PA-10: {:?}", m.sigma_fail);
+    assert!(h.query_by_label_contains("K = 0.0000").is_some());
 }
 
 #[test]
@@ -264,4 +280,62 @@ fn a_locked_joint_stays_put_while_the_others_self_move() {
         (theta[2] - 40.0).abs() > 1e-6,
         "joint 3 did not move: {theta:?}"
     );
+}
+
+/// The Load JSON path (`robot_panel.rs`): a broken, an invalid and an unreadable file each show
+/// an error that names the file and keep the robot and θ; a valid file is loaded at its home.
+#[test]
+fn a_bad_robot_file_shows_an_error_and_keeps_the_robot() {
+    use ftarm_app::file_io::Loaded;
+    let mut h = harness(FtApp::default());
+    let before = h.state().stored();
+    for (text, reason) in [
+        (
+            Ok("{\"name\": \"x\", \"joints\": [".to_owned()),
+            "invalid robot JSON",
+        ),
+        (
+            Ok("{\"name\":\"x\",\"joints\":[{\"alpha_deg\":0,\"a\":1e9,\"d\":0}]}".to_owned()),
+            "joints",
+        ),
+        (
+            Ok(
+                "{\"name\":\"x\",\"joints\":[{\"alpha_deg\":0,\"a\":1,\"d\":0,\"colour\":1}]}"
+                    .to_owned(),
+            ),
+            "unknown field `colour`",
+        ),
+        (Err("permission denied".to_owned()), "permission denied"),
+    ] {
+        h.state_mut().robot_panel_mut().files_mut().deliver(Loaded {
+            name: "bad-robot.json".to_owned(),
+            text,
+        });
+        h.run_steps(2);
+        let status = h.state().robot_panel().status().cloned();
+        let Some(Err(message)) = status else {
+            panic!("no error for a bad file: {status:?}");
+        };
+        assert!(
+            message.starts_with("bad-robot.json: ") && message.contains(reason),
+            "{message}"
+        );
+        assert!(
+            h.query_by_label_contains(&message).is_some(),
+            "the error is shown"
+        );
+        assert_eq!(h.state().stored(), before, "the robot and θ stay");
+    }
+    let good = preset("modified").expect("preset").spec().to_json();
+    h.state_mut().robot_panel_mut().files_mut().deliver(Loaded {
+        name: "good.json".to_owned(),
+        text: Ok(good),
+    });
+    h.run_steps(2);
+    assert_eq!(
+        h.state().robot_panel().status().cloned(),
+        Some(Ok("loaded good.json".to_owned()))
+    );
+    let robot = preset("modified").expect("preset");
+    assert_eq!(h.state().model().robot().spec(), robot.spec());
 }

@@ -86,6 +86,11 @@ colours=$(identify -format '%k' "$OUT/shot-$BACKEND.png")
 sd=$(convert "$OUT/shot-$BACKEND.png" -colorspace gray -format '%[fx:standard_deviation]' info:)
 log "screenshot $OUT/shot-$BACKEND.png: $colours colours, grey std-dev $sd"
 [ "$colours" -gt 200 ] || fail "screenshot looks blank ($colours colours)"
+# The self-motion ran (play=1 in the link): at least one stepper step per frame drawn, and a
+# finite K.
+steps=$(sed -n 's/.*self-motion \([0-9]*\) steps.*/\1/p' "$OUT/app-$BACKEND.log" | tail -1)
+[ -n "$steps" ] && [ "$steps" -ge "$FRAMES" ] || fail "self-motion took ${steps:-no} steps in $FRAMES frames"
+grep -Eq "K = [0-9]+\.[0-9]{4}, self-motion" "$OUT/app-$BACKEND.log" || fail "K is not a finite number"
 log "PASS ($BACKEND): $(grep 'drew' "$OUT/app-$BACKEND.log")"
 cleanup
 trap - EXIT

@@ -122,8 +122,6 @@ async function runMode(mode, port) {
       }
       if (!sa.analysis_start) throw new Error("the Analyses window did not open");
       // egui sizes a new window in an invisible first pass: retry the click until it runs.
-      const tRun = Date.now();
-      const framesRun = sa.frames;
       let running = null;
       for (let attempt = 0; attempt < 3 && !running; attempt++) {
         await sleep(300);
@@ -136,6 +134,12 @@ async function runMode(mode, port) {
         }, "the analysis to start", 8000).catch(() => null);
       }
       if (!running) throw new Error("Run in the Analyses window started nothing");
+      // Frames and time count from the first status that shows the run in progress.
+      if (running.analysis.state !== "running") {
+        throw new Error(`the analysis was never seen running: ${JSON.stringify(running.analysis)}`);
+      }
+      const tRun = Date.now();
+      const framesRun = running.frames;
       const done = await waitFor(async () => {
         const s = await status(page);
         return s && s.analysis && s.analysis.state !== "running" ? s : null;

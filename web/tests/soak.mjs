@@ -2,8 +2,11 @@
 // FTARM_SOAK_SECONDS (default 600; .ci runs 60) with random slider drags, play/pause, joint
 // locks, preset switches, bad robot-file loads and (when the app offers it) an analysis
 // started and cancelled. Fails on any console error or page error, on a status that is not
-// finite, on a frame gap over 2 s (UI unresponsive), or on JS heap growth without bound.
-// Prints frame-time percentiles, heap samples and action counts.
+// finite, on a frame gap over 2 s (UI unresponsive: no frame within 2 s of an action, and no
+// requestAnimationFrame gap over 2 s once the app runs), on a bad file load that does not show
+// an error or changes the robot, on too few JS heap samples (one every 5 s, at least 6) or a
+// missing heap metric, or on JS heap growth without bound. Prints frame-time percentiles, heap
+// samples and action counts.
 import { chromium } from "playwright-core";
 import { spawn } from "node:child_process";
 import { mkdtempSync, rmSync, writeFileSync, existsSync } from "node:fs";
@@ -62,6 +65,8 @@ async function main() {
     for (let i = 0; i < 600; i++) { const s = await status(page); if (s && s.frames > 2) break; await sleep(100); }
     const cdp = await context.newCDPSession(page);
     await cdp.send("Performance.enable");
+    // Frame gaps count from here: loading and compiling the wasm is not a frame gap.
+    await page.evaluate(() => window.__ftarmGaps.splice(0));
     const t0 = Date.now();
     let nextHeap = 0;
     while (Date.now() - t0 < seconds * 1000) {
@@ -91,7 +96,15 @@ async function main() {
         await page.mouse.click(...center(pick(s.presets)));
       } else if (act === "badfile") {
         await page.mouse.click(...center(s.files[0]));
-        await sleep(300);
+        let after = null;
+        for (let i = 0; i < 40 && !after; i++) {
+          await sleep(100);
+          const s2 = await status(page);
+          if (s2.file_status && s2.file_status.startsWith("error")) after = s2;
+        }
+        if (!after) throw new Error(`a bad file load showed no error: ${JSON.stringify((await status(page)).file_status)}`);
+        if (after.robot !== s.robot) throw new Error(`a bad file load changed the robot: ${s.robot} → ${after.robot}`);
+        counts.badfile_refused = (counts.badfile_refused || 0) + 1;
       } else if (act === "analysis") {
         let sa = s;
         if (!sa.analysis_start) {
@@ -127,10 +140,11 @@ async function main() {
       await sleep(100 + 400 * rand());
       if (Date.now() - t0 >= nextHeap) {
         const { metrics } = await cdp.send("Performance.getMetrics");
-        const used = metrics.find((m) => m.name === "JSHeapUsedSize")?.value || 0;
+        const used = metrics.find((m) => m.name === "JSHeapUsedSize")?.value;
+        if (typeof used !== "number" || !(used > 0)) throw new Error(`no JSHeapUsedSize metric: ${JSON.stringify(metrics.map((m) => m.name))}`);
         heap.push(used);
         gaps.push(...(await page.evaluate(() => window.__ftarmGaps.splice(0))));
-        nextHeap += 10000;
+        nextHeap += 5000;
       }
     }
     gaps.push(...(await page.evaluate(() => window.__ftarmGaps.splice(0))));
@@ -146,12 +160,14 @@ async function main() {
   console.log(`frame time ms: p50 ${q(0.5)} p99 ${q(0.99)} max ${q(1)} over ${gaps.length} frames`);
   console.log(`JS heap MiB: ${heap.map(mb).join(" ")}`);
   if (errors.length) throw new Error(`console/page errors:\n  ${errors.join("\n  ")}`);
-  if (heap.length >= 6) {
-    const third = Math.floor(heap.length / 3);
-    const avg = (xs) => xs.reduce((a, b) => a + b, 0) / xs.length;
-    const first = avg(heap.slice(0, third)), last = avg(heap.slice(-third));
-    if (last > first * 1.5 + 16 * 1048576) throw new Error(`JS heap grows: ${mb(first)} → ${mb(last)} MiB`);
-  }
+  const maxGap = gaps.length ? gaps[gaps.length - 1] : Infinity;
+  if (!(maxGap <= 2000)) throw new Error(`frame gap of ${maxGap.toFixed(0)} ms (over 2 s) in ${gaps.length} frames`);
+  if (heap.length < 6) throw new Error(`only ${heap.length} JS heap samples (need 6: run at least 30 s)`);
+  const third = Math.floor(heap.length / 3);
+  const avg = (xs) => xs.reduce((a, b) => a + b, 0) / xs.length;
+  const first = avg(heap.slice(0, third)), last = avg(heap.slice(-third));
+  if (last > first * 1.5 + 16 * 1048576) throw new Error(`JS heap grows: ${mb(first)} → ${mb(last)} MiB`);
+  if (counts.badfile && counts.badfile_refused !== counts.badfile) throw new Error(`bad file loads: ${JSON.stringify(counts)}`);
   console.log("PASS soak");
 }
 

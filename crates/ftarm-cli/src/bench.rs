@@ -123,11 +123,8 @@ fn rate(per_pass: usize, min_time: Duration, clock: Clock, mut pass: impl FnMut(
 }
 
 fn read_configurations(path: &str, n: usize) -> Result<Vec<f64>> {
-    let io = |e: std::io::Error| Error::Io {
-        path: path.to_owned(),
-        why: e.to_string(),
-    };
-    let text = std::fs::read_to_string(path).map_err(io)?;
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| Error::invalid("--input", format!("cannot read '{path}': {e}")))?;
     let mut out = Vec::new();
     for (i, line) in text.lines().enumerate() {
         let line = line.split('#').next().unwrap_or("").trim();
@@ -183,7 +180,7 @@ fn stepper_rate(robot: &Robot, thetas: &[f64], min_time: Duration, clock: Clock)
 }
 
 /// The checked inputs of a run.
-struct Setup {
+pub struct Setup {
     robot: Robot,
     /// The configurations, n angles each.
     thetas: Vec<f64>,
@@ -194,7 +191,7 @@ struct Setup {
 }
 
 /// Loads the robot and the configurations, starts the `--threads` pool and picks the clock.
-fn setup(a: &BenchArgs) -> Result<Setup> {
+pub fn setup(a: &BenchArgs) -> Result<Setup> {
     let robot = load_robot(&a.robot)?;
     let n = robot.dof();
     if !(a.min_time > 0.0 && a.min_time <= 600.0) {

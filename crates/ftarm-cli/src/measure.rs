@@ -44,7 +44,10 @@ pub fn run(a: &MeasureArgs) -> Result<()> {
 
 /// Reads and parses the `--matrix` file (at most 1 MiB).
 pub fn read_matrix(path: &str) -> Result<Jacobian> {
-    let text = read_limited(path, "matrix")?;
+    let text = read_limited(path, "matrix").map_err(|e| match e {
+        ftarm::error::Error::Io { .. } => ftarm::error::Error::invalid("--matrix", e.to_string()),
+        other => other,
+    })?;
     parse_matrix(&text, path)
 }
 

@@ -15,11 +15,9 @@ pub fn with_progress<T: Send>(
     threads: Option<usize>,
     f: impl FnOnce(Control<'_>) -> std::result::Result<T, AnalysisError> + Send,
 ) -> Result<T> {
+    check_threads(threads)?;
     let mut builder = rayon::ThreadPoolBuilder::new();
     if let Some(t) = threads {
-        if t == 0 {
-            return Err(Error::invalid("--threads", "must be at least 1"));
-        }
         builder = builder.num_threads(t);
     }
     let pool = builder
@@ -49,6 +47,14 @@ pub fn with_progress<T: Send>(
         AnalysisError::Invalid(e) => e,
         AnalysisError::Cancelled => Error::invalid(label, "cancelled"),
     })
+}
+
+/// Refuses `--threads 0`.
+pub fn check_threads(threads: Option<usize>) -> Result<()> {
+    if threads == Some(0) {
+        return Err(Error::invalid("--threads", "must be at least 1"));
+    }
+    Ok(())
 }
 
 /// Writes `text` to `path`, the value of option `option` (`--csv` …); a failure names both.

@@ -97,15 +97,32 @@ fn bad_input_is_an_error() {
     std::fs::create_dir_all(&dir).expect("temp dir");
     let input = dir.join("short.txt");
     std::fs::write(&input, "1 2 3\n").expect("write");
-    for args in [
-        vec!["bench", "--input", input.to_str().expect("path")],
-        vec!["bench", "--configurations", "0"],
-        vec!["bench", "--threads", "0"],
-        vec!["bench", "--min-time", "-1"],
+    let path = input.to_str().expect("path");
+    // Each bad input exits 2 (the README's promise) with one message naming it.
+    for (args, named) in [
+        (vec!["bench", "--input", path], path),
+        (
+            vec!["bench", "--input", "/nonexistent/thetas.txt"],
+            "/nonexistent/thetas.txt",
+        ),
+        (vec!["bench", "--configurations", "0"], "--configurations"),
+        (
+            vec!["bench", "--configurations", "20000000"],
+            "--configurations",
+        ),
+        (vec!["bench", "--threads", "0"], "--threads"),
+        (vec!["bench", "--threads", "5000"], "--threads"),
+        (vec!["bench", "--min-time", "0"], "--min-time"),
+        (vec!["bench", "--min-time", "NaN"], "--min-time"),
+        (vec!["bench", "--gamma", "inf"], "--gamma"),
+        (vec!["bench", "--robot", "nosuch"], "--robot"),
+        (vec!["bench", "--clock", "sundial"], "--clock"),
     ] {
         let out = ftarm(&args);
-        assert!(!out.status.success(), "{args:?} should fail");
-        assert!(!out.stderr.is_empty());
+        assert_eq!(out.status.code(), Some(2), "{args:?} should exit 2");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(stderr.contains(named), "{args:?}: {stderr}");
+        assert!(stderr.starts_with("error:"), "{args:?}: {stderr}");
     }
     std::fs::remove_dir_all(&dir).ok();
 }

@@ -40,9 +40,52 @@ fn workspace_is_deterministic_for_any_thread_count() {
     let r = robot("optimized");
     let cfg = small_workspace(4);
     let a = run_workspace(&r, &cfg, 1);
-    let b = run_workspace(&r, &cfg, 2);
-    assert_eq!(a.samples, b.samples);
-    assert_eq!(a.summary, b.summary);
+    // More threads than cores, and counts that do not divide the work evenly.
+    for threads in [2, 3, 5, 8] {
+        let b = run_workspace(&r, &cfg, threads);
+        assert_eq!(a.samples, b.samples, "{threads} threads");
+        assert_eq!(a.summary, b.summary, "{threads} threads");
+    }
+}
+
+/// The slice and the trajectory (parallel over cells and points) are bit-identical on 1, 3
+/// and 7 threads.
+#[test]
+fn slice_and_trajectory_are_identical_on_any_thread_count() {
+    use ftarm::analysis::slice::{SliceConfig, slice};
+    let r = robot("optimized");
+    let on = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("pool")
+    };
+    let slice_cfg = SliceConfig {
+        resolution: 4,
+        orientations: 2,
+        ik_starts: 2,
+        seed: 3,
+        ..SliceConfig::default()
+    };
+    let traj_cfg = TrajectoryConfig {
+        from: -1.0,
+        to: 1.0,
+        step: 0.5,
+        starts: 3,
+        ..TrajectoryConfig::default()
+    };
+    let run = |threads: usize| {
+        on(threads).install(|| {
+            (
+                slice(&r, r.home(), &slice_cfg, Control::silent()).expect("slice"),
+                trajectory(&r, r.home(), &traj_cfg, Control::silent()).expect("trajectory"),
+            )
+        })
+    };
+    let one = run(1);
+    for threads in [3, 7] {
+        assert_eq!(run(threads), one, "{threads} threads");
+    }
 }
 
 #[test]
@@ -171,6 +214,41 @@ fn optimize_refinement_never_loses_to_the_stepper() {
     assert!(a.stepper_best_objective.objective >= a.stepper_best_k.objective);
     // Eq. 4's bound σ1·√(1/7) is far above; K of this arm never exceeds 0.3718 in our searches.
     assert!(a.refined_best_k.k < 0.372);
+    // From below, independently: K recomputed by the reference analysis at the returned θ is
+    // the reported K, and no lower than the reference K at any start's end point (each end
+    // recomputed too).
+    let reference_k = |deg: &[f64]| {
+        let t: Vec<f64> = deg.iter().map(|d| d.to_radians()).collect();
+        ftarm::reference::measures::analyze(
+            &ftarm::reference::kinematics::Kinematics::new(&r, &t).jacobian(),
+        )
+        .measures
+        .k
+    };
+    let best = reference_k(&a.refined_best_k.theta_deg);
+    assert!(
+        (best - a.refined_best_k.k).abs() < 1e-9,
+        "{best} vs {}",
+        a.refined_best_k.k
+    );
+    for s in &a.starts {
+        let end = reference_k(&s.end.theta_deg);
+        assert!(
+            (end - s.end.k).abs() < 1e-9,
+            "start {}: {end} vs {}",
+            s.index,
+            s.end.k
+        );
+        assert!(
+            best >= end - 1e-12,
+            "start {} ends at K = {end} > {best}",
+            s.index
+        );
+    }
+    eprintln!(
+        "optimizer: refined K = {best}, stepper best {}",
+        a.stepper_best_k.k
+    );
     let pa = optimize(&robot("pa10"), &cfg, Control::silent()).expect("pa10");
     assert!(pa.refined_best_k.k < 1e-9);
 }

@@ -7,7 +7,7 @@ use ftarm::model::presets::preset;
 use ftarm::model::robot::Robot;
 use ftarm::reference::gradients::{failure_gradient, gradients};
 use ftarm::reference::kinematics::Kinematics;
-use ftarm::reference::measures::{analyze, failure_svd};
+use ftarm::reference::measures::{TIE_ABSOLUTE, TIE_RELATIVE, analyze, failure_svd, worst_failure};
 
 /// Whether K and I are smooth at θ: unique worst failure and simple extreme singular values.
 fn smooth(robot: &Robot, theta: &[f64]) -> bool {
@@ -102,9 +102,10 @@ fn gradients_vanish_where_the_measures_are_constant() {
     }
 }
 
+/// All seven failures of the isotropic eq.-4 optimum tie (|n_f| all equal; their fσm differ
+/// in the last bits): F is joint 1 by the tie rule, whatever the rounding.
 #[test]
-fn tie_subgradient_is_the_lowest_index_failure() {
-    // Build an exact tie: the isotropic eq.-4 optimum has all |n_f| equal, so every fσm ties.
+fn an_exact_tie_of_all_failures_goes_to_joint_1() {
     use ftarm::reference::kinematics::Jacobian;
     let j = Jacobian::from_fn(7, |r, c| {
         // Rows of an orthonormal 6×7 frame orthogonal to (1,…,1)/√7 (Helmert basis).
@@ -128,11 +129,107 @@ fn tie_subgradient_is_the_lowest_index_failure() {
         (m.k - (1.0f64 / 7.0).sqrt()).abs() < 1e-12,
         "eq. 4 holds with equality"
     );
-    assert_eq!(
-        m.worst,
-        m.sigma_fail
-            .iter()
-            .position(|&s| s == m.k)
-            .expect("min exists")
-    );
+    assert_eq!(m.worst, 0, "{:?}", m.sigma_fail);
+    assert_eq!(worst_failure(&m.sigma_fail), 0);
+    // The rule itself: within TIE_RELATIVE·K + TIE_ABSOLUTE a tie, beyond it not.
+    let k = 0.5;
+    let inside = k + 0.9 * (TIE_RELATIVE * k + TIE_ABSOLUTE);
+    let outside = k + 1.1 * (TIE_RELATIVE * k + TIE_ABSOLUTE);
+    assert_eq!(worst_failure(&[1.0, inside, 2.0, k]), 1);
+    assert_eq!(worst_failure(&[1.0, outside, 2.0, k]), 3);
+    assert_eq!(worst_failure(&[f64::NAN, 2.0, k]), 2);
+}
+
+/// A real tie on the Table III arm: bisecting along a line of configurations where the worst
+/// failure switches from p to q until fσm_p and fσm_q agree to a few ulps, and taking the end
+/// of the bracket where the higher index is smaller by rounding. Both the reference analysis
+/// and the fast kernel name the lower index, ∇K is that failure's gradient (eq. 11, matching
+/// its finite differences) and differs from the other failure's: the one-sided derivative the
+/// README promises, not a choice made by rounding.
+#[test]
+fn a_real_tie_gives_the_lowest_index_failure_and_its_gradient() {
+    let robot = preset("optimized").expect("preset");
+    let kernel = ftarm::kernel::FaultKernel::new(&robot);
+    let mut rng = common::rng(33);
+    let sigma = |t: &[f64]| analyze(&Kinematics::new(&robot, t).jacobian()).measures;
+    let mut ties = 0;
+    let mut attempts = 0;
+    while ties < 20 {
+        attempts += 1;
+        assert!(attempts < 2000, "only {ties} ties found");
+        let a = common::random_theta(&mut rng, 7);
+        let b: Vec<f64> = a.iter().map(|x| x + 0.05 * (rng_unit(&mut rng))).collect();
+        let (ma, mb) = (sigma(&a), sigma(&b));
+        if ma.worst == mb.worst || ma.k < 1e-2 || mb.k < 1e-2 {
+            continue;
+        }
+        let (p, q) = (ma.worst.min(mb.worst), ma.worst.max(mb.worst));
+        let point =
+            |s: f64| -> Vec<f64> { a.iter().zip(&b).map(|(x, y)| x + s * (y - x)).collect() };
+        let gap = |s: f64| {
+            let m = sigma(&point(s));
+            m.sigma_fail[p] - m.sigma_fail[q]
+        };
+        let (mut lo, mut hi) = (0.0, 1.0);
+        let (glo, ghi) = (gap(lo), gap(hi));
+        if glo.signum() == ghi.signum() {
+            continue;
+        }
+        for _ in 0..70 {
+            let mid = 0.5 * (lo + hi);
+            if gap(mid).signum() == glo.signum() {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        // The end where fσm_q < fσm_p: a strict-minimum rule would name q.
+        let s = if gap(lo) > 0.0 { lo } else { hi };
+        let theta = point(s);
+        let kin = Kinematics::new(&robot, &theta);
+        let j = kin.jacobian();
+        let analysis = analyze(&j);
+        let m = &analysis.measures;
+        let mut sorted = m.sigma_fail.clone();
+        sorted.sort_by(f64::total_cmp);
+        // Only a tie of the two smallest failures counts (the switch may go through a third).
+        if !(m.sigma_fail[p] - m.sigma_fail[q] > 0.0
+            && m.sigma_fail[p] - m.sigma_fail[q] < 1e-13
+            && sorted[0] == m.sigma_fail[q]
+            && sorted[2] - sorted[1] > 1e-6)
+        {
+            continue;
+        }
+        assert_eq!(m.worst, p, "reference: {:?}", m.sigma_fail);
+        assert_eq!(m.k, m.sigma_fail[q], "K is still the minimum");
+        let fast = kernel.analyze(&theta);
+        assert_eq!(
+            fast.failures.worst,
+            p,
+            "kernel: {:?}",
+            fast.failures.sigma_fail()
+        );
+        assert_eq!(kernel.failure_values(&theta).worst, p);
+        let g = gradients(&kin, &analysis);
+        let gp = failure_gradient(&kin, &j, p);
+        let gq = failure_gradient(&kin, &j, q);
+        assert!(common::max_abs_diff(&g.grad_k, &gp) < 1e-12);
+        assert!(
+            common::max_abs_diff(&gp, &gq) > 1e-3,
+            "the two failures' gradients differ: {gp:?} {gq:?}"
+        );
+        assert!(common::max_abs_diff(&fast.grad_k[..7], &gp) < 1e-8);
+        let fd = common::fd_gradient(&theta, 1e-6, |t| {
+            failure_svd(&Kinematics::new(&robot, t).jacobian(), p).sigma_min6()
+        });
+        let scale = fd.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+        assert!(common::max_abs_diff(&g.grad_k, &fd) < 1e-6 * scale);
+        ties += 1;
+    }
+    eprintln!("{ties} ties in {attempts} attempts");
+}
+
+fn rng_unit(rng: &mut rand::rngs::SmallRng) -> f64 {
+    use rand::Rng as _;
+    rng.random_range(-1.0..1.0)
 }

@@ -92,10 +92,24 @@ fn check_failures(robot: &Robot, kernel: &FaultKernel, theta: &[f64]) -> u32 {
         fast.k,
         reference.k
     );
-    let mut sorted = reference.sigma_fail.clone();
-    sorted.sort_by(f64::total_cmp);
-    if sorted.len() > 1 && sorted[1] - sorted[0] > 1e-9 {
-        assert_eq!(fast.worst, reference.worst);
+    // Both name the same F, ties included (the shared tie rule): only where a failure's gap
+    // to K is within the two paths' disagreement of the tie tolerance itself may they differ.
+    use ftarm::reference::measures::{TIE_ABSOLUTE, TIE_RELATIVE};
+    let k = reference.k;
+    let tie = TIE_RELATIVE * k + TIE_ABSOLUTE;
+    let slack = 2.0 * ABS.max(REL * k.abs());
+    let ambiguous = reference
+        .sigma_fail
+        .iter()
+        .any(|s| ((s - k) - tie).abs() <= slack);
+    if !ambiguous {
+        assert_eq!(
+            fast.worst,
+            reference.worst,
+            "{}: F at {theta:?}: {:?}",
+            robot.name(),
+            reference.sigma_fail
+        );
     }
     fast.fallbacks
 }

@@ -124,6 +124,13 @@ fn hundred_thousand_step_selfmotion_soak_holds_pose_and_never_lowers_the_objecti
         let held = Kinematics::new(robot, &theta).end_effector;
         let mut s = Stepper::new(robot.clone(), theta, &[], config.clone()).expect("stepper");
         let mut last = s.objective();
+        // ρK + I from the reference analysis (SVDs), sampled every 64 steps: it never falls by
+        // more than the kernel's agreement with it, and it equals the stepper's own number.
+        let reference = |t: &[f64]| {
+            let m = analyze(&Kinematics::new(robot, t).jacobian()).measures;
+            config.rho * m.k + m.isotropy
+        };
+        let mut last_reference = reference(s.theta());
         while let StepOutcome::Moved { objective, .. } = s.step() {
             assert!(objective >= last, "ρK + I fell: {last} → {objective}");
             assert!(objective.is_finite() && s.theta().iter().all(|t| t.is_finite()));
@@ -133,6 +140,16 @@ fn hundred_thousand_step_selfmotion_soak_holds_pose_and_never_lowers_the_objecti
                 let now = Kinematics::new(robot, s.theta()).end_effector;
                 let (ep, eo) = error_norms(&pose_error(&held, &now));
                 worst = (worst.0.max(ep), worst.1.max(eo));
+                let r = reference(s.theta());
+                assert!(
+                    (r - objective).abs() <= 1e-9,
+                    "reference {r} vs stepper {objective}"
+                );
+                assert!(
+                    r >= last_reference - 1e-9,
+                    "reference ρK + I fell: {last_reference} → {r}"
+                );
+                last_reference = r;
             }
             if steps >= total {
                 break;

@@ -79,6 +79,23 @@ fn locked_joints_do_not_move() {
         .expect("stepper");
     assert_eq!(s.step(), StepOutcome::Finished(Finish::NoSelfMotion));
     assert_eq!(s.theta(), theta.as_slice());
+    // Two or three locked (five or four free columns: rank < 6) is no self-motion too, not
+    // a singularity.
+    for locked in [&[1, 3][..], &[0, 2, 5][..]] {
+        let mut s = Stepper::new(
+            robot.clone(),
+            theta.clone(),
+            locked,
+            StepperConfig::default(),
+        )
+        .expect("stepper");
+        assert_eq!(
+            s.step(),
+            StepOutcome::Finished(Finish::NoSelfMotion),
+            "{locked:?}"
+        );
+        assert_eq!(s.theta(), theta.as_slice());
+    }
     // An 8-joint arm with one joint locked still moves, but never the locked joint.
     let mut rng = common::rng(42);
     let arm = common::random_robot(&mut rng, 8, ftarm::model::dh::Convention::Standard);
@@ -366,4 +383,116 @@ fn joint_limits_bind_and_every_accepted_step_respects_them() {
         k0,
         limited.measures().k
     );
+}
+
+/// ρK + I of the whole arm at θ from the reference analysis (SVDs), independent of the
+/// stepper's fast kernel.
+fn reference_objective(robot: &ftarm::Robot, theta: &[f64], rho: f64) -> f64 {
+    let m = ftarm::reference::measures::analyze(&Kinematics::new(robot, theta).jacobian()).measures;
+    rho * m.k + m.isotropy
+}
+
+/// "Never lowers ρK + I", recomputed with the reference `analyze` after every accepted step
+/// (not the stepper's own number): the reference objective never falls by more than the
+/// kernel's agreement with it (1e-10 relative), and it equals the stepper's report.
+#[test]
+fn the_reference_objective_never_falls_along_a_run() {
+    let mut rng = common::rng(46);
+    let mut checked = 0;
+    for name in ["modified", "optimized", "pa10"] {
+        let robot = preset(name).expect("preset");
+        for rho in [1.0, 0.25] {
+            for _ in 0..4 {
+                let theta = common::random_theta(&mut rng, 7);
+                let config = StepperConfig {
+                    rho,
+                    ..StepperConfig::default()
+                };
+                let mut s =
+                    Stepper::new(robot.clone(), theta.clone(), &[], config).expect("stepper");
+                let mut last = reference_objective(&robot, &theta, rho);
+                for _ in 0..300 {
+                    match s.step() {
+                        StepOutcome::Moved { objective, .. } => {
+                            let now = reference_objective(&robot, s.theta(), rho);
+                            assert!(
+                                (now - objective).abs() <= 1e-9 * now.abs().max(1.0),
+                                "{name}: stepper {objective} vs reference {now}"
+                            );
+                            assert!(
+                                now >= last - 1e-9 * last.abs().max(1.0),
+                                "{name}: reference ρK+I fell from {last} to {now}"
+                            );
+                            last = now;
+                            checked += 1;
+                        }
+                        StepOutcome::Finished(_) => break,
+                    }
+                }
+            }
+        }
+    }
+    assert!(checked > 400, "only {checked} accepted steps");
+}
+
+/// The patience/ftol rule: the run finishes with `NoProgress` exactly when `patience`
+/// accepted steps in a row each gained at most ftol·max(|ρK + I|, 1), and not before.
+#[test]
+fn patience_and_ftol_stop_the_run_exactly_when_the_rule_says() {
+    let robot = preset("optimized").expect("preset");
+    let start = common::radians(&[0.0, -140.0, 150.0, -60.0, -170.0, 40.0, -100.0]);
+    let mut finished_by_rule = 0;
+    for (ftol, patience) in [(1e-4, 3), (1e-3, 5), (1.0, 4), (1e-6, 2)] {
+        let config = StepperConfig {
+            ftol,
+            patience,
+            ..StepperConfig::default()
+        };
+        let mut s = Stepper::new(robot.clone(), start.clone(), &[], config).expect("stepper");
+        let mut objectives = vec![s.objective()];
+        let finish = loop {
+            match s.step() {
+                StepOutcome::Moved { objective, .. } => objectives.push(objective),
+                StepOutcome::Finished(f) => break f,
+            }
+            assert!(objectives.len() < 20_000, "no finish");
+        };
+        // The step that finished the run was accepted too: its objective is the current one.
+        if finish == Finish::NoProgress {
+            objectives.push(s.objective());
+        }
+        let small: Vec<bool> = objectives
+            .windows(2)
+            .map(|w| w[1] - w[0] <= ftol * w[1].abs().max(1.0))
+            .collect();
+        // Where the rule first holds: the end of the first run of `patience` small gains.
+        let first = (patience..=small.len()).find(|&e| small[e - patience..e].iter().all(|&b| b));
+        match finish {
+            Finish::NoProgress => {
+                assert_eq!(first, Some(small.len()), "ftol {ftol}, patience {patience}");
+                assert_eq!(s.steps(), small.len());
+                finished_by_rule += 1;
+            }
+            other => {
+                assert!(other.is_converged(), "{other:?}");
+                assert_eq!(
+                    first, None,
+                    "ftol {ftol}: the rule held but the run went on"
+                );
+            }
+        }
+    }
+    assert!(
+        finished_by_rule >= 3,
+        "{finished_by_rule} runs stopped by the rule"
+    );
+    // With ftol = 0 and infinite patience the rule never fires.
+    let config = StepperConfig {
+        ftol: 0.0,
+        patience: usize::MAX,
+        ..StepperConfig::default()
+    };
+    let mut s = Stepper::new(robot, start, &[], config).expect("stepper");
+    let summary = s.run(20_000, |_| false);
+    assert_ne!(summary.finish, Some(Finish::NoProgress));
 }

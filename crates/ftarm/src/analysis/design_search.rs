@@ -137,10 +137,13 @@ impl BestKConfig {
     /// and [`OptimizeConfig::check`].
     pub fn check(&self) -> Result<()> {
         check_a("a", self.a, "must lie in (0, 100] m")?;
-        if !(self.d7_step > 0.0 && self.d7_max >= 0.0) || self.d7_max / self.d7_step > 10_000.0 {
+        if self.d7_max.is_nan() || self.d7_max < 0.0 {
+            return Err(Error::invalid("d7_max", "must be ≥ 0"));
+        }
+        if self.d7_step.is_nan() || self.d7_step <= 0.0 || self.d7_max / self.d7_step > 10_000.0 {
             return Err(Error::invalid(
                 "d7_step",
-                "needs a d7 step > 0, a largest d7 ≥ 0 and at most 10 000 values",
+                "must be > 0 and give at most 10 000 values of d7 up to d7_max",
             ));
         }
         self.optimize.check()

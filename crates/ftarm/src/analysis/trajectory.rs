@@ -176,12 +176,19 @@ impl TrajectoryConfig {
         if self.step.is_nan() || self.step <= 0.0 {
             return Err(Error::invalid("step", "must be > 0"));
         }
-        if !(self.from <= self.to && self.from.abs() <= 1e3 && self.to.abs() <= 1e3)
-            || (self.to - self.from) / self.step > 100_000.0
-        {
+        if self.from.is_nan() || self.from.abs() > 1e3 {
+            return Err(Error::invalid("from", "must lie within ±1000 m"));
+        }
+        if self.to.is_nan() || self.to.abs() > 1e3 {
+            return Err(Error::invalid("to", "must lie within ±1000 m"));
+        }
+        if self.from > self.to {
+            return Err(Error::invalid("from", "must be ≤ to"));
+        }
+        if (self.to - self.from) / self.step > 100_000.0 {
             return Err(Error::invalid(
-                "from",
-                "needs from ≤ to within ±1000 m and at most 100 000 points",
+                "step",
+                "gives more than 100 000 points from `from` to `to`",
             ));
         }
         at_least("starts", self.starts, 1)

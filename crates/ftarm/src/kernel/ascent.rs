@@ -62,7 +62,10 @@ const SECULAR_STEPS: usize = 6;
 pub struct AscentAnalysis {
     /// K = min_f fσm (eq. 3); 0 when n ≤ 6.
     pub k: f64,
-    /// F = argmin_f fσm, 0-based; ties go to the lowest index.
+    /// F = argmin_f fσm, 0-based, of the failures the branch and bound solved: the smallest
+    /// value found, not the tie rule of [`crate::reference::measures::worst_failure`] (a
+    /// failure within the tie tolerance may be pruned unsolved). Near a tie the stepper
+    /// takes the max-min direction of F and the runner-up instead of ∇K alone.
     pub worst: usize,
     /// σ₁ = ‖J‖₂; 0 when n < 6.
     pub sigma_max: f64,

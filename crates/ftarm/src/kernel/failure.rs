@@ -12,7 +12,7 @@ use crate::linalg::ldlt::Ldlt;
 use crate::linalg::sym6::{Sym6, downdate, downdate_lanes, gram, shifted, trace};
 use crate::linalg::tridiagonal::Tridiagonal;
 use crate::model::robot::MAX_JOINTS;
-use crate::reference::measures::TASK_DIM;
+use crate::reference::measures::{TASK_DIM, worst_failure};
 
 /// fσm for every f, K and F, as in [`crate::reference::measures::FaultMeasures`] but on the stack.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -23,7 +23,8 @@ pub struct FailureValues {
     pub sigma_fail: [f64; MAX_JOINTS],
     /// K = min_f fσm (eq. 3); 0 when n ≤ 6.
     pub k: f64,
-    /// F = argmin_f fσm, 0-based; ties go to the lowest index.
+    /// F = argmin_f fσm, 0-based; a tie goes to the lowest index, by the same tolerance as the
+    /// reference ([`crate::reference::measures::worst_failure`]).
     pub worst: usize,
     /// How many fσm took the exact-SVD fallback.
     pub fallbacks: u32,
@@ -83,12 +84,12 @@ pub fn failure_values_from_gram(columns: &[Column], g: &Sym6, scale: f64) -> Fai
             };
         }
     }
-    for f in 1..n {
-        if out.sigma_fail[f] < out.sigma_fail[out.worst] {
-            out.worst = f;
-        }
-    }
-    out.k = out.sigma_fail[out.worst];
+    out.worst = worst_failure(out.sigma_fail());
+    out.k = out
+        .sigma_fail()
+        .iter()
+        .copied()
+        .fold(f64::INFINITY, f64::min);
     out
 }
 

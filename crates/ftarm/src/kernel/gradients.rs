@@ -12,7 +12,7 @@ use crate::linalg::lanes::LANES;
 use crate::linalg::sym6::{Sym6, downdate_lanes, gram, trace};
 use crate::linalg::tridiagonal::Tridiagonal;
 use crate::model::robot::MAX_JOINTS;
-use crate::reference::measures::TASK_DIM;
+use crate::reference::measures::{TASK_DIM, worst_failure};
 
 /// σ² below this · tr G: v = Mᵀu/σ would lose accuracy, so the vectors come from the SVD.
 pub const VECTOR_RATIO: f64 = 1e-8;
@@ -514,12 +514,12 @@ fn analyze_jobs(eval: &ChainEval) -> (FastAnalysis, Option<Jobs>, Option<Extreme
         let fv = &mut out.failures;
         fv.sigma_fail[..n].copy_from_slice(&jobs.sigma[..n]);
         fv.fallbacks = jobs.fallbacks;
-        for f in 1..n {
-            if fv.sigma_fail[f] < fv.sigma_fail[fv.worst] {
-                fv.worst = f;
-            }
-        }
-        fv.k = fv.sigma_fail[fv.worst];
+        fv.worst = worst_failure(fv.sigma_fail());
+        fv.k = fv
+            .sigma_fail()
+            .iter()
+            .copied()
+            .fold(f64::INFINITY, f64::min);
         if let Some((_, u, v)) = smallest_triplet(&jobs, fv.worst, columns) {
             contract(eval, &u, &v[..n], &mut out.grad_k[..n]);
         }

@@ -9,6 +9,21 @@ use crate::reference::kinematics::Jacobian;
 /// Task-space dimension m.
 pub const TASK_DIM: usize = 6;
 
+/// Two failures tie when their fσm differ by at most `TIE_RELATIVE`·K + [`TIE_ABSOLUTE`]:
+/// ten times the fast kernel's agreement with the reference SVDs (1e-10 relative, 1e-12
+/// absolute), so both paths name the same worst failure at a tie.
+pub const TIE_RELATIVE: f64 = 1e-9;
+/// The absolute part of the tie tolerance (see [`TIE_RELATIVE`]).
+pub const TIE_ABSOLUTE: f64 = 1e-11;
+
+/// F: the lowest f whose fσm ties with K = min_f fσm (within [`TIE_RELATIVE`]·K +
+/// [`TIE_ABSOLUTE`]); 0 for an empty list. A NaN fσm never becomes the minimum.
+pub fn worst_failure(sigma_fail: &[f64]) -> usize {
+    let k = sigma_fail.iter().copied().fold(f64::INFINITY, f64::min);
+    let tie = k + TIE_RELATIVE * k.abs() + TIE_ABSOLUTE;
+    sigma_fail.iter().position(|&s| s <= tie).unwrap_or(0)
+}
+
 /// The scalar measures of one Jacobian.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FaultMeasures {
@@ -18,7 +33,8 @@ pub struct FaultMeasures {
     pub sigma_fail: Vec<f64>,
     /// K = min_f fσm (eq. 3).
     pub k: f64,
-    /// F = argmin_f fσm, 0-based; ties go to the lowest index.
+    /// F = argmin_f fσm, 0-based; a tie (within [`TIE_RELATIVE`]·K + [`TIE_ABSOLUTE`]) goes
+    /// to the lowest index ([`worst_failure`]).
     pub worst: usize,
     /// I = σ₆/σ₁ (eq. 7); 0 for the zero matrix.
     pub isotropy: f64,
@@ -65,19 +81,15 @@ pub fn analyze(j: &Jacobian) -> FaultAnalysis {
     let svd = Svd6::new(j);
     let mut singular_values = [0.0; TASK_DIM];
     singular_values[..svd.sigma.len()].copy_from_slice(&svd.sigma);
-    let mut sigma_fail = Vec::with_capacity(n);
-    let mut worst = 0;
-    let mut worst_svd = None;
-    for f in 0..n {
-        let fsvd = failure_svd(j, f);
-        let s = fsvd.sigma_min6();
-        if f == 0 || s < sigma_fail[worst] {
-            worst = f;
-            worst_svd = Some(fsvd);
-        }
-        sigma_fail.push(s);
-    }
-    let k = sigma_fail.get(worst).copied().unwrap_or(0.0);
+    let failures: Vec<Svd6> = (0..n).map(|f| failure_svd(j, f)).collect();
+    let sigma_fail: Vec<f64> = failures.iter().map(Svd6::sigma_min6).collect();
+    let worst = worst_failure(&sigma_fail);
+    let worst_svd = failures.into_iter().nth(worst);
+    let k = if n == 0 {
+        0.0
+    } else {
+        sigma_fail.iter().copied().fold(f64::INFINITY, f64::min)
+    };
     let s1 = singular_values[0];
     let isotropy = if s1 > 0.0 {
         singular_values[TASK_DIM - 1] / s1

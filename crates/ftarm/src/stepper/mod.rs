@@ -527,6 +527,10 @@ impl Stepper {
 
     fn try_step(&mut self) -> StepOutcome {
         let cur = &*self.current;
+        // Six free joints or fewer have no nullspace in a 6-D task, singular or not.
+        if self.free.len() <= 6 {
+            return StepOutcome::Finished(Finish::NoSelfMotion);
+        }
         // σ₆ of the free joints: the kernel's σ₆ of J when every joint is free, else an SVD
         // of the free columns (which then also serves the projection).
         let (sigma6, svd) = if self.free.is_all() {
@@ -535,18 +539,10 @@ impl Stepper {
             let svd = self
                 .free
                 .with_columns(&cur.eval, |cols| Svd6::new(&task_matrix(cols, 6)));
-            let s6 = if svd.sigma.len() < 6 {
-                0.0
-            } else {
-                svd.sigma[5]
-            };
-            (s6, Some(svd))
+            (svd.sigma_min6(), Some(svd))
         };
         if sigma6.is_nan() || sigma6 < SINGULAR_SIGMA {
             return StepOutcome::Finished(Finish::Singular);
-        }
-        if self.free.len() <= 6 {
-            return StepOutcome::Finished(Finish::NoSelfMotion);
         }
         let well_conditioned = sigma6 >= FAST_SOLVE_SIGMA;
         let mut candidates = [[0.0; MAX_JOINTS]; 2];
@@ -729,6 +725,49 @@ mod tests {
         assert!(
             kinks >= 300 && conflicts >= 100,
             "{kinks} kinks, {conflicts} conflicts"
+        );
+    }
+
+    /// Outside the kink window — the runner-up more than 2h·‖∇K‖ above K (the README's "one
+    /// step"), h the current step length — the only candidate is the worst failure's own
+    /// projected gradient, bit for bit: the max-min direction is not tried. Together with the
+    /// test above this pins the window's size (a wider or narrower window fails one of them).
+    #[test]
+    fn outside_the_kink_window_the_worst_failures_direction_alone_is_taken() {
+        let robot = crate::model::presets::preset("optimized").expect("preset");
+        let mut rng = SmallRng::seed_from_u64(6);
+        let mut outside = 0;
+        for _ in 0..3000 {
+            let theta: Vec<f64> = (0..7)
+                .map(|_| rng.random_range(-std::f64::consts::PI..std::f64::consts::PI))
+                .collect();
+            let s =
+                Stepper::new(robot.clone(), theta, &[], StepperConfig::default()).expect("stepper");
+            let cur = &*s.current;
+            let a = &cur.ascent;
+            let Some(second) = &a.runner_up else { continue };
+            let window = 2.0 * s.step_length * norm(&a.grad_k[..7]);
+            let gap = second.sigma - a.k;
+            // Just outside: within 50 windows, where a wider window would take it as a kink.
+            if gap <= window * (1.0 + 1e-9) || gap > 50.0 * window || a.sigma_min < FAST_SOLVE_SIGMA
+            {
+                continue;
+            }
+            let Some(gram) = GramSolver::new(&cur.eval.columns[..7]) else {
+                continue;
+            };
+            let projector = NullspaceProjector::Gram(gram);
+            let mut out = [[0.0; MAX_JOINTS]; 2];
+            let count = s.directions(&projector, &mut out);
+            let mut p1 = [0.0; 7];
+            projector.project(&s.free.restrict(1.0, &a.grad_k, &a.grad_i)[..7], &mut p1);
+            assert_eq!(count, 1, "gap {gap:e} > window {window:e}: one direction");
+            assert_eq!(&out[0][..7], &p1[..], "the worst failure's own direction");
+            outside += 1;
+        }
+        assert!(
+            outside >= 100,
+            "only {outside} starts just outside the window"
         );
     }
 
