@@ -45,6 +45,9 @@ tar -c --exclude=./target --exclude='./target-*' --exclude=./dist --exclude=node
     --exclude=./mutants.out --exclude=./mutants.out.old --exclude=./.git --exclude=./bench/.venv . |
     tar -x -C "$dir"
 cd "$dir"
+# tar keeps the files' times, which can be older than the copy's last (mutated) build: make
+# every source newer so that cargo rebuilds from what was just copied.
+find crates src tests -name '*.rs' -exec touch {} +
 
 for group in "${groups[@]}"; do
     case "$group" in

@@ -49,15 +49,20 @@ fn options() -> Vec<(String, Vec<Opt>)> {
                 .get_arguments()
                 .filter(|a| !matches!(a.get_id().as_str(), "help" | "version"))
                 .filter_map(|a| {
+                    let takes_value = a.get_action().takes_values();
                     Some(Opt {
                         long: a.get_long()?.to_owned(),
-                        takes_value: a.get_action().takes_values(),
-                        possible: a
-                            .get_possible_values()
-                            .iter()
-                            .filter(|v| !v.is_hide_set())
-                            .map(|v| v.get_name().to_owned())
-                            .collect(),
+                        takes_value,
+                        // A switch's "possible values" are clap's true/false: not ours.
+                        possible: if takes_value {
+                            a.get_possible_values()
+                                .iter()
+                                .filter(|v| !v.is_hide_set())
+                                .map(|v| v.get_name().to_owned())
+                                .collect()
+                        } else {
+                            Vec::new()
+                        },
                     })
                 })
                 .collect();

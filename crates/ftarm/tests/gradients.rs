@@ -193,11 +193,12 @@ fn a_real_tie_gives_the_lowest_index_failure_and_its_gradient() {
         let mut sorted = m.sigma_fail.clone();
         sorted.sort_by(f64::total_cmp);
         // Only a tie of the two smallest failures counts (the switch may go through a third).
-        if !(m.sigma_fail[p] - m.sigma_fail[q] > 0.0
-            && m.sigma_fail[p] - m.sigma_fail[q] < 1e-13
+        let excess = m.sigma_fail[p] - m.sigma_fail[q];
+        let real_tie = excess > 0.0
+            && excess < 1e-13
             && sorted[0] == m.sigma_fail[q]
-            && sorted[2] - sorted[1] > 1e-6)
-        {
+            && sorted[2] - sorted[1] > 1e-6;
+        if !real_tie {
             continue;
         }
         assert_eq!(m.worst, p, "reference: {:?}", m.sigma_fail);

@@ -442,10 +442,19 @@ fn patience_and_ftol_stop_the_run_exactly_when_the_rule_says() {
     let robot = preset("optimized").expect("preset");
     let start = common::radians(&[0.0, -140.0, 150.0, -60.0, -170.0, 40.0, -100.0]);
     let mut finished_by_rule = 0;
-    for (ftol, patience) in [(1e-4, 3), (1e-3, 5), (1.0, 4), (1e-6, 2)] {
+    // ρ = 4 puts ρK + I above 1, where the threshold ftol·|ρK + I| differs from ftol.
+    for (ftol, patience, rho) in [
+        (1e-4, 3, 1.0),
+        (1e-3, 5, 1.0),
+        (1.0, 4, 1.0),
+        (1e-6, 2, 1.0),
+        (1e-3, 3, 4.0),
+        (6e-4, 2, 4.0),
+    ] {
         let config = StepperConfig {
             ftol,
             patience,
+            rho,
             ..StepperConfig::default()
         };
         let mut s = Stepper::new(robot.clone(), start.clone(), &[], config).expect("stepper");
