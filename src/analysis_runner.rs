@@ -135,6 +135,16 @@ impl AnyJob {
     }
 }
 
+/// The progress and result so far of `job`; `None` if reading them panics (after a unit
+/// panicked, the job may be half-updated).
+fn snapshot_caught(job: &AnyJob) -> Option<(usize, usize, Outcome)> {
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        let (done, total) = job.progress();
+        (done, total, job.outcome())
+    }))
+    .ok()
+}
+
 /// One unit of `job`, with a panic caught and turned into its message (natively; a panic in
 /// wasm aborts and the page shows it).
 fn step_caught(job: &mut AnyJob) -> Result<bool, String> {
@@ -261,7 +271,11 @@ impl Runner {
                 let more = match step_caught(&mut job) {
                     Ok(more) => more,
                     Err(message) => {
+                        let partial = snapshot_caught(&job);
                         if let Ok(mut s) = out.lock() {
+                            if let Some((done, total, outcome)) = partial {
+                                (s.done, s.total, s.outcome) = (done, total, outcome);
+                            }
                             s.fail(message);
                         }
                         ctx.request_repaint();
@@ -312,10 +326,11 @@ impl Runner {
                     break;
                 }
             }
-            let (done, total) = job.progress();
-            let outcome = job.outcome();
+            let partial = snapshot_caught(job);
             if let Ok(mut s) = self.shared.lock() {
-                (s.done, s.total, s.outcome) = (done, total, outcome);
+                if let Some((done, total, outcome)) = partial {
+                    (s.done, s.total, s.outcome) = (done, total, outcome);
+                }
                 match more {
                     Ok(true) => {}
                     Ok(false) => s.state = RunState::Finished,

@@ -247,10 +247,10 @@ fn run_until_units(h: &mut Harness<'static, FtApp>, done: usize) {
     }
 }
 
-/// Cancel after several units (threaded and time-sliced): the run stops within one unit of
-/// the cancel, stays stopped, and keeps those units.
+/// Cancel after several units (threaded and time-sliced): the run stops at a unit boundary
+/// (time-sliced: exactly where it was), stays stopped, and keeps those units.
 #[test]
-fn cancelling_after_some_units_stops_within_one_unit() {
+fn cancelling_after_some_units_stops_at_a_unit_boundary() {
     for threaded in [true, false] {
         let mut app = at_design();
         app.analyses_mut().set_threaded(threaded);
@@ -265,11 +265,17 @@ fn cancelling_after_some_units_stops_within_one_unit() {
             RunState::Cancelled
         );
         let (done, total) = h.state().analyses().progress();
-        assert!(
-            done >= at_cancel && done <= at_cancel + 1,
-            "threaded {threaded}: {at_cancel} at the cancel, {done} after"
-        );
-        assert!(done < total);
+        if threaded {
+            // The thread publishes every 30 ms, so it may be a few units past the last
+            // snapshot; it stops at the next unit boundary.
+            assert!(done >= at_cancel, "{at_cancel} at the cancel, {done} after");
+        } else {
+            assert_eq!(
+                done, at_cancel,
+                "time-sliced: nothing runs after the cancel"
+            );
+        }
+        assert!(done < total, "threaded {threaded}: {done} of {total}");
         std::thread::sleep(Duration::from_millis(100));
         h.run_steps(3);
         assert_eq!(h.state().analyses().progress().0, done, "it stays stopped");
