@@ -10,7 +10,7 @@ use ftarm::analysis::self_motion_manifold::{
     Manifold, ManifoldComponent, ManifoldConfig, ManifoldTask, trace_manifold,
 };
 use ftarm::error::Result;
-use ftarm::{Stepper, StepperConfig};
+use ftarm::{Robot, Stepper, StepperConfig};
 
 use crate::args::{DesignArgs, finite_f64, flag_named, print_json};
 use crate::progress::{with_progress, write_file};
@@ -114,7 +114,7 @@ fn to_csv(m: &Manifold) -> String {
 }
 
 /// K and every fσm along the first component; the worst failure's band is where its fσm is K.
-fn plot(m: &Manifold, robot: &ftarm::Robot) -> String {
+fn plot(m: &Manifold, robot: &Robot) -> String {
     let c = &m.components[0];
     let xs = |f: &dyn Fn(&ftarm::analysis::self_motion_manifold::ManifoldPoint) -> f64| {
         c.points.iter().map(|p| (p.s, f(p))).collect::<Vec<_>>()
@@ -157,8 +157,9 @@ fn plot(m: &Manifold, robot: &ftarm::Robot) -> String {
     ])
 }
 
-/// Runs `ftarm manifold`.
-pub fn run(a: &ManifoldArgs) -> Result<()> {
+/// The robot, the configuration and the checked tracing parameters (every check `run` makes
+/// before any work).
+pub fn prepare(a: &ManifoldArgs) -> Result<(Robot, Vec<f64>, ManifoldConfig)> {
     let (robot, theta) = a.design.load()?;
     let locked = match &a.lock {
         Some(text) => parse_joints(text, robot.dof(), "--lock")?,
@@ -173,11 +174,18 @@ pub fn run(a: &ManifoldArgs) -> Result<()> {
         step: a.step,
         starts: a.starts,
         seed: a.seed,
-        locked: locked.clone(),
+        locked,
         ..ManifoldConfig::default()
     };
     config.check(&robot).map_err(flag_named)?;
     check_plot_path(a.plot.as_deref())?;
+    Ok((robot, theta, config))
+}
+
+/// Runs `ftarm manifold`.
+pub fn run(a: &ManifoldArgs) -> Result<()> {
+    let (robot, theta, config) = prepare(a)?;
+    let locked = config.locked.clone();
     let t0 = std::time::Instant::now();
     let m = with_progress("manifold", None, |c| {
         trace_manifold(&robot, &theta, &config, c)

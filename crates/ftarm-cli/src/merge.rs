@@ -63,13 +63,17 @@ fn render(m: &Merged, out: &Outputs, csv_k: Option<&String>) -> Result<()> {
     }
 }
 
-/// `--status DIR`: the readable parts, the unreadable files named.
-fn status(dir: &str, out: &Outputs) -> Result<()> {
+/// The readable partial files of `--status DIR` (each unreadable one handed to `unreadable`);
+/// an error naming `--status` when there are none.
+pub fn status_parts(
+    dir: &str,
+    mut unreadable: impl FnMut(Error),
+) -> Result<Vec<(String, Partial)>> {
     let mut parts = Vec::new();
     for path in parts_in(dir)? {
         match Partial::read(&path) {
             Ok(p) => parts.push((path, p)),
-            Err(e) => println!("unreadable: {e}"),
+            Err(e) => unreadable(e),
         }
     }
     if parts.is_empty() {
@@ -78,7 +82,12 @@ fn status(dir: &str, out: &Outputs) -> Result<()> {
             format!("no partial files (*.json) in '{dir}'"),
         ));
     }
-    let m = merge(parts, true)?;
+    Ok(parts)
+}
+
+/// `--status DIR`: the readable parts, the unreadable files named.
+fn status(dir: &str, out: &Outputs) -> Result<()> {
+    let m = merge(status_parts(dir, |e| println!("unreadable: {e}"))?, true)?;
     println!(
         "study {}: {} of {} shards done, {} missing",
         m.id.study,

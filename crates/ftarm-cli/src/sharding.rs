@@ -16,7 +16,7 @@ pub struct ShardArgs {
     /// Do shard I of N of the work (0 ≤ I < N, for example $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT);
     /// needs --partial. The shards of a study use the single run's per-sample seeds, so
     /// `ftarm merge` of all N gives exactly the single run.
-    #[arg(long, value_parser = parse_shard, requires = "partial")]
+    #[arg(long, value_parser = parse_shard, requires = "partial", allow_hyphen_values = true)]
     pub shard: Option<Shard>,
     /// Write this shard's results (configuration, seed, robot, shard, per-unit results,
     /// timing) to FILE.json for `ftarm merge` instead of printing the study's outputs.

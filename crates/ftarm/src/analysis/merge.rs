@@ -118,7 +118,12 @@ pub fn merge(parts: Vec<(String, Partial)>, allow_partial: bool) -> Result<Merge
 pub fn read_parts(paths: &[String]) -> Result<Vec<(String, Partial)>> {
     paths
         .iter()
-        .map(|p| Partial::read(p).map(|part| (p.clone(), part)))
+        .map(|p| {
+            if p.is_empty() {
+                return Err(Error::invalid("PART", "a partial file name is empty"));
+            }
+            Partial::read(p).map(|part| (p.clone(), part))
+        })
         .collect()
 }
 

@@ -19,20 +19,21 @@ pub fn load_robot(name_or_path: &str) -> Result<Robot> {
 /// is refused for anything else.
 pub fn load_robot_with(name_or_path: &str, choice: &ChainChoice) -> Result<Robot> {
     let urdf = is_urdf_path(name_or_path);
+    let preset = (!urdf).then(|| preset(name_or_path)).flatten();
+    if preset.is_none() && !std::path::Path::new(name_or_path).exists() {
+        return Err(Error::invalid(
+            format!("--robot '{name_or_path}'"),
+            format!("not a preset ({}) and no such file", preset_names()),
+        ));
+    }
     if !urdf && *choice != ChainChoice::default() {
         return Err(Error::invalid(
             "--base/--tip",
             format!("apply to URDF files (.urdf) only, not to '{name_or_path}'"),
         ));
     }
-    if !urdf && let Some(r) = preset(name_or_path) {
+    if let Some(r) = preset {
         return Ok(r);
-    }
-    if !std::path::Path::new(name_or_path).exists() {
-        return Err(Error::invalid(
-            format!("--robot '{name_or_path}'"),
-            format!("not a preset ({}) and no such file", preset_names()),
-        ));
     }
     if urdf {
         let text = read_limited(name_or_path, "URDF", MAX_URDF_BYTES)?;
