@@ -172,6 +172,7 @@ impl DhDraft {
                 None => (tool != [0.0; 3]).then_some(ToolSpec::at(tool)),
             },
             home_deg,
+            length_scale: self.source.length_scale,
         })
     }
 

@@ -239,6 +239,7 @@ impl PyRobot {
             base: None,
             tool,
             home_deg,
+            length_scale: None,
         };
         ftarm::Robot::new(spec).map(Self::new).map_err(to_py)
     }

@@ -167,6 +167,7 @@ fn structured_specs_with_hostile_numbers_are_validated() {
             base: None,
             tool: tool.map(|(x, y, z)| ToolSpec::at([x, y, z])),
             home_deg,
+            length_scale: None,
         });
     runner(4)
         .run(&spec, |spec| {
@@ -235,6 +236,7 @@ fn valid_spec() -> impl Strategy<Value = RobotSpec> {
                     matrix: None,
                 }),
                 home_deg: with_home.then(|| rows.iter().map(|(_, h)| *h).collect()),
+                length_scale: None,
             }
         })
 }

@@ -67,6 +67,7 @@ fn random_robot(rng: &mut SmallRng, n: usize, convention: Convention) -> Robot {
         base: None,
         tool,
         home_deg: None,
+        length_scale: None,
     };
     Robot::new(spec).expect("valid random robot")
 }

@@ -1,5 +1,6 @@
 //! The paper's analyses (§III–IV of Ben-Gharbia, Maciejewski and Roberts, ICRA 2015):
 //!
+//! - [`compare`]: arms side by side — K's distribution, worst joints, structural zeros;
 //! - [`optimize`]: multi-start maximisation of K (eq. 3) and of ρK + I (eq. 8) over θ;
 //! - [`design_search`]: §III — the σave table (eq. 6) over a and d7, and the best K per d7;
 //! - [`workspace`]: §IV.A and Table IV — Monte Carlo reachable and fault-tolerant volumes;
@@ -17,6 +18,7 @@
 //! seed whatever the number of threads. Each config's `check` names the offending field and
 //! the analyses and their jobs call it first, so the CLI and the app refuse the same inputs.
 
+pub mod compare;
 pub mod design_search;
 pub mod ik;
 pub mod job;

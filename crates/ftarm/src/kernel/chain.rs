@@ -1,5 +1,5 @@
 //! Allocation-free DH forward kinematics (end-effector pose included) and the 6×n geometric
-//! Jacobian (eq. 1) on fixed-size arrays, with the same frame conventions as
+//! Jacobian (eq. 1, its linear rows divided by the robot's length scale L) on fixed-size arrays, with the same frame conventions as
 //! [`crate::reference::kinematics::Kinematics`].
 //!
 //! The n `sin_cos` are evaluated eight at a time ([`crate::linalg::sincos`]); each joint then costs a
@@ -42,6 +42,8 @@ pub struct Chain {
     tool: Vec3,
     /// The tool frame's rotation (columns), when it is not the identity.
     tool_axes: Option<[Vec3; 3]>,
+    /// 1/L, L the robot's length scale: levers and the linear rows of J are multiplied by it.
+    inv_length: f64,
 }
 
 /// FK and Jacobian at one configuration: joint axes z_k, levers p_k (eq. 12) and columns.
@@ -51,10 +53,14 @@ pub struct ChainEval {
     pub n: usize,
     /// Unit axis z_k of joint k in the world frame (entries `n..` are zero).
     pub axes: [Vec3; MAX_JOINTS],
-    /// p_k: from a point on joint k's axis to the end effector.
+    /// p_k / L: from a point on joint k's axis to the end effector, in units of the robot's
+    /// length scale L (metres at L = 1).
     pub levers: [Vec3; MAX_JOINTS],
-    /// Jacobian columns j_k = `[z_k × p_k; z_k]`.
+    /// Jacobian columns j_k = `[z_k × p_k / L; z_k]` (the linear rows divided by L).
     pub columns: [Column; MAX_JOINTS],
+    /// 1/L: what the linear rows of a residual in metres must be multiplied by to pair with
+    /// [`Self::columns`] (Newton's `J⁺e`).
+    pub inv_length: f64,
     /// End-effector position (the tool point) in the world frame.
     pub end: Vec3,
     /// End-effector orientation: the x, y and z axes of the tool frame in the world (the
@@ -69,6 +75,7 @@ impl Default for ChainEval {
             axes: [[0.0; 3]; MAX_JOINTS],
             levers: [[0.0; 3]; MAX_JOINTS],
             columns: [[0.0; 6]; MAX_JOINTS],
+            inv_length: 1.0,
             end: [0.0; 3],
             rotation: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
         }
@@ -131,6 +138,7 @@ impl Chain {
             base_origin: base.translation.into(),
             tool: [t.x, t.y, t.z],
             tool_axes: (tool.rotation != Matrix3::identity()).then(|| columns(&tool.rotation)),
+            inv_length: 1.0 / robot.length_scale(),
         }
     }
 
@@ -144,6 +152,7 @@ impl Chain {
         let n = self.n;
         debug_assert_eq!(theta.len(), n, "theta has the wrong length");
         out.n = n;
+        out.inv_length = self.inv_length;
         // Columns of the running rotation R and its origin p. The origins p_k are kept in
         // `out.levers` until the end effector is known (no scratch arrays to zero).
         let [mut x, mut y, mut z] = self.base_axes;
@@ -205,9 +214,15 @@ impl Chain {
                 axpby(1.0, &xy, c[2], &z)
             }),
         };
+        // x · 1 = x exactly: at L = 1 every lever and column is the unscaled one, bit for bit.
+        let s = self.inv_length;
         for k in 0..n {
             let point = out.levers[k];
-            let lever = [end[0] - point[0], end[1] - point[1], end[2] - point[2]];
+            let lever = [
+                (end[0] - point[0]) * s,
+                (end[1] - point[1]) * s,
+                (end[2] - point[2]) * s,
+            ];
             let zk = out.axes[k];
             let lin = cross(&zk, &lever);
             out.levers[k] = lever;

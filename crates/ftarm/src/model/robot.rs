@@ -4,6 +4,7 @@ use nalgebra::{Matrix3, Vector3};
 
 use crate::error::{Error, Result};
 use crate::model::dh::{Convention, DhJoint};
+use crate::model::length_scale::check_length_scale;
 use crate::model::spec::{FrameSpec, RobotSpec};
 use crate::spatial::frame::{Frame, rpy_matrix};
 
@@ -27,6 +28,8 @@ pub struct Robot {
     base: Frame,
     tool: Frame,
     home: Vec<f64>,
+    /// L (m): the linear rows of J are divided by it ([`crate::model::length_scale`]).
+    length_scale: f64,
 }
 
 fn check_length(what: &str, x: f64) -> Result<f64> {
@@ -134,12 +137,17 @@ impl Robot {
             }
             None => vec![0.0; n],
         };
+        let length_scale = match spec.length_scale {
+            Some(l) => check_length_scale("length_scale", l)?,
+            None => 1.0,
+        };
         Ok(Self {
             spec,
             joints,
             base,
             tool,
             home,
+            length_scale,
         })
     }
 
@@ -196,6 +204,22 @@ impl Robot {
             .get(i)
             .and_then(|j| j.name.clone())
             .unwrap_or_else(|| format!("joint {}", i + 1))
+    }
+
+    /// The length scale L in metres (1 when the spec has none): the linear rows of J, and so
+    /// K, fσm, σ, I and their gradients, are in units of L ([`crate::model::length_scale`]).
+    pub fn length_scale(&self) -> f64 {
+        self.length_scale
+    }
+
+    /// This robot with length scale `l` (m, checked as the spec's `length_scale`).
+    pub fn with_length_scale(&self, l: f64) -> Result<Self> {
+        let mut spec = self.spec.clone();
+        spec.length_scale = Some(check_length_scale("length_scale", l)?);
+        let mut robot = self.clone();
+        robot.length_scale = l;
+        robot.spec = spec;
+        Ok(robot)
     }
 
     /// Home configuration (rad).

@@ -5,8 +5,10 @@
 //!   "joints": [ { "alpha_deg": -90, "a": 0, "d": 0, "theta_offset_deg": 0, "limits_deg": [-177, 177] } ],
 //!   "base": { "position": [0, 0, 0.5], "rpy_deg": [0, 0, 90] },
 //!   "tool": { "position": [0, 0, 0.1], "matrix": [[1, 0, 0], [0, 1, 0], [0, 0, 1]] },
-//!   "home_deg": [0, 0, 0, 0, 0, 0, 0] }
+//!   "home_deg": [0, 0, 0, 0, 0, 0, 0], "length_scale": 1.0 }
 //! ```
+//! `length_scale` (optional, metres, default 1) is the characteristic length L that the
+//! linear rows of J are divided by ([`crate::model::length_scale`]).
 //! `base` places the first DH frame in the world; `tool` is the end-effector frame in the last
 //! DH frame. Each is a position (m) and at most one rotation: `rpy_deg` (URDF's roll–pitch–yaw,
 //! `R = Rz(yaw)·Ry(pitch)·Rx(roll)`) or a 3×3 `matrix` (rows). Both are optional; absent means the
@@ -43,6 +45,12 @@ pub struct RobotSpec {
     /// Home configuration in degrees (zeros when absent).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub home_deg: Option<Vec<f64>>,
+    /// Length scale L in metres (1 m when absent): the linear rows of J are divided by L, so
+    /// K, fσm, σ, I and the bound of eq. 4 are unit-free (see
+    /// [`crate::model::length_scale`]). Poses and positions stay in metres. URDF export
+    /// ignores it (URDF has no such field).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub length_scale: Option<f64>,
 }
 
 /// One DH row of a [`RobotSpec`].

@@ -1,5 +1,6 @@
 //! ∂J/∂θ by eq. 13, and the contraction `Σ_k w_k uᵀ ∂j_k/∂θ_i` that eqs. 11 and 17 need,
-//! evaluated for all i in O(n) with prefix and suffix sums.
+//! evaluated for all i in O(n) with prefix and suffix sums. Levers are in units of the robot's
+//! length scale L ([`Kinematics::scaled_lever`]), so the linear rows are those of J/L.
 
 use nalgebra::{Vector3, Vector6};
 
@@ -13,12 +14,12 @@ pub fn column_derivative(kin: &Kinematics, i: usize, k: usize) -> Vector6<f64> {
     let (zi, zk) = (kin.axes[i], kin.axes[k]);
     let zz = zi.dot(&zk);
     if i < k {
-        let pk = kin.lever(k);
+        let pk = kin.scaled_lever(k);
         let lin = zk * zi.dot(&pk) - pk * zz;
         let ang = zi.cross(&zk);
         Vector6::new(lin.x, lin.y, lin.z, ang.x, ang.y, ang.z)
     } else {
-        let pi = kin.lever(i);
+        let pi = kin.scaled_lever(i);
         let lin = zi * zk.dot(&pi) - pi * zz;
         Vector6::new(lin.x, lin.y, lin.z, 0.0, 0.0, 0.0)
     }
@@ -40,13 +41,13 @@ pub fn contract(kin: &Kinematics, u: &Vector6<f64>, w: &[f64], out: &mut [f64]) 
     let mut suffix = Vector3::zeros();
     for i in (0..n).rev() {
         out[i] = kin.axes[i].dot(&suffix);
-        let (zk, pk) = (kin.axes[i], kin.lever(i));
+        let (zk, pk) = (kin.axes[i], kin.scaled_lever(i));
         suffix += (pk * ul.dot(&zk) - zk * ul.dot(&pk) + zk.cross(&ua)) * w[i];
     }
     // Prefix pass: Z_i = Σ_{k≤i} w_k z_k.
     let mut prefix = Vector3::zeros();
     for i in 0..n {
-        let (zi, pi) = (kin.axes[i], kin.lever(i));
+        let (zi, pi) = (kin.axes[i], kin.scaled_lever(i));
         prefix += zi * w[i];
         out[i] += ul.dot(&zi) * pi.dot(&prefix) - ul.dot(&pi) * zi.dot(&prefix);
     }

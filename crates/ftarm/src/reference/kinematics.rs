@@ -23,6 +23,8 @@ pub struct Kinematics {
     pub axis_points: Vec<Vector3<f64>>,
     /// End-effector frame: frame n composed with the robot's tool frame.
     pub end_effector: Frame,
+    /// The robot's length scale L (m): [`Self::jacobian`]'s linear rows are divided by it.
+    pub length_scale: f64,
 }
 
 impl Kinematics {
@@ -54,6 +56,7 @@ impl Kinematics {
             axes,
             axis_points,
             end_effector,
+            length_scale: robot.length_scale(),
         }
     }
 
@@ -67,13 +70,19 @@ impl Kinematics {
         self.end_effector.translation - self.axis_points[k]
     }
 
-    /// The geometric Jacobian in the world frame.
+    /// p_k / L: the lever in units of the length scale, as J and ∂J/∂θ (eq. 13) use it.
+    pub fn scaled_lever(&self, k: usize) -> Vector3<f64> {
+        self.lever(k) / self.length_scale
+    }
+
+    /// The geometric Jacobian in the world frame, its linear rows divided by the length
+    /// scale L (unchanged, bit for bit, at L = 1).
     pub fn jacobian(&self) -> Jacobian {
         let n = self.dof();
         let mut j = Jacobian::zeros(n);
         for k in 0..n {
             let z = self.axes[k];
-            let lin = z.cross(&self.lever(k));
+            let lin = z.cross(&self.scaled_lever(k));
             j.fixed_view_mut::<3, 1>(0, k).copy_from(&lin);
             j.fixed_view_mut::<3, 1>(3, k).copy_from(&z);
         }

@@ -89,6 +89,12 @@ pub fn correct(
         if (ep <= opts.tolerance && eo <= opts.tolerance) || iteration == opts.max_iterations {
             return Some((ep, eo));
         }
+        // J's linear rows are divided by the length scale L: so is the position error, so that
+        // J⁺e is the same step in radians (x · 1 = x: unchanged at L = 1).
+        let mut e = e;
+        for r in 0..3 {
+            e[r] *= eval.inv_length;
+        }
         let mut dx = [0.0; MAX_JOINTS];
         if !linear_step(free, eval, m, &e, opts.damping, &mut dx) {
             return None;

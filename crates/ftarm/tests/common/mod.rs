@@ -53,6 +53,7 @@ pub fn random_robot(rng: &mut SmallRng, n: usize, convention: Convention) -> Rob
         base: None,
         tool: Some(ToolSpec::at([0, 1, 2].map(|_| rng.random_range(-0.5..0.5)))),
         home_deg: None,
+        length_scale: None,
     };
     Robot::new(spec).expect("random robot is valid")
 }

@@ -76,6 +76,7 @@ pub fn spec_from_urdf(text: &str, source: &str, choice: &ChainChoice) -> Result<
         base: frame_spec(&dh.base),
         tool: frame_spec(&dh.tool),
         home_deg: None,
+        length_scale: None,
     })
 }
 
