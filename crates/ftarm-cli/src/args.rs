@@ -4,8 +4,20 @@
 use crate::theta_list::parse_list;
 use ftarm::error::{Error, Result};
 use ftarm::io::robot_file::load_robot_with;
+use ftarm::model::length_scale::LengthScale;
 use ftarm::model::robot::Robot;
 use ftarm::model::urdf::ChainChoice;
+
+/// The option that sets the length scale.
+pub const LENGTH_SCALE: &str = "--length-scale";
+
+/// The line every text output that prints K gives: which L its numbers use.
+pub fn length_scale_line(robot: &Robot) -> String {
+    format!(
+        "length scale L = {} m (K, sigma in units of L)",
+        robot.length_scale()
+    )
+}
 
 /// A clap value parser for finite f64 (clap's own accepts `NaN` and `inf`).
 pub fn finite_f64(s: &str) -> Result<f64, String> {
@@ -29,18 +41,28 @@ pub struct ChainArgs {
     /// URDF only: the chain's tip link (default: the end of the longest chain of revolute joints).
     #[arg(long)]
     pub tip: Option<String>,
+    /// Length scale L: the linear rows of J are divided by L, so K, sigma and I are unit-free.
+    /// `auto` (the arm's reach-like length, docs/compare.md) or metres; default: the robot
+    /// file's `length_scale`, else 1 m (the paper's numbers).
+    #[arg(long, value_name = "auto|METRES", allow_hyphen_values = true)]
+    pub length_scale: Option<String>,
 }
 
 impl ChainArgs {
-    /// The robot `--robot` names (a preset, a robot JSON file or a URDF file) with this chain.
+    /// The robot `--robot` names (a preset, a robot JSON file or a URDF file) with this chain
+    /// and, when `--length-scale` is given, that length scale.
     pub fn load(&self, robot: &str) -> Result<Robot> {
-        load_robot_with(
+        let robot = load_robot_with(
             robot,
             &ChainChoice {
                 base: self.base.clone(),
                 tip: self.tip.clone(),
             },
-        )
+        )?;
+        match &self.length_scale {
+            Some(text) => LengthScale::parse(text, LENGTH_SCALE)?.apply(&robot, LENGTH_SCALE),
+            None => Ok(robot),
+        }
     }
 }
 

@@ -22,7 +22,9 @@ use proptest::test_runner::{Config, TestRunner};
 use crate::progress::check_threads;
 use crate::sharding::Outputs;
 use crate::svg::check_plot_path;
-use crate::{Cli, Command, bench, design_search, manifold, measure, merge, optimize, selfmotion};
+use crate::{
+    Cli, Command, bench, compare, design_search, manifold, measure, merge, optimize, selfmotion,
+};
 use crate::{slice, trajectory, workspace};
 
 fn cases() -> u32 {
@@ -210,6 +212,7 @@ fn good_values(opt: &Opt, files: &Files) -> Option<Vec<String>> {
         "out" => Some(vec![files.path("out.txt")]),
         "status" => Some(vec![files.path("parts")]),
         "plot" => Some(vec![files.path("plot.svg"), files.path("plot.png")]),
+        "length-scale" => v(&["auto", "1", "0.5", "AUTO"]),
         _ => None,
     }
 }
@@ -269,6 +272,7 @@ fn bad_values(cmd: &str, opt: &Opt, files: &Files) -> Vec<String> {
         (_, "max-steps") => v(&["0", "x"]),
         (_, "lock") => v(&["8", "0", "x", "4,x"]),
         (_, "base" | "tip") => v(&["nolink", ""]),
+        (_, "length-scale") => v(&["0", "-1", "NaN", "inf", "x", "", "1e9"]),
         (_, "shard") => v(&["3/3", "x", "0/0", "-1/2"]),
         (_, "status") => vec!["/nonexistent/parts".into(), files.path("empty")],
         (_, "matrix") => vec![
@@ -357,6 +361,7 @@ fn validate(command: &Command) -> ftarm::error::Result<()> {
         }
         Command::Manifold(a) => manifold::prepare(a).map(|_| ()),
         Command::Export(a) => a.chain.load(&a.robot).map(|_| ()),
+        Command::Compare(a) => compare::prepare(a).map(|_| ()),
         Command::Merge(a) => {
             check_plot_path(a.plot.as_deref())?;
             let parts = match &a.status {
@@ -514,7 +519,7 @@ fn every_command_validates_good_arguments_and_names_the_one_bad_one() {
             (cmd, entries)
         })
         .collect();
-    assert_eq!(table.len(), 12, "every command is fuzzed");
+    assert_eq!(table.len(), 13, "every command is fuzzed");
     let counts = std::cell::RefCell::new(BTreeMap::<String, Counts>::new());
     let mut runner = TestRunner::new(Config {
         cases: cases() * 7 / 8,
@@ -589,7 +594,7 @@ fn every_command_validates_good_arguments_and_names_the_one_bad_one() {
         );
     }
     eprintln!("all: {total:?}");
-    assert_eq!(counts.len(), 12);
+    assert_eq!(counts.len(), 13);
     assert!(
         total.reached_validation * 2 > total.cases,
         "most cases reach validation: {total:?}"

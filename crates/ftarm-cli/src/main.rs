@@ -2,6 +2,8 @@
 
 mod args;
 mod bench;
+mod compare;
+mod compare_plot;
 mod design_search;
 mod export;
 #[cfg(test)]
@@ -68,6 +70,9 @@ enum Command {
     Manifold(manifold::ManifoldArgs),
     /// Writes a robot as URDF (for ROS, MoveIt, Pinocchio, the Robotics Toolbox) or robot JSON.
     Export(export::ExportArgs),
+    /// Arms side by side: K percentiles, worst joints, structural zeros, best K, sigma_ave, reach.
+    #[command(allow_negative_numbers = true)]
+    Compare(compare::CompareArgs),
     /// Merges the partial files of a sharded study (--shard I/N --partial FILE) into the single run's outputs.
     Merge(merge::MergeArgs),
 }
@@ -91,6 +96,7 @@ fn main() -> ExitCode {
         Command::Export(a) => export::run(a),
         Command::Manifold(a) => manifold::run(a),
         Command::Merge(a) => merge::run(a),
+        Command::Compare(a) => compare::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -13,8 +13,9 @@ use ftarm::analysis::optimize::{
 use ftarm::analysis::partial::StudyId;
 use ftarm::error::Result;
 
-use crate::args::{RunOptions, finite_f64, flag_named, print_json};
+use crate::args::{RunOptions, finite_f64, flag_named, length_scale_line, print_json};
 use ftarm::analysis::cell_list;
+use ftarm::model::robot::Robot;
 
 use crate::progress::{with_progress, write_file};
 use crate::sharding::{Outputs, write_partial};
@@ -100,14 +101,20 @@ fn to_csv(res: &OptimizeResult) -> String {
 }
 
 /// Writes the outputs of an optimisation (the run's or the merge's).
-fn render(out: &Outputs, robot: &str, config: &OptimizeConfig, res: &OptimizeResult) -> Result<()> {
+fn render(
+    out: &Outputs,
+    robot: &Robot,
+    config: &OptimizeConfig,
+    res: &OptimizeResult,
+) -> Result<()> {
     let secs = out.seconds;
     if let Some(path) = &out.csv {
         write_file("--csv", path, &to_csv(res))?;
     }
     if out.json {
         let v = serde_json::json!({
-            "robot": robot,
+            "robot": robot.name(),
+            "length_scale": robot.length_scale(),
             "rho": res.rho,
             "starts": config.starts,
             "seed": config.seed,
@@ -121,8 +128,11 @@ fn render(out: &Outputs, robot: &str, config: &OptimizeConfig, res: &OptimizeRes
     }
     println!(
         "robot {}  starts {}  rho {}  ({secs:.1} s)",
-        robot, config.starts, config.rho
+        robot.name(),
+        config.starts,
+        config.rho
     );
+    println!("{}", length_scale_line(robot));
     println!("{}", line("stepper best K", &res.stepper_best_k));
     println!(
         "{}",
@@ -156,7 +166,7 @@ pub fn run(a: &OptimizeArgs) -> Result<()> {
     }
     let res = with_progress("optimize", a.run.threads, |c| optimize(&robot, &config, c))?;
     out.seconds = a.run.shard.seconds(t0);
-    render(&out, robot.name(), &config, &res)
+    render(&out, &robot, &config, &res)
 }
 
 /// The outputs of merged optimize shards: the single run's (the starts present otherwise).
@@ -166,5 +176,5 @@ pub fn merged(m: &Merged, out: &Outputs) -> Result<()> {
     config.check().map_err(|e| e.within("the parts' config"))?;
     let units: Vec<OptimizeUnit> = m.decode()?.into_iter().flatten().collect();
     let res = optimize_result(&robot, &config, &units)?;
-    render(out, robot.name(), &config, &res)
+    render(out, &robot, &config, &res)
 }

@@ -25,6 +25,9 @@ pub(crate) struct MeasureReport {
     /// Robot name (absent for a raw Jacobian).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub robot: Option<String>,
+    /// Length scale L, m: J's linear rows are divided by it (absent for a raw Jacobian).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub length_scale: Option<f64>,
     /// Number of joints (columns of J).
     pub n: usize,
     /// Configuration, degrees (absent for a raw Jacobian).
@@ -73,6 +76,7 @@ impl MeasureReport {
         let m = &a.measures;
         Self {
             robot: None,
+            length_scale: None,
             n: j.ncols(),
             theta_deg: None,
             jacobian: rows(j),
@@ -99,6 +103,7 @@ impl MeasureReport {
         let ee = &kin.end_effector;
         let mut rep = Self::from_analysis(&j, &a);
         rep.robot = Some(robot.name().to_owned());
+        rep.length_scale = Some(robot.length_scale());
         rep.theta_deg = Some(theta.iter().map(|t| t.to_degrees()).collect());
         rep.grad_k = Some(g.grad_k);
         rep.grad_i = Some(g.grad_i);

@@ -105,6 +105,7 @@ pub fn run(a: &SelfmotionArgs) -> Result<()> {
     };
     let (s, e) = (&report.start, &report.end);
     println!("robot        {}", s.robot.as_deref().unwrap_or(""));
+    println!("{}", crate::args::length_scale_line(stepper.robot()));
     println!(
         "start        K = {:.6} (F = {})  I = {:.6}  rho*K+I = {:.6}",
         s.k,

@@ -17,6 +17,9 @@ pub fn measure_text(r: &MeasureReport) -> String {
     if let Some(name) = &r.robot {
         let _ = writeln!(s, "robot            {name}");
     }
+    if let Some(l) = r.length_scale {
+        let _ = writeln!(s, "length scale L = {l} m (J's linear rows divided by L)");
+    }
     if let Some(t) = &r.theta_deg {
         let _ = writeln!(s, "theta [deg]      {}", list(t, 3));
     }

@@ -62,7 +62,7 @@ impl Default for CompareConfig {
             configs: 2000,
             gamma: 0.2,
             seed: 1,
-            starts: 4,
+            starts: 16,
         }
     }
 }
@@ -125,7 +125,8 @@ pub struct ArmComparison {
     pub structural_joint: Option<usize>,
     /// One line on why K is structurally zero; `None` when it is not.
     pub reason: Option<String>,
-    /// The largest K of a short optimize run (`starts` starts, refined by the max-min ascent).
+    /// The largest K of a short optimize run ([`super::optimize`] with `starts` starts, ρ = 1,
+    /// the best min(4, starts) refined by the max-min ascent): a lower bound of max K.
     pub best_k: f64,
     /// Where `best_k` is, degrees.
     pub best_theta_deg: Vec<f64>,
@@ -209,10 +210,9 @@ pub fn compare(
             robot,
             &OptimizeConfig {
                 starts: config.starts,
-                rho: 1.0,
                 seed: config.seed,
-                max_steps: 1000,
-                refine: 1,
+                refine: config.starts.min(4),
+                ..OptimizeConfig::default()
             },
             Control {
                 progress: &silent,
