@@ -65,8 +65,10 @@ fn panel(s: &mut String, title: &str, ylabel: &str, ymax: f64, arms: &[ArmCompar
     );
     let _ = writeln!(
         s,
-        r#"<text x="18" y="{}" text-anchor="middle" transform="rotate(-90 18 {})">{}</text>"#,
+        r#"<text x="{}" y="{}" text-anchor="middle" transform="rotate(-90 {} {})">{}</text>"#,
+        L - 58.0,
         (T + H - B) / 2.0,
+        L - 58.0,
         (T + H - B) / 2.0,
         escape(ylabel)
     );

@@ -213,6 +213,7 @@ pub fn run(a: &ManifoldArgs) -> Result<()> {
     if a.json {
         return print_json(&serde_json::json!({
             "robot": robot.name(),
+            "length_scale": robot.length_scale(),
             "theta_deg": deg(&theta),
             "nullity": m.nullity,
             "note": m.note,
@@ -226,6 +227,7 @@ pub fn run(a: &ManifoldArgs) -> Result<()> {
         robot.name(),
         m.nullity
     );
+    println!("{}", crate::args::length_scale_line(&robot));
     if let Some(note) = &m.note {
         println!("{note}");
     }

@@ -195,7 +195,13 @@ fn print_text(robot: &str, res: &SliceResult, means: &[(SliceQuantity, f64, usiz
 }
 
 /// Writes the outputs of a slice (the run's or the merge's).
-fn render(out: &Outputs, robot: &str, config: &SliceConfig, res: &SliceResult) -> Result<()> {
+fn render(
+    out: &Outputs,
+    arm: &ftarm::model::robot::Robot,
+    config: &SliceConfig,
+    res: &SliceResult,
+) -> Result<()> {
+    let (robot, length_scale) = (arm.name(), arm.length_scale());
     if let Some(path) = &out.csv {
         write_file("--csv", path, &res.to_csv())?;
     }
@@ -211,8 +217,11 @@ fn render(out: &Outputs, robot: &str, config: &SliceConfig, res: &SliceResult) -
         })
         .collect();
     if out.json {
-        return print_json(&to_json(config, robot, res, &means, out.seconds));
+        let mut v = to_json(config, robot, res, &means, out.seconds);
+        v["length_scale"] = length_scale.into();
+        return print_json(&v);
     }
+    println!("{}", crate::args::length_scale_line(arm));
     print_text(robot, res, &means, out.seconds);
     Ok(())
 }
@@ -253,7 +262,7 @@ pub fn run(a: &SliceArgs) -> Result<()> {
         slice(&robot, &design, &config, c)
     })?;
     out.seconds = a.run.shard.seconds(t0);
-    render(&out, robot.name(), &config, &res)
+    render(&out, &robot, &config, &res)
 }
 
 /// The outputs of merged slice shards: the single run's (cells of missing shards incomplete).
@@ -264,5 +273,5 @@ pub fn merged(m: &Merged, out: &Outputs) -> Result<()> {
     let outcomes: Vec<Option<PoseOutcome>> = m.decode()?;
     let res = slice_result(&robot, &design, &config, &outcomes)
         .map_err(|e| Error::invalid("the parts' slice", e.to_string()))?;
-    render(out, robot.name(), &config, &res)
+    render(out, &robot, &config, &res)
 }

@@ -213,10 +213,11 @@ fn print_text(robot: &str, res: &TrajectoryResult, secs: f64) {
 /// Writes the outputs of a trajectory (the run's or the merge's).
 fn render(
     out: &Outputs,
-    robot: &str,
+    arm: &ftarm::model::robot::Robot,
     config: &TrajectoryConfig,
     res: &TrajectoryResult,
 ) -> Result<()> {
+    let (robot, length_scale) = (arm.name(), arm.length_scale());
     if let Some(path) = &out.csv {
         write_file("--csv", path, &res.to_csv())?;
     }
@@ -224,8 +225,11 @@ fn render(
         write_plot(path, &plot(res))?;
     }
     if out.json {
-        return print_json(&to_json(config, robot, res, out.seconds));
+        let mut v = to_json(config, robot, res, out.seconds);
+        v["length_scale"] = length_scale.into();
+        return print_json(&v);
     }
+    println!("{}", crate::args::length_scale_line(arm));
     print_text(robot, res, out.seconds);
     Ok(())
 }
@@ -266,7 +270,7 @@ pub fn run(a: &TrajectoryArgs) -> Result<()> {
         trajectory(&robot, &design, &config, c)
     })?;
     out.seconds = a.run.shard.seconds(t0);
-    render(&out, robot.name(), &config, &res)
+    render(&out, &robot, &config, &res)
 }
 
 /// The outputs of merged trajectory shards: the single run's (missing points left out).
@@ -277,5 +281,5 @@ pub fn merged(m: &Merged, out: &Outputs) -> Result<()> {
     let maxima: Vec<Option<PointMaxima>> = m.decode()?;
     let res = trajectory_result(&robot, &design, &config, maxima)
         .map_err(|e| Error::invalid("the parts' trajectory", e.to_string()))?;
-    render(out, robot.name(), &config, &res)
+    render(out, &robot, &config, &res)
 }

@@ -220,10 +220,11 @@ fn print_text(c: &WorkspaceConfig, robot: &str, res: &WorkspaceResult, secs: f64
 /// Writes the outputs of a workspace result (the run's or the merge's).
 fn render(
     out: &Outputs,
-    robot: &str,
+    arm: &ftarm::model::robot::Robot,
     config: &WorkspaceConfig,
     res: &WorkspaceResult,
 ) -> Result<()> {
+    let (robot, length_scale) = (arm.name(), arm.length_scale());
     if let Some(path) = &out.csv {
         write_file("--csv", path, &to_csv(res))?;
     }
@@ -231,8 +232,11 @@ fn render(
         write_plot(path, &plot(res, config))?;
     }
     if out.json {
-        return print_json(&to_json(config, robot, res, out.seconds));
+        let mut v = to_json(config, robot, res, out.seconds);
+        v["length_scale"] = length_scale.into();
+        return print_json(&v);
     }
+    println!("{}", crate::args::length_scale_line(arm));
     print_text(config, robot, res, out.seconds);
     Ok(())
 }
@@ -262,7 +266,7 @@ pub fn run(a: &WorkspaceArgs) -> Result<()> {
         workspace(&robot, &design, &config, c)
     })?;
     out.seconds = a.run.shard.seconds(t0);
-    render(&out, robot.name(), &config, &res)
+    render(&out, &robot, &config, &res)
 }
 
 /// The study's name in partial files.
@@ -276,5 +280,5 @@ pub fn merged(m: &Merged, out: &Outputs) -> Result<()> {
     config.check().map_err(|e| e.within("the parts' config"))?;
     let samples: Vec<PositionSample> = m.decode()?.into_iter().flatten().collect();
     let res = workspace_result(&robot, &config, samples);
-    render(out, robot.name(), &config, &res)
+    render(out, &robot, &config, &res)
 }
