@@ -69,8 +69,8 @@ fn the_table_iii_arm_is_not_structurally_zero() {
     assert_eq!(r.structural_joint, None);
     assert_eq!(r.reason, None);
     assert!(r.k_median > 1e-3, "median K {}", r.k_median);
-    // The paper's eq. 18 optimum is K = 0.3743: a one-start search finds a local maximum
-    // (0.253 with this seed) well above the median, and nothing exceeds the optimum.
+    // The paper's eq. 18 optimum is K = 0.3743: a one-start search and the ascent from the
+    // best sample find a local maximum well above the median, and nothing exceeds the optimum.
     assert!(r.best_k > 0.2 && r.best_k < 0.3744, "best K {}", r.best_k);
     assert!(r.best_k > r.k_median);
     assert!(r.k_max <= 0.3744, "K max {}", r.k_max);
@@ -98,6 +98,13 @@ fn statistics_are_consistent() {
         assert!(r.sigma_ave > 0.0 && r.reach > 0.0);
         assert_eq!(r.configs, 400);
         assert_eq!(r.length_scale, 1.0);
+        assert!(
+            r.best_k >= r.k_max,
+            "{}: best K {} < K max {}",
+            r.name,
+            r.best_k,
+            r.k_max
+        );
     }
 }
 

@@ -89,6 +89,15 @@ fn an_arm_with_l_measures_like_the_arm_shrunk_by_l() {
                     s1,
                     &format!("{what} kernel K"),
                 );
+                for (x, y) in fl.failures.sigma_fail().iter().zip(&ms.sigma_fail) {
+                    close(*x, *y, 1e3 * s1, &format!("{what} kernel fσm vs reference"));
+                }
+                close(
+                    kl.k(&theta),
+                    fs.failures.k,
+                    1e3 * s1,
+                    &format!("{what} kernel k_only"),
+                );
                 close(fl.isotropy, fs.isotropy, 1.0, &format!("{what} kernel I"));
                 // Gradients where K is differentiable: a clear worst failure, K > 0.
                 let mut sorted = ms.sigma_fail.clone();

@@ -1,6 +1,7 @@
 //! Arms side by side: the distribution of K (eq. 3) over uniform random configurations, which
-//! joint's failure sets it, whether K is structurally zero (and why), the best K a short
-//! [`super::optimize`] run finds, σave (eq. 6) and the reach.
+//! joint's failure sets it, whether K is structurally zero (and why), the best K that a short
+//! [`super::optimize`] run or the max-min ascent from the best sample finds, σave (eq. 6) and
+//! the reach.
 //!
 //! Each arm is sampled at N configurations uniform inside its joint limits (unlimited joints in
 //! [−π, π)), sample i drawn from its own generator seeded by (seed, i) ([`super::rng_for`]), and
@@ -25,9 +26,10 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::optimize::{OptimizeConfig, optimize};
+use super::manifold::{AscentOptions, ascend_k};
+use super::optimize::{Candidate, OptimizeConfig, optimize};
 use super::sampling::uniform_config;
-use super::{AnalysisError, Control, at_least, par_map, rng_for};
+use super::{AnalysisError, Arm, Control, at_least, par_map, rng_for};
 use crate::error::Error;
 use crate::model::length_scale::auto_length_scale;
 use crate::model::robot::Robot;
@@ -39,6 +41,8 @@ pub const STRUCTURAL_RELATIVE: f64 = 1e-10;
 /// Axes meet at one point when every one passes within this · (the arm's `auto` length plus
 /// its base offset) of the point, and a wrench is a pure force when |u_l·u_a| ≤ this · |u_l|·|u_a|.
 pub const GEOMETRY_TOLERANCE: f64 = 1e-8;
+/// The random stream of the samples ([`super::rng_for`]).
+const SAMPLE_STREAM: u64 = 0xC0A7;
 /// Most configurations per arm.
 pub const MAX_CONFIGS: usize = 10_000_000;
 
@@ -125,8 +129,9 @@ pub struct ArmComparison {
     pub structural_joint: Option<usize>,
     /// One line on why K is structurally zero; `None` when it is not.
     pub reason: Option<String>,
-    /// The largest K of a short optimize run ([`super::optimize`] with `starts` starts, ρ = 1,
-    /// the best min(4, starts) refined by the max-min ascent): a lower bound of max K.
+    /// The best K found: the larger of a short optimize run ([`super::optimize`] with `starts`
+    /// starts, ρ = 1, the best min(4, starts) refined by the max-min ascent) and the max-min
+    /// ascent from the sample of largest K. A lower bound of max K, never below `k_max`.
     pub best_k: f64,
     /// Where `best_k` is, degrees.
     pub best_theta_deg: Vec<f64>,
@@ -148,7 +153,7 @@ struct Sample {
 }
 
 fn sample(robot: &Robot, seed: u64, i: usize) -> Sample {
-    let mut rng = rng_for(seed, 0xC0A7, i as u64);
+    let mut rng = rng_for(seed, SAMPLE_STREAM, i as u64);
     let theta = uniform_config(robot, &mut rng);
     let kin = Kinematics::new(robot, &theta);
     let m = analyze(&kin.jacobian()).measures;
@@ -219,17 +224,48 @@ pub fn compare(
                 cancel: control.cancel,
             },
         )?;
+        let best = better(
+            opt.refined_best_k,
+            ascend_from_best_sample(robot, config.seed, &samples),
+        );
         (control.progress)(offset + per_arm, total);
-        out.push(summarise(robot, config, &samples, &opt.refined_best_k));
+        out.push(summarise(robot, config, &samples, &best));
     }
     Ok(out)
+}
+
+/// The candidate with the larger K (`a` on a tie).
+fn better(a: Candidate, b: Candidate) -> Candidate {
+    if b.k > a.k { b } else { a }
+}
+
+/// The max-min ascent of K ([`super::manifold::ascend_k`], free joint space, inside the limits)
+/// from the sample with the largest K (the first such): never below `k_max`.
+fn ascend_from_best_sample(robot: &Robot, seed: u64, samples: &[Sample]) -> Candidate {
+    let best = samples
+        .iter()
+        .enumerate()
+        .fold(0, |b, (i, s)| if s.k > samples[b].k { i } else { b });
+    let theta = uniform_config(robot, &mut rng_for(seed, SAMPLE_STREAM, best as u64));
+    let asc = ascend_k(
+        &Arm::new(robot.clone()),
+        None,
+        theta.clone(),
+        AscentOptions {
+            max_iterations: 2000,
+            ..AscentOptions::default()
+        },
+        None,
+    );
+    let end = Candidate::at(robot, &asc.theta, 1.0);
+    better(Candidate::at(robot, &theta, 1.0), end)
 }
 
 fn summarise(
     robot: &Robot,
     config: &CompareConfig,
     samples: &[Sample],
-    best: &super::optimize::Candidate,
+    best: &Candidate,
 ) -> ArmComparison {
     let n = robot.dof();
     let count = samples.len();
@@ -319,7 +355,7 @@ fn geometric_reason(robot: &Robot, seed: u64, f: usize) -> String {
         "K = 0 at every sample: failure of joint {} leaves J rank-deficient",
         f + 1
     );
-    let mut rng = rng_for(seed, 0xC0A7, 0);
+    let mut rng = rng_for(seed, SAMPLE_STREAM, 0);
     let theta = uniform_config(robot, &mut rng);
     let kin = Kinematics::new(robot, &theta);
     let svd = failure_svd(&kin.jacobian(), f);
