@@ -220,3 +220,39 @@ fn csv_and_plot_are_written() {
     let svg = std::fs::read_to_string(&svg).expect("svg");
     assert!(svg.starts_with("<svg") && svg.contains("K≡0") && svg.contains("joint 4"));
 }
+
+#[test]
+fn optimize_reports_the_length_scale_in_json_and_text() {
+    let v = json_of(&[
+        "optimize",
+        "--robot",
+        "optimized",
+        "--starts",
+        "1",
+        "--refine",
+        "1",
+        "--max-steps",
+        "20",
+        "--length-scale",
+        "2",
+        "--json",
+    ]);
+    assert_eq!(v["length_scale"].as_f64(), Some(2.0));
+    assert_eq!(
+        v["robot"], "Optimized (Table III)",
+        "existing keys unchanged"
+    );
+    let out = ftarm_cli(&[
+        "optimize",
+        "--robot",
+        "optimized",
+        "--starts",
+        "1",
+        "--refine",
+        "1",
+        "--max-steps",
+        "20",
+    ]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("length scale L = 1 m"), "{text}");
+}
