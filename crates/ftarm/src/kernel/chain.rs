@@ -1,6 +1,6 @@
 //! Allocation-free DH forward kinematics (end-effector pose included) and the 6×n geometric
-//! Jacobian (eq. 1, its linear rows divided by the robot's length scale L) on fixed-size arrays, with the same frame conventions as
-//! [`crate::reference::kinematics::Kinematics`].
+//! Jacobian (eq. 1, its linear rows divided by the robot's length scale L) on fixed-size
+//! arrays, with the same frame conventions as [`crate::reference::kinematics::Kinematics`].
 //!
 //! The n `sin_cos` are evaluated eight at a time ([`crate::linalg::sincos`]); each joint then costs a
 //! closed-form update of the running frame: for the
