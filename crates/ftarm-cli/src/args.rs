@@ -11,6 +11,12 @@ use ftarm::model::urdf::ChainChoice;
 /// The option that sets the length scale.
 pub const LENGTH_SCALE: &str = "--length-scale";
 
+/// `csv` behind a first comment line naming the length scale its K values use
+/// (`# length scale L = … m`; CSV readers skip it with `comment = '#'`).
+pub fn csv_with_length_scale(robot: &Robot, csv: &str) -> String {
+    format!("# length scale L = {} m\n{csv}", robot.length_scale())
+}
+
 /// The line every text output that prints K gives: which L its numbers use.
 pub fn length_scale_line(robot: &Robot) -> String {
     format!(

@@ -205,7 +205,11 @@ pub fn run(a: &ManifoldArgs) -> Result<()> {
     let stepper_k = stepper.measures().k;
     let stepper_theta = deg(stepper.theta());
     if let Some(path) = &a.csv {
-        write_file("--csv", path, &to_csv(&m))?;
+        write_file(
+            "--csv",
+            path,
+            &crate::args::csv_with_length_scale(&robot, &to_csv(&m)),
+        )?;
     }
     if let Some(path) = &a.plot {
         write_plot(path, &plot(&m, &robot))?;

@@ -109,7 +109,11 @@ fn render(
 ) -> Result<()> {
     let secs = out.seconds;
     if let Some(path) = &out.csv {
-        write_file("--csv", path, &to_csv(res))?;
+        write_file(
+            "--csv",
+            path,
+            &crate::args::csv_with_length_scale(robot, &to_csv(res)),
+        )?;
     }
     if out.json {
         let v = serde_json::json!({

@@ -219,7 +219,11 @@ fn render(
 ) -> Result<()> {
     let (robot, length_scale) = (arm.name(), arm.length_scale());
     if let Some(path) = &out.csv {
-        write_file("--csv", path, &res.to_csv())?;
+        write_file(
+            "--csv",
+            path,
+            &crate::args::csv_with_length_scale(arm, &res.to_csv()),
+        )?;
     }
     if let Some(path) = &out.plot {
         write_plot(path, &plot(res))?;

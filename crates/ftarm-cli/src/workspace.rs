@@ -226,7 +226,11 @@ fn render(
 ) -> Result<()> {
     let (robot, length_scale) = (arm.name(), arm.length_scale());
     if let Some(path) = &out.csv {
-        write_file("--csv", path, &to_csv(res))?;
+        write_file(
+            "--csv",
+            path,
+            &crate::args::csv_with_length_scale(arm, &to_csv(res)),
+        )?;
     }
     if let Some(path) = &out.plot {
         write_plot(path, &plot(res, config))?;

@@ -256,3 +256,26 @@ fn optimize_reports_the_length_scale_in_json_and_text() {
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("length scale L = 1 m"), "{text}");
 }
+
+#[test]
+fn csv_outputs_name_the_length_scale_in_a_first_comment_line() {
+    let path = std::env::temp_dir().join(format!("ftarm-l-{}.csv", std::process::id()));
+    let out = ftarm_cli(&[
+        "trajectory",
+        "--from",
+        "0",
+        "--to",
+        "0",
+        "--length-scale",
+        "2",
+        "--csv",
+        path.to_str().expect("utf-8"),
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("length scale L = 2 m"), "{text}");
+    let csv = std::fs::read_to_string(&path).expect("csv");
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some("# length scale L = 2 m"));
+    assert!(lines.next().is_some_and(|h| h.starts_with("offset,")));
+}
