@@ -205,7 +205,11 @@ pub fn run(a: &ManifoldArgs) -> Result<()> {
     let stepper_k = stepper.measures().k;
     let stepper_theta = deg(stepper.theta());
     if let Some(path) = &a.csv {
-        write_file("--csv", path, &to_csv(&m))?;
+        write_file(
+            "--csv",
+            path,
+            &crate::args::csv_with_length_scale(&robot, &to_csv(&m)),
+        )?;
     }
     if let Some(path) = &a.plot {
         write_plot(path, &plot(&m, &robot))?;
@@ -213,6 +217,7 @@ pub fn run(a: &ManifoldArgs) -> Result<()> {
     if a.json {
         return print_json(&serde_json::json!({
             "robot": robot.name(),
+            "length_scale": robot.length_scale(),
             "theta_deg": deg(&theta),
             "nullity": m.nullity,
             "note": m.note,
@@ -226,6 +231,7 @@ pub fn run(a: &ManifoldArgs) -> Result<()> {
         robot.name(),
         m.nullity
     );
+    println!("{}", crate::args::length_scale_line(&robot));
     if let Some(note) = &m.note {
         println!("{note}");
     }
