@@ -18,7 +18,9 @@ pub mod failure_chart;
 pub mod file_io;
 pub mod joint_panel;
 pub mod kernel_bench;
+pub mod manifold_panel;
 pub mod model;
+pub mod pacing;
 pub mod palette;
 pub mod permalink;
 pub mod persistence;
@@ -34,6 +36,7 @@ use egui::{RichText, Ui};
 
 use self::analysis_panel::AnalysisPanel;
 use self::arm_view::ArmView;
+use self::manifold_panel::ManifoldPanel;
 use self::model::ArmModel;
 use self::persistence::Stored;
 use self::robot_panel::{RobotAction, RobotPanel};
@@ -53,6 +56,7 @@ pub struct FtApp {
     view: ArmView,
     robot_panel: RobotPanel,
     analyses: AnalysisPanel,
+    manifold: ManifoldPanel,
     analyses_button: Option<egui::Rect>,
     renderer: String,
     gpu: bool,
@@ -102,6 +106,7 @@ impl FtApp {
         Self {
             robot_panel: RobotPanel::new(model.robot()),
             analyses: AnalysisPanel::default(),
+            manifold: ManifoldPanel::default(),
             analyses_button: None,
             model,
             selfmotion: SelfMotion::default(),
@@ -160,10 +165,14 @@ impl FtApp {
         }
         match permalink::decode(hash) {
             Ok(Some(link)) => {
-                let (speed, play, repeat) = (link.speed, link.play, link.repeat);
+                let (speed, pace, play, repeat) = (link.speed, link.pace, link.play, link.repeat);
                 self.set_model(permalink::to_model(link));
                 if let Some(s) = speed {
                     self.selfmotion.steps_per_frame = s;
+                    self.selfmotion.pace = pacing::Pace::Fast;
+                }
+                if let Some(p) = pace {
+                    self.selfmotion.pace = p;
                 }
                 self.selfmotion.repeat = repeat;
                 if play {
@@ -180,6 +189,7 @@ impl FtApp {
         let s = r.stored;
         self.selfmotion.rho = s.rho;
         self.selfmotion.steps_per_frame = s.steps_per_frame;
+        self.selfmotion.pace = s.pace;
         self.selfmotion.takeover = s.takeover;
         self.view.camera = s.camera;
         self.view.cancel_fit();
@@ -195,6 +205,7 @@ impl FtApp {
             locked: self.model.locked().to_vec(),
             rho: self.selfmotion.rho,
             steps_per_frame: self.selfmotion.steps_per_frame,
+            pace: self.selfmotion.pace,
             takeover: self.selfmotion.takeover,
             camera: self.view.camera,
             show_frames: self.view.show_frames,
@@ -262,6 +273,16 @@ impl FtApp {
         &mut self.analyses
     }
 
+    /// The Manifold window.
+    pub fn manifold(&self) -> &ManifoldPanel {
+        &self.manifold
+    }
+
+    /// The Manifold window, mutably.
+    pub fn manifold_mut(&mut self) -> &mut ManifoldPanel {
+        &mut self.manifold
+    }
+
     /// The notice shown at the top, if any.
     pub fn notice(&self) -> Option<&str> {
         self.notice.as_deref()
@@ -296,11 +317,15 @@ impl FtApp {
         }
         let dt = f64::from(ctx.input(|i| i.unstable_dt));
         self.frame_dt = dt;
-        self.selfmotion.on_frame(&mut self.model, dt);
+        // The shown motion is paced by the stable frame time (egui's prediction after an
+        // idle gap), so pressing play after a pause does not jump.
+        let motion_dt = f64::from(ctx.input(|i| i.stable_dt));
+        self.selfmotion.on_frame(&mut self.model, motion_dt);
         if self.selfmotion.is_running() {
             ctx.request_repaint();
         }
         self.analyses.on_frame(ctx, dt);
+        self.manifold.on_frame(ctx);
         // A robot file dropped onto the window or the page loads like one from Load….
         let dropped = ctx.input(|i| i.raw.dropped_files.clone());
         if let Some(file) = dropped.first() {
@@ -358,6 +383,16 @@ impl FtApp {
         if self.analyses.open {
             self.analyses.show(ui.ctx(), &self.model, view);
         }
+        if self.manifold.open
+            && let Some(theta) =
+                self.manifold
+                    .show(ui.ctx(), &self.model, self.selfmotion.rho, view)
+        {
+            // A traced point holds the pose: the arm moves along its manifold.
+            self.selfmotion.pause();
+            self.selfmotion.invalidate();
+            self.model.set_theta(&theta);
+        }
         FrameRects {
             sliders: edits.slider_rects,
             locks: edits.lock_rects,
@@ -408,6 +443,11 @@ impl FtApp {
             steps: self.selfmotion.total_steps(),
             running: self.selfmotion.is_running(),
             steps_per_s: self.selfmotion.steps_per_second(),
+            joint_speed: match self.selfmotion.pace {
+                pacing::Pace::JointSpeed(v) => Some(v),
+                pacing::Pace::Fast => None,
+            },
+            motion_s: self.selfmotion.clock(),
             step_us: self.selfmotion.step_micros(),
             frame_ms: self.frame_dt * 1e3,
             ui_ms: self.last_ui_ms,
@@ -448,6 +488,7 @@ impl FtApp {
             analysis_start: analysis_rects.start.map(rect_px),
             analysis_cancel: analysis_rects.cancel.map(rect_px),
             analysis: self.analysis_status(),
+            manifold: self.manifold.status(&self.model),
         }
     }
 
@@ -512,6 +553,14 @@ impl FtApp {
                 self.analyses.open = !self.analyses.open;
             }
             self.analyses_button = Some(analyses.rect);
+            if ui
+                .selectable_label(self.manifold.open, "Manifold")
+                .on_hover_text("the whole self-motion manifold of this pose, K along it (§IV)")
+                .accessible_name(manifold_panel::OPEN)
+                .clicked()
+            {
+                self.manifold.open = !self.manifold.open;
+            }
             if let Some(url) = &self.link_copied {
                 ui.label(RichText::new(format!("copied: {url}")).small());
             }

@@ -8,6 +8,7 @@ use ftarm::model::robot::Robot;
 use ftarm::model::spec::RobotSpec;
 
 use super::model::ArmModel;
+use super::pacing::Pace;
 
 /// What a permalink describes.
 #[derive(Debug, Clone)]
@@ -20,6 +21,10 @@ pub struct Link {
     pub locked: Vec<usize>,
     /// Self-motion steps per frame (`speed=`, optional; not written by [`encode`]).
     pub speed: Option<usize>,
+    /// How fast the shown self-motion runs (`pace=<rad/s>` or `pace=fast`, optional; not
+    /// written by [`encode`]). Without it, `speed=` means [`Pace::Fast`] at that many steps
+    /// per frame (the benchmark mode).
+    pub pace: Option<Pace>,
     /// Start the self-motion right away (`play=1`, optional; for demos and benchmarks).
     pub play: bool,
     /// Restart the self-motion whenever it converges (`repeat=1`; for benchmarks).
@@ -108,6 +113,7 @@ pub fn decode(hash: &str) -> Result<Option<Link>, String> {
     let mut theta_deg = None;
     let mut locked = Vec::new();
     let mut speed = None;
+    let mut pace = None;
     let mut play = false;
     let mut repeat = false;
     for part in hash.split('&').filter(|p| !p.is_empty()) {
@@ -149,6 +155,19 @@ pub fn decode(hash: &str) -> Result<Option<Link>, String> {
                     .map_err(|_| format!("link: bad speed '{value}'"))?;
                 speed = Some(v.clamp(1, super::selfmotion::MAX_STEPS_PER_FRAME));
             }
+            "pace" => {
+                pace = Some(if value == "fast" {
+                    Pace::Fast
+                } else {
+                    let v: f64 = value
+                        .parse()
+                        .map_err(|_| format!("link: bad pace '{value}' (rad/s or 'fast')"))?;
+                    if !(v.is_finite() && v > 0.0) {
+                        return Err(format!("link: pace must be > 0 rad/s, got '{value}'"));
+                    }
+                    Pace::JointSpeed(v).sanitized()
+                });
+            }
             "play" => play = value == "1" || value == "true",
             "repeat" => repeat = value == "1" || value == "true",
             _ => {}
@@ -173,6 +192,7 @@ pub fn decode(hash: &str) -> Result<Option<Link>, String> {
         theta,
         locked,
         speed,
+        pace,
         play,
         repeat,
     }))

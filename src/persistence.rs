@@ -6,6 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use super::camera::OrbitCamera;
 use super::model::ArmModel;
+use super::pacing::Pace;
 use super::selfmotion::TakeOver;
 use ftarm::model::robot::Robot;
 use ftarm::model::spec::RobotSpec;
@@ -29,8 +30,11 @@ pub struct Stored {
     pub locked: Vec<bool>,
     /// ρ of eq. 8.
     pub rho: f64,
-    /// Self-motion steps per frame.
+    /// Self-motion steps per frame (fast pace).
     pub steps_per_frame: usize,
+    /// How fast the shown self-motion runs (absent in older saved states: the default).
+    #[serde(default)]
+    pub pace: Pace,
     /// What a slider drag does while running.
     pub takeover: TakeOver,
     /// Camera.
@@ -75,6 +79,7 @@ pub fn parse(text: &str) -> Result<Restored, String> {
     stored.steps_per_frame = stored
         .steps_per_frame
         .clamp(1, super::selfmotion::MAX_STEPS_PER_FRAME);
+    stored.pace = stored.pace.sanitized();
     Ok(Restored { model, stored })
 }
 

@@ -1,11 +1,14 @@
-//! Self-motion controller: drives the eq. 8 [`Stepper`] (`θ̇ = (I − J⁺J)(ρ∇K + ∇I)`) a few
-//! steps per frame, keeps the K(t) and I(t) history and the step rate, and hands the new θ to
-//! the [`ArmModel`] so the sliders and the 3D view follow.
+//! Self-motion controller: drives the eq. 8 [`Stepper`] (`θ̇ = (I − J⁺J)(ρ∇K + ∇I)`), paced
+//! by wall-clock time at a joint speed ([`Pace`], [`super::pacing`]) or flat out at a number
+//! of steps per frame, keeps the K(t) and I(t) history and the step rate, and hands the shown
+//! θ to the [`ArmModel`] so the sliders and the 3D view follow.
 
 use serde::{Deserialize, Serialize};
 use web_time::Instant;
 
 use super::model::ArmModel;
+pub use super::pacing::Pace;
+use super::pacing::{MAX_FRAME_S, Pacer, frame_budget};
 use ftarm::stepper::{Finish, StepOutcome, Stepper, StepperConfig};
 
 /// Most history samples kept for the K(t), I(t) plot.
@@ -29,9 +32,12 @@ pub enum TakeOver {
     Continue,
 }
 
-/// One sample of the history: step count, K, I.
+/// One sample of the history: motion time, step count, K, I.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sample {
+    /// Seconds of playing since play was first pressed (frame times, each at most
+    /// [`MAX_FRAME_S`]).
+    pub t: f64,
     /// Steps since play was first pressed (across restarts).
     pub step: f64,
     /// K (eq. 3).
@@ -45,7 +51,9 @@ pub struct Sample {
 pub struct SelfMotion {
     /// ρ of eq. 8.
     pub rho: f64,
-    /// Steps per frame while playing (capped by a time budget).
+    /// How fast the shown motion runs: a joint speed (default) or flat out.
+    pub pace: Pace,
+    /// Steps per frame in [`Pace::Fast`] (capped by a time budget).
     pub steps_per_frame: usize,
     /// What a slider drag does while running.
     pub takeover: TakeOver,
@@ -53,6 +61,8 @@ pub struct SelfMotion {
     /// (so the stepper keeps running while the app draws).
     pub repeat: bool,
     stepper: Option<Stepper>,
+    pacer: Option<Pacer>,
+    clock: f64,
     running: bool,
     start_theta: Option<Vec<f64>>,
     history: Vec<Sample>,
@@ -68,10 +78,13 @@ impl Default for SelfMotion {
     fn default() -> Self {
         Self {
             rho: 1.0,
+            pace: Pace::default(),
             steps_per_frame: 2,
             takeover: TakeOver::Pause,
             repeat: false,
             stepper: None,
+            pacer: None,
+            clock: 0.0,
             running: false,
             start_theta: None,
             history: Vec::new(),
@@ -158,6 +171,12 @@ impl SelfMotion {
                 if self.history.is_empty() {
                     self.push_sample(model);
                 }
+                self.pacer = Some(Pacer::new(
+                    model.robot(),
+                    model.theta(),
+                    *s.target(),
+                    &model.locked_indices(),
+                ));
                 self.stepper = Some(s);
                 self.finish = None;
                 self.error = None;
@@ -183,6 +202,7 @@ impl SelfMotion {
         }
         let m = model.measures();
         self.history.push(Sample {
+            t: self.clock,
             step: self.total_steps as f64,
             k: m.k,
             isotropy: m.isotropy,
@@ -224,8 +244,10 @@ impl SelfMotion {
             model.set_theta(&start);
         }
         self.stepper = None;
+        self.pacer = None;
         self.running = false;
         self.history.clear();
+        self.clock = 0.0;
         self.total_steps = 0;
         self.finish = None;
         self.notice = None;
@@ -237,6 +259,7 @@ impl SelfMotion {
     pub fn clear(&mut self) {
         *self = Self {
             rho: self.rho,
+            pace: self.pace,
             steps_per_frame: self.steps_per_frame,
             takeover: self.takeover,
             repeat: self.repeat,
@@ -248,6 +271,17 @@ impl SelfMotion {
     /// stepper there (holding the new end-effector pose).
     pub fn invalidate(&mut self) {
         self.stepper = None;
+        self.pacer = None;
+    }
+
+    /// Seconds of playing since the last reset (the K(t) plot's x axis).
+    pub fn clock(&self) -> f64 {
+        self.clock
+    }
+
+    /// Joint-space arc length shown since the current stepper started, rad.
+    pub fn travelled(&self) -> f64 {
+        self.pacer.as_ref().map_or(0.0, Pacer::travelled)
     }
 
     /// The user moved joint `joint` (0-based) while the motion may be running.
@@ -272,9 +306,11 @@ impl SelfMotion {
         }
     }
 
-    /// Called once per frame: while playing, takes up to `steps_per_frame` steps within a
-    /// time budget of half the previous frame's duration `frame_dt` (seconds), so stepping
-    /// keeps pace whether the display runs at 60 fps or, with a software renderer, at 4.
+    /// Called once per frame with the frame's duration `frame_dt` (s): while playing, moves
+    /// the shown configuration by `speed · dt` along the stepper's path ([`Pace::JointSpeed`],
+    /// dt at most [`MAX_FRAME_S`]), or takes up to `steps_per_frame` steps ([`Pace::Fast`]).
+    /// Stepping uses at most half the frame's duration (4–100 ms), so the UI keeps pace
+    /// whether the display runs at 144 fps or, with a software renderer, at 4.
     pub fn on_frame(&mut self, model: &mut ArmModel, frame_dt: f64) {
         if !self.running {
             return;
@@ -282,9 +318,70 @@ impl SelfMotion {
         if !self.ensure_stepper(model) {
             return;
         }
-        let dt = if frame_dt.is_finite() { frame_dt } else { 0.0 };
+        let dt = if frame_dt.is_finite() {
+            frame_dt.max(0.0)
+        } else {
+            0.0
+        };
+        self.clock += dt.min(MAX_FRAME_S);
         let budget = (dt * FRAME_SHARE).clamp(MIN_BUDGET_S, MAX_BUDGET_S);
-        self.advance_by(model, self.steps_per_frame.max(1), budget);
+        match self.pace {
+            Pace::Fast => self.advance_by(model, self.steps_per_frame.max(1), budget),
+            Pace::JointSpeed(v) => self.advance_paced(model, frame_budget(v, dt), budget),
+        }
+    }
+
+    /// Moves the shown configuration `distance` rad along the stepper's waypoints, stepping
+    /// (for at most `budget_s` seconds) whenever it catches up with them; the run finishes
+    /// when the shown configuration reaches the stepper's last one.
+    fn advance_paced(&mut self, model: &mut ArmModel, distance: f64, budget_s: f64) {
+        let t0 = Instant::now();
+        let mut taken = 0;
+        let mut finished = None;
+        let (Some(stepper), Some(pacer)) = (self.stepper.as_mut(), self.pacer.as_mut()) else {
+            return;
+        };
+        let moved = pacer.advance(distance, || {
+            if t0.elapsed().as_secs_f64() > budget_s {
+                return None;
+            }
+            match stepper.step() {
+                StepOutcome::Moved { .. } => {
+                    taken += 1;
+                    Some(stepper.theta().to_vec())
+                }
+                StepOutcome::Finished(f) => {
+                    finished = Some(f);
+                    None
+                }
+            }
+        });
+        self.drift = stepper.max_pose_error();
+        let shown = pacer.shown().to_vec();
+        model.set_theta(&shown);
+        self.total_steps += taken;
+        self.rate.add(taken, t0.elapsed().as_secs_f64());
+        if let Some(f) = finished {
+            self.finish = Some(f);
+            if self.repeat {
+                self.restart(model);
+            } else {
+                self.running = false;
+            }
+        }
+        if moved > 0.0 || taken > 0 || finished.is_some() {
+            self.push_sample(model);
+        }
+    }
+
+    /// Benchmark mode: a fresh stepper from the start configuration.
+    fn restart(&mut self, model: &mut ArmModel) -> bool {
+        if let Some(start) = self.start_theta.clone() {
+            model.set_theta(&start);
+        }
+        self.stepper = None;
+        self.pacer = None;
+        self.ensure_stepper(model)
     }
 
     fn advance_by(&mut self, model: &mut ArmModel, steps: usize, budget_s: f64) {
@@ -304,11 +401,7 @@ impl SelfMotion {
                         break;
                     }
                     // Benchmark mode: start again from the start configuration.
-                    if let Some(start) = self.start_theta.clone() {
-                        model.set_theta(&start);
-                    }
-                    self.stepper = None;
-                    if !self.ensure_stepper(model) {
+                    if !self.restart(model) {
                         break;
                     }
                 }
@@ -321,6 +414,9 @@ impl SelfMotion {
             let theta = stepper.theta().to_vec();
             self.drift = stepper.max_pose_error();
             model.set_theta(&theta);
+            if let Some(pacer) = self.pacer.as_mut() {
+                pacer.jump_to(theta);
+            }
         }
         self.total_steps += taken;
         self.rate.add(taken, t0.elapsed().as_secs_f64());

@@ -1,13 +1,15 @@
 //! Self-motion panel: play / pause / single step / reset of the eq. 8 motion
-//! `θ̇ = (I − J⁺J)(ρ∇K + ∇I)`, its ρ and speed, what a slider drag does, the live K(t) and
+//! `θ̇ = (I − J⁺J)(ρ∇K + ∇I)`, its ρ and speed (a joint speed in rad/s, or fast: steps per
+//! frame), what a slider drag does, the live K(t) and
 //! I(t) plot, the pose drift and the stepper's finish message.
 
 use egui::{DragValue, RichText, Slider, Ui};
 use egui_plot::{Legend, Line, Plot, PlotPoints};
 
 use super::model::ArmModel;
+use super::pacing::{DEFAULT_JOINT_SPEED, JOINT_SPEED_RANGE};
 use super::palette;
-use super::selfmotion::{MAX_STEPS_PER_FRAME, SelfMotion, TakeOver};
+use super::selfmotion::{MAX_STEPS_PER_FRAME, Pace, SelfMotion, TakeOver};
 
 /// Accessible name of the play / pause button.
 pub const PLAY: &str = "play";
@@ -15,6 +17,12 @@ pub const PLAY: &str = "play";
 pub const STEP: &str = "step";
 /// Accessible name of the reset button.
 pub const RESET: &str = "reset";
+/// Accessible name of the joint-speed slider (rad/s).
+pub const JOINT_SPEED: &str = "joint speed";
+/// Accessible name of the "fast" checkbox (steps per frame instead of a joint speed).
+pub const FAST: &str = "fast";
+/// Accessible name of the steps-per-frame slider (fast).
+pub const STEPS_PER_FRAME: &str = "steps per frame";
 
 /// Draws the panel and applies the button presses; returns where the play button is.
 pub fn show(ui: &mut Ui, sm: &mut SelfMotion, model: &mut ArmModel) -> egui::Rect {
@@ -73,15 +81,8 @@ pub fn show(ui: &mut Ui, sm: &mut SelfMotion, model: &mut ArmModel) -> egui::Rec
             sm.rho = rho;
             sm.invalidate();
         }
-        ui.label("speed");
-        ui.spacing_mut().slider_width = (ui.available_width() - 150.0).clamp(60.0, 300.0);
-        ui.add(
-            Slider::new(&mut sm.steps_per_frame, 1..=MAX_STEPS_PER_FRAME)
-                .logarithmic(true)
-                .suffix(" steps/frame"),
-        )
-        .accessible_name("speed");
     });
+    ui.horizontal(|ui| speed_controls(ui, sm));
     ui.horizontal(|ui| {
         ui.label("slider drag while running:");
         ui.radio_value(&mut sm.takeover, TakeOver::Pause, "pause");
@@ -111,16 +112,61 @@ pub fn show(ui: &mut Ui, sm: &mut SelfMotion, model: &mut ArmModel) -> egui::Rec
     play_rect
 }
 
+/// The joint-speed slider, or with "fast" ticked the steps-per-frame slider.
+fn speed_controls(ui: &mut Ui, sm: &mut SelfMotion) {
+    ui.label("speed");
+    let mut fast = sm.pace == Pace::Fast;
+    let slider_width = (ui.available_width() - 150.0).clamp(60.0, 300.0);
+    ui.spacing_mut().slider_width = slider_width;
+    match sm.pace {
+        Pace::JointSpeed(mut v) => {
+            if ui
+                .add(
+                    Slider::new(&mut v, JOINT_SPEED_RANGE[0]..=JOINT_SPEED_RANGE[1])
+                        .logarithmic(true)
+                        .max_decimals(2)
+                        .suffix(" rad/s"),
+                )
+                .on_hover_text("the shown motion's joint-space speed (wall clock)")
+                .accessible_name(JOINT_SPEED)
+                .changed()
+            {
+                sm.pace = Pace::JointSpeed(v).sanitized();
+            }
+        }
+        Pace::Fast => {
+            ui.add(
+                Slider::new(&mut sm.steps_per_frame, 1..=MAX_STEPS_PER_FRAME)
+                    .logarithmic(true)
+                    .suffix(" steps/frame"),
+            )
+            .accessible_name(STEPS_PER_FRAME);
+        }
+    }
+    if ui
+        .checkbox(&mut fast, "fast")
+        .on_hover_text("flat out: stepper steps per frame, each shown as it lands")
+        .accessible_name(FAST)
+        .changed()
+    {
+        sm.pace = if fast {
+            Pace::Fast
+        } else {
+            Pace::JointSpeed(DEFAULT_JOINT_SPEED)
+        };
+    }
+}
+
 fn history_plot(ui: &mut Ui, sm: &SelfMotion) {
     let h = sm.history();
-    let k: PlotPoints<'_> = h.iter().map(|s| [s.step, finite(s.k)]).collect();
-    let i: PlotPoints<'_> = h.iter().map(|s| [s.step, finite(s.isotropy)]).collect();
+    let k: PlotPoints<'_> = h.iter().map(|s| [s.t, finite(s.k)]).collect();
+    let i: PlotPoints<'_> = h.iter().map(|s| [s.t, finite(s.isotropy)]).collect();
     Plot::new("history_plot")
         .height(140.0)
         .legend(Legend::default())
         .include_y(0.0)
         .include_x(0.0)
-        .x_axis_label("step")
+        .x_axis_label("time (s)")
         .allow_scroll(false)
         .show(ui, |plot_ui| {
             plot_ui.line(Line::new("K(t)", k).color(palette::K_LINE).width(2.0));

@@ -26,6 +26,10 @@ pub struct Status {
     pub running: bool,
     /// Measured stepper steps per second while playing.
     pub steps_per_s: f64,
+    /// The shown self-motion's joint speed limit, rad/s (`null`: fast, steps per frame).
+    pub joint_speed: Option<f64>,
+    /// Seconds of playing since the last reset (the K(t) plot's x axis).
+    pub motion_s: f64,
     /// Mean time of one stepper step while playing, microseconds (stepping only).
     pub step_us: f64,
     /// Duration of the last frame, milliseconds.
@@ -79,6 +83,8 @@ pub struct Status {
     pub analysis_cancel: Option<RectPx>,
     /// The last analysis run, if any.
     pub analysis: Option<AnalysisStatus>,
+    /// The Manifold window's last trace: `{state, points, closed, k_max, components, …}`.
+    pub manifold: Option<crate::manifold_panel::ManifoldStatus>,
 }
 
 /// The URDF chain picker's state.

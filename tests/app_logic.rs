@@ -53,7 +53,7 @@ fn bad_permalinks_are_errors_not_panics() {
 /// triads (each set away from its default, so a field that is not restored fails).
 #[test]
 fn stored_state_round_trips_and_broken_state_is_rejected() {
-    use ftarm_app::selfmotion::TakeOver;
+    use ftarm_app::selfmotion::{Pace, TakeOver};
     let app = FtApp::default();
     let mut stored = app.stored();
     let defaults = stored.clone();
@@ -62,6 +62,7 @@ fn stored_state_round_trips_and_broken_state_is_rejected() {
     stored.locked = vec![false, true, false, false, true, false, false];
     stored.rho = 0.375;
     stored.steps_per_frame = 7;
+    stored.pace = Pace::JointSpeed(1.25);
     stored.takeover = TakeOver::Continue;
     stored.camera.yaw = 1.25;
     stored.camera.pitch = 0.5;
@@ -74,6 +75,7 @@ fn stored_state_round_trips_and_broken_state_is_rejected() {
         ("locks", stored.locked != defaults.locked),
         ("rho", stored.rho != defaults.rho),
         ("speed", stored.steps_per_frame != defaults.steps_per_frame),
+        ("pace", stored.pace != defaults.pace),
         ("takeover", stored.takeover != defaults.takeover),
         ("camera", stored.camera != defaults.camera),
     ] {
@@ -91,6 +93,7 @@ fn stored_state_round_trips_and_broken_state_is_rejected() {
     assert_eq!(back.locked, stored.locked);
     assert_eq!(back.rho, stored.rho);
     assert_eq!(back.steps_per_frame, stored.steps_per_frame);
+    assert_eq!(back.pace, stored.pace);
     assert_eq!(back.takeover, stored.takeover);
     assert_eq!(back.camera, stored.camera);
     assert_eq!(back.show_frames, stored.show_frames);
@@ -102,6 +105,7 @@ fn stored_state_round_trips_and_broken_state_is_rejected() {
         &text.replace("\"version\":1", "\"version\":0"),
         &text.replace("\"rho\":0.375", "\"rho\":-1.0"),
         &text.replace("\"locked\":[false,", "\"locked\":["),
+        &text.replace("{\"JointSpeed\":1.25}", "\"Slow\""),
     ] {
         assert!(persistence::parse(bad).is_err(), "accepted {bad}");
         // The app keeps its defaults and says why.
@@ -161,4 +165,39 @@ fn robot_file_names_are_tidy() {
     );
     assert_eq!(file_name("PA-10"), "pa_10.json");
     assert_eq!(file_name("  "), "robot.json");
+}
+
+/// `pace=` sets the shown self-motion's joint speed or `fast`; `speed=` alone (the benchmark
+/// links) means fast at that many steps per frame; a saved state without a pace (older
+/// builds) gets the default 0.5 rad/s; bad paces are refused by name.
+#[test]
+fn pace_links_and_old_saved_states() {
+    use ftarm_app::selfmotion::Pace;
+    let mut app = FtApp::default();
+    assert_eq!(app.selfmotion().pace, Pace::JointSpeed(0.5));
+    app.open_link("#robot=optimized&pace=0.8");
+    assert_eq!(app.selfmotion().pace, Pace::JointSpeed(0.8));
+    app.open_link("#robot=optimized&pace=fast");
+    assert_eq!(app.selfmotion().pace, Pace::Fast);
+    let mut app = FtApp::default();
+    app.open_link("#robot=optimized&speed=5&play=1&repeat=1");
+    assert_eq!(app.selfmotion().pace, Pace::Fast);
+    assert_eq!(app.selfmotion().steps_per_frame, 5);
+    app.open_link("#robot=optimized&pace=1000");
+    assert_eq!(app.selfmotion().pace, Pace::JointSpeed(20.0), "clamped");
+    for bad in [
+        "robot=pa10&pace=-1",
+        "robot=pa10&pace=slow",
+        "robot=pa10&pace=NaN",
+    ] {
+        let e = permalink::decode(bad).expect_err(bad);
+        assert!(e.contains("pace"), "{e}");
+    }
+    let text = persistence::to_text(&FtApp::default().stored());
+    let old = text.replace(",\"pace\":{\"JointSpeed\":0.5}", "");
+    assert_ne!(old, text, "the pace was in the saved text: {text}");
+    let mut restored = FtApp::default();
+    restored.load_saved(&old);
+    assert_eq!(restored.notice(), None);
+    assert_eq!(restored.selfmotion().pace, Pace::JointSpeed(0.5));
 }

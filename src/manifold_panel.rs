@@ -1,0 +1,513 @@
+//! The Manifold window (issue 16, item 3): the whole self-motion manifold through the current
+//! configuration, traced by the core's [`trace_manifold`] (§IV's contrast: ∇K tracking on one
+//! manifold, eq. 8, against jumps between manifolds). K (eq. 3), I (eq. 7) and ρK + I are
+//! plotted against the joint-space arc length s with the current point marked; a click or drag
+//! on the plot moves the arm to that traced point (every traced point holds the pose to
+//! 1e-10), a button goes to the loop's best K, and the other components of the same pose
+//! are listed with their best K and a jump. A pose, robot or lock change makes the trace
+//! stale (shown, not silently kept).
+//!
+//! `trace_manifold` is one call without units, so it is not time-sliced: natively it runs on
+//! a thread; in the browser (no threads) it runs in one go on the UI thread.
+
+use std::sync::atomic::AtomicBool;
+use std::sync::{Arc, Mutex};
+
+use egui::{RichText, Ui};
+use egui_plot::{Legend, Line, Plot, PlotPoints, PlotTransform, Points, VLine};
+use serde::Serialize;
+
+use super::model::ArmModel;
+use super::palette;
+use ftarm::analysis::Control;
+use ftarm::analysis::self_motion_manifold::{
+    Manifold, ManifoldComponent, ManifoldConfig, trace_manifold,
+};
+use ftarm::model::robot::Robot;
+use ftarm::reference::kinematics::end_frame;
+use ftarm::spatial::frame::Frame;
+
+/// Accessible name of the top bar's button that opens the window.
+pub const OPEN: &str = "manifold";
+/// Accessible name of the trace button.
+pub const TRACE: &str = "manifold trace";
+/// Accessible name of "Go to the best K on this manifold".
+pub const BEST: &str = "manifold best";
+/// IK starts searching for the other components of the pose.
+pub const STARTS: usize = 16;
+/// A pose further than this (m, and rotation-matrix entries) from the traced one is stale.
+pub const STALE_TOLERANCE: f64 = 1e-7;
+/// The current configuration is marked on a component passing within this (rad).
+pub const ON_CURVE: f64 = 0.2;
+
+/// Accessible name of the jump button of component `i` (0-based).
+pub fn jump_name(i: usize) -> String {
+    format!("manifold jump {}", i + 1)
+}
+
+type Slot = Arc<Mutex<Option<Result<Manifold, String>>>>;
+
+/// One trace: what it was traced for and its result (once there).
+#[derive(Debug)]
+struct Trace {
+    robot: Robot,
+    locked: Vec<usize>,
+    pose: Frame,
+    slot: Slot,
+    done: Option<Result<Arc<Manifold>, String>>,
+    cancel: Arc<AtomicBool>,
+    started: web_time::Instant,
+    seconds: Option<f64>,
+}
+
+impl Trace {
+    fn result(&self) -> Option<Result<Arc<Manifold>, String>> {
+        self.done.clone()
+    }
+}
+
+impl Drop for Trace {
+    fn drop(&mut self) {
+        self.cancel
+            .store(true, std::sync::atomic::Ordering::Relaxed);
+    }
+}
+
+/// The Manifold window's state for the status element.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ManifoldStatus {
+    /// "tracing", "done", "stale" (the pose, robot or locks changed since) or "failed".
+    pub state: String,
+    /// Points of the component shown (the one through the traced configuration at first).
+    pub points: usize,
+    /// Whether it is a closed loop.
+    pub closed: bool,
+    /// Its largest K (refined on the manifold).
+    pub k_max: f64,
+    /// Its joint-space length, rad.
+    pub length: f64,
+    /// Components found for the pose.
+    pub components: usize,
+    /// The shown component (0-based).
+    pub shown: usize,
+    /// Arc length of the marked current point, when the arm is on the shown component.
+    pub current_s: Option<f64>,
+    /// Seconds the trace took.
+    pub seconds: Option<f64>,
+}
+
+/// The window.
+#[derive(Debug)]
+pub struct ManifoldPanel {
+    /// Whether the window is shown.
+    pub open: bool,
+    /// Also plot every ᶠσm.
+    pub show_sigma: bool,
+    threaded: bool,
+    trace: Option<Trace>,
+    shown: usize,
+    transform: Option<PlotTransform>,
+}
+
+impl Default for ManifoldPanel {
+    fn default() -> Self {
+        Self {
+            open: false,
+            show_sigma: false,
+            threaded: cfg!(not(target_arch = "wasm32")),
+            trace: None,
+            shown: 0,
+            transform: None,
+        }
+    }
+}
+
+impl ManifoldPanel {
+    /// Traces on the UI thread even natively (tests).
+    pub fn set_threaded(&mut self, threaded: bool) {
+        self.threaded = threaded;
+    }
+
+    /// Traces the manifold through `model`'s configuration with ρ = `rho` (replacing a trace
+    /// in progress).
+    pub fn start(&mut self, model: &ArmModel, rho: f64, ctx: &egui::Context) {
+        self.trace = None;
+        self.shown = 0;
+        let robot = model.robot().clone();
+        let theta = model.theta().to_vec();
+        let locked = model.locked_indices();
+        let config = ManifoldConfig {
+            rho,
+            starts: STARTS,
+            locked: locked.clone(),
+            ..ManifoldConfig::default()
+        };
+        let trace = Trace {
+            pose: end_frame(&robot, &theta),
+            robot: robot.clone(),
+            locked,
+            slot: Arc::new(Mutex::new(None)),
+            done: None,
+            cancel: Arc::new(AtomicBool::new(false)),
+            started: web_time::Instant::now(),
+            seconds: None,
+        };
+        let (slot, cancel, repaint) = (trace.slot.clone(), trace.cancel.clone(), ctx.clone());
+        let run = move || {
+            let progress = |_: usize, _: usize| {};
+            let control = Control {
+                progress: &progress,
+                cancel: &cancel,
+            };
+            let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                trace_manifold(&robot, &theta, &config, control).map_err(|e| e.to_string())
+            }))
+            .unwrap_or_else(|_| Err("the trace failed (panic)".to_owned()));
+            if let Ok(mut s) = slot.lock() {
+                *s = Some(result);
+            }
+            repaint.request_repaint();
+        };
+        if self.threaded {
+            let spawned = std::thread::Builder::new()
+                .name("ftarm-manifold".to_owned())
+                .spawn(run);
+            if let Err(e) = spawned
+                && let Ok(mut s) = trace.slot.lock()
+            {
+                *s = Some(Err(format!("cannot start the trace thread: {e}")));
+            }
+        } else {
+            run();
+        }
+        self.trace = Some(trace);
+        self.poll();
+    }
+
+    /// Picks up a finished trace; called every frame.
+    pub fn on_frame(&mut self, ctx: &egui::Context) {
+        self.poll();
+        if self.is_tracing() {
+            ctx.request_repaint();
+        }
+    }
+
+    fn poll(&mut self) {
+        if let Some(t) = &mut self.trace
+            && t.done.is_none()
+            && let Some(r) = t.slot.lock().ok().and_then(|mut s| s.take())
+        {
+            t.seconds = Some(t.started.elapsed().as_secs_f64());
+            t.done = Some(r.map(Arc::new));
+        }
+    }
+
+    /// Whether a trace is running.
+    pub fn is_tracing(&self) -> bool {
+        self.trace.as_ref().is_some_and(|t| t.done.is_none())
+    }
+
+    /// The traced manifold, once there.
+    pub fn manifold(&self) -> Option<Arc<Manifold>> {
+        self.trace.as_ref()?.result()?.ok()
+    }
+
+    /// Seconds the last trace took.
+    pub fn seconds(&self) -> Option<f64> {
+        self.trace.as_ref()?.seconds
+    }
+
+    /// Whether the arm's pose, robot or locks differ from the traced ones.
+    pub fn is_stale(&self, model: &ArmModel) -> bool {
+        self.trace.as_ref().is_some_and(|t| {
+            if t.robot != *model.robot() || t.locked != model.locked_indices() {
+                return true;
+            }
+            let now = end_frame(model.robot(), model.theta());
+            (now.translation - t.pose.translation).amax() > STALE_TOLERANCE
+                || (now.rotation - t.pose.rotation).amax() > STALE_TOLERANCE
+        })
+    }
+
+    /// The screen position of the plot point (s, y) as last drawn (tests click there).
+    pub fn screen_pos(&self, s: f64, y: f64) -> Option<egui::Pos2> {
+        self.transform
+            .as_ref()
+            .map(|t| t.position_from_point(&egui_plot::PlotPoint::new(s, y)))
+    }
+
+    /// The status, once a trace was started.
+    pub fn status(&self, model: &ArmModel) -> Option<ManifoldStatus> {
+        let t = self.trace.as_ref()?;
+        let result = t.result();
+        let state = match (&result, self.is_stale(model)) {
+            (None, _) => "tracing",
+            (Some(Err(_)), _) => "failed",
+            (Some(Ok(_)), true) => "stale",
+            (Some(Ok(_)), false) => "done",
+        };
+        let m = result.and_then(Result::ok);
+        let c = m.as_ref().and_then(|m| m.components.get(self.shown));
+        Some(ManifoldStatus {
+            state: state.to_owned(),
+            points: c.map_or(0, |c| c.points.len()),
+            closed: c.is_some_and(|c| c.closed),
+            k_max: c.map_or(0.0, |c| c.k_stats().0),
+            length: c.map_or(0.0, ManifoldComponent::length),
+            components: m.as_ref().map_or(0, |m| m.components.len()),
+            shown: self.shown,
+            current_s: m
+                .as_ref()
+                .and_then(|m| nearest(m, model.theta()))
+                .filter(|&(c, _, _)| c == self.shown)
+                .map(|(c, i, _)| m.as_ref().map_or(0.0, |m| m.components[c].points[i].s)),
+            seconds: t.seconds,
+        })
+    }
+
+    /// Draws the window (when open) over `area`; returns a configuration to move the arm to
+    /// (a traced point: same pose).
+    pub fn show(
+        &mut self,
+        ctx: &egui::Context,
+        model: &ArmModel,
+        rho: f64,
+        area: egui::Rect,
+    ) -> Option<Vec<f64>> {
+        let mut open = self.open;
+        let mut target = None;
+        egui::Window::new("Self-motion manifold")
+            .open(&mut open)
+            .default_size([(area.width() - 20.0).clamp(320.0, 540.0), 560.0])
+            .default_pos(area.min + egui::vec2(20.0, 30.0))
+            .vscroll(true)
+            .show(ctx, |ui| target = self.contents(ui, model, rho));
+        self.open = open;
+        target
+    }
+
+    fn contents(&mut self, ui: &mut Ui, model: &ArmModel, rho: f64) -> Option<Vec<f64>> {
+        ui.label(
+            "Every configuration with the end effector's current pose: one or a few loops for a \
+             7-joint arm. Click or drag on the plot to move the arm along the loop (§IV).",
+        );
+        ui.horizontal(|ui| {
+            let trace = ui
+                .add_enabled(!self.is_tracing(), egui::Button::new("Trace"))
+                .on_hover_text("trace the manifold through the current configuration")
+                .accessible_name(TRACE);
+            if trace.clicked() {
+                self.start(model, rho, ui.ctx());
+            }
+            ui.checkbox(&mut self.show_sigma, "every fσm");
+        });
+        let Some(trace) = &self.trace else {
+            ui.label("Not traced yet.");
+            return None;
+        };
+        let Some(result) = trace.result() else {
+            ui.add(egui::Spinner::new());
+            ui.label(format!(
+                "tracing... {:.1} s",
+                trace.started.elapsed().as_secs_f64()
+            ));
+            return None;
+        };
+        let manifold = match result {
+            Ok(m) => m,
+            Err(e) => {
+                ui.colored_label(palette::WORST, e);
+                return None;
+            }
+        };
+        if self.is_stale(model) {
+            ui.colored_label(
+                palette::WORST,
+                "stale: the pose (or robot, or locks) changed since this trace; press Trace",
+            );
+        }
+        if let Some(note) = &manifold.note {
+            ui.label(RichText::new(note).small());
+        }
+        let here = nearest(&manifold, model.theta()).filter(|_| !self.is_stale(model));
+        if let Some((c, _, _)) = here {
+            self.shown = c;
+        }
+        self.shown = self.shown.min(manifold.components.len().saturating_sub(1));
+        let mut target = None;
+        let c = manifold.components.get(self.shown)?;
+        let (k_max, k_min, k_mean) = c.k_stats();
+        ui.label(format!(
+            "component {} of {}: {}, {} points, {:.2} rad; K from {:.4} to {:.6} (mean {:.4}); \
+             traced in {:.0} ms",
+            self.shown + 1,
+            manifold.components.len(),
+            if c.closed {
+                "closed loop".to_owned()
+            } else {
+                format!(
+                    "open arc ({}; {})",
+                    c.ends[0].describe(),
+                    c.ends[1].describe()
+                )
+            },
+            c.points.len(),
+            c.length(),
+            k_min,
+            k_max,
+            k_mean,
+            trace.seconds.unwrap_or(0.0) * 1e3
+        ));
+        let current = here
+            .filter(|&(ci, _, _)| ci == self.shown)
+            .map(|(_, i, _)| i);
+        if let Some(i) = self.plot(ui, c, current) {
+            target = Some(c.points[i].theta.clone());
+        }
+        if ui
+            .button(format!("Go to the best K on this manifold ({k_max:.6})"))
+            .accessible_name(BEST)
+            .clicked()
+        {
+            target = Some(c.best.theta.clone());
+            self.shown = self.shown.min(manifold.components.len() - 1);
+        }
+        if let Some(jump) = self.components_list(ui, &manifold) {
+            target = Some(jump);
+        }
+        target
+    }
+
+    /// The other components of the pose with their best K and a jump; returns where to jump.
+    fn components_list(&mut self, ui: &mut Ui, manifold: &Manifold) -> Option<Vec<f64>> {
+        let mut target = None;
+        if manifold.components.len() > 1 {
+            ui.separator();
+            ui.label("Components of this pose (IK from seeded starts):");
+            for (i, other) in manifold.components.iter().enumerate() {
+                ui.horizontal(|ui| {
+                    ui.label(format!(
+                        "{}: {} points, {}, best K {:.6}",
+                        i + 1,
+                        other.points.len(),
+                        if other.closed { "closed" } else { "open" },
+                        other.best.k
+                    ));
+                    if ui
+                        .add_enabled(i != self.shown, egui::Button::new("jump"))
+                        .accessible_name(jump_name(i))
+                        .clicked()
+                    {
+                        target = Some(other.best.theta.clone());
+                        self.shown = i;
+                    }
+                });
+            }
+        }
+        target
+    }
+
+    /// K, I, ρK + I (and every ᶠσm) against s, the current point marked; returns the index of
+    /// the point clicked or dragged to.
+    fn plot(
+        &mut self,
+        ui: &mut Ui,
+        c: &ManifoldComponent,
+        current: Option<usize>,
+    ) -> Option<usize> {
+        let line = |f: &dyn Fn(&ftarm::analysis::self_motion_manifold::ManifoldPoint) -> f64| {
+            c.points
+                .iter()
+                .map(|p| [p.s, finite(f(p))])
+                .collect::<PlotPoints<'_>>()
+        };
+        let show_sigma = self.show_sigma;
+        let n = c.points.first().map_or(0, |p| p.sigma_fail.len());
+        let r = Plot::new("manifold_plot")
+            .height(220.0)
+            .legend(Legend::default())
+            .include_y(0.0)
+            .x_axis_label("arc length s (rad)")
+            .allow_drag(false)
+            .allow_zoom(false)
+            .allow_scroll(false)
+            .allow_boxed_zoom(false)
+            .allow_double_click_reset(false)
+            .show(ui, |p| {
+                if show_sigma {
+                    for f in 0..n {
+                        p.line(
+                            Line::new(format!("{}σm", f + 1), line(&|q| q.sigma_fail[f]))
+                                .color(egui::Color32::from_gray(110))
+                                .width(0.8),
+                        );
+                    }
+                }
+                p.line(
+                    Line::new("K", line(&|q| q.k))
+                        .color(palette::K_LINE)
+                        .width(2.0),
+                );
+                p.line(
+                    Line::new("I", line(&|q| q.isotropy))
+                        .color(palette::BOUND_LINE)
+                        .width(1.5),
+                );
+                p.line(
+                    Line::new("ρK + I", line(&|q| q.objective))
+                        .color(palette::BEST)
+                        .width(1.0),
+                );
+                if let Some(i) = current {
+                    let q = &c.points[i];
+                    p.vline(VLine::new("here", q.s).color(palette::WORST));
+                    p.points(
+                        Points::new("here K", vec![[q.s, finite(q.k)]])
+                            .radius(5.0)
+                            .color(palette::WORST),
+                    );
+                }
+            });
+        self.transform = Some(r.transform);
+        let pressed = r.response.clicked() || r.response.dragged();
+        let pos = r.response.interact_pointer_pos().filter(|_| pressed)?;
+        let s = r.transform.value_from_position(pos).x;
+        c.points
+            .iter()
+            .enumerate()
+            .min_by(|a, b| (a.1.s - s).abs().total_cmp(&(b.1.s - s).abs()))
+            .map(|(i, _)| i)
+    }
+}
+
+/// The component and point nearest `theta` (angles wrapped), within [`ON_CURVE`].
+fn nearest(m: &Manifold, theta: &[f64]) -> Option<(usize, usize, f64)> {
+    let mut best: Option<(usize, usize, f64)> = None;
+    for (ci, c) in m.components.iter().enumerate() {
+        for (i, p) in c.points.iter().enumerate() {
+            let d = wrapped_distance(&p.theta, theta);
+            if best.is_none_or(|b| d < b.2) {
+                best = Some((ci, i, d));
+            }
+        }
+    }
+    best.filter(|b| b.2 <= ON_CURVE)
+}
+
+/// Joint-space distance with each difference wrapped into (−π, π].
+fn wrapped_distance(a: &[f64], b: &[f64]) -> f64 {
+    use std::f64::consts::{PI, TAU};
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| {
+            let d = (x - y).rem_euclid(TAU);
+            let d = if d > PI { d - TAU } else { d };
+            d * d
+        })
+        .sum::<f64>()
+        .sqrt()
+}
+
+fn finite(x: f64) -> f64 {
+    if x.is_finite() { x } else { 0.0 }
+}

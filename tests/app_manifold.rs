@@ -1,0 +1,203 @@
+//! The Manifold window (issue 16, item 3), headless (egui_kittest): tracing the Table III arm
+//! at eq. 18 gives a closed loop whose best K is at least the paper's 0.366752; a click on
+//! the plot moves θ along the loop with the pose fixed and K changes; "best K" goes to the
+//! loop's best; a pose change makes the trace stale; a jump to another component keeps the
+//! pose; a joint of seven locked leaves a single point.
+
+use std::time::{Duration, Instant};
+
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+use ftarm::kernel::Chain;
+use ftarm::model::presets::preset;
+use ftarm_app::FtApp;
+use ftarm_app::joint_panel::slider_name;
+use ftarm_app::manifold_panel::{self, ManifoldStatus};
+use ftarm_app::model::ArmModel;
+
+/// K at eq. 18 (Table III arm at its design configuration), as the paper prints it.
+const K_EQ18: f64 = 0.366752;
+
+fn harness(app: FtApp) -> Harness<'static, FtApp> {
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1600.0, 1100.0))
+        .build_ui_state(|ui, app: &mut FtApp| app.show(ui), app);
+    h.run_steps(2);
+    h
+}
+
+/// The Table III preset at home, which is eq. 18.
+fn at_eq18() -> FtApp {
+    FtApp::with_model(ArmModel::new(preset("optimized").expect("preset")))
+}
+
+fn status(h: &Harness<'static, FtApp>) -> ManifoldStatus {
+    h.state()
+        .status()
+        .and_then(|s| s.manifold.clone())
+        .expect("a manifold status")
+}
+
+/// Opens the window, presses Trace and steps until the trace is done; returns its seconds.
+fn trace(h: &mut Harness<'static, FtApp>) -> f64 {
+    if !h.state().manifold().open {
+        h.get_by_label(manifold_panel::OPEN).click();
+        h.run_steps(2);
+    }
+    h.get_by_label(manifold_panel::TRACE).click();
+    h.step();
+    let t0 = Instant::now();
+    while h.state().manifold().is_tracing() {
+        assert!(
+            t0.elapsed() < Duration::from_secs(120),
+            "trace still running"
+        );
+        std::thread::sleep(Duration::from_millis(5));
+        h.step();
+    }
+    h.run_steps(2);
+    h.state().manifold().seconds().expect("seconds")
+}
+
+fn pose_distance(robot: &ftarm::model::robot::Robot, a: &[f64], b: &[f64]) -> f64 {
+    let chain = Chain::new(robot);
+    let (fa, fb) = (
+        chain.evaluate(a).end_effector(),
+        chain.evaluate(b).end_effector(),
+    );
+    (fa.translation - fb.translation)
+        .amax()
+        .max((fa.rotation - fb.rotation).amax())
+}
+
+fn click_at(h: &mut Harness<'static, FtApp>, pos: egui::Pos2) {
+    let button = |pressed| egui::Event::PointerButton {
+        pos,
+        button: egui::PointerButton::Primary,
+        pressed,
+        modifiers: egui::Modifiers::default(),
+    };
+    h.event(egui::Event::PointerMoved(pos));
+    h.event(button(true));
+    h.event(button(false));
+    h.step();
+    h.run_steps(2);
+}
+
+#[test]
+fn tracing_at_eq18_gives_a_closed_loop_through_the_papers_k() {
+    let mut h = harness(at_eq18());
+    let k0 = h.state().model().measures().k;
+    assert!((k0 - K_EQ18).abs() < 1e-6, "K at eq. 18 = {k0}");
+    let secs = trace(&mut h);
+    let s = status(&h);
+    println!(
+        "eq. 18 trace: {} points, closed {}, k_max {:.6}, {} components, length {:.3} rad, \
+         {:.3} s (threaded, test build)",
+        s.points, s.closed, s.k_max, s.components, s.length, secs
+    );
+    assert_eq!(s.state, "done");
+    assert!(s.closed, "{s:?}");
+    assert!(s.points > 100, "{s:?}");
+    assert!(s.k_max >= K_EQ18 - 1e-9, "k_max {} < K at eq. 18", s.k_max);
+    assert!(s.components >= 1);
+    // The arm is on the loop, at its start.
+    assert!(s.current_s.is_some_and(|x| x.abs() < 1e-9), "{s:?}");
+    let m = h.state().manifold().manifold().expect("traced");
+    let robot = h.state().model().robot().clone();
+    let theta0 = h.state().model().theta().to_vec();
+    for p in &m.components[0].points {
+        assert!(pose_distance(&robot, &p.theta, &theta0) < 1e-9);
+    }
+}
+
+#[test]
+fn a_click_on_the_plot_moves_the_arm_along_the_loop_with_the_pose_held() {
+    let mut h = harness(at_eq18());
+    trace(&mut h);
+    let m = h.state().manifold().manifold().expect("traced");
+    let c = &m.components[0];
+    let robot = h.state().model().robot().clone();
+    let before = h.state().model().theta().to_vec();
+    let k_before = h.state().model().measures().k;
+    // A point half way round the loop.
+    let target = &c.points[c.points.len() / 2];
+    let pos = h
+        .state()
+        .manifold()
+        .screen_pos(target.s, 0.2)
+        .expect("plot drawn");
+    click_at(&mut h, pos);
+    let after = h.state().model().theta().to_vec();
+    let k_after = h.state().model().measures().k;
+    let moved: f64 = before
+        .iter()
+        .zip(&after)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(moved > 0.05, "θ did not move: {before:?} → {after:?}");
+    let drift = pose_distance(&robot, &before, &after);
+    assert!(drift < 1e-8, "pose moved by {drift}");
+    assert!(
+        (k_after - k_before).abs() > 1e-4,
+        "K did not change: {k_before} → {k_after}"
+    );
+    let s = status(&h);
+    assert_eq!(
+        s.state, "done",
+        "the pose is the same, so the trace is not stale"
+    );
+    let here = s.current_s.expect("on the loop");
+    assert!(
+        (here - target.s).abs() < 0.1,
+        "marked at s = {here}, clicked s = {}",
+        target.s
+    );
+
+    // "Go to the best K on this manifold".
+    h.get_by_label(manifold_panel::BEST).click();
+    h.run_steps(2);
+    let k_best = h.state().model().measures().k;
+    assert!(
+        (k_best - c.best.k).abs() < 1e-9 && k_best >= K_EQ18 - 1e-9,
+        "best K {k_best}, component's best {}",
+        c.best.k
+    );
+    assert!(pose_distance(&robot, &before, h.state().model().theta()) < 1e-8);
+
+    // Another component, if the IK starts found one: a jump keeps the pose.
+    if m.components.len() > 1 {
+        h.get_by_label(&manifold_panel::jump_name(1)).click();
+        h.run_steps(2);
+        assert!(pose_distance(&robot, &before, h.state().model().theta()) < 1e-8);
+        let s = status(&h);
+        assert_eq!(s.shown, 1, "{s:?}");
+        assert!((h.state().model().measures().k - m.components[1].best.k).abs() < 1e-9);
+    } else {
+        println!("one component for this pose: no jump to test");
+    }
+
+    // Moving a slider changes the pose: the trace is stale and says so.
+    h.get_by_label(&slider_name(0)).set_value_accesskit(25.0);
+    h.run_steps(2);
+    assert_eq!(status(&h).state, "stale");
+    assert!(h.query_by_label_contains("stale").is_some());
+}
+
+#[test]
+fn a_locked_joint_leaves_a_single_point() {
+    let mut app = at_eq18();
+    app.model_mut().set_locked(3, true);
+    let mut h = harness(app);
+    trace(&mut h);
+    let s = status(&h);
+    assert_eq!(s.state, "done");
+    assert_eq!(s.points, 1, "{s:?}");
+    assert!(!s.closed);
+    let m = h.state().manifold().manifold().expect("traced");
+    assert!(
+        m.note
+            .as_deref()
+            .is_some_and(|n| n.contains("no self-motion"))
+    );
+}
