@@ -118,9 +118,13 @@ fn a_preset_switch_loads_the_robot_at_home() {
     // after a slider moves it off the home singularity; the readout says K = 0.0000.
     let m = app.model().measures();
     assert!(m.k.abs() < 1e-12, "PA-10 K at home = {}", m.k);
-    assert!(h.query_by_label_contains("K = 0.0000").is_some());
+    assert!(h.query_all_by_label_contains("K = 0.0000").next().is_some());
+    // θ3 and θ5 off zero too: with only the pitch joints moved the arm is planar and the
+    // failures of joints 2 and 6 are zero as well, so the tie rule reports F = 2.
     h.state_mut().model_mut().set_joint_deg(1, 30.0);
+    h.state_mut().model_mut().set_joint_deg(2, 25.0);
     h.state_mut().model_mut().set_joint_deg(3, -60.0);
+    h.state_mut().model_mut().set_joint_deg(4, -35.0);
     h.state_mut().model_mut().set_joint_deg(5, 40.0);
     h.run_steps(2);
     let m = h.state().model().measures().clone();
@@ -131,7 +135,7 @@ fn a_preset_switch_loads_the_robot_at_home() {
     );
     assert!(m.k.abs() < 1e-12, "PA-10 K = {}", m.k);
     assert_eq!(m.worst, 3, "F = 4 on PA-10: {:?}", m.sigma_fail);
-    assert!(h.query_by_label_contains("K = 0.0000").is_some());
+    assert!(h.query_all_by_label_contains("K = 0.0000").next().is_some());
 }
 
 #[test]
