@@ -320,16 +320,18 @@ impl ManifoldPanel {
                 return None;
             }
         };
-        if self.is_stale(model) {
+        let stale = self.is_stale(model);
+        if stale {
             ui.colored_label(
                 palette::WORST,
-                "stale: the pose (or robot, or locks) changed since this trace; press Trace",
+                "stale: the pose (or robot, or locks) changed since this trace; press Trace \
+                 (moves to its points are off until then)",
             );
         }
         if let Some(note) = &manifold.note {
             ui.label(RichText::new(note).small());
         }
-        let here = nearest(&manifold, model.theta()).filter(|_| !self.is_stale(model));
+        let here = nearest(&manifold, model.theta()).filter(|_| !stale);
         if let Some((c, _, _)) = here {
             self.shown = c;
         }
@@ -375,7 +377,8 @@ impl ManifoldPanel {
         if let Some(jump) = self.components_list(ui, &manifold) {
             target = Some(jump);
         }
-        target
+        // A stale trace's points hold the old pose: moving there would change the pose.
+        target.filter(|_| !stale)
     }
 
     /// The other components of the pose with their best K and a jump; returns where to jump.

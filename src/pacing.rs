@@ -18,8 +18,9 @@ pub const DEFAULT_JOINT_SPEED: f64 = 0.5;
 /// Smallest and largest joint speed the UI offers, rad/s.
 pub const JOINT_SPEED_RANGE: [f64; 2] = [0.02, 20.0];
 /// A frame longer than this (s) counts as this long: after a stall or a hidden window the
-/// arm goes on from where it was instead of jumping.
-pub const MAX_FRAME_S: f64 = 0.1;
+/// arm goes on from where it was instead of jumping (a software renderer at 4 fps still
+/// runs in real time).
+pub const MAX_FRAME_S: f64 = 0.25;
 
 /// How fast the displayed self-motion runs.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

@@ -182,6 +182,11 @@ fn a_click_on_the_plot_moves_the_arm_along_the_loop_with_the_pose_held() {
     h.run_steps(2);
     assert_eq!(status(&h).state, "stale");
     assert!(h.query_by_label_contains("stale").is_some());
+    // A stale trace's points hold the old pose: its buttons no longer move the arm.
+    let moved_theta = h.state().model().theta().to_vec();
+    h.get_by_label(manifold_panel::BEST).click();
+    h.run_steps(2);
+    assert_eq!(h.state().model().theta(), &moved_theta[..]);
 }
 
 #[test]
@@ -200,4 +205,46 @@ fn a_locked_joint_leaves_a_single_point() {
             .as_deref()
             .is_some_and(|n| n.contains("no self-motion"))
     );
+}
+
+/// The core's trace of the loop alone (no IK starts) on the Table III arm at eq. 18, timed in
+/// this (test-profile) build; the window's trace adds its IK starts for other components.
+#[test]
+fn the_loop_alone_traces_in_milliseconds() {
+    use ftarm::analysis::Control;
+    use ftarm::analysis::self_motion_manifold::{ManifoldConfig, trace_manifold};
+    let robot = preset("optimized").expect("preset");
+    let theta = robot.home().to_vec();
+    let mut best = f64::INFINITY;
+    let mut points = 0;
+    for _ in 0..3 {
+        let t0 = Instant::now();
+        let m = trace_manifold(
+            &robot,
+            &theta,
+            &ManifoldConfig::default(),
+            Control::silent(),
+        )
+        .expect("traced");
+        best = best.min(t0.elapsed().as_secs_f64());
+        points = m.components[0].points.len();
+        assert!(m.components[0].closed);
+    }
+    let with_starts = {
+        let t0 = Instant::now();
+        let config = ManifoldConfig {
+            starts: manifold_panel::STARTS,
+            ..ManifoldConfig::default()
+        };
+        let m = trace_manifold(&robot, &theta, &config, Control::silent()).expect("traced");
+        (t0.elapsed().as_secs_f64(), m.components.len())
+    };
+    println!(
+        "the eq. 18 loop alone: {points} points in {:.1} ms (best of 3); with {} IK starts: {} components in {:.1} ms",
+        best * 1e3,
+        manifold_panel::STARTS,
+        with_starts.1,
+        with_starts.0 * 1e3
+    );
+    assert!(best < 2.0, "the loop took {best} s");
 }

@@ -75,6 +75,8 @@ fn play_from_a_fixed_start_on_the_table_iii_arm_raises_k() {
 fn dragging_a_slider_while_running_pauses() {
     let start = [0.0, 40.0, 100.0, 300.0, 300.0, 250.0, 90.0];
     let mut app = optimized_at(&start);
+    // Fast at one step per frame: still running after three frames of 0.25 s.
+    app.selfmotion_mut().pace = ftarm_app::selfmotion::Pace::Fast;
     app.selfmotion_mut().steps_per_frame = 1;
     let mut h = harness(app);
     h.get_by_label(selfmotion_panel::PLAY).click();
