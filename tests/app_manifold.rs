@@ -248,3 +248,52 @@ fn the_loop_alone_traces_in_milliseconds() {
     );
     assert!(best < 2.0, "the loop took {best} s");
 }
+
+/// The marker follows the self-motion: eq. 8 holds the pose, so the trace through the start
+/// configuration stays valid while the stepper runs, the marked s moves, and the stepper ends
+/// on the loop at a K no larger than the loop's best (§IV: ∇K tracking finds a local best).
+#[test]
+fn the_marker_follows_the_self_motion_and_the_stepper_ends_below_the_loops_best() {
+    let mut h = harness(FtApp::default());
+    trace(&mut h);
+    let s0 = status(&h);
+    assert!(s0.closed, "{s0:?}");
+    let at_start = s0.current_s.expect("the start is on its loop");
+    h.get_by_label(ftarm_app::selfmotion_panel::PLAY).click();
+    h.step();
+    let mut frames = 0;
+    while h.state().selfmotion().is_running() {
+        frames += 1;
+        assert!(frames < 2000, "still running");
+        h.step();
+    }
+    h.run_steps(2);
+    let s1 = status(&h);
+    assert_eq!(s1.state, "done", "eq. 8 held the pose: {s1:?}");
+    let at_end = s1.current_s.expect("the stepper's end is on the loop");
+    assert!(
+        (at_end - at_start).abs() > 0.1,
+        "marker at {at_start} → {at_end}"
+    );
+    let k_end = h.state().model().measures().k;
+    println!(
+        "default start: shown path {:.3} rad in {:.2} s, loop length {:.3} rad",
+        h.state().selfmotion().travelled(),
+        h.state().selfmotion().clock(),
+        s1.length
+    );
+    println!(
+        "default start: stepper ends at K = {k_end:.6}, s = {at_end:.3} rad (from s = \
+         {at_start:.3}); the loop's best K = {:.9} (difference {:.1e})",
+        s1.k_max,
+        k_end - s1.k_max
+    );
+    // The loop's best is a sample refined by the core's max-min ascent on K; the stepper's
+    // end (a maximum of ρK + I) may pass it by rounding-level amounts.
+    assert!(
+        k_end <= s1.k_max + 1e-6,
+        "stepper K {k_end} > loop's best {} by {:e}",
+        s1.k_max,
+        k_end - s1.k_max
+    );
+}
