@@ -1,0 +1,299 @@
+//! The Manifold window (issue 16, item 3), headless (egui_kittest): tracing the Table III arm
+//! at eq. 18 gives a closed loop whose best K is at least the paper's 0.366752; a click on
+//! the plot moves θ along the loop with the pose fixed and K changes; "best K" goes to the
+//! loop's best; a pose change makes the trace stale; a jump to another component keeps the
+//! pose; a joint of seven locked leaves a single point.
+
+use std::time::{Duration, Instant};
+
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+use ftarm::kernel::Chain;
+use ftarm::model::presets::preset;
+use ftarm_app::FtApp;
+use ftarm_app::joint_panel::slider_name;
+use ftarm_app::manifold_panel::{self, ManifoldStatus};
+use ftarm_app::model::ArmModel;
+
+/// K at eq. 18 (Table III arm at its design configuration), as the paper prints it.
+const K_EQ18: f64 = 0.366752;
+
+fn harness(app: FtApp) -> Harness<'static, FtApp> {
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1600.0, 1100.0))
+        .build_ui_state(|ui, app: &mut FtApp| app.show(ui), app);
+    h.run_steps(2);
+    h
+}
+
+/// The Table III preset at home, which is eq. 18.
+fn at_eq18() -> FtApp {
+    FtApp::with_model(ArmModel::new(preset("optimized").expect("preset")))
+}
+
+fn status(h: &Harness<'static, FtApp>) -> ManifoldStatus {
+    h.state()
+        .status()
+        .and_then(|s| s.manifold.clone())
+        .expect("a manifold status")
+}
+
+/// Opens the window, presses Trace and steps until the trace is done; returns its seconds.
+fn trace(h: &mut Harness<'static, FtApp>) -> f64 {
+    if !h.state().manifold().open {
+        h.get_by_label(manifold_panel::OPEN).click();
+        h.run_steps(2);
+    }
+    h.get_by_label(manifold_panel::TRACE).click();
+    h.step();
+    let t0 = Instant::now();
+    while h.state().manifold().is_tracing() {
+        assert!(
+            t0.elapsed() < Duration::from_secs(120),
+            "trace still running"
+        );
+        std::thread::sleep(Duration::from_millis(5));
+        h.step();
+    }
+    h.run_steps(2);
+    h.state().manifold().seconds().expect("seconds")
+}
+
+fn pose_distance(robot: &ftarm::model::robot::Robot, a: &[f64], b: &[f64]) -> f64 {
+    let chain = Chain::new(robot);
+    let (fa, fb) = (
+        chain.evaluate(a).end_effector(),
+        chain.evaluate(b).end_effector(),
+    );
+    (fa.translation - fb.translation)
+        .amax()
+        .max((fa.rotation - fb.rotation).amax())
+}
+
+fn click_at(h: &mut Harness<'static, FtApp>, pos: egui::Pos2) {
+    let button = |pressed| egui::Event::PointerButton {
+        pos,
+        button: egui::PointerButton::Primary,
+        pressed,
+        modifiers: egui::Modifiers::default(),
+    };
+    h.event(egui::Event::PointerMoved(pos));
+    h.event(button(true));
+    h.event(button(false));
+    h.step();
+    h.run_steps(2);
+}
+
+#[test]
+fn tracing_at_eq18_gives_a_closed_loop_through_the_papers_k() {
+    let mut h = harness(at_eq18());
+    let k0 = h.state().model().measures().k;
+    assert!((k0 - K_EQ18).abs() < 1e-6, "K at eq. 18 = {k0}");
+    let secs = trace(&mut h);
+    let s = status(&h);
+    println!(
+        "eq. 18 trace: {} points, closed {}, k_max {:.6}, {} components, length {:.3} rad, \
+         {:.3} s (threaded, test build)",
+        s.points, s.closed, s.k_max, s.components, s.length, secs
+    );
+    assert_eq!(s.state, "done");
+    assert!(s.closed, "{s:?}");
+    assert!(s.points > 100, "{s:?}");
+    assert!(s.k_max >= K_EQ18 - 1e-9, "k_max {} < K at eq. 18", s.k_max);
+    assert!(s.components >= 1);
+    // The arm is on the loop, at its start.
+    assert!(s.current_s.is_some_and(|x| x.abs() < 1e-9), "{s:?}");
+    let m = h.state().manifold().manifold().expect("traced");
+    let robot = h.state().model().robot().clone();
+    let theta0 = h.state().model().theta().to_vec();
+    for p in &m.components[0].points {
+        assert!(pose_distance(&robot, &p.theta, &theta0) < 1e-9);
+    }
+}
+
+#[test]
+fn a_click_on_the_plot_moves_the_arm_along_the_loop_with_the_pose_held() {
+    let mut h = harness(at_eq18());
+    trace(&mut h);
+    let m = h.state().manifold().manifold().expect("traced");
+    let c = &m.components[0];
+    let robot = h.state().model().robot().clone();
+    let before = h.state().model().theta().to_vec();
+    let k_before = h.state().model().measures().k;
+    // A point half way round the loop.
+    let target = &c.points[c.points.len() / 2];
+    let pos = h
+        .state()
+        .manifold()
+        .screen_pos(target.s, 0.2)
+        .expect("plot drawn");
+    click_at(&mut h, pos);
+    let after = h.state().model().theta().to_vec();
+    let k_after = h.state().model().measures().k;
+    let moved: f64 = before
+        .iter()
+        .zip(&after)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(moved > 0.05, "θ did not move: {before:?} → {after:?}");
+    let drift = pose_distance(&robot, &before, &after);
+    assert!(drift < 1e-8, "pose moved by {drift}");
+    assert!(
+        (k_after - k_before).abs() > 1e-4,
+        "K did not change: {k_before} → {k_after}"
+    );
+    let s = status(&h);
+    assert_eq!(
+        s.state, "done",
+        "the pose is the same, so the trace is not stale"
+    );
+    let here = s.current_s.expect("on the loop");
+    assert!(
+        (here - target.s).abs() < 0.1,
+        "marked at s = {here}, clicked s = {}",
+        target.s
+    );
+
+    // "Go to the best K on this manifold".
+    h.get_by_label(manifold_panel::BEST).click();
+    h.run_steps(2);
+    let k_best = h.state().model().measures().k;
+    assert!(
+        (k_best - c.best.k).abs() < 1e-9 && k_best >= K_EQ18 - 1e-9,
+        "best K {k_best}, component's best {}",
+        c.best.k
+    );
+    assert!(pose_distance(&robot, &before, h.state().model().theta()) < 1e-8);
+
+    // Another component, if the IK starts found one: a jump keeps the pose.
+    if m.components.len() > 1 {
+        h.get_by_label(&manifold_panel::jump_name(1)).click();
+        h.run_steps(2);
+        assert!(pose_distance(&robot, &before, h.state().model().theta()) < 1e-8);
+        let s = status(&h);
+        assert_eq!(s.shown, 1, "{s:?}");
+        assert!((h.state().model().measures().k - m.components[1].best.k).abs() < 1e-9);
+    } else {
+        println!("one component for this pose: no jump to test");
+    }
+
+    // Moving a slider changes the pose: the trace is stale and says so.
+    h.get_by_label(&slider_name(0)).set_value_accesskit(25.0);
+    h.run_steps(2);
+    assert_eq!(status(&h).state, "stale");
+    assert!(h.query_by_label_contains("stale").is_some());
+    // A stale trace's points hold the old pose: its buttons no longer move the arm.
+    let moved_theta = h.state().model().theta().to_vec();
+    h.get_by_label(manifold_panel::BEST).click();
+    h.run_steps(2);
+    assert_eq!(h.state().model().theta(), &moved_theta[..]);
+}
+
+#[test]
+fn a_locked_joint_leaves_a_single_point() {
+    let mut app = at_eq18();
+    app.model_mut().set_locked(3, true);
+    let mut h = harness(app);
+    trace(&mut h);
+    let s = status(&h);
+    assert_eq!(s.state, "done");
+    assert_eq!(s.points, 1, "{s:?}");
+    assert!(!s.closed);
+    let m = h.state().manifold().manifold().expect("traced");
+    assert!(
+        m.note
+            .as_deref()
+            .is_some_and(|n| n.contains("no self-motion"))
+    );
+}
+
+/// The core's trace of the loop alone (no IK starts) on the Table III arm at eq. 18, timed in
+/// this (test-profile) build; the window's trace adds its IK starts for other components.
+#[test]
+fn the_loop_alone_traces_in_milliseconds() {
+    use ftarm::analysis::Control;
+    use ftarm::analysis::self_motion_manifold::{ManifoldConfig, trace_manifold};
+    let robot = preset("optimized").expect("preset");
+    let theta = robot.home().to_vec();
+    let mut best = f64::INFINITY;
+    let mut points = 0;
+    for _ in 0..3 {
+        let t0 = Instant::now();
+        let m = trace_manifold(
+            &robot,
+            &theta,
+            &ManifoldConfig::default(),
+            Control::silent(),
+        )
+        .expect("traced");
+        best = best.min(t0.elapsed().as_secs_f64());
+        points = m.components[0].points.len();
+        assert!(m.components[0].closed);
+    }
+    let with_starts = {
+        let t0 = Instant::now();
+        let config = ManifoldConfig {
+            starts: manifold_panel::STARTS,
+            ..ManifoldConfig::default()
+        };
+        let m = trace_manifold(&robot, &theta, &config, Control::silent()).expect("traced");
+        (t0.elapsed().as_secs_f64(), m.components.len())
+    };
+    println!(
+        "the eq. 18 loop alone: {points} points in {:.1} ms (best of 3); with {} IK starts: {} components in {:.1} ms",
+        best * 1e3,
+        manifold_panel::STARTS,
+        with_starts.1,
+        with_starts.0 * 1e3
+    );
+    assert!(best < 2.0, "the loop took {best} s");
+}
+
+/// The marker follows the self-motion: eq. 8 holds the pose, so the trace through the start
+/// configuration stays valid while the stepper runs, the marked s moves, and the stepper ends
+/// on the loop at a K no larger than the loop's best (§IV: ∇K tracking finds a local best).
+#[test]
+fn the_marker_follows_the_self_motion_and_the_stepper_ends_below_the_loops_best() {
+    let mut h = harness(FtApp::default());
+    trace(&mut h);
+    let s0 = status(&h);
+    assert!(s0.closed, "{s0:?}");
+    let at_start = s0.current_s.expect("the start is on its loop");
+    h.get_by_label(ftarm_app::selfmotion_panel::PLAY).click();
+    h.step();
+    let mut frames = 0;
+    while h.state().selfmotion().is_running() {
+        frames += 1;
+        assert!(frames < 2000, "still running");
+        h.step();
+    }
+    h.run_steps(2);
+    let s1 = status(&h);
+    assert_eq!(s1.state, "done", "eq. 8 held the pose: {s1:?}");
+    let at_end = s1.current_s.expect("the stepper's end is on the loop");
+    assert!(
+        (at_end - at_start).abs() > 0.1,
+        "marker at {at_start} → {at_end}"
+    );
+    let k_end = h.state().model().measures().k;
+    println!(
+        "default start: shown path {:.3} rad in {:.2} s, loop length {:.3} rad",
+        h.state().selfmotion().travelled(),
+        h.state().selfmotion().clock(),
+        s1.length
+    );
+    println!(
+        "default start: stepper ends at K = {k_end:.6}, s = {at_end:.3} rad (from s = \
+         {at_start:.3}); the loop's best K = {:.9} (difference {:.1e})",
+        s1.k_max,
+        k_end - s1.k_max
+    );
+    // The loop's best is a sample refined by the core's max-min ascent on K; the stepper's
+    // end (a maximum of ρK + I) may pass it by rounding-level amounts.
+    assert!(
+        k_end <= s1.k_max + 1e-6,
+        "stepper K {k_end} > loop's best {} by {:e}",
+        s1.k_max,
+        k_end - s1.k_max
+    );
+}
