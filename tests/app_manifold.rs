@@ -288,10 +288,10 @@ fn the_marker_follows_the_self_motion_and_the_stepper_ends_below_the_loops_best(
         s1.k_max,
         k_end - s1.k_max
     );
-    // The loop's best is a sample refined by the core's max-min ascent on K; the stepper's
-    // end (a maximum of ρK + I) may pass it by rounding-level amounts.
+    // The loop's best is a sample refined by the core's max-min ascent on K (to 1e-10 rad
+    // steps); the stepper's end (a maximum of ρK + I) lies on the loop, so it cannot pass it.
     assert!(
-        k_end <= s1.k_max + 1e-6,
+        k_end <= s1.k_max + 1e-9,
         "stepper K {k_end} > loop's best {} by {:e}",
         s1.k_max,
         k_end - s1.k_max

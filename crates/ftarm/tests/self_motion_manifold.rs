@@ -51,8 +51,9 @@ fn the_loop_through_eq_18_closes_on_the_pose_and_holds_the_steppers_optimum() {
     assert!(k_max >= 0.366_752 - 1e-6 && k_min <= k_mean && k_mean <= k_max);
     // From several points of the loop, the stepper ends on the loop (to 1e-6, measured from
     // the nearest traced point along the curve and corrected onto the pose) with a K that the
-    // loop's own maximum (refined by the max-min ascent, which stops at 1e-7 rad steps)
-    // matches to 1e-7.
+    // loop's own maximum (refined by the max-min ascent down to 1e-10 rad steps) is at least
+    // to 1e-9. (With the ascent stopping at 1e-7 rad steps, the stepper's end from the app's
+    // default start passed the loop's best by 3.2e-8.)
     let arm = Arm::new(robot.clone());
     let task = Task::Pose(pose);
     for i in (0..c.points.len()).step_by(c.points.len() / 5) {
@@ -67,7 +68,7 @@ fn the_loop_through_eq_18_closes_on_the_pose_and_holds_the_steppers_optimum() {
         let end = stepper.theta().to_vec();
         let k_end = arm.k(&end);
         assert!(
-            k_max >= k_end - 1e-7,
+            k_max >= k_end - 1e-9,
             "loop max {k_max} < stepper's {k_end}"
         );
         let (j, _) = c

@@ -452,7 +452,10 @@ impl Tracer<'_> {
             self.arm,
             Some(&self.task),
             sample.theta.clone(),
-            super::manifold::AscentOptions::default(),
+            super::manifold::AscentOptions {
+                min_step: 1e-10,
+                ..super::manifold::AscentOptions::default()
+            },
             None,
         );
         if up.k > sample.k {
