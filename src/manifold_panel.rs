@@ -20,6 +20,7 @@ use serde::Serialize;
 use super::model::ArmModel;
 use super::palette;
 use ftarm::analysis::Control;
+use ftarm::analysis::sampling::config_distance;
 use ftarm::analysis::self_motion_manifold::{
     Manifold, ManifoldComponent, ManifoldConfig, trace_manifold,
 };
@@ -488,27 +489,13 @@ fn nearest(m: &Manifold, theta: &[f64]) -> Option<(usize, usize, f64)> {
     let mut best: Option<(usize, usize, f64)> = None;
     for (ci, c) in m.components.iter().enumerate() {
         for (i, p) in c.points.iter().enumerate() {
-            let d = wrapped_distance(&p.theta, theta);
+            let d = config_distance(&p.theta, theta);
             if best.is_none_or(|b| d < b.2) {
                 best = Some((ci, i, d));
             }
         }
     }
     best.filter(|b| b.2 <= ON_CURVE)
-}
-
-/// Joint-space distance with each difference wrapped into (−π, π].
-fn wrapped_distance(a: &[f64], b: &[f64]) -> f64 {
-    use std::f64::consts::{PI, TAU};
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| {
-            let d = (x - y).rem_euclid(TAU);
-            let d = if d > PI { d - TAU } else { d };
-            d * d
-        })
-        .sum::<f64>()
-        .sqrt()
 }
 
 fn finite(x: f64) -> f64 {

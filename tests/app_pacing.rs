@@ -5,6 +5,7 @@
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
+use ftarm::analysis::sampling::config_distance;
 use ftarm::kernel::Chain;
 use ftarm_app::selfmotion::Pace;
 use ftarm_app::{FtApp, selfmotion_panel};
@@ -16,21 +17,6 @@ fn harness(app: FtApp, fps: f32) -> Harness<'static, FtApp> {
         .build_ui_state(|ui, app: &mut FtApp| app.show(ui), app);
     h.run_steps(2);
     h
-}
-
-/// Joint-space distance with each difference wrapped into (−π, π] (the model wraps free
-/// joints into ±360°).
-fn wrapped_distance(a: &[f64], b: &[f64]) -> f64 {
-    use std::f64::consts::{PI, TAU};
-    a.iter()
-        .zip(b)
-        .map(|(x, y)| {
-            let d = (x - y).rem_euclid(TAU);
-            let d = if d > PI { d - TAU } else { d };
-            d * d
-        })
-        .sum::<f64>()
-        .sqrt()
 }
 
 struct Run {
@@ -59,7 +45,7 @@ fn play_until_done(app: FtApp, fps: f32) -> Run {
         h.step();
         frames += 1;
         let theta = h.state().model().theta().to_vec();
-        max_frame_move = max_frame_move.max(wrapped_distance(&theta, &prev));
+        max_frame_move = max_frame_move.max(config_distance(&theta, &prev));
         let pose = chain.evaluate(&theta).end_effector();
         let ep = (pose.translation - start_pose.translation).norm();
         let eo = (pose.rotation - start_pose.rotation).amax();
@@ -133,7 +119,7 @@ fn the_default_run_takes_the_same_seconds_at_30_60_and_144_fps() {
         );
         assert_eq!(run.steps, base.steps, "{fps} fps: the same stepper path");
         assert!((run.k_end - base.k_end).abs() < 1e-12);
-        assert!(wrapped_distance(&run.theta_end, &base.theta_end) < 1e-12);
+        assert!(config_distance(&run.theta_end, &base.theta_end) < 1e-12);
     }
 }
 

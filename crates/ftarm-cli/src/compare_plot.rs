@@ -6,6 +6,8 @@ use std::fmt::Write as _;
 
 use ftarm::analysis::compare::ArmComparison;
 
+use crate::svg::{escape, open};
+
 const W: f64 = 720.0;
 const H: f64 = 420.0;
 const L: f64 = 125.0;
@@ -16,24 +18,9 @@ const JOINT_COLOURS: [&str; 8] = [
     "#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
 ];
 
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-}
-
 /// The panel's frame, y ticks from 0 to `ymax` and the arms' names under their slots.
 fn panel(s: &mut String, title: &str, ylabel: &str, ymax: f64, arms: &[ArmComparison]) -> f64 {
-    let _ = writeln!(
-        s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{W}" height="{H}" font-family="sans-serif" font-size="12"><rect width="100%" height="100%" fill="white"/>"#
-    );
-    let _ = writeln!(
-        s,
-        r#"<text x="{}" y="22" text-anchor="middle" font-size="14">{}</text>"#,
-        (L + W - R) / 2.0,
-        escape(title)
-    );
+    open(s, W, H, (L + W - R) / 2.0, title);
     for i in 0..=5 {
         let f = f64::from(i) / 5.0;
         let py = H - B - f * (H - T - B);

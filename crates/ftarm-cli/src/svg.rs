@@ -24,10 +24,24 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
 }
 
-fn escape(s: &str) -> String {
+/// `s` with the characters that XML text cannot hold escaped.
+pub fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
+}
+
+/// Opens an SVG figure of `w` × `h` px on white, with `title` centred at `cx`.
+pub fn open(s: &mut String, w: f64, h: f64, cx: f64, title: &str) {
+    let _ = writeln!(
+        s,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" font-family="sans-serif" font-size="12"><rect width="100%" height="100%" fill="white"/>"#
+    );
+    let _ = writeln!(
+        s,
+        r#"<text x="{cx}" y="22" text-anchor="middle" font-size="14">{}</text>"#,
+        escape(title)
+    );
 }
 
 fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
@@ -46,16 +60,7 @@ fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
 }
 
 fn frame(s: &mut String, title: &str, xlabel: &str, ylabel: &str, x: (f64, f64), y: (f64, f64)) {
-    let _ = writeln!(
-        s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{W}" height="{H}" font-family="sans-serif" font-size="12"><rect width="100%" height="100%" fill="white"/>"#
-    );
-    let _ = writeln!(
-        s,
-        r#"<text x="{}" y="22" text-anchor="middle" font-size="14">{}</text>"#,
-        (L + W - R) / 2.0,
-        escape(title)
-    );
+    open(s, W, H, (L + W - R) / 2.0, title);
     for i in 0..=5 {
         let f = f64::from(i) / 5.0;
         let px = L + f * (W - L - R);
