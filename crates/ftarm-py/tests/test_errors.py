@@ -94,7 +94,7 @@ def test_bad_options(robot):
         ftarm.workspace(robot, mode="all")
     with pytest.raises(ValueError, match=r"^axis: must be 'x', 'y' or 'z'"):
         ftarm.trajectory(robot, axis="w")
-    with pytest.raises(ValueError, match=r"^from_: needs from ≤ to"):
+    with pytest.raises(ValueError, match=r"^from_: must be ≤ to"):
         ftarm.trajectory(robot, from_=1.0, to=0.0)
     with pytest.raises(ValueError, match=r"^a_values: every a must lie in \(0, 100\] m"):
         ftarm.design_search(part="sigma", a_values=[0.0])
