@@ -13,7 +13,7 @@ use ftarm::stepper::{
     FAST_SOLVE_SIGMA, Finish, SINGULAR_SIGMA, StepOutcome, Stepper, StepperConfig,
 };
 use nalgebra::{Dyn, OMatrix, U6, Vector6};
-use rand::Rng;
+use rand::{Rng, SeedableRng};
 
 #[test]
 fn stepper_keeps_the_pose_and_never_lowers_the_objective() {
@@ -504,4 +504,53 @@ fn patience_and_ftol_stop_the_run_exactly_when_the_rule_says() {
     let mut s = Stepper::new(robot, start, &[], config).expect("stepper");
     let summary = s.run(20_000, |_| false);
     assert_ne!(summary.finish, Some(Finish::NoProgress));
+}
+
+/// The line search's cost: from 40 seeded starts on the Table III arm and the Panda, the runs
+/// to convergence take at most the measured numbers of accepted steps and line-search
+/// candidates (plus 3 %) and reach at least the measured objectives (less 1e-9). The pose and
+/// monotonicity tests cannot see the step-length heuristics (the curvature fit, the predicted
+/// first length, the retry length, the growth factor): a worse heuristic accepts the same kind
+/// of steps, only more slowly. Measured 2026-12-15; a better heuristic lowers the counts —
+/// then lower the budget with it.
+#[test]
+fn the_line_search_converges_within_its_measured_budget() {
+    let budget = [
+        ("optimized", 931usize, 1408usize, 7.572_378_062_072f64),
+        ("panda", 637, 1172, 2.852_391_520_764),
+    ];
+    for (name, max_steps, max_candidates, min_objective) in budget {
+        let robot = preset(name).expect("preset");
+        let mut rng = rand::rngs::SmallRng::seed_from_u64(17);
+        let (mut steps, mut candidates, mut objective) = (0, 0, 0.0);
+        for _ in 0..40 {
+            let theta: Vec<f64> = robot
+                .joints()
+                .iter()
+                .map(|j| {
+                    let [lo, hi] = j.limits.unwrap_or([-3.0, 3.0]);
+                    rng.random_range(lo.max(-3.0)..hi.min(3.0))
+                })
+                .collect();
+            let mut s =
+                Stepper::new(robot.clone(), theta, &[], StepperConfig::default()).expect("stepper");
+            let _ = s.run(5000, |_| false);
+            steps += s.steps();
+            candidates += s.candidates();
+            objective += s.objective();
+        }
+        eprintln!("{name}: {steps} steps, {candidates} candidates, Σ objective {objective:.12}");
+        assert!(
+            steps <= max_steps * 103 / 100,
+            "{name}: {steps} steps > {max_steps} + 3 %"
+        );
+        assert!(
+            candidates <= max_candidates * 103 / 100,
+            "{name}: {candidates} candidates > {max_candidates} + 3 %"
+        );
+        assert!(
+            objective >= min_objective - 1e-9,
+            "{name}: Σ ρK + I = {objective}"
+        );
+    }
 }

@@ -280,6 +280,9 @@ pub struct Stepper {
     /// step is accepted or when the model is not concave.
     curvature: Option<f64>,
     steps: usize,
+    /// Line-search candidates built (each a move, a Newton correction and an analysis or a
+    /// bound), accepted or not.
+    candidates: usize,
     no_progress: usize,
     finish: Option<Finish>,
     max_position_error: f64,
@@ -335,6 +338,7 @@ impl Stepper {
             free,
             current,
             steps: 0,
+            candidates: 0,
             no_progress: 0,
             finish: None,
             max_position_error: 0.0,
@@ -367,6 +371,11 @@ impl Stepper {
     /// Steps taken so far.
     pub fn steps(&self) -> usize {
         self.steps
+    }
+
+    /// Line-search candidates built so far, accepted or rejected: the line search's cost.
+    pub fn candidates(&self) -> usize {
+        self.candidates
     }
 
     /// How the stepper finished, once it has.
@@ -595,6 +604,7 @@ impl Stepper {
                 let far = farther.as_ref().map(|(p, h)| (p, self.step_length / h));
                 // How far below the current objective the candidate is (a lower bound when
                 // only its upper bound is known), for the retry's step length.
+                self.candidates += 1;
                 let loss = match self.corrected(&delta[..m], well_conditioned, far) {
                     Trial::Analysed => {
                         if self.scratch.objective >= self.current.objective {
