@@ -540,6 +540,11 @@ fn the_line_search_converges_within_its_measured_budget() {
             objective += s.objective();
         }
         eprintln!("{name}: {steps} steps, {candidates} candidates, Σ objective {objective:.12}");
+        // Every accepted step was a candidate first.
+        assert!(
+            candidates >= steps,
+            "{name}: {candidates} candidates < {steps} steps"
+        );
         assert!(
             steps <= max_steps * 103 / 100,
             "{name}: {steps} steps > {max_steps} + 3 %"
