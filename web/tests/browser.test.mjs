@@ -308,8 +308,19 @@ async function runMode(mode, port) {
       }
       const tRun = Date.now();
       const framesRun = running.frames;
+      // The UI must keep drawing while the run is time-sliced between frames: the longest
+      // stretch without a new frame is measured from the polled status, not a frame count
+      // (which depends on how fast the machine draws: 4 to 6 frames per run under CI's
+      // software renderers).
+      let lastFrames = framesRun, lastNew = tRun, longestGap = 0;
       const done = await waitFor(async () => {
         const s = await status(page);
+        const now = Date.now();
+        if (s && s.frames !== lastFrames) {
+          longestGap = Math.max(longestGap, now - lastNew);
+          lastFrames = s.frames;
+          lastNew = now;
+        }
         return s && s.analysis && s.analysis.state !== "running" ? s : null;
       }, "the analysis to finish", 180000);
       const secs = (Date.now() - tRun) / 1000;
@@ -318,11 +329,15 @@ async function runMode(mode, port) {
         seconds: secs, frames_while_running: done.frames - framesRun,
         fps_while_running: (done.frames - framesRun) / secs,
         saw_running: running.analysis.state === "running",
+        longest_frame_gap_s: longestGap / 1000,
       };
       if (done.analysis.state !== "finished" || done.analysis.done !== done.analysis.total) {
         throw new Error(`analysis ended ${JSON.stringify(done.analysis)}`);
       }
-      if (done.frames - framesRun < 5) throw new Error(`UI drew only ${done.frames - framesRun} frames during the analysis`);
+      if (done.frames - framesRun < 2) {
+        throw new Error(`the analysis was not time-sliced: ${done.frames - framesRun} frames while it ran`);
+      }
+      if (longestGap > 2000) throw new Error(`no frame for ${longestGap} ms during the analysis (limit 2 s)`);
       if (shots) writeFileSync(join(shots, `analysis-${mode}.png`), await page.screenshot());
       // Close the window again so the rest of the test sees the usual layout (it would cover
       // the buttons below). A slow software frame can swallow the click: check and retry.
