@@ -417,3 +417,29 @@ pub fn unit_cylinder(segments: usize) -> Vec<MeshVertex> {
     }
     v
 }
+
+/// The unit sphere (radius 1, centre 0) as a triangle list, `stacks` × `slices` quads wound
+/// counter-clockwise seen from outside, normals outward.
+pub fn unit_sphere(stacks: usize, slices: usize) -> Vec<MeshVertex> {
+    let point = |i: usize, k: usize| {
+        let polar = i as f32 / stacks as f32 * std::f32::consts::PI;
+        let azimuth = k as f32 / slices as f32 * std::f32::consts::TAU;
+        let p = [
+            polar.sin() * azimuth.cos(),
+            polar.sin() * azimuth.sin(),
+            polar.cos(),
+        ];
+        MeshVertex { pos: p, normal: p }
+    };
+    let mut v = Vec::with_capacity(stacks * slices * 6);
+    for i in 0..stacks {
+        for k in 0..slices {
+            let (a, b) = (point(i, k), point(i + 1, k));
+            let (c, d) = (point(i + 1, k + 1), point(i, k + 1));
+            // From outside, going down the polar angle then along the azimuth is
+            // counter-clockwise: (a, b, c) and (a, c, d); the pole quads lose one triangle's area.
+            v.extend([a, b, c, a, c, d]);
+        }
+    }
+    v
+}

@@ -1,11 +1,13 @@
-//! GPU side of the 3D view: wgpu pipelines for instanced, lit cylinders and for grid lines,
-//! drawn inside egui's render pass through an egui-wgpu paint callback with a depth buffer.
+//! GPU side of the 3D view: wgpu pipelines for instanced, lit cylinders, for grid lines and for
+//! translucent ellipsoids (instanced spheres, depth-tested without depth writes, drawn after
+//! the opaque arm: back faces, then front faces), drawn inside egui's render pass through an
+//! egui-wgpu paint callback with a depth buffer.
 
 use bytemuck::{Pod, Zeroable};
 use egui_wgpu::wgpu;
 use egui_wgpu::wgpu::util::DeviceExt as _;
 
-use super::arm_mesh::{Instance, LineVertex, MeshVertex, unit_cylinder};
+use super::arm_mesh::{Instance, LineVertex, MeshVertex, unit_cylinder, unit_sphere};
 
 /// Depth bits requested from eframe (`NativeOptions::depth_buffer`, `WebOptions::depth_buffer`);
 /// the pipelines below must use the same format.
@@ -27,13 +29,16 @@ pub struct Globals {
 pub struct ArmRenderer {
     mesh_pipeline: wgpu::RenderPipeline,
     line_pipeline: wgpu::RenderPipeline,
+    /// Translucent ellipsoids: back faces (culling the front) and front faces.
+    shell_pipelines: [wgpu::RenderPipeline; 2],
+    sphere: wgpu::Buffer,
+    sphere_len: u32,
+    shells: InstanceBuffer,
     bind_group: wgpu::BindGroup,
     uniforms: wgpu::Buffer,
     mesh: wgpu::Buffer,
     mesh_len: u32,
-    instances: wgpu::Buffer,
-    instance_cap: usize,
-    instance_len: u32,
+    instances: InstanceBuffer,
     lines: wgpu::Buffer,
     line_cap: usize,
     line_len: u32,
@@ -54,13 +59,49 @@ fn buffer(
     })
 }
 
-/// The pipeline of the instanced, lit cylinders (`vs_mesh`, `fs_mesh`).
+/// A growable vertex buffer of [`Instance`]s.
+struct InstanceBuffer {
+    label: &'static str,
+    buffer: wgpu::Buffer,
+    cap: usize,
+    len: u32,
+}
+
+impl InstanceBuffer {
+    fn new(device: &wgpu::Device, label: &'static str, cap: usize) -> Self {
+        Self {
+            label,
+            buffer: buffer(
+                device,
+                label,
+                cap * size_of::<Instance>(),
+                wgpu::BufferUsages::VERTEX,
+            ),
+            cap,
+            len: 0,
+        }
+    }
+
+    fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, instances: &[Instance]) {
+        if instances.len() > self.cap {
+            *self = Self::new(device, self.label, instances.len().next_power_of_two());
+        }
+        if !instances.is_empty() {
+            queue.write_buffer(&self.buffer, 0, bytemuck::cast_slice(instances));
+        }
+        self.len = instances.len() as u32;
+    }
+}
+
+/// The pipeline of instanced, lit meshes (`vs_mesh`, `fs_mesh`): the cylinders (no culling,
+/// depth written) or the ellipsoids' shells (`cull` one side, depth tested only).
 fn mesh_pipeline(
     device: &wgpu::Device,
     layout: &wgpu::PipelineLayout,
     shader: &wgpu::ShaderModule,
     depth: Option<wgpu::DepthStencilState>,
     targets: &[Option<wgpu::ColorTargetState>],
+    cull: Option<wgpu::Face>,
 ) -> wgpu::RenderPipeline {
     let mesh_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
     let inst_attrs = wgpu::vertex_attr_array![
@@ -89,7 +130,7 @@ fn mesh_pipeline(
         },
         primitive: wgpu::PrimitiveState {
             topology: wgpu::PrimitiveTopology::TriangleList,
-            cull_mode: None,
+            cull_mode: cull,
             ..wgpu::PrimitiveState::default()
         },
         depth_stencil: depth,
@@ -144,6 +185,23 @@ fn line_pipeline(
     })
 }
 
+/// The bind group layout of the uniforms ([`Globals`], binding 0).
+fn globals_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
+    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("arm globals"),
+        entries: &[wgpu::BindGroupLayoutEntry {
+            binding: 0,
+            visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        }],
+    })
+}
+
 impl ArmRenderer {
     /// Creates the pipelines for the given colour target format.
     pub fn new(device: &wgpu::Device, target_format: wgpu::TextureFormat) -> Self {
@@ -151,19 +209,7 @@ impl ArmRenderer {
             label: Some("arm.wgsl"),
             source: wgpu::ShaderSource::Wgsl(include_str!("arm.wgsl").into()),
         });
-        let bgl = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("arm globals"),
-            entries: &[wgpu::BindGroupLayoutEntry {
-                binding: 0,
-                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                ty: wgpu::BindingType::Buffer {
-                    ty: wgpu::BufferBindingType::Uniform,
-                    has_dynamic_offset: false,
-                    min_binding_size: None,
-                },
-                count: None,
-            }],
-        });
+        let bgl = globals_layout(device);
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("arm layout"),
             bind_group_layouts: &[Some(&bgl)],
@@ -198,8 +244,28 @@ impl ArmRenderer {
             write_mask: wgpu::ColorWrites::ALL,
         });
         let targets = std::slice::from_ref(&blend);
-        let mesh_pipeline = mesh_pipeline(device, &layout, &shader, depth.clone(), targets);
-        let line_pipeline = line_pipeline(device, &layout, &shader, depth, targets);
+        let arm_pipeline = mesh_pipeline(device, &layout, &shader, depth.clone(), targets, None);
+        let line_pipeline = line_pipeline(device, &layout, &shader, depth.clone(), targets);
+        let tested = depth.map(|d| wgpu::DepthStencilState {
+            depth_write_enabled: Some(false),
+            ..d
+        });
+        let shell_pipelines = [wgpu::Face::Front, wgpu::Face::Back].map(|face| {
+            mesh_pipeline(
+                device,
+                &layout,
+                &shader,
+                tested.clone(),
+                targets,
+                Some(face),
+            )
+        });
+        let sphere_verts = unit_sphere(24, 40);
+        let sphere = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("unit sphere"),
+            contents: bytemuck::cast_slice(&sphere_verts),
+            usage: wgpu::BufferUsages::VERTEX,
+        });
         let verts = unit_cylinder(28);
         let mesh = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("unit cylinder"),
@@ -207,20 +273,17 @@ impl ArmRenderer {
             usage: wgpu::BufferUsages::VERTEX,
         });
         Self {
-            mesh_pipeline,
+            mesh_pipeline: arm_pipeline,
             line_pipeline,
+            shell_pipelines,
+            sphere,
+            sphere_len: sphere_verts.len() as u32,
+            shells: InstanceBuffer::new(device, "ellipsoid instances", 4),
             bind_group,
             uniforms,
             mesh,
             mesh_len: verts.len() as u32,
-            instances: buffer(
-                device,
-                "arm instances",
-                64 * size_of::<Instance>(),
-                wgpu::BufferUsages::VERTEX,
-            ),
-            instance_cap: 64,
-            instance_len: 0,
+            instances: InstanceBuffer::new(device, "arm instances", 64),
             lines: buffer(
                 device,
                 "arm grid",
@@ -233,27 +296,22 @@ impl ArmRenderer {
         }
     }
 
-    /// Uploads this frame's uniforms, instances and lines.
+    /// Uploads this frame's uniforms, instances (cylinders, then the ellipsoids in the order
+    /// they are blended: innermost first) and lines.
     pub fn prepare(
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         globals: &Globals,
         instances: &[Instance],
+        shells: &[Instance],
         lines: &[LineVertex],
     ) {
         let mut g = *globals;
         g.params[0] = if self.gamma_encode { 1.0 } else { 0.0 };
         queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&g));
-        if instances.len() > self.instance_cap {
-            self.instance_cap = instances.len().next_power_of_two();
-            self.instances = buffer(
-                device,
-                "arm instances",
-                self.instance_cap * size_of::<Instance>(),
-                wgpu::BufferUsages::VERTEX,
-            );
-        }
+        self.instances.upload(device, queue, instances);
+        self.shells.upload(device, queue, shells);
         if lines.len() > self.line_cap {
             self.line_cap = lines.len().next_power_of_two();
             self.lines = buffer(
@@ -263,13 +321,9 @@ impl ArmRenderer {
                 wgpu::BufferUsages::VERTEX,
             );
         }
-        if !instances.is_empty() {
-            queue.write_buffer(&self.instances, 0, bytemuck::cast_slice(instances));
-        }
         if !lines.is_empty() {
             queue.write_buffer(&self.lines, 0, bytemuck::cast_slice(lines));
         }
-        self.instance_len = instances.len() as u32;
         self.line_len = lines.len() as u32;
     }
 
@@ -281,11 +335,26 @@ impl ArmRenderer {
             pass.set_vertex_buffer(0, self.lines.slice(..));
             pass.draw(0..self.line_len, 0..1);
         }
-        if self.instance_len > 0 {
+        if self.instances.len > 0 {
             pass.set_pipeline(&self.mesh_pipeline);
             pass.set_vertex_buffer(0, self.mesh.slice(..));
-            pass.set_vertex_buffer(1, self.instances.slice(..));
-            pass.draw(0..self.mesh_len, 0..self.instance_len);
+            pass.set_vertex_buffer(1, self.instances.buffer.slice(..));
+            pass.draw(0..self.mesh_len, 0..self.instances.len);
+        }
+        let n = self.shells.len;
+        if n > 0 {
+            // Back faces outermost first, then front faces innermost first: far to near for
+            // nested convex shells.
+            pass.set_vertex_buffer(0, self.sphere.slice(..));
+            pass.set_vertex_buffer(1, self.shells.buffer.slice(..));
+            pass.set_pipeline(&self.shell_pipelines[0]);
+            for i in (0..n).rev() {
+                pass.draw(0..self.sphere_len, i..i + 1);
+            }
+            pass.set_pipeline(&self.shell_pipelines[1]);
+            for i in 0..n {
+                pass.draw(0..self.sphere_len, i..i + 1);
+            }
         }
     }
 }

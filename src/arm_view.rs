@@ -1,5 +1,6 @@
 //! The 3D view: an egui-wgpu paint callback drawing the [`Scene`] of the arm with a depth
-//! buffer and simple lighting, orbit / pan / zoom by mouse, wheel and touch, and a reset.
+//! buffer and simple lighting, the velocity ellipsoids of J and ᶠJ at the tool point
+//! ([`crate::ellipsoids`]), orbit / pan / zoom by mouse, wheel and touch, and a reset.
 //! Without a wgpu render state (headless tests) it falls back to a flat projection drawn
 //! with egui's painter, so the app still works and can be tested without a GPU.
 
@@ -10,6 +11,7 @@ use glam::{Mat4, Vec3, Vec4};
 use super::arm_mesh::{self, Instance, Scene};
 use super::arm_renderer::{ArmRenderer, Globals};
 use super::camera::OrbitCamera;
+use super::ellipsoids::{self, EllipsoidOptions, EllipsoidShape};
 use super::model::ArmModel;
 use super::palette;
 
@@ -17,6 +19,7 @@ use super::palette;
 struct ArmCallback {
     globals: Globals,
     instances: Vec<Instance>,
+    shells: Vec<Instance>,
     lines: Vec<arm_mesh::LineVertex>,
 }
 
@@ -30,7 +33,14 @@ impl egui_wgpu::CallbackTrait for ArmCallback {
         resources: &mut egui_wgpu::CallbackResources,
     ) -> Vec<wgpu::CommandBuffer> {
         if let Some(r) = resources.get_mut::<ArmRenderer>() {
-            r.prepare(device, queue, &self.globals, &self.instances, &self.lines);
+            r.prepare(
+                device,
+                queue,
+                &self.globals,
+                &self.instances,
+                &self.shells,
+                &self.lines,
+            );
         }
         Vec::new()
     }
@@ -68,6 +78,10 @@ pub struct ArmView {
     fit_pending: bool,
     /// How much of the view the arm filled last frame (see [`OrbitCamera::extent`]).
     extent: f32,
+    /// The velocity ellipsoids shown at the tool point.
+    pub ellipsoids: EllipsoidOptions,
+    /// The ellipsoids drawn last frame.
+    shown: Vec<EllipsoidShape>,
 }
 
 /// The points the camera frames: both ends of every cylinder of the arm (links, joints, base,
@@ -110,12 +124,22 @@ impl ArmView {
         self.extent
     }
 
+    /// The ellipsoids drawn last frame (the failure's first, then the whole arm's).
+    pub fn shown_ellipsoids(&self) -> &[EllipsoidShape] {
+        &self.shown
+    }
+
     /// Draws the view into the rest of `ui`; `gpu` says whether a wgpu renderer is installed.
     pub fn show(&mut self, ui: &mut Ui, model: &ArmModel, gpu: bool) {
         let rect = ui.available_rect_before_wrap();
         let resp = ui.allocate_rect(rect, Sense::click_and_drag());
         self.interact(ui, &resp, rect);
         let scene = arm_mesh::build(model, self.show_frames);
+        let m = model.measures();
+        let best = palette::best_failure(m);
+        self.shown = ellipsoids::shapes(model, &self.ellipsoids, |f| {
+            palette::gradient(palette::rank(m.sigma_fail[f], m.k, best))
+        });
         let aspect = rect.width() / rect.height().max(1.0);
         let points = arm_points(&scene);
         if self.fit_pending {
@@ -139,11 +163,19 @@ impl ArmView {
                     .iter()
                     .filter_map(|c| c.instance())
                     .collect(),
+                shells: self
+                    .shown
+                    .iter()
+                    .filter_map(|e| e.instance(0.004 * scene.reach))
+                    .collect(),
                 lines: scene.lines.clone(),
             };
             painter.add(egui_wgpu::Callback::new_paint_callback(rect, callback));
         } else {
             paint_flat(&painter, rect, view_proj, &scene);
+            for e in self.shown.iter().rev() {
+                paint_flat_ellipsoid(&painter, rect, view_proj, e);
+            }
         }
         self.overlay(ui, rect, model);
     }
@@ -209,6 +241,20 @@ impl ArmView {
             self.request_fit();
         }
         child.checkbox(&mut self.show_frames, "frame triads");
+        child
+            .checkbox(&mut self.ellipsoids.show, "ellipsoids")
+            .on_hover_text(
+                "the velocity ellipsoids of J and of ᶠJ for the worst failure F (hover or click \
+                 a bar of the fσm chart for another): what 1 rad/s of joint speed reaches in \
+                 0.25 s, and what is left once F locks",
+            );
+        if self.ellipsoids.show {
+            child
+                .checkbox(&mut self.ellipsoids.rotational, "rotational")
+                .on_hover_text(
+                    "the angular-velocity ellipsoids (1 rad drawn as the length scale L)",
+                );
+        }
         child.label(
             egui::RichText::new(format!(
                 "{} · drag: orbit · right/shift-drag: pan · wheel/pinch: zoom",
@@ -263,5 +309,23 @@ fn paint_flat(painter: &egui::Painter, rect: Rect, vp: Mat4, scene: &Scene) {
     items.sort_by(|x, y| y.0.total_cmp(&x.0));
     for (_, a, b, w, color) in items {
         painter.line_segment([a, b], Stroke::new(w, color));
+    }
+}
+
+/// Flat fallback of an ellipsoid: its three principal ellipses, projected.
+fn paint_flat_ellipsoid(painter: &egui::Painter, rect: Rect, vp: Mat4, e: &EllipsoidShape) {
+    let [r, g, b, _] = e.color;
+    let color = palette::rgb32([r, g, b]).gamma_multiply(0.8);
+    for (i, k) in [(0, 1), (1, 2), (2, 0)] {
+        let points: Vec<Pos2> = (0..=48)
+            .filter_map(|s| {
+                let t = s as f32 / 48.0 * std::f32::consts::TAU;
+                let p = e.centre
+                    + e.directions.col(i) * (e.semi_axes[i] * t.cos())
+                    + e.directions.col(k) * (e.semi_axes[k] * t.sin());
+                project(vp, rect, p).map(|(q, _)| q)
+            })
+            .collect();
+        painter.add(egui::Shape::line(points, Stroke::new(1.5, color)));
     }
 }

@@ -60,8 +60,50 @@ pub fn bar_labels(robot: &Robot, fits: impl Fn(&str) -> bool) -> Vec<String> {
     }
 }
 
-/// Draws the bar chart of fσm, the bars labelled by [`bar_labels`].
-pub fn show(ui: &mut Ui, m: &FaultMeasures, robot: &Robot, height: f32) {
+/// What the pointer did on the chart this frame.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ChartResponse {
+    /// The failure (0-based) whose bar the pointer is over.
+    pub hovered: Option<usize>,
+    /// The failure whose bar was clicked.
+    pub clicked: Option<usize>,
+    /// Each bar's column on screen (its width, the plot's height), for tests and the status.
+    pub bars: Vec<egui::Rect>,
+}
+
+/// Half the drawn width of a bar, in joint indices.
+const HALF_BAR: f64 = 0.35;
+
+/// The bars of `m`, coloured from the worst (`m.k`) to the best failure (`max`), the worst
+/// outlined.
+fn bars(ui: &Ui, m: &FaultMeasures, robot: &Robot, max: f64) -> Vec<Bar> {
+    m.sigma_fail
+        .iter()
+        .enumerate()
+        .map(|(f, &s)| {
+            let s = if s.is_finite() { s } else { 0.0 };
+            let t = palette::rank(s, m.k, max);
+            let name = if robot.spec().joints.get(f).is_some_and(|j| j.name.is_some()) {
+                let joint = super::shown_text::shown(ui, &robot.joint_name(f));
+                format!("joint {} ({joint})", f + 1)
+            } else {
+                format!("joint {}", f + 1)
+            };
+            let mut bar = Bar::new((f + 1) as f64, s)
+                .width(2.0 * HALF_BAR)
+                .name(name)
+                .fill(palette::gradient32(t).gamma_multiply(0.85));
+            if f == m.worst {
+                bar = bar.stroke(egui::Stroke::new(2.5, egui::Color32::WHITE));
+            }
+            bar
+        })
+        .collect()
+}
+
+/// Draws the bar chart of fσm, the bars labelled by [`bar_labels`]; says which bar is under
+/// the pointer or was clicked.
+pub fn show(ui: &mut Ui, m: &FaultMeasures, robot: &Robot, height: f32) -> ChartResponse {
     let n = m.sigma_fail.len();
     // Bars sit at 1…n in a range of n + 0.2: each has about this much width (the y axis takes
     // some 50 points).
@@ -80,34 +122,12 @@ pub fn show(ui: &mut Ui, m: &FaultMeasures, robot: &Robot, height: f32) {
         .map(|l| super::shown_text::shown(ui, l))
         .collect();
     let max = palette::best_failure(m);
-    let bars: Vec<Bar> = m
-        .sigma_fail
-        .iter()
-        .enumerate()
-        .map(|(f, &s)| {
-            let s = if s.is_finite() { s } else { 0.0 };
-            let t = palette::rank(s, m.k, max);
-            let name = if robot.spec().joints.get(f).is_some_and(|j| j.name.is_some()) {
-                let joint = super::shown_text::shown(ui, &robot.joint_name(f));
-                format!("joint {} ({joint})", f + 1)
-            } else {
-                format!("joint {}", f + 1)
-            };
-            let mut bar = Bar::new((f + 1) as f64, s)
-                .width(0.7)
-                .name(name)
-                .fill(palette::gradient32(t).gamma_multiply(0.85));
-            if f == m.worst {
-                bar = bar.stroke(egui::Stroke::new(2.5, egui::Color32::WHITE));
-            }
-            bar
-        })
-        .collect();
+    let bars = bars(ui, m, robot, max);
     let chart = BarChart::new("fσm", bars).element_formatter(Box::new(|bar, _| {
         format!("{}: fσm = {:.4}", bar.name, bar.value)
     }));
     let top = max.max(m.bound).max(1e-3) * 1.15;
-    Plot::new("failure_chart")
+    let plot = Plot::new("failure_chart")
         .height(height)
         .legend(Legend::default())
         .allow_drag(false)
@@ -143,6 +163,7 @@ pub fn show(ui: &mut Ui, m: &FaultMeasures, robot: &Robot, height: f32) {
         })
         .y_axis_label("fσm")
         .show(ui, |plot_ui| {
+            let pointer = plot_ui.pointer_coordinate();
             plot_ui.bar_chart(chart);
             if m.k.is_finite() {
                 plot_ui.hline(
@@ -159,5 +180,35 @@ pub fn show(ui: &mut Ui, m: &FaultMeasures, robot: &Robot, height: f32) {
                         .width(1.5),
                 );
             }
+            pointer
         });
+    response(&plot, n)
+}
+
+/// Which of the `n` bars of `plot` the pointer is over or clicked, and where they are.
+fn response(
+    plot: &egui_plot::PlotResponse<Option<egui_plot::PlotPoint>>,
+    n: usize,
+) -> ChartResponse {
+    let bar_at = |x: f64| {
+        let i = x.round();
+        ((x - i).abs() <= HALF_BAR && i >= 1.0 && i <= n as f64).then(|| i as usize - 1)
+    };
+    let hovered = plot
+        .inner
+        .filter(|_| plot.response.hovered())
+        .and_then(|p| bar_at(p.x));
+    let frame = plot.transform.frame();
+    let bars = (1..=n)
+        .map(|i| {
+            let x0 = plot.transform.position_from_point_x(i as f64 - HALF_BAR);
+            let x1 = plot.transform.position_from_point_x(i as f64 + HALF_BAR);
+            egui::Rect::from_x_y_ranges(x0..=x1, frame.y_range())
+        })
+        .collect();
+    ChartResponse {
+        hovered,
+        clicked: hovered.filter(|_| plot.response.clicked()),
+        bars,
+    }
 }

@@ -1,6 +1,8 @@
 //! In-app throughput of the fast kernel ([`ftarm::kernel`]) and the stepper: how many K
 //! evaluations (eq. 3), K > 0.2 threshold tests and eq. 8 stepper steps per second this build
-//! runs, on the seeded uniform random configurations of `ftarm bench`
+//! runs, and how long one trace of the self-motion manifold through the robot's home
+//! configuration takes (as `ftarm bench`'s `manifold_trace_ms`), on the seeded uniform random
+//! configurations of `ftarm bench`
 //! ([`ftarm::workload`], seed 1) of the current robot. The web build runs it once when the
 //! page URL has `?kernelbench` and publishes the figures in the status element, so that the
 //! browser test can report wasm throughput next to native `ftarm bench --configurations 20000`.
@@ -10,6 +12,8 @@ use std::hint::black_box;
 use serde::Serialize;
 use web_time::Instant;
 
+use ftarm::analysis::Control;
+use ftarm::analysis::self_motion_manifold::{ManifoldConfig, trace_manifold};
 use ftarm::kernel::FaultKernel;
 use ftarm::kernel::batch::k_batch;
 use ftarm::model::robot::Robot;
@@ -37,6 +41,11 @@ pub struct KernelBench {
     pub stepper_step_per_s: f64,
     /// Configurations timed.
     pub configurations: usize,
+    /// One trace of the self-motion manifold through the home configuration (default
+    /// resolution, no IK starts), milliseconds.
+    pub manifold_trace_ms: f64,
+    /// Points of that trace's component.
+    pub manifold_points: usize,
 }
 
 /// `(operations, seconds)` of `work`.
@@ -65,7 +74,7 @@ fn rate(mut pass: impl FnMut() -> (usize, f64)) -> f64 {
     ops as f64 / secs.max(1e-9)
 }
 
-/// Times the kernel and the stepper on `robot` (blocks for about 2.5 s).
+/// Times the kernel, the stepper and the manifold trace on `robot` (blocks for about 3.5 s).
 pub fn run(robot: &Robot) -> KernelBench {
     let kernel = FaultKernel::new(robot);
     let n = robot.dof();
@@ -92,12 +101,22 @@ pub fn run(robot: &Robot) -> KernelBench {
         let mut steppers = workload::steppers(robot, &thetas);
         timed(|| workload::run_steps(&mut steppers))
     });
+    let config = ManifoldConfig::default();
+    let trace = || trace_manifold(robot, robot.home(), &config, Control::silent());
+    let manifold_points = trace().map_or(0, |m| m.components[0].points.len());
+    let traces_per_s = rate(|| timed(|| usize::from(black_box(trace().is_ok()))));
     black_box(&ks);
     KernelBench {
         k_per_s,
         threshold_per_s,
         stepper_step_per_s,
         configurations: CONFIGURATIONS,
+        manifold_trace_ms: if traces_per_s > 0.0 {
+            1e3 / traces_per_s
+        } else {
+            0.0
+        },
+        manifold_points,
     }
 }
 

@@ -14,10 +14,12 @@ pub mod arm_view;
 pub mod camera;
 pub mod chain_picker;
 pub mod dh_editor;
+pub mod ellipsoids;
 pub mod failure_chart;
 pub mod file_io;
 pub mod joint_panel;
 pub mod kernel_bench;
+pub mod manifold_glide;
 pub mod manifold_panel;
 pub mod model;
 pub mod pacing;
@@ -58,6 +60,7 @@ pub struct FtApp {
     analyses: AnalysisPanel,
     manifold: ManifoldPanel,
     analyses_button: Option<egui::Rect>,
+    manifold_button: Option<egui::Rect>,
     renderer: String,
     gpu: bool,
     notice: Option<String>,
@@ -68,6 +71,7 @@ pub struct FtApp {
     link_copied: Option<String>,
     last_ui_ms: f64,
     frame_dt: f64,
+    failure_bars: Vec<egui::Rect>,
 }
 
 /// Where this frame's controls went on screen (for the status).
@@ -108,6 +112,7 @@ impl FtApp {
             analyses: AnalysisPanel::default(),
             manifold: ManifoldPanel::default(),
             analyses_button: None,
+            manifold_button: None,
             model,
             selfmotion: SelfMotion::default(),
             view: ArmView::framing(),
@@ -121,6 +126,7 @@ impl FtApp {
             link_copied: None,
             last_ui_ms: 0.0,
             frame_dt: 0.0,
+            failure_bars: Vec::new(),
         }
     }
 
@@ -326,6 +332,13 @@ impl FtApp {
         }
         self.analyses.on_frame(ctx, dt);
         self.manifold.on_frame(ctx);
+        if let Some(theta) = self.manifold.advance_glide(&self.model, motion_dt) {
+            // Gliding along the traced manifold (a click on its plot): the pose is held.
+            self.selfmotion.pause();
+            self.selfmotion.invalidate();
+            self.model.set_theta(&theta);
+            ctx.request_repaint();
+        }
         // A robot file dropped onto the window or the page loads like one from Load….
         let dropped = ctx.input(|i| i.raw.dropped_files.clone());
         if let Some(file) = dropped.first() {
@@ -414,7 +427,13 @@ impl FtApp {
     /// The failure chart, the readouts and the robot panel.
     fn right_panel(&mut self, ui: &mut Ui) {
         ui.heading("Failure tolerance fσm (eqs. 2–4)");
-        failure_chart::show(ui, self.model.measures(), self.model.robot(), 200.0);
+        let chart = failure_chart::show(ui, self.model.measures(), self.model.robot(), 200.0);
+        // A hovered bar shows that failure's ellipsoid; a click pins it (again: unpins).
+        self.view.ellipsoids.hovered = chart.hovered;
+        if let Some(f) = chart.clicked {
+            self.view.ellipsoids.click(f);
+        }
+        self.failure_bars = chart.bars;
         readouts::show(ui, self.model.measures());
         ui.separator();
         ui.heading("Robot");
@@ -489,6 +508,36 @@ impl FtApp {
             analysis_cancel: analysis_rects.cancel.map(rect_px),
             analysis: self.analysis_status(),
             manifold: self.manifold.status(&self.model),
+            manifold_open: self.manifold_button.map(rect_px),
+            manifold_trace: self.manifold.rects().0.map(rect_px),
+            manifold_plot: self.manifold.rects().1.map(rect_px),
+            tool_position: self.model.kinematics().end_effector.translation.into(),
+            tool_rotation: {
+                let r = &self.model.kinematics().end_effector.rotation;
+                [0, 1, 2].map(|i| [0, 1, 2].map(|k| r[(i, k)]))
+            },
+            failure_bars: self.failure_bars.iter().map(|r| rect_px(*r)).collect(),
+            ellipsoids: self.ellipsoid_status(),
+        }
+    }
+
+    /// The ellipsoids drawn last frame, for the status.
+    fn ellipsoid_status(&self) -> web_status::EllipsoidStatus {
+        let shown = self.view.shown_ellipsoids();
+        let axes = |whole: bool| {
+            shown
+                .iter()
+                .find(|e| e.failure.is_none() == whole)
+                .map(|e| e.semi_axes)
+        };
+        let o = &self.view.ellipsoids;
+        web_status::EllipsoidStatus {
+            shown: shown.len(),
+            motion: o.motion().name().to_owned(),
+            failure: shown.iter().find_map(|e| e.failure).map(|f| f + 1),
+            pinned: o.pinned.map(|f| f + 1),
+            semi_axes_m: axes(true),
+            failure_semi_axes_m: axes(false),
         }
     }
 
@@ -553,14 +602,14 @@ impl FtApp {
                 self.analyses.open = !self.analyses.open;
             }
             self.analyses_button = Some(analyses.rect);
-            if ui
+            let manifold = ui
                 .selectable_label(self.manifold.open, "Manifold")
                 .on_hover_text("the whole self-motion manifold of this pose, K along it (§IV)")
-                .accessible_name(manifold_panel::OPEN)
-                .clicked()
-            {
+                .accessible_name(manifold_panel::OPEN);
+            if manifold.clicked() {
                 self.manifold.open = !self.manifold.open;
             }
+            self.manifold_button = Some(manifold.rect);
             if let Some(url) = &self.link_copied {
                 ui.label(RichText::new(format!("copied: {url}")).small());
             }

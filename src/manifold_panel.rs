@@ -2,8 +2,9 @@
 //! configuration, traced by the core's [`trace_manifold`] (§IV's contrast: ∇K tracking on one
 //! manifold, eq. 8, against jumps between manifolds). K (eq. 3), I (eq. 7) and ρK + I are
 //! plotted against the joint-space arc length s with the current point marked; a click or drag
-//! on the plot moves the arm to that traced point (every traced point holds the pose to
-//! 1e-10), a button goes to the loop's best K, and the other components of the same pose
+//! on the plot moves the arm to that traced point, gliding through the traced points between
+//! ([`Glide`]: every traced point holds the pose to 1e-10), a button glides to the loop's best
+//! K, and the other components of the same pose
 //! are listed with their best K and a jump. A pose, robot or lock change makes the trace
 //! stale (shown, not silently kept).
 //!
@@ -17,6 +18,7 @@ use egui::{RichText, Ui};
 use egui_plot::{Legend, Line, Plot, PlotPoints, PlotTransform, Points, VLine};
 use serde::Serialize;
 
+use super::manifold_glide::Glide;
 use super::model::ArmModel;
 use super::palette;
 use ftarm::analysis::Control;
@@ -108,6 +110,8 @@ pub struct ManifoldPanel {
     trace: Option<Trace>,
     shown: usize,
     transform: Option<PlotTransform>,
+    trace_button: Option<egui::Rect>,
+    glide: Option<Glide>,
 }
 
 impl Default for ManifoldPanel {
@@ -119,6 +123,8 @@ impl Default for ManifoldPanel {
             trace: None,
             shown: 0,
             transform: None,
+            trace_button: None,
+            glide: None,
         }
     }
 }
@@ -203,6 +209,27 @@ impl ManifoldPanel {
         }
     }
 
+    /// Whether the arm is gliding along the manifold to a clicked point.
+    pub fn is_gliding(&self) -> bool {
+        self.glide.is_some()
+    }
+
+    /// The next configuration of a glide in progress after `dt` seconds, if any; a glide ends
+    /// at its point, or when the arm was moved some other way meanwhile (a slider, a preset).
+    pub fn advance_glide(&mut self, model: &ArmModel, dt: f64) -> Option<Vec<f64>> {
+        let stale = self.is_stale(model);
+        let glide = self.glide.as_mut()?;
+        if !glide.holds(model.theta()) || stale {
+            self.glide = None;
+            return None;
+        }
+        let (theta, done) = glide.advance(dt);
+        if done {
+            self.glide = None;
+        }
+        Some(theta)
+    }
+
     /// Whether a trace is running.
     pub fn is_tracing(&self) -> bool {
         self.trace.as_ref().is_some_and(|t| t.done.is_none())
@@ -228,6 +255,18 @@ impl ManifoldPanel {
             (now.translation - t.pose.translation).amax() > STALE_TOLERANCE
                 || (now.rotation - t.pose.rotation).amax() > STALE_TOLERANCE
         })
+    }
+
+    /// Where the Trace button and the plot's frame were last drawn (for the status; `None`
+    /// while the window is closed or before a trace).
+    pub fn rects(&self) -> (Option<egui::Rect>, Option<egui::Rect>) {
+        if !self.open {
+            return (None, None);
+        }
+        (
+            self.trace_button,
+            self.transform.as_ref().map(|t| *t.frame()),
+        )
     }
 
     /// The screen position of the plot point (s, y) as last drawn (tests click there).
@@ -297,6 +336,7 @@ impl ManifoldPanel {
                 .add_enabled(!self.is_tracing(), egui::Button::new("Trace"))
                 .on_hover_text("trace the manifold through the current configuration")
                 .accessible_name(TRACE);
+            self.trace_button = Some(trace.rect);
             if trace.clicked() {
                 self.start(model, rho, ui.ctx());
             }
@@ -364,16 +404,23 @@ impl ManifoldPanel {
         let current = here
             .filter(|&(ci, _, _)| ci == self.shown)
             .map(|(_, i, _)| i);
-        if let Some(i) = self.plot(ui, c, current) {
-            target = Some(c.points[i].theta.clone());
-        }
+        // From a point of the shown component the arm glides there along the manifold; from
+        // elsewhere (another component) it jumps.
+        let mut chosen = self
+            .plot(ui, c, current)
+            .map(|i| (i, c.points[i].theta.clone()));
         if ui
             .button(format!("Go to the best K on this manifold ({k_max:.6})"))
             .accessible_name(BEST)
             .clicked()
         {
-            target = Some(c.best.theta.clone());
-            self.shown = self.shown.min(manifold.components.len() - 1);
+            chosen = Some((c.argmax_k(), c.best.theta.clone()));
+        }
+        if let Some((to, end)) = chosen {
+            match current {
+                Some(from) if !stale => self.glide = Some(Glide::new(c, from, to, end)),
+                _ => target = Some(end),
+            }
         }
         if let Some(jump) = self.components_list(ui, &manifold) {
             target = Some(jump);

@@ -85,6 +85,37 @@ pub struct Status {
     pub analysis: Option<AnalysisStatus>,
     /// The Manifold window's last trace: `{state, points, closed, k_max, components, …}`.
     pub manifold: Option<crate::manifold_panel::ManifoldStatus>,
+    /// The Manifold toggle in the top bar.
+    pub manifold_open: Option<RectPx>,
+    /// The Manifold window's Trace button (while the window is open).
+    pub manifold_trace: Option<RectPx>,
+    /// The Manifold window's plot frame (once traced, while open).
+    pub manifold_plot: Option<RectPx>,
+    /// The tool point in the world, metres.
+    pub tool_position: [f64; 3],
+    /// The tool frame's rotation in the world (rows).
+    pub tool_rotation: [[f64; 3]; 3],
+    /// Each bar of the fσm chart on screen (joint 1 first).
+    pub failure_bars: Vec<RectPx>,
+    /// The velocity ellipsoids in the 3D view.
+    pub ellipsoids: EllipsoidStatus,
+}
+
+/// The velocity ellipsoids drawn at the tool point ([`crate::ellipsoids`]).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EllipsoidStatus {
+    /// How many are drawn (0 when off, else 2: ᶠJ's and J's).
+    pub shown: usize,
+    /// "translational" or "rotational".
+    pub motion: String,
+    /// The failed joint F of the ᶠJ ellipsoid (1-based).
+    pub failure: Option<usize>,
+    /// The failure pinned by a click on its bar (1-based).
+    pub pinned: Option<usize>,
+    /// J's drawn semi-axes, metres, largest first.
+    pub semi_axes_m: Option<[f32; 3]>,
+    /// ᶠJ's drawn semi-axes, metres, largest first.
+    pub failure_semi_axes_m: Option<[f32; 3]>,
 }
 
 /// The URDF chain picker's state.

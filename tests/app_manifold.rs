@@ -19,8 +19,11 @@ use ftarm_app::model::ArmModel;
 const K_EQ18: f64 = 0.366752;
 
 fn harness(app: FtApp) -> Harness<'static, FtApp> {
+    // Frames of a 60 Hz display (kittest's default step is 0.25 s), so that the glide along
+    // the manifold is seen frame by frame.
     let mut h = Harness::builder()
         .with_size(egui::vec2(1600.0, 1100.0))
+        .with_step_dt(1.0 / 60.0)
         .build_ui_state(|ui, app: &mut FtApp| app.show(ui), app);
     h.run_steps(2);
     h
@@ -84,6 +87,31 @@ fn click_at(h: &mut Harness<'static, FtApp>, pos: egui::Pos2) {
     h.run_steps(2);
 }
 
+/// Steps frames until the glide along the manifold ends; every frame's θ must hold the pose of
+/// `start` and the arm must pass through distinct traced points. Returns the frames and the
+/// distinct configurations shown.
+fn glide_to_end(h: &mut Harness<'static, FtApp>, start: &[f64]) -> (usize, usize) {
+    let robot = h.state().model().robot().clone();
+    let mut frames = 0;
+    let mut seen: Vec<Vec<f64>> = vec![h.state().model().theta().to_vec()];
+    while h.state().manifold().is_gliding() {
+        h.step();
+        frames += 1;
+        assert!(frames < 600, "the glide did not end in 600 frames");
+        let theta = h.state().model().theta().to_vec();
+        let drift = pose_distance(&robot, start, &theta);
+        assert!(
+            drift < 1e-8,
+            "frame {frames} of the glide: the pose moved by {drift}"
+        );
+        if seen.last() != Some(&theta) {
+            seen.push(theta);
+        }
+    }
+    h.run_steps(2);
+    (frames, seen.len())
+}
+
 #[test]
 fn tracing_at_eq18_gives_a_closed_loop_through_the_papers_k() {
     let mut h = harness(at_eq18());
@@ -128,6 +156,19 @@ fn a_click_on_the_plot_moves_the_arm_along_the_loop_with_the_pose_held() {
         .screen_pos(target.s, 0.2)
         .expect("plot drawn");
     click_at(&mut h, pos);
+    // The arm glides there through the traced points (animated: many frames, many points) in
+    // at most a second of the harness's frame time.
+    let (frames, shown) = glide_to_end(&mut h, &before);
+    println!("the click's glide: {frames} frames at 60 Hz, {shown} traced configurations shown");
+    assert!(
+        frames >= 5 && shown >= 5,
+        "{frames} frames, {shown} configurations shown"
+    );
+    let dt = f64::from(h.ctx.input(|i| i.stable_dt));
+    assert!(
+        frames as f64 * dt <= ftarm_app::manifold_glide::MAX_SECONDS + 4.0 * dt,
+        "{frames} frames of {dt} s"
+    );
     let after = h.state().model().theta().to_vec();
     let k_after = h.state().model().measures().k;
     let moved: f64 = before
@@ -156,7 +197,8 @@ fn a_click_on_the_plot_moves_the_arm_along_the_loop_with_the_pose_held() {
 
     // "Go to the best K on this manifold".
     h.get_by_label(manifold_panel::BEST).click();
-    h.run_steps(2);
+    h.step();
+    glide_to_end(&mut h, &before);
     let k_best = h.state().model().measures().k;
     assert!(
         (k_best - c.best.k).abs() < 1e-9 && k_best >= K_EQ18 - 1e-9,

@@ -22,6 +22,8 @@
 #   bash tests/mutants.sh stepper            # one group
 #   bash tests/mutants.sh kernel --iterate   # only what was not caught last time
 #   MUTANTS_DIR=/some/dir bash tests/mutants.sh   # where the copy and its target/ live
+#   MUTANTS_TIMEOUT=60 bash tests/mutants.sh      # seconds before a mutant's tests count as
+#                                                 # a timeout (a caught mutant; default 300)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -79,6 +81,6 @@ for group in "${groups[@]}"; do
     # Build and run only the group's test targets (otherwise every test binary is rebuilt).
     for t in "${tests[@]}"; do args+=(--cargo-arg="$t"); done
     echo "== $group"
-    cargo mutants "${args[@]}" --timeout 300 --build-timeout 600 "$@" || true
+    cargo mutants "${args[@]}" --timeout "${MUTANTS_TIMEOUT:-300}" --build-timeout 600 "$@" || true
     echo "== $group: $(wc -l <"out-$group/mutants.out/missed.txt") missed of $(jq length "out-$group/mutants.out/mutants.json" 2>/dev/null || echo '?') (lists in $dir/out-$group/mutants.out/)"
 done

@@ -28,6 +28,7 @@ import { execFileSync } from "node:child_process";
 import { fileURLToPath } from "node:url";
 import { decodePng, imageStats } from "./png.mjs";
 import { COMMON_FLAGS, MODE_FLAGS, freePort, sleep, status, waitFor } from "./harness.mjs";
+import { ellipsoidChecks, manifoldChecks } from "./view_checks.mjs";
 
 const here = dirname(fileURLToPath(import.meta.url));
 const dist = process.env.FTARM_DIST || join(here, "..", "..", "dist");
@@ -353,7 +354,13 @@ async function runMode(mode, port) {
       if (!closed) throw new Error("the Analyses window did not close");
     }
 
-    // 3b. Load JSON (file picker) loads a robot file; Save JSON downloads the robot.
+    // 3b. The velocity ellipsoids follow the hovered bar (issue 14); the Manifold window
+    //     traces the self-motion manifold and a click on its plot moves θ with the pose held
+    //     (issue 16).
+    result.ellipsoids = await ellipsoidChecks(page, [vx, vy, vw, vh]);
+    result.manifold = await manifoldChecks(page, [vx, vy, vw, vh]);
+
+    // 3c. Load JSON (file picker) loads a robot file; Save JSON downloads the robot.
     {
       const spec = JSON.parse(readFileSync(join(dist, "assets", "robots", "modified.json"), "utf8"));
       spec.name = "Loaded arm";
@@ -397,7 +404,7 @@ async function runMode(mode, port) {
       result.files = { loaded: sl.robot, status: sl.file_status, downloaded: download.suggestedFilename() };
     }
 
-    // 3c. URDF in and out (issue 13).
+    // 3d. URDF in and out (issue 13).
     result.urdf = await urdfChecks(page, context, port, profile, [vx, vy, vw, vh], errors);
 
     // 4. Benchmark: fresh page at speed 2000 steps/frame, steps/s while drawing; timed after the
@@ -422,10 +429,14 @@ async function runMode(mode, port) {
       k: [b0.k, b.k],
       kernel: b.kernel_bench,
     };
-    for (const key of ["k_per_s", "threshold_per_s", "stepper_step_per_s"]) {
+    for (const key of ["k_per_s", "threshold_per_s", "stepper_step_per_s", "manifold_trace_ms", "manifold_points"]) {
       if (!b.kernel_bench || !(b.kernel_bench[key] > 0)) {
         throw new Error(`no kernel benchmark ${key} in the status: ${JSON.stringify(b.kernel_bench)}`);
       }
+    }
+    // Issue 16: one loop of the Table III arm (at eq. 18, its home) traces in ≤ 100 ms in wasm.
+    if (b.kernel_bench.manifold_trace_ms > 100) {
+      throw new Error(`the manifold trace took ${b.kernel_bench.manifold_trace_ms} ms in the browser (limit 100)`);
     }
 
     // 5. Persistence: a reload without a hash restores the robot and θ; a broken saved state
@@ -476,7 +487,8 @@ async function main() {
           `kernel in wasm: ${(1e6 / r.bench.kernel.k_per_s).toFixed(2)} µs per K, ` +
           `${(1e6 / r.bench.kernel.threshold_per_s).toFixed(2)} µs per K > 0.2 test, ` +
           `${(1e6 / r.bench.kernel.stepper_step_per_s).toFixed(2)} µs per stepper step ` +
-          `(ftarm bench's workload: ≤ 5 steps from each of 200 seeded starts)`);
+          `(ftarm bench's workload: ≤ 5 steps from each of 200 seeded starts); ` +
+          `manifold trace ${r.bench.kernel.manifold_trace_ms.toFixed(1)} ms (${r.bench.kernel.manifold_points} points)`);
       } catch (e) {
         failed = true;
         console.log(`FAIL ${mode} (${((Date.now() - t0) / 1000).toFixed(1)} s): ${e.stack || e}`);

@@ -1,6 +1,6 @@
 // wasm vs native throughput on the same workload (src/workload/): loads each build's page with
 // `?kernelbench` (no self-motion playing) in headless Chromium, reads µs per K, per K > 0.2
-// test and per stepper step from the status element, and runs native
+// test and per stepper step, and ms per manifold trace, from the status element, and runs native
 // `ftarm bench --json --configurations 20000` in between, for a few alternating rounds.
 // Prints every measurement, then the median and best of each figure and wasm/native ratios.
 //
@@ -28,6 +28,8 @@ const us = (perS) => 1e6 / perS;
 const median = (xs) => { const s = [...xs].sort((a, b) => a - b); const m = s.length >> 1; return s.length % 2 ? s[m] : (s[m - 1] + s[m]) / 2; };
 const FIGURES = [["K", "k_per_s", "k_eval_single"], ["K>0.2", "threshold_per_s", "threshold_single"],
                  ["step", "stepper_step_per_s", "stepper_step_single"]];
+// Milliseconds per trace of the self-motion manifold (the same in both: a time, not a rate).
+const TRACE = ["manifold trace", "manifold_trace_ms", "manifold_trace_ms"];
 
 /** One page load with `?kernelbench`: the app's KernelBench. */
 async function browserRun(mode, port) {
@@ -78,16 +80,18 @@ async function main() {
     for (let round = 1; round <= rounds; round++) {
       if (native) {
         const r = nativeRun();
-        push("native", { k_per_s: r.k_eval_single, threshold_per_s: r.threshold_single, stepper_step_per_s: r.stepper_step_single });
+        push("native", { k_per_s: r.k_eval_single, threshold_per_s: r.threshold_single, stepper_step_per_s: r.stepper_step_single,
+          manifold_trace_ms: r.manifold_trace_ms });
         console.log(`round ${round} ${new Date().toISOString().slice(11, 19)} load ${load()} native: ` +
-          FIGURES.map(([n, , k]) => `${n} ${us(r[k]).toFixed(3)} µs`).join(", "));
+          FIGURES.map(([n, , k]) => `${n} ${us(r[k]).toFixed(3)} µs`).join(", ") + `, ${TRACE[0]} ${r[TRACE[2]].toFixed(2)} ms`);
       }
       for (const [i, d] of dists.entries()) {
         for (const mode of modes) {
           const r = await browserRun(mode, ports[i]);
           push(`${d} ${mode}`, r);
           console.log(`round ${round} ${new Date().toISOString().slice(11, 19)} load ${load()} ${d} ${mode} (${r.renderer}): ` +
-            FIGURES.map(([n, w]) => `${n} ${us(r[w]).toFixed(3)} µs`).join(", "));
+            FIGURES.map(([n, w]) => `${n} ${us(r[w]).toFixed(3)} µs`).join(", ") +
+            `, ${TRACE[0]} ${r[TRACE[1]].toFixed(2)} ms (${r.manifold_points} points)`);
         }
       }
     }
@@ -103,7 +107,13 @@ async function main() {
         const m = us(pick(rs.map((r) => r[w])));
         const ratio = nat && key !== "native" ? ` (${(m / us(pick(nat.map((r) => r[w])))).toFixed(2)}×)` : "";
         return `${n} ${m.toFixed(3)}${ratio}`;
-      }).join(", "));
+      }).join(", ") + (() => {
+        // A time: the median, or the least (the best) of the rounds.
+        const ms = (xs) => (label === "median" ? median(xs) : Math.min(...xs));
+        const m = ms(rs.map((r) => r.manifold_trace_ms));
+        const ratio = nat && key !== "native" ? ` (${(m / ms(nat.map((r) => r.manifold_trace_ms))).toFixed(2)}×)` : "";
+        return `, ${TRACE[0]} ${m.toFixed(2)} ms${ratio}`;
+      })());
     }
   }
 }

@@ -1,0 +1,99 @@
+// Browser checks of the velocity ellipsoids (issue 14, item 4) and the Manifold window (issue
+// 16, item 3), driven through the app's status JSON (README, "Status keys").
+import { sleep, status, waitFor } from "./harness.mjs";
+
+const centre = ([x, y, w, h]) => [x + w / 2, y + h / 2];
+
+// Moves the pointer, nudging it so that egui draws frames, until `pred(status)` holds.
+async function pointerUntil(page, [x, y], pred, what, timeoutMs = 10000) {
+  return waitFor(async () => {
+    await page.mouse.move(x, y + Math.random() * 2);
+    const s = await status(page);
+    return s && pred(s) ? s : null;
+  }, what, timeoutMs);
+}
+
+// Clicks the rect that `rectOf(status)` gives until `pred(status)` holds: egui can swallow a
+// click in a window's first (sizing) frame or in a slow software frame.
+async function clickUntil(page, rectOf, pred, what, view) {
+  for (let attempt = 0; attempt < 4; attempt++) {
+    const s0 = await status(page);
+    const r = rectOf(s0);
+    if (r) await page.mouse.click(...centre(r));
+    const s = await waitFor(async () => {
+      await page.mouse.move(view[0] + view[2] / 2, view[1] + view[3] / 2 + Math.random() * 4);
+      const s1 = await status(page);
+      return s1 && pred(s1) ? s1 : null;
+    }, what, 6000).catch(() => null);
+    if (s) return s;
+    await sleep(300);
+  }
+  throw new Error(`${what}: no effect after 4 clicks`);
+}
+
+// The ellipsoids of J and ᶠJ are drawn for the worst failure; hovering another bar of the fσm
+// chart shows that failure's; leaving the chart returns to the worst.
+export async function ellipsoidChecks(page, view) {
+  const s0 = await pointerUntil(page, centre(view), (s) => s.ellipsoids && s.failure_bars.length > 0,
+    "the ellipsoid status");
+  const e = s0.ellipsoids;
+  if (e.shown !== 2 || e.failure !== s0.worst_joint || e.motion !== "translational") {
+    throw new Error(`ellipsoids at start: ${JSON.stringify(e)} (worst joint ${s0.worst_joint})`);
+  }
+  const [a, b, c] = e.semi_axes_m, [fa] = e.failure_semi_axes_m;
+  if (!(a >= b && b >= c && c >= 0 && a > 0 && fa <= a * (1 + 1e-6))) {
+    throw new Error(`semi-axes: J ${e.semi_axes_m}, ᶠJ ${e.failure_semi_axes_m}`);
+  }
+  const other = (s0.worst_joint % s0.failure_bars.length) + 1; // another joint, 1-based
+  const [bx, by, bw, bh] = s0.failure_bars[other - 1];
+  const hovered = await pointerUntil(page, [bx + bw / 2, by + 0.8 * bh],
+    (s) => s.ellipsoids.failure === other, `the ellipsoid of failure ${other} on hover`);
+  const back = await pointerUntil(page, centre(view),
+    (s) => s.ellipsoids.failure === s.worst_joint, "the worst failure's ellipsoid again");
+  return {
+    worst: s0.worst_joint, semi_axes_m: e.semi_axes_m, failure_semi_axes_m: e.failure_semi_axes_m,
+    hovered: hovered.ellipsoids.failure, hovered_semi_axes_m: hovered.ellipsoids.failure_semi_axes_m,
+    back: back.ellipsoids.failure,
+  };
+}
+
+const poseGap = (a, b) => Math.max(
+  ...a.tool_position.map((x, i) => Math.abs(x - b.tool_position[i])),
+  ...a.tool_rotation.flat().map((x, i) => Math.abs(x - b.tool_rotation.flat()[i])));
+
+// Opens the Manifold window, traces the manifold through the current configuration (a closed
+// loop or an arc), clicks the plot at two places and checks that θ and K change
+// while the tool's pose stays where it was; closes the window again.
+export async function manifoldChecks(page, view) {
+  const s0 = await status(page);
+  await clickUntil(page, (s) => s.manifold_open, (s) => s.manifold_trace, "the Manifold window", view);
+  const t0 = Date.now();
+  const traced = await clickUntil(page, (s) => s.manifold_trace,
+    (s) => s.manifold && s.manifold.state !== "tracing" && s.manifold_plot, "the trace", view);
+  const m = traced.manifold;
+  if (m.state !== "done" || !(m.points > 50) || !(m.k_max >= s0.k - 1e-9)) {
+    throw new Error(`manifold trace: ${JSON.stringify(m)} (K here ${s0.k})`);
+  }
+  const moves = [];
+  for (const frac of [0.3, 0.7]) {
+    const [px, py, pw, ph] = traced.manifold_plot;
+    const before = await status(page);
+    await page.mouse.click(px + frac * pw, py + 0.5 * ph);
+    const after = await waitFor(async () => {
+      await page.mouse.move(view[0] + view[2] / 2, view[1] + view[3] / 2 + Math.random() * 4);
+      const s = await status(page);
+      return s && s.theta_deg.some((t, i) => Math.abs(t - before.theta_deg[i]) > 1e-3) ? s : null;
+    }, `θ to move after a click on the manifold plot at ${frac}`, 10000);
+    const gap = poseGap(after, s0);
+    if (!(gap < 1e-6)) throw new Error(`the pose moved by ${gap} along the manifold`);
+    moves.push({ at: frac, k: after.k, s: after.manifold.current_s, pose_gap: gap });
+  }
+  if (Math.abs(moves[0].k - moves[1].k) < 1e-9 && Math.abs(moves[0].k - s0.k) < 1e-9) {
+    throw new Error(`K did not change along the manifold: ${JSON.stringify(moves)}`);
+  }
+  await clickUntil(page, (s) => s.manifold_open, (s) => !s.manifold_trace, "the Manifold window to close", view);
+  return {
+    points: m.points, closed: m.closed, k_max: m.k_max, length: m.length, components: m.components,
+    trace_s: m.seconds, wall_s: (Date.now() - t0) / 1000, k_start: s0.k, moves,
+  };
+}
