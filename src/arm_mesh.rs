@@ -77,6 +77,11 @@ pub struct Cylinder {
 impl Cylinder {
     /// The GPU instance of this cylinder, or `None` when it is degenerate.
     pub fn instance(&self) -> Option<Instance> {
+        self.translucent(1.0)
+    }
+
+    /// The GPU instance with opacity `alpha`, or `None` when it is degenerate.
+    pub fn translucent(&self, alpha: f32) -> Option<Instance> {
         let axis = self.to - self.from;
         let len = axis.length();
         if !(len.is_finite() && len > 1e-6 && self.radius > 0.0) {
@@ -91,7 +96,7 @@ impl Cylinder {
         Some(Instance {
             model: model.to_cols_array_2d(),
             normal: [pad(n[0]), pad(n[1]), pad(n[2])],
-            color: [self.color[0], self.color[1], self.color[2], 1.0],
+            color: [self.color[0], self.color[1], self.color[2], alpha],
         })
     }
 }
@@ -179,6 +184,20 @@ pub fn build(model: &ArmModel, frames: bool) -> Scene {
         lines: grid(reach, ground),
         reach,
     }
+}
+
+/// A ghost of `model`'s arm: its links and joints (no base, no triads) all in `color`, for
+/// translucent drawing (the poses along a traced self-motion manifold).
+pub fn ghost(model: &ArmModel, color: [f32; 3]) -> Vec<Cylinder> {
+    let reach = reach(model);
+    let mut cyl = Vec::new();
+    links(&mut cyl, model, 0.022 * reach);
+    joints(&mut cyl, model, 0.045 * reach, 0.11 * reach, None);
+    cyl.retain(|c| matches!(c.part, Part::Link | Part::Joint(_)));
+    for c in &mut cyl {
+        c.color = color;
+    }
+    cyl
 }
 
 /// The links, of radius `link_r`, and the tool offset to the end effector.

@@ -34,6 +34,7 @@ pub struct ArmRenderer {
     sphere: wgpu::Buffer,
     sphere_len: u32,
     shells: InstanceBuffer,
+    ghosts: InstanceBuffer,
     bind_group: wgpu::BindGroup,
     uniforms: wgpu::Buffer,
     mesh: wgpu::Buffer,
@@ -57,6 +58,17 @@ fn buffer(
         usage: usage | wgpu::BufferUsages::COPY_DST,
         mapped_at_creation: false,
     })
+}
+
+/// One frame's instances.
+#[derive(Debug, Clone, Copy)]
+pub struct Geometry<'a> {
+    /// Opaque cylinders (the arm).
+    pub cylinders: &'a [Instance],
+    /// Translucent cylinders (ghost arms), drawn after the opaque ones.
+    pub ghosts: &'a [Instance],
+    /// Translucent ellipsoids, drawn last, innermost first.
+    pub shells: &'a [Instance],
 }
 
 /// A growable vertex buffer of [`Instance`]s.
@@ -279,6 +291,7 @@ impl ArmRenderer {
             sphere,
             sphere_len: sphere_verts.len() as u32,
             shells: InstanceBuffer::new(device, "ellipsoid instances", 4),
+            ghosts: InstanceBuffer::new(device, "ghost instances", 64),
             bind_group,
             uniforms,
             mesh,
@@ -296,22 +309,21 @@ impl ArmRenderer {
         }
     }
 
-    /// Uploads this frame's uniforms, instances (cylinders, then the ellipsoids in the order
-    /// they are blended: innermost first) and lines.
+    /// Uploads this frame's uniforms, geometry and lines.
     pub fn prepare(
         &mut self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         globals: &Globals,
-        instances: &[Instance],
-        shells: &[Instance],
+        geometry: &Geometry<'_>,
         lines: &[LineVertex],
     ) {
         let mut g = *globals;
         g.params[0] = if self.gamma_encode { 1.0 } else { 0.0 };
         queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&g));
-        self.instances.upload(device, queue, instances);
-        self.shells.upload(device, queue, shells);
+        self.instances.upload(device, queue, geometry.cylinders);
+        self.ghosts.upload(device, queue, geometry.ghosts);
+        self.shells.upload(device, queue, geometry.shells);
         if lines.len() > self.line_cap {
             self.line_cap = lines.len().next_power_of_two();
             self.lines = buffer(
@@ -340,6 +352,15 @@ impl ArmRenderer {
             pass.set_vertex_buffer(0, self.mesh.slice(..));
             pass.set_vertex_buffer(1, self.instances.buffer.slice(..));
             pass.draw(0..self.mesh_len, 0..self.instances.len);
+        }
+        if self.ghosts.len > 0 {
+            // Translucent cylinders: back faces, then front faces.
+            pass.set_vertex_buffer(0, self.mesh.slice(..));
+            pass.set_vertex_buffer(1, self.ghosts.buffer.slice(..));
+            for pipeline in &self.shell_pipelines {
+                pass.set_pipeline(pipeline);
+                pass.draw(0..self.mesh_len, 0..self.ghosts.len);
+            }
         }
         let n = self.shells.len;
         if n > 0 {

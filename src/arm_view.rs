@@ -9,7 +9,7 @@ use egui_wgpu::wgpu;
 use glam::{Mat4, Vec3, Vec4};
 
 use super::arm_mesh::{self, Instance, Scene};
-use super::arm_renderer::{ArmRenderer, Globals};
+use super::arm_renderer::{ArmRenderer, Geometry, Globals};
 use super::camera::OrbitCamera;
 use super::ellipsoids::{self, EllipsoidOptions, EllipsoidShape};
 use super::model::ArmModel;
@@ -19,6 +19,7 @@ use super::palette;
 struct ArmCallback {
     globals: Globals,
     instances: Vec<Instance>,
+    ghosts: Vec<Instance>,
     shells: Vec<Instance>,
     lines: Vec<arm_mesh::LineVertex>,
 }
@@ -33,14 +34,12 @@ impl egui_wgpu::CallbackTrait for ArmCallback {
         resources: &mut egui_wgpu::CallbackResources,
     ) -> Vec<wgpu::CommandBuffer> {
         if let Some(r) = resources.get_mut::<ArmRenderer>() {
-            r.prepare(
-                device,
-                queue,
-                &self.globals,
-                &self.instances,
-                &self.shells,
-                &self.lines,
-            );
+            let geometry = Geometry {
+                cylinders: &self.instances,
+                ghosts: &self.ghosts,
+                shells: &self.shells,
+            };
+            r.prepare(device, queue, &self.globals, &geometry, &self.lines);
         }
         Vec::new()
     }
@@ -82,6 +81,29 @@ pub struct ArmView {
     pub ellipsoids: EllipsoidOptions,
     /// The ellipsoids drawn last frame.
     shown: Vec<EllipsoidShape>,
+    /// Ghost arms to draw (set each frame by the Manifold window).
+    pub ghosts: Vec<Ghost>,
+    /// The cylinders of the last ghosts, for the robot they were built for.
+    ghost_cache: Option<GhostCache>,
+}
+
+/// A translucent pose of the arm (a point of the traced self-motion manifold).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Ghost {
+    /// Its configuration, rad.
+    pub theta: Vec<f64>,
+    /// The manifold's best K: highlighted.
+    pub best: bool,
+}
+
+/// Opacity of a ghost arm, and of the best one.
+const GHOST_ALPHA: [f32; 2] = [0.16, 0.4];
+
+#[derive(Debug, Clone)]
+struct GhostCache {
+    robot: ftarm::model::robot::Robot,
+    ghosts: Vec<Ghost>,
+    cylinders: Vec<(arm_mesh::Cylinder, bool)>,
 }
 
 /// The points the camera frames: both ends of every cylinder of the arm (links, joints, base,
@@ -124,6 +146,50 @@ impl ArmView {
         self.extent
     }
 
+    /// The cylinders of the ghost arms (with whether each belongs to the best pose), built
+    /// once per robot and set of ghosts.
+    fn ghost_cylinders(&mut self, model: &ArmModel) -> &[(arm_mesh::Cylinder, bool)] {
+        let fresh = self
+            .ghost_cache
+            .as_ref()
+            .is_some_and(|c| c.ghosts == self.ghosts && c.robot == *model.robot());
+        if !fresh {
+            let robot = model.robot();
+            let cylinders = self
+                .ghosts
+                .iter()
+                .filter_map(|g| {
+                    let m = ArmModel::with_theta(robot.clone(), &g.theta).ok()?;
+                    let color = if g.best {
+                        palette::GHOST_BEST
+                    } else {
+                        palette::GHOST
+                    };
+                    Some(
+                        arm_mesh::ghost(&m, color)
+                            .into_iter()
+                            .map(move |c| (c, g.best)),
+                    )
+                })
+                .flatten()
+                .collect();
+            self.ghost_cache = Some(GhostCache {
+                robot: robot.clone(),
+                ghosts: self.ghosts.clone(),
+                cylinders,
+            });
+        }
+        self.ghost_cache.as_ref().map_or(&[], |c| &c.cylinders)
+    }
+
+    /// The ghost arms drawn last frame.
+    pub fn ghosts_drawn(&self) -> usize {
+        self.ghost_cache
+            .as_ref()
+            .filter(|c| c.ghosts == self.ghosts)
+            .map_or(0, |c| c.ghosts.len())
+    }
+
     /// The ellipsoids drawn last frame (the failure's first, then the whole arm's).
     pub fn shown_ellipsoids(&self) -> &[EllipsoidShape] {
         &self.shown
@@ -163,6 +229,11 @@ impl ArmView {
                     .iter()
                     .filter_map(|c| c.instance())
                     .collect(),
+                ghosts: self
+                    .ghost_cylinders(model)
+                    .iter()
+                    .filter_map(|(c, best)| c.translucent(GHOST_ALPHA[usize::from(*best)]))
+                    .collect(),
                 shells: self
                     .shown
                     .iter()
@@ -172,6 +243,12 @@ impl ArmView {
             };
             painter.add(egui_wgpu::Callback::new_paint_callback(rect, callback));
         } else {
+            let ghosts = Scene {
+                cylinders: self.ghost_cylinders(model).iter().map(|g| g.0).collect(),
+                lines: Vec::new(),
+                reach: scene.reach,
+            };
+            paint_flat(&painter, rect, view_proj, &ghosts);
             paint_flat(&painter, rect, view_proj, &scene);
             for e in self.shown.iter().rev() {
                 paint_flat_ellipsoid(&painter, rect, view_proj, e);

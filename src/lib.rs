@@ -376,6 +376,7 @@ impl FtApp {
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| self.right_panel(ui));
             });
+        self.view.ghosts = self.manifold.ghosts(&self.model);
         let view = egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
             .show(ui, |ui| {

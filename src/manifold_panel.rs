@@ -18,6 +18,7 @@ use egui::{RichText, Ui};
 use egui_plot::{Legend, Line, Plot, PlotPoints, PlotTransform, Points, VLine};
 use serde::Serialize;
 
+use super::arm_view::Ghost;
 use super::manifold_glide::Glide;
 use super::model::ArmModel;
 use super::palette;
@@ -97,7 +98,12 @@ pub struct ManifoldStatus {
     pub current_s: Option<f64>,
     /// Seconds the trace took.
     pub seconds: Option<f64>,
+    /// Ghost arms drawn in the 3D view.
+    pub ghosts: usize,
 }
+
+/// Ghost arms drawn along the shown component (besides the best one).
+pub const GHOSTS: usize = 12;
 
 /// The window.
 #[derive(Debug)]
@@ -106,6 +112,8 @@ pub struct ManifoldPanel {
     pub open: bool,
     /// Also plot every ᶠσm.
     pub show_sigma: bool,
+    /// Draw ghost arms along the shown component in the 3D view.
+    pub show_ghosts: bool,
     threaded: bool,
     trace: Option<Trace>,
     shown: usize,
@@ -119,6 +127,7 @@ impl Default for ManifoldPanel {
         Self {
             open: false,
             show_sigma: false,
+            show_ghosts: true,
             threaded: cfg!(not(target_arch = "wasm32")),
             trace: None,
             shown: 0,
@@ -207,6 +216,40 @@ impl ManifoldPanel {
             t.seconds = Some(t.started.elapsed().as_secs_f64());
             t.done = Some(r.map(Arc::new));
         }
+    }
+
+    /// The ghost arms of the shown component while the window is open: [`GHOSTS`] poses
+    /// evenly spaced in arc length, and its best K; none while stale or off.
+    pub fn ghosts(&self, model: &ArmModel) -> Vec<Ghost> {
+        if !(self.open && self.show_ghosts) || self.is_stale(model) {
+            return Vec::new();
+        }
+        let Some(m) = self.manifold() else {
+            return Vec::new();
+        };
+        let Some(c) = m.components.get(self.shown).filter(|c| c.points.len() > 1) else {
+            return Vec::new();
+        };
+        let length = c.length();
+        let mut ghosts: Vec<Ghost> = (0..GHOSTS)
+            .map(|k| {
+                let s = length * k as f64 / GHOSTS as f64;
+                let i = c
+                    .points
+                    .partition_point(|p| p.s < s)
+                    .min(c.points.len() - 1);
+                Ghost {
+                    theta: c.points[i].theta.clone(),
+                    best: false,
+                }
+            })
+            .collect();
+        ghosts.dedup();
+        ghosts.push(Ghost {
+            theta: c.best.theta.clone(),
+            best: true,
+        });
+        ghosts
     }
 
     /// Whether the arm is gliding along the manifold to a clicked point.
@@ -302,6 +345,7 @@ impl ManifoldPanel {
                 .filter(|&(c, _, _)| c == self.shown)
                 .map(|(c, i, _)| m.as_ref().map_or(0.0, |m| m.components[c].points[i].s)),
             seconds: t.seconds,
+            ghosts: self.ghosts(model).len(),
         })
     }
 
@@ -326,11 +370,8 @@ impl ManifoldPanel {
         target
     }
 
-    fn contents(&mut self, ui: &mut Ui, model: &ArmModel, rho: f64) -> Option<Vec<f64>> {
-        ui.label(
-            "Every configuration with the end effector's current pose: one or a few loops for a \
-             7-joint arm. Click or drag on the plot to move the arm along the loop (§IV).",
-        );
+    /// Trace and the display options.
+    fn controls(&mut self, ui: &mut Ui, model: &ArmModel, rho: f64) {
         ui.horizontal(|ui| {
             let trace = ui
                 .add_enabled(!self.is_tracing(), egui::Button::new("Trace"))
@@ -341,7 +382,19 @@ impl ManifoldPanel {
                 self.start(model, rho, ui.ctx());
             }
             ui.checkbox(&mut self.show_sigma, "every fσm");
+            ui.checkbox(&mut self.show_ghosts, "ghost arms")
+                .on_hover_text(format!(
+                    "{GHOSTS} translucent poses along the loop in the 3D view, the best K in green"
+                ));
         });
+    }
+
+    fn contents(&mut self, ui: &mut Ui, model: &ArmModel, rho: f64) -> Option<Vec<f64>> {
+        ui.label(
+            "Every configuration with the end effector's current pose: one or a few loops for a \
+             7-joint arm. Click or drag on the plot to move the arm along the loop (§IV).",
+        );
+        self.controls(ui, model, rho);
         let Some(trace) = &self.trace else {
             ui.label("Not traced yet.");
             return None;

@@ -17,6 +17,10 @@ pub const LOCKED: [f32; 3] = [0.42, 0.48, 0.62];
 pub const LINK: [f32; 3] = [0.78, 0.78, 0.80];
 /// The base.
 pub const BASE: [f32; 3] = [0.30, 0.31, 0.34];
+/// A ghost arm (a pose along the traced self-motion manifold).
+pub const GHOST: [f32; 3] = [0.62, 0.70, 0.86];
+/// The ghost arm at the manifold's best K.
+pub const GHOST_BEST: [f32; 3] = [0.35, 0.85, 0.45];
 /// The K line of the chart.
 pub const K_LINE: Color32 = Color32::from_rgb(240, 170, 40);
 /// The eq. 4 bound line of the chart.

@@ -339,3 +339,44 @@ fn the_marker_follows_the_self_motion_and_the_stepper_ends_below_the_loops_best(
         k_end - s1.k_max
     );
 }
+
+/// Ghost arms: a dozen poses evenly spaced along the traced loop and the best one, each holding
+/// the pose, drawn in the 3D view while the window is open; the checkbox hides them.
+#[test]
+fn ghost_arms_hold_the_pose_along_the_loop() {
+    let mut h = harness(at_eq18());
+    trace(&mut h);
+    let robot = h.state().model().robot().clone();
+    let here = h.state().model().theta().to_vec();
+    let ghosts = h.state().manifold().ghosts(h.state().model());
+    assert_eq!(
+        ghosts.len(),
+        manifold_panel::GHOSTS + 1,
+        "{} ghosts",
+        ghosts.len()
+    );
+    assert_eq!(ghosts.iter().filter(|g| g.best).count(), 1);
+    let c = &h.state().manifold().manifold().expect("traced").components[0];
+    for g in &ghosts {
+        let drift = pose_distance(&robot, &here, &g.theta);
+        assert!(drift < 1e-8, "a ghost off the pose by {drift}");
+    }
+    let best = ghosts.iter().find(|g| g.best).expect("best");
+    assert_eq!(best.theta, c.best.theta);
+    // Spread round the loop: the ghosts are pairwise apart.
+    let min_gap = ghosts
+        .iter()
+        .enumerate()
+        .flat_map(|(i, a)| ghosts[i + 1..].iter().map(move |b| (a, b)))
+        .filter(|(a, b)| !(a.best || b.best))
+        .map(|(a, b)| ftarm::analysis::sampling::config_distance(&a.theta, &b.theta))
+        .fold(f64::INFINITY, f64::min);
+    assert!(min_gap > 0.05, "two ghosts {min_gap} rad apart");
+    assert_eq!(status(&h).ghosts, manifold_panel::GHOSTS + 1);
+    assert_eq!(h.state().view().ghosts_drawn(), manifold_panel::GHOSTS + 1);
+
+    h.get_by_label("ghost arms").click();
+    h.run_steps(2);
+    assert_eq!(status(&h).ghosts, 0);
+    assert_eq!(h.state().view().ghosts_drawn(), 0);
+}

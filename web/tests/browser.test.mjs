@@ -358,7 +358,7 @@ async function runMode(mode, port) {
     //     traces the self-motion manifold and a click on its plot moves θ with the pose held
     //     (issue 16).
     result.ellipsoids = await ellipsoidChecks(page, [vx, vy, vw, vh]);
-    result.manifold = await manifoldChecks(page, [vx, vy, vw, vh]);
+    result.manifold = await manifoldChecks(page, [vx, vy, vw, vh], shots && join(shots, `manifold-${mode}.png`));
 
     // 3c. Load JSON (file picker) loads a robot file; Save JSON downloads the robot.
     {

@@ -1,5 +1,6 @@
 // Browser checks of the velocity ellipsoids (issue 14, item 4) and the Manifold window (issue
 // 16, item 3), driven through the app's status JSON (README, "Status keys").
+import { writeFileSync } from "node:fs";
 import { sleep, status, waitFor } from "./harness.mjs";
 
 const centre = ([x, y, w, h]) => [x + w / 2, y + h / 2];
@@ -64,7 +65,7 @@ const poseGap = (a, b) => Math.max(
 // Opens the Manifold window, traces the manifold through the current configuration (a closed
 // loop or an arc), clicks the plot at two places and checks that θ and K change
 // while the tool's pose stays where it was; closes the window again.
-export async function manifoldChecks(page, view) {
+export async function manifoldChecks(page, view, shot = "") {
   const s0 = await status(page);
   await clickUntil(page, (s) => s.manifold_open, (s) => s.manifold_trace, "the Manifold window", view);
   const t0 = Date.now();
@@ -74,6 +75,8 @@ export async function manifoldChecks(page, view) {
   if (m.state !== "done" || !(m.points > 50) || !(m.k_max >= s0.k - 1e-9)) {
     throw new Error(`manifold trace: ${JSON.stringify(m)} (K here ${s0.k})`);
   }
+  if (!(m.ghosts > 1)) throw new Error(`no ghost arms drawn: ${JSON.stringify(m)}`);
+  if (shot) writeFileSync(shot, await page.screenshot());
   const moves = [];
   for (const frac of [0.3, 0.7]) {
     const [px, py, pw, ph] = traced.manifold_plot;
@@ -93,7 +96,7 @@ export async function manifoldChecks(page, view) {
   }
   await clickUntil(page, (s) => s.manifold_open, (s) => !s.manifold_trace, "the Manifold window to close", view);
   return {
-    points: m.points, closed: m.closed, k_max: m.k_max, length: m.length, components: m.components,
+    points: m.points, closed: m.closed, k_max: m.k_max, length: m.length, components: m.components, ghosts: m.ghosts,
     trace_s: m.seconds, wall_s: (Date.now() - t0) / 1000, k_start: s0.k, moves,
   };
 }
