@@ -80,40 +80,11 @@ pub fn prepare(a: &CompareArgs) -> Result<(Vec<Robot>, CompareConfig)> {
     Ok((robots, config))
 }
 
+/// One CSV row per arm: [`ftarm::analysis::compare::to_csv`].
+pub use ftarm::analysis::compare::to_csv;
+
 fn opt(x: Option<usize>) -> String {
     x.map_or_else(|| "-".to_owned(), |j| j.to_string())
-}
-
-/// One CSV row per arm (the shares `;`-separated in one cell).
-pub fn to_csv(rows: &[ArmComparison]) -> String {
-    let mut s = String::from(
-        "name,dof,length_scale,configs,k_median,k_p90,k_p99,k_max,fraction_above,gamma,\
-         worst_joint_share,structural_zero,structural_joint,best_k,sigma_ave,reach,reason\n",
-    );
-    for r in rows {
-        let _ = writeln!(
-            s,
-            "\"{}\",{},{},{},{:.9},{:.9},{:.9},{:.9},{:.6},{},{},{},{},{:.9},{:.9},{:.6},\"{}\"",
-            r.name.replace('"', "\"\""),
-            r.dof,
-            r.length_scale,
-            r.configs,
-            r.k_median,
-            r.k_p90,
-            r.k_p99,
-            r.k_max,
-            r.fraction_above,
-            r.gamma,
-            ftarm::analysis::cell_list(&r.worst_joint_share),
-            r.structural_zero,
-            opt(r.structural_joint),
-            r.best_k,
-            r.sigma_ave,
-            r.reach,
-            r.reason.as_deref().unwrap_or("").replace('"', "\"\"")
-        );
-    }
-    s
 }
 
 /// The terminal table.

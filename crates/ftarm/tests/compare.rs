@@ -1,8 +1,11 @@
 //! `analysis::compare`: deterministic across thread counts, exact structural zeros of the S-R-S
 //! arms (their elbow, joint 4), none for the paper's Table III arm, consistent statistics.
+//! `CompareJob` stepped to the end gives exactly `compare`'s rows.
 
 use ftarm::analysis::Control;
 use ftarm::analysis::compare::{ArmComparison, CompareConfig, compare, quantile};
+use ftarm::analysis::compare_job::{BLOCK, CompareJob};
+use ftarm::analysis::job::Job as _;
 use ftarm::model::length_scale::LengthScale;
 use ftarm::model::presets::preset;
 use ftarm::model::robot::Robot;
@@ -168,4 +171,126 @@ fn bad_configs_and_gamma_are_named() {
         assert!(e.to_string().starts_with(name), "{name}: {e}");
     }
     assert!(compare(&[], &config(2), Control::silent()).is_err());
+}
+
+/// Steps `job` to the end, checking its progress: `done` rises by one per step and never
+/// passes `total`, which stays fixed.
+fn step_to_end(job: &mut CompareJob) -> usize {
+    let total = job.total();
+    let mut steps = 0;
+    while !job.finished() {
+        let before = job.done();
+        let more = job.step();
+        steps += 1;
+        assert_eq!(job.done(), before + 1, "one unit per step");
+        assert!(job.done() <= total);
+        assert_eq!(job.total(), total);
+        assert_eq!(more, job.done() < total);
+        assert!(steps <= total, "more steps than units");
+    }
+    assert!(!job.step(), "a finished job has no work");
+    assert_eq!(job.done(), total);
+    steps
+}
+
+#[test]
+fn the_job_stepped_to_the_end_equals_compare() {
+    let robots = vec![robot("pa10"), robot("optimized"), robot("panda")];
+    // 101 samples: three full blocks and a partial one; 3 starts: 3 refinements.
+    let cfg = CompareConfig {
+        starts: 3,
+        ..config(101)
+    };
+    let mut job = CompareJob::new(robots.clone(), &cfg).expect("job");
+    assert_eq!(job.units_per_arm(), 101_usize.div_ceil(BLOCK) + 3 + 3 + 1);
+    assert_eq!(job.total(), 3 * job.units_per_arm());
+    assert_eq!(job.done(), 0);
+    assert!(job.results().is_empty() && job.provisional().is_none());
+    // After one block: a provisional row over the block's samples, no finished row.
+    job.step();
+    let p = job.provisional().expect("provisional");
+    assert_eq!((p.name.as_str(), p.configs), (robots[0].name(), BLOCK));
+    assert!(job.results().is_empty());
+    let steps = 1 + step_to_end(&mut job);
+    assert_eq!(steps, job.total());
+    assert!(job.provisional().is_none());
+    let core = compare(&robots, &cfg, Control::silent()).expect("compare");
+    assert_eq!(job.results(), core.as_slice());
+    assert!(job.results()[0].structural_zero && !job.results()[1].structural_zero);
+}
+
+#[test]
+fn the_job_finishes_one_arm_per_units_per_arm() {
+    let robots = vec![robot("optimized"), robot("pa10")];
+    let cfg = config(40);
+    let mut job = CompareJob::new(robots, &cfg).expect("job");
+    let per = job.units_per_arm();
+    assert_eq!(
+        per,
+        2 + 1 + 1 + 1,
+        "2 blocks, 1 start, 1 refinement, 1 summary"
+    );
+    for _ in 0..per - 1 {
+        job.step();
+    }
+    assert!(job.results().is_empty(), "not before its last unit");
+    job.step();
+    assert_eq!(job.results().len(), 1);
+    assert_eq!(job.done(), per);
+    let p = job.provisional();
+    assert!(p.is_none(), "the second arm has no samples yet: {p:?}");
+    job.step();
+    assert_eq!(job.provisional().map(|p| p.configs), Some(BLOCK));
+}
+
+#[test]
+fn the_job_refuses_what_compare_refuses() {
+    let bad = config(1);
+    let e = CompareJob::new(vec![robot("optimized")], &bad).expect_err("N = 1");
+    assert_eq!(
+        e,
+        compare(&[robot("optimized")], &bad, Control::silent()).expect_err("compare")
+    );
+    assert!(e.to_string().starts_with("configs"), "{e}");
+    let e = CompareJob::new(Vec::new(), &config(10)).expect_err("no robots");
+    assert!(e.to_string().contains("at least one robot"), "{e}");
+    let nan = CompareConfig {
+        gamma: f64::NAN,
+        ..config(10)
+    };
+    let e = CompareJob::new(vec![robot("pa10")], &nan).expect_err("γ");
+    assert!(e.to_string().starts_with("gamma"), "{e}");
+}
+
+/// The longest unit of each kind on the Panda and the Table III arm at the app's defaults
+/// (N = 500, 16 starts); run with `--release --ignored --nocapture` to see the times.
+#[test]
+#[ignore = "timing report, not a check"]
+fn unit_times() {
+    for name in ["panda", "optimized"] {
+        let cfg = CompareConfig {
+            configs: 500,
+            ..CompareConfig::default()
+        };
+        let mut job = CompareJob::new(vec![robot(name)], &cfg).expect("job");
+        let blocks = cfg.configs.div_ceil(BLOCK);
+        let mut times = Vec::new();
+        while !job.finished() {
+            let t = std::time::Instant::now();
+            job.step();
+            times.push(t.elapsed().as_secs_f64() * 1e3);
+        }
+        let max = |xs: &[f64]| xs.iter().copied().fold(0.0, f64::max);
+        let starts = &times[blocks..blocks + cfg.starts];
+        let refine = &times[blocks + cfg.starts..times.len() - 1];
+        println!(
+            "{name}: sample block max {:.2} ms, start max {:.2} ms (sum {:.1}), refinement \
+             max {:.2} ms, summary {:.2} ms",
+            max(&times[..blocks]),
+            max(starts),
+            starts.iter().sum::<f64>(),
+            max(refine),
+            times[times.len() - 1]
+        );
+    }
 }

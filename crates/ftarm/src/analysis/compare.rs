@@ -24,6 +24,8 @@
 //! shoulder centre) and those after it at W (the wrist centre), that line is SW: an S-R-S arm
 //! whose elbow locks cannot move along its shoulder–wrist line.
 
+use std::fmt::Write as _;
+
 use serde::{Deserialize, Serialize};
 
 use super::manifold::{AscentOptions, ascend_k};
@@ -142,7 +144,8 @@ pub struct ArmComparison {
 }
 
 /// What one configuration gives.
-struct Sample {
+#[derive(Debug)]
+pub(crate) struct Sample {
     k: f64,
     worst: usize,
     sigma_max: f64,
@@ -152,9 +155,9 @@ struct Sample {
     relative_fail: Vec<f64>,
 }
 
-fn sample(robot: &Robot, seed: u64, i: usize) -> Sample {
-    let mut rng = rng_for(seed, SAMPLE_STREAM, i as u64);
-    let theta = uniform_config(robot, &mut rng);
+/// Sample `i` of `robot` for `seed`: a uniform configuration drawn from its own generator.
+pub(crate) fn sample(robot: &Robot, seed: u64, i: usize) -> Sample {
+    let theta = sample_config(robot, seed, i);
     let kin = Kinematics::new(robot, &theta);
     let m = analyze(&kin.jacobian()).measures;
     let s1 = m.singular_values[0];
@@ -170,6 +173,21 @@ fn sample(robot: &Robot, seed: u64, i: usize) -> Sample {
             .map(|s| if s1 > 0.0 { s / s1 } else { 0.0 })
             .collect(),
     }
+}
+
+/// The configuration (rad) of sample `i` of `robot` for `seed`.
+pub(crate) fn sample_config(robot: &Robot, seed: u64, i: usize) -> Vec<f64> {
+    uniform_config(robot, &mut rng_for(seed, SAMPLE_STREAM, i as u64))
+}
+
+/// The index of the sample with the largest K (the first such); `None` for no samples.
+pub(crate) fn best_sample(samples: &[Sample]) -> Option<usize> {
+    (!samples.is_empty()).then(|| {
+        samples
+            .iter()
+            .enumerate()
+            .fold(0, |b, (i, s)| if s.k > samples[b].k { i } else { b })
+    })
 }
 
 /// The p-quantile (0 ≤ p ≤ 1) of sorted `xs` by linear interpolation between order statistics.
@@ -213,12 +231,7 @@ pub fn compare(
         let silent = |_: usize, _: usize| {};
         let opt = optimize(
             robot,
-            &OptimizeConfig {
-                starts: config.starts,
-                seed: config.seed,
-                refine: config.starts.min(4),
-                ..OptimizeConfig::default()
-            },
+            &optimize_config(config),
             Control {
                 progress: &silent,
                 cancel: control.cancel,
@@ -234,19 +247,63 @@ pub fn compare(
     Ok(out)
 }
 
+/// The short optimize run of `config` that gives `best_k`: `starts` starts, ρ = 1, the best
+/// min(4, starts) refined.
+pub(crate) fn optimize_config(config: &CompareConfig) -> OptimizeConfig {
+    OptimizeConfig {
+        starts: config.starts,
+        seed: config.seed,
+        refine: config.starts.min(4),
+        ..OptimizeConfig::default()
+    }
+}
+
+fn opt(x: Option<usize>) -> String {
+    x.map_or_else(|| "-".to_owned(), |j| j.to_string())
+}
+
+/// One CSV row per arm (the shares `;`-separated in one cell): `ftarm compare --csv` and the
+/// app's Compare window export it.
+pub fn to_csv(rows: &[ArmComparison]) -> String {
+    let mut s = String::from(
+        "name,dof,length_scale,configs,k_median,k_p90,k_p99,k_max,fraction_above,gamma,\
+         worst_joint_share,structural_zero,structural_joint,best_k,sigma_ave,reach,reason\n",
+    );
+    for r in rows {
+        let _ = writeln!(
+            s,
+            "\"{}\",{},{},{},{:.9},{:.9},{:.9},{:.9},{:.6},{},{},{},{},{:.9},{:.9},{:.6},\"{}\"",
+            r.name.replace('"', "\"\""),
+            r.dof,
+            r.length_scale,
+            r.configs,
+            r.k_median,
+            r.k_p90,
+            r.k_p99,
+            r.k_max,
+            r.fraction_above,
+            r.gamma,
+            super::cell_list(&r.worst_joint_share),
+            r.structural_zero,
+            opt(r.structural_joint),
+            r.best_k,
+            r.sigma_ave,
+            r.reach,
+            r.reason.as_deref().unwrap_or("").replace('"', "\"\"")
+        );
+    }
+    s
+}
+
 /// The candidate with the larger K (`a` on a tie).
-fn better(a: Candidate, b: Candidate) -> Candidate {
+pub(crate) fn better(a: Candidate, b: Candidate) -> Candidate {
     if b.k > a.k { b } else { a }
 }
 
 /// The max-min ascent of K ([`super::manifold::ascend_k`], free joint space, inside the limits)
 /// from the sample with the largest K (the first such): never below `k_max`.
-fn ascend_from_best_sample(robot: &Robot, seed: u64, samples: &[Sample]) -> Candidate {
-    let best = samples
-        .iter()
-        .enumerate()
-        .fold(0, |b, (i, s)| if s.k > samples[b].k { i } else { b });
-    let theta = uniform_config(robot, &mut rng_for(seed, SAMPLE_STREAM, best as u64));
+pub(crate) fn ascend_from_best_sample(robot: &Robot, seed: u64, samples: &[Sample]) -> Candidate {
+    let theta = sample_config(robot, seed, best_sample(samples).unwrap_or(0));
     let asc = ascend_k(
         &Arm::new(robot.clone()),
         None,
@@ -261,7 +318,8 @@ fn ascend_from_best_sample(robot: &Robot, seed: u64, samples: &[Sample]) -> Cand
     better(Candidate::at(robot, &theta, 1.0), end)
 }
 
-fn summarise(
+/// The row of `robot` from its `samples` and the best candidate found.
+pub(crate) fn summarise(
     robot: &Robot,
     config: &CompareConfig,
     samples: &[Sample],

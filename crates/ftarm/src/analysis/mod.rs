@@ -1,6 +1,7 @@
 //! The paper's analyses (§III–IV of Ben-Gharbia, Maciejewski and Roberts, ICRA 2015):
 //!
-//! - [`compare`]: arms side by side — K's distribution, worst joints, structural zeros;
+//! - [`compare`]: arms side by side — K's distribution, worst joints, structural zeros
+//!   ([`compare_job`]: the same as a resumable job);
 //! - [`optimize`]: multi-start maximisation of K (eq. 3) and of ρK + I (eq. 8) over θ;
 //! - [`design_search`]: §III — the σave table (eq. 6) over a and d7, and the best K per d7;
 //! - [`workspace`]: §IV.A and Table IV — Monte Carlo reachable and fault-tolerant volumes;
@@ -19,6 +20,7 @@
 //! the analyses and their jobs call it first, so the CLI and the app refuse the same inputs.
 
 pub mod compare;
+pub mod compare_job;
 pub mod design_search;
 pub mod ik;
 pub mod job;

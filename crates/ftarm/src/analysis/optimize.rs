@@ -139,7 +139,7 @@ pub struct OptimizeUnit {
 }
 
 /// The positions in `starts` of the best `refine` by K (stable: ties in index order).
-fn best_by_k(starts: &[StartOutcome], refine: usize) -> Vec<usize> {
+pub(crate) fn best_by_k(starts: &[StartOutcome], refine: usize) -> Vec<usize> {
     let mut order: Vec<usize> = (0..starts.len()).collect();
     order.sort_by(|&a, &b| starts[b].end.k.total_cmp(&starts[a].end.k));
     order.truncate(refine);
@@ -147,7 +147,7 @@ fn best_by_k(starts: &[StartOutcome], refine: usize) -> Vec<usize> {
 }
 
 /// Start `i`: the stepper from a uniform configuration seeded by (seed, i).
-fn run_start(
+pub(crate) fn run_start(
     robot: &Robot,
     config: &OptimizeConfig,
     i: usize,
@@ -178,6 +178,21 @@ fn run_start(
     }
 }
 
+/// The max-min refinement of `start` ([`super::manifold::ascend_k`], free joint space).
+pub(crate) fn refine_start(arm: &Arm, config: &OptimizeConfig, start: &StartOutcome) -> Candidate {
+    let asc = ascend_k(
+        arm,
+        None,
+        start.end.theta(),
+        AscentOptions {
+            max_iterations: 2000,
+            ..AscentOptions::default()
+        },
+        None,
+    );
+    Candidate::at(&arm.robot, &asc.theta, config.rho)
+}
+
 /// The starts `range` (a shard's units, [`super::shard`]), the best `refine` of them refined.
 pub fn optimize_units(
     robot: &Robot,
@@ -196,17 +211,7 @@ pub fn optimize_units(
     }
     let best = best_by_k(&starts, config.refine);
     let refined = par_map(best.len(), control, |r| {
-        let asc = ascend_k(
-            &arm,
-            None,
-            starts[best[r]].end.theta(),
-            AscentOptions {
-                max_iterations: 2000,
-                ..AscentOptions::default()
-            },
-            None,
-        );
-        Candidate::at(robot, &asc.theta, config.rho)
+        refine_start(&arm, config, &starts[best[r]])
     })?;
     let mut units: Vec<OptimizeUnit> = starts
         .into_iter()
