@@ -547,6 +547,9 @@ impl AnalysisPanel {
                 analysis_views::slice(ui, &s, q);
             }
             Some(Outcome::SigmaAve(t)) => analysis_views::sigma_ave(ui, &t),
+            Some(Outcome::Compare(_)) => {
+                ui.label("Comparisons of arms are shown in the Compare window.");
+            }
             None => {
                 ui.label("No results yet: choose an analysis and press Run.");
             }

@@ -4,6 +4,8 @@
 //! frame. Either way it can be cancelled between units and the partial result stays.
 
 use ftarm::analysis::AnalysisError;
+use ftarm::analysis::compare::{ArmComparison, CompareConfig};
+use ftarm::analysis::compare_job::CompareJob;
 use ftarm::analysis::design_search::{SigmaAveConfig, SigmaAveJob, SigmaAveTable};
 use ftarm::analysis::job::Job;
 use ftarm::analysis::slice::{SliceConfig, SliceJob, SliceResult};
@@ -22,6 +24,18 @@ pub enum Spec {
     Slice(SliceConfig),
     /// §III step 1: the σave table (the paper's a ∈ {1, 2, 3}, d7 = 0 … a by default).
     SigmaAve(SigmaAveConfig),
+    /// Arms side by side (issue 14): the robots, in order, each with its length scale.
+    Compare(Vec<Robot>, CompareConfig),
+}
+
+/// A (partial) comparison: the finished arms' rows and the arm in progress.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CompareOutcome {
+    /// The finished arms, in the order given: exactly `ftarm compare`'s rows.
+    pub rows: Vec<ArmComparison>,
+    /// A provisional row of the arm in progress, over its samples so far (its `configs`),
+    /// before the optimize run ([`CompareJob::provisional`]); not a final result.
+    pub provisional: Option<ArmComparison>,
 }
 
 /// A (partial) result.
@@ -33,6 +47,8 @@ pub enum Outcome {
     Slice(SliceResult),
     /// The σave table.
     SigmaAve(SigmaAveTable),
+    /// A comparison of arms.
+    Compare(CompareOutcome),
 }
 
 impl Outcome {
@@ -42,6 +58,7 @@ impl Outcome {
             Self::Trajectory(t) => t.to_csv(),
             Self::Slice(s) => s.to_csv(),
             Self::SigmaAve(t) => t.to_csv(),
+            Self::Compare(c) => ftarm::analysis::compare::to_csv(&c.rows),
         }
     }
 
@@ -55,6 +72,7 @@ impl Outcome {
                 s.offset
             ),
             Self::SigmaAve(_) => "sigma-ave.csv".to_owned(),
+            Self::Compare(_) => "compare.csv".to_owned(),
         }
     }
 }
@@ -75,6 +93,8 @@ pub enum AnyJob {
     Slice(SliceJob),
     /// The σave table.
     SigmaAve(SigmaAveJob),
+    /// A comparison of arms.
+    Compare(CompareJob),
     /// A job that panics in its unit number `units` (counted from 0): the tests' way to check
     /// that a panic on the analysis thread is caught and shown ([`AnyJob::panicking_after`]).
     #[doc(hidden)]
@@ -89,6 +109,7 @@ impl AnyJob {
             Spec::Trajectory(c) => Self::Trajectory(TrajectoryJob::new(robot, design, c)?),
             Spec::Slice(c) => Self::Slice(SliceJob::new(robot, design, c)?),
             Spec::SigmaAve(c) => Self::SigmaAve(SigmaAveJob::with_config(c)?),
+            Spec::Compare(robots, c) => Self::Compare(CompareJob::new(robots.clone(), c)?),
         })
     }
 
@@ -105,6 +126,7 @@ impl AnyJob {
             Self::Trajectory(j) => j.step(),
             Self::Slice(j) => j.step(),
             Self::SigmaAve(j) => j.step(),
+            Self::Compare(j) => j.step(),
             Self::Panicking(j, units) => {
                 assert!(*units > 0, "injected failure in an analysis unit");
                 *units -= 1;
@@ -118,6 +140,7 @@ impl AnyJob {
             Self::Trajectory(j) => (j.done(), j.total()),
             Self::Slice(j) => (j.done(), j.total()),
             Self::SigmaAve(j) => (j.done(), j.total()),
+            Self::Compare(j) => (j.done(), j.total()),
             Self::Panicking(j, _) => j.progress(),
         }
     }
@@ -128,6 +151,10 @@ impl AnyJob {
             Self::Trajectory(j) => Outcome::Trajectory(j.result()),
             Self::Slice(j) => Outcome::Slice(j.result().clone()),
             Self::SigmaAve(j) => Outcome::SigmaAve(j.table()),
+            Self::Compare(j) => Outcome::Compare(CompareOutcome {
+                rows: j.results().to_vec(),
+                provisional: j.provisional(),
+            }),
             Self::Panicking(j, _) => j.outcome(),
         }
     }

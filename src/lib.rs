@@ -13,6 +13,7 @@ pub mod arm_renderer;
 pub mod arm_view;
 pub mod camera;
 pub mod chain_picker;
+pub mod compare_panel;
 pub mod dh_editor;
 pub mod failure_chart;
 pub mod file_io;
@@ -36,6 +37,7 @@ use egui::{RichText, Ui};
 
 use self::analysis_panel::AnalysisPanel;
 use self::arm_view::ArmView;
+use self::compare_panel::ComparePanel;
 use self::manifold_panel::ManifoldPanel;
 use self::model::ArmModel;
 use self::persistence::Stored;
@@ -57,7 +59,9 @@ pub struct FtApp {
     robot_panel: RobotPanel,
     analyses: AnalysisPanel,
     manifold: ManifoldPanel,
+    compare: ComparePanel,
     analyses_button: Option<egui::Rect>,
+    compare_button: Option<egui::Rect>,
     renderer: String,
     gpu: bool,
     notice: Option<String>,
@@ -107,7 +111,9 @@ impl FtApp {
             robot_panel: RobotPanel::new(model.robot()),
             analyses: AnalysisPanel::default(),
             manifold: ManifoldPanel::default(),
+            compare: ComparePanel::default(),
             analyses_button: None,
+            compare_button: None,
             model,
             selfmotion: SelfMotion::default(),
             view: ArmView::framing(),
@@ -283,6 +289,16 @@ impl FtApp {
         &mut self.manifold
     }
 
+    /// The Compare window.
+    pub fn compare(&self) -> &ComparePanel {
+        &self.compare
+    }
+
+    /// The Compare window, mutably.
+    pub fn compare_mut(&mut self) -> &mut ComparePanel {
+        &mut self.compare
+    }
+
     /// The notice shown at the top, if any.
     pub fn notice(&self) -> Option<&str> {
         self.notice.as_deref()
@@ -326,6 +342,7 @@ impl FtApp {
         }
         self.analyses.on_frame(ctx, dt);
         self.manifold.on_frame(ctx);
+        self.compare.on_frame(ctx, dt);
         // A robot file dropped onto the window or the page loads like one from Load….
         let dropped = ctx.input(|i| i.raw.dropped_files.clone());
         if let Some(file) = dropped.first() {
@@ -392,6 +409,12 @@ impl FtApp {
             self.selfmotion.pause();
             self.selfmotion.invalidate();
             self.model.set_theta(&theta);
+        }
+        if self.compare.open
+            && let Some(robot) = self.compare.show(ui.ctx(), self.model.robot(), view)
+        {
+            // "Open": the compared arm (with its length scale) replaces the main view's.
+            self.set_model(ArmModel::new(robot));
         }
         FrameRects {
             sliders: edits.slider_rects,
@@ -489,6 +512,9 @@ impl FtApp {
             analysis_cancel: analysis_rects.cancel.map(rect_px),
             analysis: self.analysis_status(),
             manifold: self.manifold.status(&self.model),
+            compare_open: self.compare_button.map(rect_px),
+            compare_run: self.compare.run_rect().map(rect_px),
+            compare: self.compare.status(),
         }
     }
 
@@ -561,6 +587,16 @@ impl FtApp {
             {
                 self.manifold.open = !self.manifold.open;
             }
+            let compare = ui
+                .selectable_label(self.compare.open, "Compare")
+                .on_hover_text(
+                    "arms side by side: K's distribution, structural zeros, best K (issue 14)",
+                )
+                .accessible_name(compare_panel::OPEN);
+            if compare.clicked() {
+                self.compare.open = !self.compare.open;
+            }
+            self.compare_button = Some(compare.rect);
             if let Some(url) = &self.link_copied {
                 ui.label(RichText::new(format!("copied: {url}")).small());
             }

@@ -85,6 +85,40 @@ pub struct Status {
     pub analysis: Option<AnalysisStatus>,
     /// The Manifold window's last trace: `{state, points, closed, k_max, components, …}`.
     pub manifold: Option<crate::manifold_panel::ManifoldStatus>,
+    /// Screen rectangle of the top bar's "Compare" button.
+    pub compare_open: Option<RectPx>,
+    /// Screen rectangle of the Compare window's Run button (when the window is open).
+    pub compare_run: Option<RectPx>,
+    /// The Compare window: `{open, state, done, total, arms: [{name, k_median, …}]}`.
+    pub compare: CompareStatus,
+}
+
+/// The Compare window and its last run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CompareStatus {
+    /// Whether the window is shown.
+    pub open: bool,
+    /// "idle" (no run yet), "running", "finished", "cancelled" or "failed".
+    pub state: String,
+    /// Units done.
+    pub done: usize,
+    /// Units in all.
+    pub total: usize,
+    /// The finished arms, in the order compared.
+    pub arms: Vec<CompareArmStatus>,
+}
+
+/// One finished arm of the comparison.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CompareArmStatus {
+    /// The robot's name.
+    pub name: String,
+    /// Median K (eq. 3) over the samples.
+    pub k_median: f64,
+    /// Whether K is zero to machine precision at every sample.
+    pub structural_zero: bool,
+    /// The joint (1-based) whose failure gives that zero.
+    pub structural_joint: Option<usize>,
 }
 
 /// The URDF chain picker's state.

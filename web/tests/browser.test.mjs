@@ -353,6 +353,73 @@ async function runMode(mode, port) {
       if (!closed) throw new Error("the Analyses window did not close");
     }
 
+    // 3a'. Compare: open the window, run its default comparison (PA-10 and the Table III arm,
+    // N = 500, time-sliced between frames) to the end; PA-10 is structurally intolerant (K ≡ 0
+    // by its elbow, joint 4), the optimized arm is not.
+    {
+      let sc = await status(page);
+      for (let attempt = 0; attempt < 3 && !sc.compare_run; attempt++) {
+        await page.mouse.click(...centre(sc.compare_open));
+        sc = await waitFor(async () => {
+          await page.mouse.move(vx + vw / 2, vy + vh / 2 + Math.random() * 4);
+          const s = await status(page);
+          return s && s.compare_run ? s : null;
+        }, "the Compare window", 8000).catch(async () => status(page));
+      }
+      if (!sc.compare_run) throw new Error("the Compare window did not open");
+      if (!sc.compare.open) throw new Error(`compare.open is false: ${JSON.stringify(sc.compare)}`);
+      // egui sizes a new window in an invisible first pass: retry the click until it runs.
+      let started = null;
+      for (let attempt = 0; attempt < 3 && !started; attempt++) {
+        await sleep(300);
+        const [rx, ry, rw, rh] = (await status(page)).compare_run;
+        await page.mouse.click(rx + rw / 2, ry + rh / 2);
+        started = await waitFor(async () => {
+          await page.mouse.move(vx + vw / 2, vy + vh / 2 + Math.random() * 4);
+          const s = await status(page);
+          return s && s.compare.state !== "idle" ? s : null;
+        }, "the comparison to start", 8000).catch(() => null);
+      }
+      if (!started) throw new Error("Run in the Compare window started nothing");
+      const tRun = Date.now();
+      const done = await waitFor(async () => {
+        await page.mouse.move(vx + vw / 2, vy + vh / 2 + Math.random() * 4);
+        const s = await status(page);
+        return s && s.compare.state !== "running" ? s : null;
+      }, "the comparison to finish", 240000);
+      const c = done.compare;
+      result.compare = {
+        state: c.state, units: c.total, seconds: (Date.now() - tRun) / 1000, arms: c.arms,
+      };
+      if (c.state !== "finished" || c.done !== c.total) {
+        throw new Error(`the comparison ended ${JSON.stringify(c)}`);
+      }
+      const arm = (name) => c.arms.find((a) => a.name === name);
+      const pa10 = arm("PA-10");
+      const optimized = arm("Optimized (Table III)");
+      if (!pa10 || !optimized || c.arms.length !== 2) {
+        throw new Error(`expected PA-10 and the optimized arm: ${JSON.stringify(c.arms)}`);
+      }
+      if (pa10.structural_zero !== true || pa10.structural_joint !== 4) {
+        throw new Error(`PA-10 is not structurally zero at its elbow: ${JSON.stringify(pa10)}`);
+      }
+      if (optimized.structural_zero !== false || !(optimized.k_median > 0)) {
+        throw new Error(`the optimized arm should be tolerant: ${JSON.stringify(optimized)}`);
+      }
+      if (shots) writeFileSync(join(shots, `compare-${mode}.png`), await page.screenshot());
+      // Close it again (it covers the buttons below); a slow frame can swallow the click.
+      let closed = null;
+      for (let attempt = 0; attempt < 3 && !closed; attempt++) {
+        await page.mouse.click(...centre((await status(page)).compare_open));
+        closed = await waitFor(async () => {
+          await page.mouse.move(vx + vw / 2, vy + vh / 2 + Math.random() * 4);
+          const s = await status(page);
+          return s && !s.compare.open && !s.compare_run ? s : null;
+        }, "the Compare window to close", 8000).catch(() => null);
+      }
+      if (!closed) throw new Error("the Compare window did not close");
+    }
+
     // 3b. Load JSON (file picker) loads a robot file; Save JSON downloads the robot.
     {
       const spec = JSON.parse(readFileSync(join(dist, "assets", "robots", "modified.json"), "utf8"));
