@@ -283,9 +283,11 @@ fn unit_times() {
         let max = |xs: &[f64]| xs.iter().copied().fold(0.0, f64::max);
         let starts = &times[blocks..blocks + cfg.starts];
         let refine = &times[blocks + cfg.starts..times.len() - 1];
+        let mean = |xs: &[f64]| xs.iter().sum::<f64>() / xs.len() as f64;
         println!(
-            "{name}: sample block max {:.2} ms, start max {:.2} ms (sum {:.1}), refinement \
-             max {:.2} ms, summary {:.2} ms",
+            "{name}: sample block mean {:.2} ms max {:.2} ms, start max {:.2} ms (sum {:.1}), \
+             refinement max {:.2} ms, summary {:.2} ms",
+            mean(&times[..blocks]),
             max(&times[..blocks]),
             max(starts),
             starts.iter().sum::<f64>(),

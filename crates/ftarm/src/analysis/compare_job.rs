@@ -9,6 +9,10 @@
 //! 4. the max-min ascent from the sample of largest K and the summary (σave, eq. 6; the
 //!    structural zero and its reason).
 //!
+//! Natively (release, a quiet run of `unit_times` in `tests/compare.rs`, N = 500, 16 starts)
+//! the longest units are a refinement (3.0 ms on the Panda, 4.4 ms on the Table III arm) and
+//! the summary unit (2.7 ms, 3.8 ms); a start is at most 0.3 ms.
+//!
 //! Every unit runs the code [`super::compare::compare`] runs, in the same order per arm, so the
 //! finished job's [`CompareJob::results`] equal `compare`'s rows exactly.
 
@@ -25,7 +29,8 @@ use super::{AnalysisError, Arm, Control};
 use crate::error::Error;
 use crate::model::robot::Robot;
 
-/// Samples per unit: 32 reference-SVD evaluations of a 6×7 J (about 1 ms natively).
+/// Samples per unit: 32 reference-SVD evaluations of J (0.73–0.75 ms per block on the Panda
+/// and the Table III arm, native release build; `unit_times` in `tests/compare.rs`).
 pub const BLOCK: usize = 32;
 
 /// The arm in progress.
