@@ -275,3 +275,34 @@ fn the_window_defaults_are_quick_and_pick_two_arms() {
     let want = ["pa10", "optimized"].map(|k| preset(k).expect("preset").name().to_owned());
     assert_eq!(names, want);
 }
+
+#[test]
+fn a_threaded_run_equals_the_core_and_exports_its_csv() {
+    let cfg = small();
+    let mut app = app(&cfg);
+    app.compare_mut().set_threaded(true);
+    let mut h = harness(app);
+    open(&mut h);
+    h.get_by_label(RUN).click();
+    h.run_steps(1);
+    let t0 = Instant::now();
+    while h.state().compare().state() == Some(RunState::Running) {
+        assert!(t0.elapsed() < Duration::from_secs(120), "still running");
+        std::thread::sleep(Duration::from_millis(5));
+        h.run_steps(1);
+    }
+    assert_eq!(h.state().compare().state(), Some(RunState::Finished));
+    let robots = [
+        preset("pa10").expect("pa10"),
+        preset("optimized").expect("o"),
+    ];
+    let core = compare(&robots, &cfg, Control::silent()).expect("core");
+    assert_eq!(rows(&h), core);
+    assert_eq!(h.state().compare().robots(), robots.as_slice());
+    let csv = ftarm_app::analysis_runner::Outcome::Compare(
+        h.state().compare().outcome().expect("outcome"),
+    )
+    .to_csv();
+    assert_eq!(csv, ftarm::analysis::compare::to_csv(&core));
+    assert_eq!(csv.lines().count(), 3, "a header and one line per arm");
+}
