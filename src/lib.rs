@@ -20,6 +20,7 @@ pub mod failure_chart;
 pub mod file_io;
 pub mod joint_panel;
 pub mod kernel_bench;
+pub mod length_scale_control;
 pub mod manifold_glide;
 pub mod manifold_panel;
 pub mod model;
@@ -459,6 +460,17 @@ impl FtApp {
         }
         self.failure_bars = chart.bars;
         readouts::show(ui, self.model.measures());
+        if let Some(l) = length_scale_control::show(ui, self.model.robot()) {
+            match self.model.robot().with_length_scale(l) {
+                Ok(r) => {
+                    // The DH editor's draft keeps the new L for later edits.
+                    self.robot_panel.sync(&r);
+                    self.model.replace_robot(r);
+                    self.selfmotion.clear();
+                }
+                Err(e) => self.notice = Some(e.to_string()),
+            }
+        }
         ui.separator();
         ui.heading("Robot");
         match self.robot_panel.show(ui, self.model.robot()) {
@@ -480,6 +492,7 @@ impl FtApp {
         let robot = self.model.robot();
         Status {
             k: finite(m.k),
+            length_scale: robot.length_scale(),
             worst_joint: m.worst + 1,
             isotropy: finite(m.isotropy),
             theta_deg: self.model.theta_deg(),

@@ -14,6 +14,8 @@ pub type RectPx = [f32; 4];
 pub struct Status {
     /// K (eq. 3).
     pub k: f64,
+    /// The length scale L (m) of K, the σ's, σave and the bound.
+    pub length_scale: f64,
     /// F, 1-based.
     pub worst_joint: usize,
     /// I (eq. 7).
