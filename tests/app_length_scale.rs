@@ -45,7 +45,10 @@ fn auto_a_typed_value_and_one_metre_set_l_and_k_follows() {
     assert_eq!(robot.length_scale(), auto);
     let k_auto = h.state().model().measures().k;
     assert_eq!(k_auto, reference_k(&h), "K at L = auto is the core's");
-    assert!((k_auto - k1).abs() > 1e-3, "L changed nothing: K {k1} → {k_auto}");
+    assert!(
+        (k_auto - k1).abs() > 1e-3,
+        "L changed nothing: K {k1} → {k_auto}"
+    );
     let text = length_scale_control::text(&robot);
     assert_eq!(text, "L = 5.1 m");
     assert!(h.query_by_label(&text).is_some());

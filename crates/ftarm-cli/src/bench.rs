@@ -63,6 +63,8 @@ pub struct BenchArgs {
 #[derive(Debug, Serialize)]
 struct BenchReport {
     robot: String,
+    /// The robot's length scale L, m (K and `mean_k` are in its units).
+    length_scale: f64,
     configurations: usize,
     threads: usize,
     /// `wall` or `cpu` (single-thread figures).
@@ -295,6 +297,7 @@ fn measure(a: &BenchArgs, s: &Setup) -> (BenchReport, Vec<f64>) {
         .sum();
     let report = BenchReport {
         robot: robot.name().to_owned(),
+        length_scale: robot.length_scale(),
         configurations: count,
         threads: s.threads,
         clock: if clock == Clock::Cpu { "cpu" } else { "wall" }.to_owned(),
@@ -319,8 +322,8 @@ fn measure(a: &BenchArgs, s: &Setup) -> (BenchReport, Vec<f64>) {
 fn print_text(report: &BenchReport) {
     let us = |ops: f64| 1e6 / ops;
     println!(
-        "ftarm bench: {} ({} configurations, {} threads)",
-        report.robot, report.configurations, report.threads
+        "ftarm bench: {} ({} configurations, {} threads; length scale L = {} m)",
+        report.robot, report.configurations, report.threads, report.length_scale
     );
     let rows = [
         ("K (fast, 1 thread)", report.k_eval_single),

@@ -239,11 +239,15 @@ struct Found {
 
 /// Writes the outputs of a design search (the run's or the merge's).
 fn render(a: &Rendering, config: &DesignSearchConfig, f: &Found) -> Result<()> {
+    // The design arms of §III (`modified_arm`) keep the preset's L = 1 m: the paper's units.
+    let length_scale =
+        ftarm::analysis::design_search::modified_arm(1.0, 0.0).map_or(1.0, |r| r.length_scale());
+    let with_l = |csv: String| format!("# length scale L = {length_scale} m\n{csv}");
     if let (Some(path), Some(t)) = (&a.out.csv, &f.sigma) {
-        write_file("--csv", path, &t.to_csv())?;
+        write_file("--csv", path, &with_l(t.to_csv()))?;
     }
     if let (Some(path), Some(rows)) = (&a.csv_k, &f.rows) {
-        write_file("--csv-k", path, &k_csv(rows))?;
+        write_file("--csv-k", path, &with_l(k_csv(rows)))?;
     }
     if let Some(path) = &a.out.plot {
         let svg = plot(
@@ -261,6 +265,7 @@ fn render(a: &Rendering, config: &DesignSearchConfig, f: &Found) -> Result<()> {
     let k = config.best_k.as_ref();
     if a.out.json {
         let v = serde_json::json!({
+            "length_scale": length_scale,
             "seed": seed,
             "sigma_ave": f.sigma,
             "sigma_seconds": f.t_sigma,
@@ -272,6 +277,7 @@ fn render(a: &Rendering, config: &DesignSearchConfig, f: &Found) -> Result<()> {
         });
         return print_json(&v);
     }
+    println!("length scale L = {length_scale} m (sigma_ave, K in units of L: the paper's)");
     if let Some(t) = &f.sigma {
         print_sigma(t, f.t_sigma);
     }
