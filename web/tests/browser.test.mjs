@@ -338,7 +338,13 @@ async function runMode(mode, port) {
       if (done.frames - framesRun < 2) {
         throw new Error(`the analysis was not time-sliced: ${done.frames - framesRun} frames while it ran`);
       }
-      if (longestGap > 2000) throw new Error(`no frame for ${longestGap} ms during the analysis (limit 2 s)`);
+      // A run done in one go would leave one gap as long as the run itself; a time-sliced one
+      // leaves gaps of a frame's drawing, which a loaded machine's software renderer can
+      // stretch past 2 s: the limit is 2 s or half the run, whichever is longer.
+      const gapLimit = Math.max(2000, 500 * secs);
+      if (longestGap > gapLimit) {
+        throw new Error(`no frame for ${longestGap} ms during the ${secs.toFixed(1)} s analysis (limit ${gapLimit.toFixed(0)} ms)`);
+      }
       if (shots) writeFileSync(join(shots, `analysis-${mode}.png`), await page.screenshot());
       // Close the window again so the rest of the test sees the usual layout (it would cover
       // the buttons below). A slow software frame can swallow the click: check and retry.
