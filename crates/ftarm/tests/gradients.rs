@@ -102,6 +102,32 @@ fn gradients_vanish_where_the_measures_are_constant() {
     }
 }
 
+#[test]
+fn arms_of_fewer_than_six_joints_get_zero_gradients() {
+    // K ≡ 0 and I ≡ 0 when n < 6 (J has fewer than six singular values): both gradients are
+    // zeros of length n, not a panic on the missing σ₆ nor NaNs (found by mutating the guard).
+    let mut rng = common::rng(33);
+    for n in 2..6 {
+        for conv in [Convention::Standard, Convention::Modified] {
+            let robot = common::random_robot(&mut rng, n, conv);
+            let theta = common::random_theta(&mut rng, n);
+            let kin = Kinematics::new(&robot, &theta);
+            let a = analyze(&kin.jacobian());
+            assert_eq!((a.measures.k, a.measures.isotropy), (0.0, 0.0), "n = {n}");
+            let g = gradients(&kin, &a);
+            assert_eq!(g.grad_k, vec![0.0; n], "∇K for n = {n}");
+            assert_eq!(g.grad_i, vec![0.0; n], "∇I for n = {n}");
+        }
+    }
+    // n = 6: K ≡ 0 (any failure leaves five columns) but I > 0 has a gradient.
+    let robot = common::random_robot(&mut rng, 6, Convention::Standard);
+    let theta = common::random_theta(&mut rng, 6);
+    let kin = Kinematics::new(&robot, &theta);
+    let g = gradients(&kin, &analyze(&kin.jacobian()));
+    assert_eq!(g.grad_k, vec![0.0; 6]);
+    assert!(g.grad_i.iter().any(|x| x.abs() > 1e-6) && g.grad_i.iter().all(|x| x.is_finite()));
+}
+
 /// All seven failures of the isotropic eq.-4 optimum tie (|n_f| all equal; their fσm differ
 /// in the last bits): F is joint 1 by the tie rule, whatever the rounding.
 #[test]
