@@ -72,6 +72,35 @@ fn failure_values_lie_between_sigma6_and_sigma1_times_null_entries_and_k_below_b
 }
 
 #[test]
+fn the_bound_of_eq4_holds_for_any_number_of_joints() {
+    // K ≤ σ·√((n − m)/n) (eq. 4, m = 6) for random 6×n Jacobians, n = 6…12; the bound is
+    // computed here from the SVD's σ₁ (the paper's σ for an isotropic J). n = 7 alone cannot
+    // tell n − 6 from n / 6; n ≥ 8 can.
+    let mut rng = common::rng(22);
+    for n in 6..=12 {
+        for _ in 0..200 {
+            let j = Jacobian::from_fn(n, |_, _| rng.random_range(-1.0..1.0));
+            let m = analyze(&j).measures;
+            let s1 = DMatrix::from_fn(6, n, |r, c| j[(r, c)])
+                .singular_values()
+                .max();
+            let bound = s1 * ((n as f64 - 6.0) / n as f64).sqrt();
+            assert!(
+                (m.bound - bound).abs() <= 1e-12 * s1,
+                "n = {n}: {} vs {bound}",
+                m.bound
+            );
+            assert!(
+                m.k <= m.bound + 1e-12,
+                "n = {n}: K = {} above {}",
+                m.k,
+                m.bound
+            );
+        }
+    }
+}
+
+#[test]
 fn k_is_invariant_to_theta1_and_theta7_on_table2_arms() {
     let mut rng = common::rng(22);
     for name in ["modified", "optimized"] {
