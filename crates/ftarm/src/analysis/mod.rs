@@ -25,6 +25,7 @@ pub mod design_search;
 pub mod ik;
 pub mod job;
 pub mod manifold;
+pub mod manifold_job;
 pub mod merge;
 pub mod optimize;
 pub mod partial;

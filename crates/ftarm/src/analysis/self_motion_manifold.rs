@@ -22,11 +22,11 @@
 //! - For n − m > 1 the manifold is not a curve: ftarm samples it by seeded walks along random
 //!   null directions and labels the result as sampled; for n − m = 0 (a joint of seven locked)
 //!   it is the start point alone, and says so.
+//! - The trace is a resumable job ([`super::manifold_job::ManifoldJob`]) cut into units of a
+//!   bounded number of predictor–corrector iterations; [`trace_manifold`] runs it to its end.
 
-use rand::Rng;
-
-use super::sampling::{config_distance, uniform_config};
-use super::{AnalysisError, Arm, Control, rng_for};
+use super::sampling::config_distance;
+use super::{AnalysisError, Arm, Control};
 use crate::error::Error;
 use crate::kernel::ChainEval;
 use crate::linalg::svd::Svd6;
@@ -243,18 +243,19 @@ pub struct Manifold {
     pub note: Option<String>,
 }
 
-/// Scratch of one trace.
-struct Tracer<'a> {
-    arm: &'a Arm,
-    task: Task,
-    free: FreeJoints,
-    rho: f64,
-    eval: ChainEval,
-    newton: NewtonOptions,
+/// Scratch of one trace; owns its [`Arm`] so that a [`super::manifold_job::ManifoldJob`] can
+/// keep it between units (and move to a thread).
+pub(crate) struct Tracer {
+    pub(crate) arm: Arm,
+    pub(crate) task: Task,
+    pub(crate) free: FreeJoints,
+    pub(crate) rho: f64,
+    pub(crate) eval: ChainEval,
+    pub(crate) newton: NewtonOptions,
 }
 
-impl Tracer<'_> {
-    fn point(&self, theta: &[f64], s: f64) -> ManifoldPoint {
+impl Tracer {
+    pub(crate) fn point(&self, theta: &[f64], s: f64) -> ManifoldPoint {
         let a = self.arm.kernel.analyze(theta);
         let n = theta.len();
         ManifoldPoint {
@@ -270,7 +271,7 @@ impl Tracer<'_> {
 
     /// The unit null direction at `theta` closest to `prev` (free joints, full length n), or
     /// `None` at a singularity.
-    fn tangent(&mut self, theta: &[f64], prev: Option<&[f64]>) -> Option<Vec<f64>> {
+    pub(crate) fn tangent(&mut self, theta: &[f64], prev: Option<&[f64]>) -> Option<Vec<f64>> {
         self.arm.kernel.chain().evaluate_into(theta, &mut self.eval);
         let m = self.task.dim();
         let n = theta.len();
@@ -315,7 +316,7 @@ impl Tracer<'_> {
     }
 
     /// θ + h·t corrected back onto the pose; `None` when Newton fails.
-    fn step(&mut self, theta: &[f64], t: &[f64], h: f64) -> Option<Vec<f64>> {
+    pub(crate) fn step(&mut self, theta: &[f64], t: &[f64], h: f64) -> Option<Vec<f64>> {
         let mut next: Vec<f64> = theta.iter().zip(t).map(|(x, d)| x + h * d).collect();
         let predicted = next.clone();
         let (ep, eo) = correct(
@@ -330,126 +331,14 @@ impl Tracer<'_> {
         (converged && config_distance(&next, &predicted) <= 0.2 * h).then_some(next)
     }
 
-    /// Traces from `theta0` along `dir`·t until an end; the points after the start, and the end.
-    fn half(
-        &mut self,
-        theta0: &[f64],
-        dir: f64,
-        cfg: &ManifoldConfig,
-    ) -> (Vec<Vec<f64>>, CurveEnd) {
-        let robot = &self.arm.robot;
-        let Some(t0) = self.tangent(theta0, None) else {
-            return (Vec::new(), CurveEnd::Singular);
-        };
-        let mut t: Vec<f64> = t0.iter().map(|x| x * dir).collect();
-        let mut theta = theta0.to_vec();
-        let mut h = cfg.step * 0.5;
-        let mut travelled = 0.0;
-        let mut out = Vec::new();
-        loop {
-            if out.len() >= cfg.max_points {
-                return (out, CurveEnd::Budget);
-            }
-            let Some(next) = self.step(&theta, &t, h) else {
-                h *= 0.5;
-                if h < 1e-7 {
-                    return (out, CurveEnd::StepTooSmall);
-                }
-                continue;
-            };
-            let Some(t_next) = self.tangent(&next, Some(&t)) else {
-                return (out, CurveEnd::Singular);
-            };
-            let turn = dot(&t, &t_next).clamp(-1.0, 1.0).acos();
-            if turn > 0.3 {
-                h *= 0.5;
-                if h < 1e-7 {
-                    return (out, CurveEnd::StepTooSmall);
-                }
-                continue;
-            }
-            if !robot.within_limits(&next) {
-                // Bisect the step onto the limit, then end there.
-                let (mut lo, mut hi) = (0.0, h);
-                let mut last = None;
-                for _ in 0..30 {
-                    let mid = 0.5 * (lo + hi);
-                    match self.step(&theta, &t, mid) {
-                        Some(p) if robot.within_limits(&p) => {
-                            lo = mid;
-                            last = Some(p);
-                        }
-                        _ => hi = mid,
-                    }
-                }
-                let joint = violated_joint(robot, &next);
-                if let Some(p) = last {
-                    out.push(p);
-                }
-                return (out, CurveEnd::JointLimit(joint));
-            }
-            travelled += config_distance(&next, &theta);
-            let back = config_distance(&next, theta0);
-            let heading: f64 = theta0
-                .iter()
-                .zip(&next)
-                .zip(&t_next)
-                .map(|((a, b), d)| super::sampling::wrap_angle(a - b) * d)
-                .sum();
-            out.push(next.clone());
-            if travelled > 3.0 * cfg.step && back < 1.5 * h.max(cfg.step * 0.5) && heading > 0.0 {
-                out.push(theta0.to_vec());
-                return (out, CurveEnd::Closed);
-            }
-            theta = next;
-            t = t_next;
-            h = (h * 1.5).min(cfg.step);
-        }
-    }
-
-    /// The whole curve through `theta0`.
-    fn curve(&mut self, theta0: &[f64], cfg: &ManifoldConfig) -> ManifoldComponent {
-        let (ahead, end_a) = self.half(theta0, 1.0, cfg);
-        let (configs, ends, start) = if end_a == CurveEnd::Closed {
-            let mut all = vec![theta0.to_vec()];
-            all.extend(ahead);
-            (all, [CurveEnd::Closed, CurveEnd::Closed], 0)
-        } else {
-            let (behind, end_b) = self.half(theta0, -1.0, cfg);
-            let start = behind.len();
-            let mut all: Vec<Vec<f64>> = behind.into_iter().rev().collect();
-            all.push(theta0.to_vec());
-            all.extend(ahead);
-            (all, [end_b, end_a], start)
-        };
-        let mut s = 0.0;
-        let mut points = Vec::with_capacity(configs.len());
-        for (i, th) in configs.iter().enumerate() {
-            if i > 0 {
-                s += config_distance(th, &configs[i - 1]);
-            }
-            points.push(self.point(th, s));
-        }
-        let mut component = ManifoldComponent {
-            best: points[0].clone(),
-            points,
-            closed: ends[0] == CurveEnd::Closed,
-            ends,
-            sampled: false,
-            start,
-        };
-        component.best = self.refine(&component);
-        component
-    }
-
     /// The component's best sample, raised to the local maximum of K on the manifold.
-    fn refine(&self, c: &ManifoldComponent) -> ManifoldPoint {
+    pub(crate) fn refine(&self, c: &ManifoldComponent) -> ManifoldPoint {
         let sample = &c.points[c.argmax_k()];
         if !self.free.is_all() {
             return sample.clone();
         }
         let up = super::manifold::ascend_k(
-            self.arm,
+            &self.arm,
             Some(&self.task),
             sample.theta.clone(),
             super::manifold::AscentOptions {
@@ -463,6 +352,134 @@ impl Tracer<'_> {
         } else {
             sample.clone()
         }
+    }
+}
+
+/// One half of a curve traced from `theta0` along ±t, resumable one predictor–corrector
+/// iteration ([`HalfTrace::iterate`]) at a time, with every new point evaluated as it comes
+/// (so the part traced so far can be drawn).
+pub(crate) struct HalfTrace {
+    theta0: Vec<f64>,
+    sign: f64,
+    t: Vec<f64>,
+    theta: Vec<f64>,
+    h: f64,
+    travelled: f64,
+    s: f64,
+    /// The configurations after the start, in the order traced.
+    pub(crate) out: Vec<Vec<f64>>,
+    /// Their points; `s` is the arc length from `theta0`, negative for the half traced
+    /// along −t.
+    pub(crate) points: Vec<ManifoldPoint>,
+    /// How the half ended, once it has.
+    pub(crate) end: Option<CurveEnd>,
+}
+
+impl HalfTrace {
+    /// Starts the half from `theta0` along `dir` (±1) times the null direction; it has ended
+    /// already (singular) when there is no unique null direction at `theta0`.
+    pub(crate) fn new(tracer: &mut Tracer, theta0: &[f64], dir: f64, cfg: &ManifoldConfig) -> Self {
+        let t0 = tracer.tangent(theta0, None);
+        let end = t0.is_none().then_some(CurveEnd::Singular);
+        let t = t0.map_or_else(
+            || vec![0.0; theta0.len()],
+            |t0| t0.iter().map(|x| x * dir).collect(),
+        );
+        Self {
+            theta0: theta0.to_vec(),
+            sign: dir,
+            t,
+            theta: theta0.to_vec(),
+            h: cfg.step * 0.5,
+            travelled: 0.0,
+            s: 0.0,
+            out: Vec::new(),
+            points: Vec::new(),
+            end,
+        }
+    }
+
+    fn push(&mut self, tracer: &Tracer, c: Vec<f64>) {
+        let d = config_distance(&c, self.out.last().unwrap_or(&self.theta0));
+        self.s += d;
+        self.points.push(tracer.point(&c, self.sign * self.s));
+        self.out.push(c);
+    }
+
+    /// One predictor–corrector iteration (a predictor step and its corrector, or on leaving
+    /// the joint limits the bisection of that step onto them); sets [`Self::end`] when the
+    /// half ends. Does nothing once ended.
+    pub(crate) fn iterate(&mut self, tracer: &mut Tracer, cfg: &ManifoldConfig) {
+        if self.end.is_none() {
+            self.end = self.advance(tracer, cfg);
+        }
+    }
+
+    fn shrink(&mut self) -> Option<CurveEnd> {
+        self.h *= 0.5;
+        (self.h < 1e-7).then_some(CurveEnd::StepTooSmall)
+    }
+
+    fn advance(&mut self, tracer: &mut Tracer, cfg: &ManifoldConfig) -> Option<CurveEnd> {
+        if self.out.len() >= cfg.max_points {
+            return Some(CurveEnd::Budget);
+        }
+        let Some(next) = tracer.step(&self.theta, &self.t, self.h) else {
+            return self.shrink();
+        };
+        let Some(t_next) = tracer.tangent(&next, Some(&self.t)) else {
+            return Some(CurveEnd::Singular);
+        };
+        let turn = dot(&self.t, &t_next).clamp(-1.0, 1.0).acos();
+        if turn > 0.3 {
+            return self.shrink();
+        }
+        if !tracer.arm.robot.within_limits(&next) {
+            return Some(self.onto_limit(tracer, &next));
+        }
+        self.travelled += config_distance(&next, &self.theta);
+        let back = config_distance(&next, &self.theta0);
+        let heading: f64 = self
+            .theta0
+            .iter()
+            .zip(&next)
+            .zip(&t_next)
+            .map(|((a, b), d)| super::sampling::wrap_angle(a - b) * d)
+            .sum();
+        self.push(tracer, next.clone());
+        if self.travelled > 3.0 * cfg.step
+            && back < 1.5 * self.h.max(cfg.step * 0.5)
+            && heading > 0.0
+        {
+            let theta0 = self.theta0.clone();
+            self.push(tracer, theta0);
+            return Some(CurveEnd::Closed);
+        }
+        self.theta = next;
+        self.t = t_next;
+        self.h = (self.h * 1.5).min(cfg.step);
+        None
+    }
+
+    /// Bisects the step to `next` (outside the limits) onto the limit and ends there.
+    fn onto_limit(&mut self, tracer: &mut Tracer, next: &[f64]) -> CurveEnd {
+        let (mut lo, mut hi) = (0.0, self.h);
+        let mut last = None;
+        for _ in 0..30 {
+            let mid = 0.5 * (lo + hi);
+            match tracer.step(&self.theta, &self.t, mid) {
+                Some(p) if tracer.arm.robot.within_limits(&p) => {
+                    lo = mid;
+                    last = Some(p);
+                }
+                _ => hi = mid,
+            }
+        }
+        let joint = violated_joint(&tracer.arm.robot, next);
+        if let Some(p) = last {
+            self.push(tracer, p);
+        }
+        CurveEnd::JointLimit(joint)
     }
 }
 
@@ -484,161 +501,17 @@ fn violated_joint(robot: &Robot, theta: &[f64]) -> usize {
 }
 
 /// Traces the self-motion manifold of `robot` through `theta` (rad) at its pose (or position),
-/// and, with `config.starts` > 0, the other components of the same pose.
+/// and, with `config.starts` > 0, the other components of the same pose: a
+/// [`ManifoldJob`](super::manifold_job::ManifoldJob) run to its end, with progress and the
+/// cancel flag checked between its units.
 pub fn trace_manifold(
     robot: &Robot,
     theta: &[f64],
     config: &ManifoldConfig,
     control: Control<'_>,
 ) -> Result<Manifold, AnalysisError> {
-    config.check(robot)?;
-    robot.check_theta(theta, "configuration")?;
-    let arm = Arm::new(robot.clone());
-    let task_kind = match config.task {
-        ManifoldTask::Pose => Task::Pose(crate::reference::kinematics::end_frame(robot, theta)),
-        ManifoldTask::Position => {
-            Task::Position(crate::reference::kinematics::end_frame(robot, theta).translation)
-        }
-    };
-    let free = FreeJoints::without(robot.dof(), &config.locked);
-    let nullity = free.len().saturating_sub(task_kind.dim());
-    let mut tracer = Tracer {
-        arm: &arm,
-        task: task_kind,
-        free,
-        rho: config.rho,
-        eval: ChainEval::default(),
-        newton: NewtonOptions {
-            max_iterations: 10,
-            tolerance: POSE_TOLERANCE * 0.1,
-            max_joint_step: 0.2,
-            damping: crate::solvers::Damping::Levenberg,
-        },
-    };
-    if nullity == 0 {
-        let only = ManifoldComponent {
-            best: tracer.point(theta, 0.0),
-            points: vec![tracer.point(theta, 0.0)],
-            closed: false,
-            ends: [CurveEnd::Singular, CurveEnd::Singular],
-            sampled: false,
-            start: 0,
-        };
-        return Ok(Manifold {
-            nullity,
-            components: vec![only],
-            note: Some(format!(
-                "{} free joints for a {}-D task: no self-motion, the manifold is this configuration alone",
-                tracer.free.len(),
-                tracer.task.dim()
-            )),
-        });
-    }
-    if nullity > 1 {
-        return Ok(sampled(&mut tracer, theta, config, nullity));
-    }
-    let mut components = vec![tracer.curve(theta, config)];
-    if config.starts > 0 {
-        let mut rng = rng_for(config.seed, 0x5E1F, 0);
-        for i in 0..config.starts {
-            if control.cancelled() {
-                return Err(AnalysisError::Cancelled);
-            }
-            (control.progress)(i + 1, config.starts);
-            if components.len() >= config.max_components {
-                break;
-            }
-            let mut start = uniform_config(robot, &mut rng);
-            for &j in &config.locked {
-                start[j] = theta[j];
-            }
-            let mut eval = ChainEval::default();
-            let Some((ep, eo)) = correct(
-                arm.kernel.chain(),
-                &tracer.task,
-                &tracer.free,
-                &mut start,
-                &mut eval,
-                &NewtonOptions {
-                    tolerance: POSE_TOLERANCE * 0.1,
-                    ..NewtonOptions::SOLVE
-                },
-            ) else {
-                continue;
-            };
-            if ep > POSE_TOLERANCE || eo > POSE_TOLERANCE || !robot.within_limits(&start) {
-                continue;
-            }
-            let known = components.iter().any(|c| {
-                c.points
-                    .iter()
-                    .any(|p| config_distance(&p.theta, &start) < 3.0 * config.step)
-            });
-            if !known {
-                components.push(tracer.curve(&start, config));
-            }
-        }
-    }
-    Ok(Manifold {
-        nullity,
-        components,
-        note: None,
-    })
-}
-
-/// Seeded walks along random null directions, for n − m > 1.
-fn sampled(
-    tracer: &mut Tracer<'_>,
-    theta: &[f64],
-    cfg: &ManifoldConfig,
-    nullity: usize,
-) -> Manifold {
-    let mut rng = rng_for(cfg.seed, 0x5A3, 0);
-    let mut configs = vec![theta.to_vec()];
-    let walks = 16;
-    let per_walk = (cfg.max_points / walks).clamp(1, 200);
-    for _ in 0..walks {
-        let mut th = theta.to_vec();
-        let mut dir: Vec<f64> = (0..theta.len())
-            .map(|_| rng.random_range(-1.0..1.0))
-            .collect();
-        for _ in 0..per_walk {
-            let Some(t) = tracer.tangent(&th, Some(&dir)) else {
-                break;
-            };
-            let Some(next) = tracer.step(&th, &t, cfg.step) else {
-                break;
-            };
-            if !tracer.arm.robot.within_limits(&next) {
-                break;
-            }
-            th = next;
-            configs.push(th.clone());
-            // Keep the walk going the same way, with a random turn.
-            dir = t
-                .iter()
-                .map(|x| x + 0.3 * rng.random_range(-1.0..1.0))
-                .collect();
-        }
-    }
-    let points: Vec<ManifoldPoint> = configs.iter().map(|c| tracer.point(c, 0.0)).collect();
-    let best = points
-        .iter()
-        .max_by(|a, b| a.k.total_cmp(&b.k))
-        .cloned()
-        .unwrap_or_else(|| tracer.point(theta, 0.0));
-    Manifold {
-        nullity,
-        components: vec![ManifoldComponent {
-            points,
-            closed: false,
-            ends: [CurveEnd::Budget, CurveEnd::Budget],
-            sampled: true,
-            start: 0,
-            best,
-        }],
-        note: Some(format!(
-            "the self-motion manifold is {nullity}-dimensional here: these are samples of seeded walks on it, not a curve"
-        )),
-    }
+    let mut job = super::manifold_job::ManifoldJob::new(robot, theta, config)?;
+    super::job::run_to_end(&mut job, control)?;
+    // A finished job always has its result.
+    job.into_result().ok_or(AnalysisError::Cancelled)
 }
