@@ -1,5 +1,5 @@
 //! The Manifold window (issue 16, item 3): the whole self-motion manifold through the current
-//! configuration, traced by the core's [`trace_manifold`] (§IV's contrast: ∇K tracking on one
+//! configuration, traced by the core's [`trace_manifold`](ftarm::analysis::self_motion_manifold::trace_manifold) (§IV's contrast: ∇K tracking on one
 //! manifold, eq. 8, against jumps between manifolds). K (eq. 3), I (eq. 7) and ρK + I are
 //! plotted against the joint-space arc length s with the current point marked; a click or drag
 //! on the plot moves the arm to that traced point, gliding through the traced points between
@@ -8,8 +8,11 @@
 //! are listed with their best K and a jump. A pose, robot or lock change makes the trace
 //! stale (shown, not silently kept).
 //!
-//! `trace_manifold` is one call without units, so it is not time-sliced: natively it runs on
-//! a thread; in the browser (no threads) it runs in one go on the UI thread.
+//! The trace is the core's resumable [`ManifoldJob`] (the same units as `trace_manifold`, so
+//! the same result): natively a thread steps it and publishes the partial curve at most every
+//! [`SNAPSHOT_MS`]; in the browser (and with [`ManifoldPanel::set_threaded`]`(false)`) it is
+//! stepped for [`FRAME_BUDGET_MS`] per frame on the UI thread. Either way K against s of the
+//! points traced so far is drawn while the loop grows ("tracing… N points").
 
 use std::sync::atomic::AtomicBool;
 use std::sync::{Arc, Mutex};
@@ -18,14 +21,16 @@ use egui::{RichText, Ui};
 use egui_plot::{Legend, Line, Plot, PlotPoints, PlotTransform, Points, VLine};
 use serde::Serialize;
 
+use super::analysis_runner::SNAPSHOT_MS;
 use super::arm_view::Ghost;
 use super::manifold_glide::Glide;
 use super::model::ArmModel;
 use super::palette;
-use ftarm::analysis::Control;
+use ftarm::analysis::job::Job as _;
+use ftarm::analysis::manifold_job::ManifoldJob;
 use ftarm::analysis::sampling::config_distance;
 use ftarm::analysis::self_motion_manifold::{
-    Manifold, ManifoldComponent, ManifoldConfig, trace_manifold,
+    Manifold, ManifoldComponent, ManifoldConfig, ManifoldPoint,
 };
 use ftarm::model::robot::Robot;
 use ftarm::reference::kinematics::end_frame;
@@ -49,15 +54,28 @@ pub fn jump_name(i: usize) -> String {
     format!("manifold jump {}", i + 1)
 }
 
-type Slot = Arc<Mutex<Option<Result<Manifold, String>>>>;
+/// What a trace publishes: the partial curve so far and, once finished, the result.
+#[derive(Debug, Default)]
+struct Published {
+    partial: Vec<ManifoldPoint>,
+    result: Option<Result<Manifold, String>>,
+}
 
-/// One trace: what it was traced for and its result (once there).
+type Slot = Arc<Mutex<Published>>;
+
+/// One trace: what it was traced for, the job when time-sliced on the UI thread, the partial
+/// curve so far and its result (once there).
 #[derive(Debug)]
 struct Trace {
     robot: Robot,
     locked: Vec<usize>,
     pose: Frame,
     slot: Slot,
+    /// The job, when it is stepped by [`ManifoldPanel::on_frame`] (browser, or not threaded).
+    sliced: Option<Box<ManifoldJob>>,
+    /// The points traced so far of the curve in progress (the last curve's while the IK
+    /// starts run), for drawing.
+    partial: Arc<Vec<ManifoldPoint>>,
     done: Option<Result<Arc<Manifold>, String>>,
     cancel: Arc<AtomicBool>,
     started: web_time::Instant,
@@ -76,6 +94,70 @@ impl Drop for Trace {
             .store(true, std::sync::atomic::Ordering::Relaxed);
     }
 }
+
+/// Units of `job` for up to `budget_ms` (at least one), the partial curve published (when not
+/// empty) and the result once finished; a panic in a unit is caught and published as the
+/// failure (natively; in wasm a panic aborts). Returns whether units remain.
+fn advance(job: &mut ManifoldJob, slot: &Slot, budget_ms: f64) -> bool {
+    let t0 = web_time::Instant::now();
+    let stepped = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        while job.step() {
+            if t0.elapsed().as_secs_f64() * 1e3 >= budget_ms {
+                return (true, job.partial());
+            }
+        }
+        (false, Vec::new())
+    }));
+    let Ok(mut out) = slot.lock() else {
+        return false;
+    };
+    match stepped {
+        Ok((true, partial)) => {
+            if !partial.is_empty() {
+                out.partial = partial;
+            }
+            true
+        }
+        Ok((false, _)) => {
+            out.result = Some(
+                job.result()
+                    .cloned()
+                    .ok_or_else(|| "the trace ended without a result".to_owned()),
+            );
+            false
+        }
+        Err(_) => {
+            out.result = Some(Err("the trace failed (panic)".to_owned()));
+            false
+        }
+    }
+}
+
+/// Steps `job` to its end on a background thread, publishing the partial curve at most every
+/// [`SNAPSHOT_MS`] and asking `ctx` to repaint; stops when `cancel` is raised.
+fn spawn(mut job: Box<ManifoldJob>, slot: Slot, cancel: Arc<AtomicBool>, ctx: egui::Context) {
+    let failed = slot.clone();
+    let body = move || {
+        while !cancel.load(std::sync::atomic::Ordering::Relaxed) {
+            let more = advance(&mut job, &slot, SNAPSHOT_MS);
+            ctx.request_repaint();
+            if !more {
+                break;
+            }
+        }
+    };
+    let spawned = std::thread::Builder::new()
+        .name("ftarm-manifold".to_owned())
+        .spawn(body);
+    if let Err(e) = spawned
+        && let Ok(mut s) = failed.lock()
+    {
+        s.result = Some(Err(format!("cannot start the trace thread: {e}")));
+    }
+}
+
+/// The browser steps a trace for this long per frame, ms.
+pub const FRAME_BUDGET_MS: f64 = 8.0;
 
 /// The Manifold window's state for the status element.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -100,6 +182,8 @@ pub struct ManifoldStatus {
     pub seconds: Option<f64>,
     /// Ghost arms drawn in the 3D view.
     pub ghosts: usize,
+    /// While tracing, the points traced so far of the curve in progress (0 once done).
+    pub partial_points: usize,
 }
 
 /// Ghost arms drawn along the shown component (besides the best one).
@@ -115,6 +199,7 @@ pub struct ManifoldPanel {
     /// Draw ghost arms along the shown component in the 3D view.
     pub show_ghosts: bool,
     threaded: bool,
+    frame_budget_ms: f64,
     trace: Option<Trace>,
     shown: usize,
     transform: Option<PlotTransform>,
@@ -129,6 +214,7 @@ impl Default for ManifoldPanel {
             show_sigma: false,
             show_ghosts: true,
             threaded: cfg!(not(target_arch = "wasm32")),
+            frame_budget_ms: FRAME_BUDGET_MS,
             trace: None,
             shown: 0,
             transform: None,
@@ -142,6 +228,16 @@ impl ManifoldPanel {
     /// Traces on the UI thread even natively (tests).
     pub fn set_threaded(&mut self, threaded: bool) {
         self.threaded = threaded;
+    }
+
+    /// How long a time-sliced trace is stepped per frame, ms ([`FRAME_BUDGET_MS`] by default;
+    /// 0: one unit a frame, which makes the frames of a trace deterministic for tests).
+    pub fn set_frame_budget_ms(&mut self, ms: f64) {
+        self.frame_budget_ms = if ms.is_finite() {
+            ms.max(0.0)
+        } else {
+            FRAME_BUDGET_MS
+        };
     }
 
     /// Traces the manifold through `model`'s configuration with ρ = `rho` (replacing a trace
@@ -158,50 +254,45 @@ impl ManifoldPanel {
             locked: locked.clone(),
             ..ManifoldConfig::default()
         };
-        let trace = Trace {
+        let mut trace = Trace {
             pose: end_frame(&robot, &theta),
             robot: robot.clone(),
             locked,
-            slot: Arc::new(Mutex::new(None)),
+            slot: Arc::new(Mutex::new(Published::default())),
+            sliced: None,
+            partial: Arc::new(Vec::new()),
             done: None,
             cancel: Arc::new(AtomicBool::new(false)),
             started: web_time::Instant::now(),
             seconds: None,
         };
-        let (slot, cancel, repaint) = (trace.slot.clone(), trace.cancel.clone(), ctx.clone());
-        let run = move || {
-            let progress = |_: usize, _: usize| {};
-            let control = Control {
-                progress: &progress,
-                cancel: &cancel,
-            };
-            let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                trace_manifold(&robot, &theta, &config, control).map_err(|e| e.to_string())
-            }))
-            .unwrap_or_else(|_| Err("the trace failed (panic)".to_owned()));
-            if let Ok(mut s) = slot.lock() {
-                *s = Some(result);
+        match ManifoldJob::new(&robot, &theta, &config) {
+            Err(e) => {
+                if let Ok(mut s) = trace.slot.lock() {
+                    s.result = Some(Err(e.to_string()));
+                }
             }
-            repaint.request_repaint();
-        };
-        if self.threaded {
-            let spawned = std::thread::Builder::new()
-                .name("ftarm-manifold".to_owned())
-                .spawn(run);
-            if let Err(e) = spawned
-                && let Ok(mut s) = trace.slot.lock()
-            {
-                *s = Some(Err(format!("cannot start the trace thread: {e}")));
-            }
-        } else {
-            run();
+            Ok(job) if self.threaded && cfg!(not(target_arch = "wasm32")) => spawn(
+                Box::new(job),
+                trace.slot.clone(),
+                trace.cancel.clone(),
+                ctx.clone(),
+            ),
+            Ok(job) => trace.sliced = Some(Box::new(job)),
         }
         self.trace = Some(trace);
         self.poll();
     }
 
-    /// Picks up a finished trace; called every frame.
+    /// Steps a time-sliced trace for [`FRAME_BUDGET_MS`] and picks up its partial curve and
+    /// result (a threaded trace's too); called every frame.
     pub fn on_frame(&mut self, ctx: &egui::Context) {
+        if let Some(t) = &mut self.trace
+            && let Some(job) = &mut t.sliced
+            && !advance(job, &t.slot, self.frame_budget_ms)
+        {
+            t.sliced = None;
+        }
         self.poll();
         if self.is_tracing() {
             ctx.request_repaint();
@@ -209,13 +300,31 @@ impl ManifoldPanel {
     }
 
     fn poll(&mut self) {
-        if let Some(t) = &mut self.trace
-            && t.done.is_none()
-            && let Some(r) = t.slot.lock().ok().and_then(|mut s| s.take())
-        {
+        let Some(t) = &mut self.trace else {
+            return;
+        };
+        if t.done.is_some() {
+            return;
+        }
+        let Ok(mut s) = t.slot.lock() else {
+            return;
+        };
+        if !s.partial.is_empty() {
+            t.partial = Arc::new(std::mem::take(&mut s.partial));
+        }
+        if let Some(r) = s.result.take() {
+            drop(s);
             t.seconds = Some(t.started.elapsed().as_secs_f64());
             t.done = Some(r.map(Arc::new));
+            t.partial = Arc::new(Vec::new());
         }
+    }
+
+    /// The points traced so far of the curve in progress while tracing (empty otherwise).
+    pub fn partial(&self) -> Arc<Vec<ManifoldPoint>> {
+        self.trace
+            .as_ref()
+            .map_or_else(|| Arc::new(Vec::new()), |t| t.partial.clone())
     }
 
     /// The ghost arms of the shown component while the window is open: [`GHOSTS`] poses
@@ -346,6 +455,7 @@ impl ManifoldPanel {
                 .map(|(c, i, _)| m.as_ref().map_or(0.0, |m| m.components[c].points[i].s)),
             seconds: t.seconds,
             ghosts: self.ghosts(model).len(),
+            partial_points: t.partial.len(),
         })
     }
 
@@ -400,11 +510,12 @@ impl ManifoldPanel {
             return None;
         };
         let Some(result) = trace.result() else {
-            ui.add(egui::Spinner::new());
-            ui.label(format!(
-                "tracing... {:.1} s",
-                trace.started.elapsed().as_secs_f64()
-            ));
+            let (partial, secs) = (trace.partial.clone(), trace.started.elapsed().as_secs_f64());
+            ui.horizontal(|ui| {
+                ui.add(egui::Spinner::new());
+                ui.label(format!("tracing… {} points ({secs:.1} s)", partial.len()));
+            });
+            partial_plot(ui, &partial);
             return None;
         };
         let manifold = match result {
@@ -519,7 +630,7 @@ impl ManifoldPanel {
         c: &ManifoldComponent,
         current: Option<usize>,
     ) -> Option<usize> {
-        let line = |f: &dyn Fn(&ftarm::analysis::self_motion_manifold::ManifoldPoint) -> f64| {
+        let line = |f: &dyn Fn(&ManifoldPoint) -> f64| {
             c.points
                 .iter()
                 .map(|p| [p.s, finite(f(p))])
@@ -582,6 +693,27 @@ impl ManifoldPanel {
             .min_by(|a, b| (a.1.s - s).abs().total_cmp(&(b.1.s - s).abs()))
             .map(|(i, _)| i)
     }
+}
+
+/// K against s of the points traced so far (while tracing; no interaction).
+fn partial_plot(ui: &mut Ui, partial: &[ManifoldPoint]) {
+    let k: PlotPoints<'_> = partial.iter().map(|p| [p.s, finite(p.k)]).collect();
+    Plot::new("manifold_partial_plot")
+        .height(220.0)
+        .legend(Legend::default())
+        .include_y(0.0)
+        .x_axis_label("arc length s from the start (rad)")
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .allow_boxed_zoom(false)
+        .show(ui, |p| {
+            p.line(
+                Line::new(format!("K, tracing… {} points", partial.len()), k)
+                    .color(palette::K_LINE)
+                    .width(2.0),
+            );
+        });
 }
 
 /// The component and point nearest `theta` (angles wrapped), within [`ON_CURVE`].

@@ -380,3 +380,81 @@ fn ghost_arms_hold_the_pose_along_the_loop() {
     assert_eq!(status(&h).ghosts, 0);
     assert_eq!(h.state().view().ghosts_drawn(), 0);
 }
+
+#[test]
+fn a_time_sliced_trace_grows_over_frames_and_equals_the_cores() {
+    let mut app = at_eq18();
+    app.manifold_mut().set_threaded(false);
+    // One unit (at most 16 predictor–corrector iterations) a frame: deterministic frames.
+    app.manifold_mut().set_frame_budget_ms(0.0);
+    let mut h = harness(app);
+    h.get_by_label(manifold_panel::OPEN).click();
+    h.run_steps(2);
+    h.get_by_label(manifold_panel::TRACE).click();
+    h.step();
+    // Every frame steps the job for a few milliseconds: the trace takes many frames, each
+    // showing the points so far.
+    let mut seen = Vec::new();
+    let mut drawn = false;
+    while h.state().manifold().is_tracing() {
+        let s = status(&h);
+        assert_eq!(s.state, "tracing");
+        assert_eq!(s.partial_points, h.state().manifold().partial().len());
+        seen.push(s.partial_points);
+        drawn |= s.partial_points > 0
+            && h.query_all_by_label_contains(&format!("tracing… {} points", s.partial_points))
+                .next()
+                .is_some();
+        assert!(seen.len() < 20_000, "the trace does not end");
+        h.step();
+    }
+    h.run_steps(2);
+    println!(
+        "time-sliced eq. 18 trace, one unit a frame: {} frames, partial points seen {seen:?}",
+        seen.len()
+    );
+    assert!(seen.len() > 1, "the trace took {} frame(s)", seen.len());
+    assert!(drawn, "the partial loop's label was never drawn");
+    // The loop grows: the count rises frame by frame (by at most 16 points, a unit's
+    // iterations) up to the loop's 393 points, shown while the loop is assembled and the IK
+    // starts run; then each further component found by IK starts again from its first point.
+    let top = seen
+        .iter()
+        .position(|&n| n == 393)
+        .expect("the whole loop shown");
+    let first = seen
+        .iter()
+        .position(|&n| n > 0)
+        .expect("partial points seen");
+    assert!(first < top && top - first >= 393 / 16, "{seen:?}");
+    for w in seen[first..=top].windows(2) {
+        assert!(w[0] < w[1] && w[1] - w[0] <= 16, "{seen:?}");
+    }
+    assert!(
+        seen.len() > 393 / 16 + manifold_panel::STARTS,
+        "{} frames",
+        seen.len()
+    );
+    let s = status(&h);
+    assert_eq!(s.state, "done");
+    assert_eq!(s.partial_points, 0);
+    assert_eq!(s.points, 393);
+    // The same trace as the core's with the panel's configuration.
+    let robot = h.state().model().robot().clone();
+    let theta = h.state().model().theta().to_vec();
+    let config = ftarm::analysis::self_motion_manifold::ManifoldConfig {
+        rho: h.state().selfmotion().rho,
+        starts: manifold_panel::STARTS,
+        ..Default::default()
+    };
+    let core = ftarm::analysis::self_motion_manifold::trace_manifold(
+        &robot,
+        &theta,
+        &config,
+        ftarm::analysis::Control::silent(),
+    )
+    .expect("traces");
+    let m = h.state().manifold().manifold().expect("traced");
+    assert!(*m == core, "the panel's trace differs from the core's");
+    assert!((m.components[0].best.k - 0.366_821).abs() < 5e-7);
+}
