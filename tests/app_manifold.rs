@@ -119,6 +119,20 @@ fn tracing_at_eq18_gives_a_closed_loop_through_the_papers_k() {
     assert!((k0 - K_EQ18).abs() < 1e-6, "K at eq. 18 = {k0}");
     let secs = trace(&mut h);
     let s = status(&h);
+    assert_eq!(s.partial_points, 0);
+    // The thread stepped the core's job: the same manifold as `trace_manifold`.
+    let core = ftarm::analysis::self_motion_manifold::trace_manifold(
+        h.state().model().robot(),
+        h.state().model().theta(),
+        &ftarm::analysis::self_motion_manifold::ManifoldConfig {
+            rho: h.state().selfmotion().rho,
+            starts: manifold_panel::STARTS,
+            ..Default::default()
+        },
+        ftarm::analysis::Control::silent(),
+    )
+    .expect("traces");
+    assert!(*h.state().manifold().manifold().expect("traced") == core);
     println!(
         "eq. 18 trace: {} points, closed {}, k_max {:.6}, {} components, length {:.3} rad, \
          {:.3} s (threaded, test build)",

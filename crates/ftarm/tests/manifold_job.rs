@@ -8,7 +8,7 @@ use ftarm::analysis::ik::end_frame;
 use ftarm::analysis::job::Job;
 use ftarm::analysis::manifold_job::{ManifoldJob, UNIT_ITERATIONS};
 use ftarm::analysis::self_motion_manifold::{
-    Manifold, ManifoldConfig, ManifoldPoint, ManifoldTask, trace_manifold,
+    CurveEnd, Manifold, ManifoldConfig, ManifoldPoint, ManifoldTask, trace_manifold,
 };
 use ftarm::model::robot::Robot;
 use ftarm::preset;
@@ -154,7 +154,7 @@ fn stepping_the_eq18_job_equals_trace_manifold_and_grows_the_loop() {
 }
 
 #[test]
-fn stepped_jobs_equal_trace_manifold_for_open_arcs_samples_and_a_single_point() {
+fn stepped_jobs_equal_trace_manifold_for_a_position_loop_samples_and_a_single_point() {
     let robot = preset("optimized").expect("preset");
     let theta = eq18();
     let configs = [
@@ -182,6 +182,44 @@ fn stepped_jobs_equal_trace_manifold_for_open_arcs_samples_and_a_single_point() 
         assert!(run.manifold == direct, "{cfg:?}: the stepped job differs");
         assert_partial_is_the_curve(&run);
     }
+}
+
+#[test]
+fn an_open_arc_is_traced_both_ways_and_its_partial_runs_through_the_start() {
+    // The Panda off its home: an arc ending at joint limits both ways (the half along −t
+    // drawn at s < 0 while it grows).
+    let robot = preset("panda").expect("preset");
+    let theta: Vec<f64> = robot
+        .home()
+        .iter()
+        .enumerate()
+        .map(|(i, x)| x + 0.3 * ((i * 7) % 5) as f64 - 0.5)
+        .collect();
+    let cfg = ManifoldConfig {
+        starts: 8,
+        ..ManifoldConfig::default()
+    };
+    let run = step_to_end(&robot, &theta, &cfg);
+    let direct = trace_manifold(&robot, &theta, &cfg, Control::silent()).expect("traces");
+    assert!(
+        run.manifold == direct,
+        "the stepped job differs from trace_manifold"
+    );
+    let c = &run.manifold.components[0];
+    assert!(!c.closed);
+    assert!(matches!(
+        c.ends,
+        [CurveEnd::JointLimit(_), CurveEnd::JointLimit(_)]
+    ));
+    assert!(
+        c.start > 0 && c.start + 1 < c.points.len(),
+        "start {}",
+        c.start
+    );
+    let partial = &run.last_partials[0];
+    assert!(partial[0].s < 0.0 && partial[c.start].s == 0.0);
+    assert_eq!(partial[c.start].theta, theta);
+    assert_partial_is_the_curve(&run);
 }
 
 #[test]
