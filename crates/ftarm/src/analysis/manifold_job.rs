@@ -13,6 +13,9 @@
 //!   component begins the tracing of a new one with the units above;
 //! - for n − m > 1, up to [`UNIT_ITERATIONS`] steps of the seeded sampling walks.
 //!
+//! The Table III loop through eq. 18 (393 points) takes 27 units alone (25 of tracing, the
+//! assembly, the refinement) and 205 with the app's 16 IK starts (7 components).
+//!
 //! The same operations run in the same order as one uninterrupted trace, so
 //! [`super::self_motion_manifold::trace_manifold`] (which runs this job to its end) gives the
 //! same result bit for bit.
