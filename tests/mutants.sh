@@ -14,7 +14,7 @@
 #   kernel   — the fast kernel's failure values and pruning test (kernel/failure.rs:
 #              failure_values_from_gram, proves, Pruner::proves_above) and the ascent
 #              analysis's worst failure and runner-up (kernel/ascent.rs: Failures::smallest,
-#              runner_up, margin); the kernel and gradient tests and the unit tests.
+#              runner_up, margin); the kernel, gradient and stepper tests and the unit tests.
 # About 170 mutants; on 2 shared cores about 20–50 s each: stepper ~30 min, measures ~20 min,
 # kernel ~30 min.
 #
@@ -68,7 +68,9 @@ for group in "${groups[@]}"; do
             files=(crates/ftarm/src/kernel/failure.rs crates/ftarm/src/kernel/ascent.rs)
             functions=('in failure_values_from_gram' 'in (proves|Pruner::proves_above)$'
                 "in Failures<'a>::(smallest|runner_up|margin)")
-            tests=(--lib --test=kernel --test=gradients)
+            # The ascent analysis's runner-up and probes steer the stepper's steps: its tests
+            # guard them too.
+            tests=(--lib --test=kernel --test=gradients --test=stepper)
             ;;
         *)
             echo "unknown group $group (stepper, measures, kernel)" >&2

@@ -131,6 +131,19 @@ fn presets_match_the_reference_svd() {
             fallbacks += check_failures(&robot, &kernel, &theta);
         }
         eprintln!("{key}: {fallbacks} fallbacks in 3001 configurations");
+        // The fallback count is the kernel's own report of the failures it could not certify
+        // (and handed to the exact SVD): measured 663 (PA-10, whose K ≡ 0 leaves σ₆ of ᶠJ at
+        // round-off), 39 and 34 on these seeded configurations. A band around them holds the
+        // counter to what it counts (a counter stuck at 0, or counting lanes past n, fails).
+        let measured = match key {
+            "pa10" => 663.0,
+            "modified" => 39.0,
+            _ => 34.0,
+        };
+        assert!(
+            (0.75 * measured..=1.33 * measured).contains(&f64::from(fallbacks)),
+            "{key}: {fallbacks} fallbacks, measured {measured}"
+        );
     }
 }
 
@@ -174,6 +187,11 @@ fn random_arms_of_both_conventions_match_the_reference_svd() {
         }
     }
     eprintln!("random arms: {total_fallbacks} fallbacks in {checked} configurations");
+    // Measured 1187 in 6000 (n = 3 and 6 arms have K ≡ 0: their failures are all uncertain).
+    assert!(
+        (890..=1580).contains(&total_fallbacks),
+        "{total_fallbacks} fallbacks, measured 1187"
+    );
 }
 
 #[test]
