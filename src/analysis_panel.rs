@@ -294,15 +294,7 @@ impl AnalysisPanel {
     /// frame's duration in seconds.
     pub fn on_frame(&mut self, ctx: &egui::Context, frame_dt: f64) {
         if let Some(r) = &mut self.run {
-            let budget = (0.5 * frame_dt * 1e3).clamp(FRAME_BUDGET_MS, MAX_FRAME_BUDGET_MS);
-            r.runner.on_frame(if budget.is_finite() {
-                budget
-            } else {
-                FRAME_BUDGET_MS
-            });
-            if r.runner.state() == RunState::Running {
-                ctx.request_repaint();
-            }
+            r.runner.on_frame_dt(ctx, frame_dt);
         }
     }
 

@@ -368,6 +368,23 @@ impl Runner {
         }
     }
 
+    /// A frame of a time-sliced run: units for half the last frame's duration `frame_dt`
+    /// (seconds), between [`crate::analysis_panel::FRAME_BUDGET_MS`] and
+    /// [`crate::analysis_panel::MAX_FRAME_BUDGET_MS`], and another frame asked for while it
+    /// runs (threaded runs ask from their thread).
+    pub fn on_frame_dt(&mut self, ctx: &egui::Context, frame_dt: f64) {
+        use crate::analysis_panel::{FRAME_BUDGET_MS, MAX_FRAME_BUDGET_MS};
+        let budget = (0.5 * frame_dt * 1e3).clamp(FRAME_BUDGET_MS, MAX_FRAME_BUDGET_MS);
+        self.on_frame(if budget.is_finite() {
+            budget
+        } else {
+            FRAME_BUDGET_MS
+        });
+        if self.state() == RunState::Running {
+            ctx.request_repaint();
+        }
+    }
+
     /// Stops the run after the unit in progress.
     pub fn cancel(&mut self) {
         match &self.backend {

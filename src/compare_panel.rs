@@ -9,7 +9,6 @@
 use egui::{DragValue, ProgressBar, RichText, Ui};
 use egui_plot::{Bar, BarChart, BoxElem, BoxPlot, BoxSpread, Legend, Plot};
 
-use super::analysis_panel::{FRAME_BUDGET_MS, MAX_FRAME_BUDGET_MS};
 use super::analysis_runner::{AnyJob, CompareOutcome, Outcome, RunState, Runner, Spec};
 use super::file_io::{TextKind, save_text};
 use super::palette;
@@ -360,15 +359,7 @@ impl ComparePanel {
     /// frame's duration in seconds (the Analyses window's budget).
     pub fn on_frame(&mut self, ctx: &egui::Context, frame_dt: f64) {
         if let Some(r) = &mut self.run {
-            let budget = (0.5 * frame_dt * 1e3).clamp(FRAME_BUDGET_MS, MAX_FRAME_BUDGET_MS);
-            r.runner.on_frame(if budget.is_finite() {
-                budget
-            } else {
-                FRAME_BUDGET_MS
-            });
-            if r.runner.state() == RunState::Running {
-                ctx.request_repaint();
-            }
+            r.runner.on_frame_dt(ctx, frame_dt);
         }
     }
 

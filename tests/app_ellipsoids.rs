@@ -5,6 +5,9 @@
 //! And the GPU side's geometry: the sphere mesh winds outward, and an instance maps it onto
 //! the ellipsoid with normals along the surface's.
 
+mod common;
+
+use common::click_at;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use ftarm::model::presets::preset;
@@ -54,19 +57,6 @@ fn assert_axes(got: Option<[f32; 3]>, want: &[f64], what: &str) {
 
 fn pointer_to(h: &mut Harness<'static, FtApp>, pos: egui::Pos2) {
     h.event(egui::Event::PointerMoved(pos));
-    h.run_steps(2);
-}
-
-fn click_at(h: &mut Harness<'static, FtApp>, pos: egui::Pos2) {
-    let button = |pressed| egui::Event::PointerButton {
-        pos,
-        button: egui::PointerButton::Primary,
-        pressed,
-        modifiers: egui::Modifiers::default(),
-    };
-    h.event(egui::Event::PointerMoved(pos));
-    h.event(button(true));
-    h.event(button(false));
     h.run_steps(2);
 }
 

@@ -4,8 +4,11 @@
 //! loop's best; a pose change makes the trace stale; a jump to another component keeps the
 //! pose; a joint of seven locked leaves a single point.
 
+mod common;
+
 use std::time::{Duration, Instant};
 
+use common::click_at;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use ftarm::kernel::Chain;
@@ -71,20 +74,6 @@ fn pose_distance(robot: &ftarm::model::robot::Robot, a: &[f64], b: &[f64]) -> f6
     (fa.translation - fb.translation)
         .amax()
         .max((fa.rotation - fb.rotation).amax())
-}
-
-fn click_at(h: &mut Harness<'static, FtApp>, pos: egui::Pos2) {
-    let button = |pressed| egui::Event::PointerButton {
-        pos,
-        button: egui::PointerButton::Primary,
-        pressed,
-        modifiers: egui::Modifiers::default(),
-    };
-    h.event(egui::Event::PointerMoved(pos));
-    h.event(button(true));
-    h.event(button(false));
-    h.step();
-    h.run_steps(2);
 }
 
 /// Steps frames until the glide along the manifold ends; every frame's θ must hold the pose of
