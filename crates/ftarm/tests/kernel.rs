@@ -665,3 +665,46 @@ fn windowed_runner_up_is_the_runner_up_inside_the_window() {
         "inside {inside}, outside {outside}"
     );
 }
+
+/// The branch and bound of the ascent analysis prunes: on seeded configurations of the Table
+/// III arm and the Panda it computes σ₆ for only part of the seven failures (the rest proven
+/// above K or above the runner-up window without a factorisation of their own): 1.49 and 1.40
+/// of 7 per analysis, measured. A ±15 % band holds the pruning to them (a margin or window
+/// that stops the pruning, or solves twice, fails), and no analysis solves more than n.
+#[test]
+fn the_ascent_analysis_prunes_most_failures() {
+    for (key, measured) in [("optimized", MEAN_SOLVES[0]), ("panda", MEAN_SOLVES[1])] {
+        let robot = preset(key).expect("preset");
+        let kernel = FaultKernel::new(&robot);
+        let mut rng = SmallRng::seed_from_u64(17);
+        let (mut solves, mut count) = (0usize, 0usize);
+        for _ in 0..2000 {
+            let theta: Vec<f64> = robot
+                .joints()
+                .iter()
+                .map(|j| match j.limits {
+                    Some([lo, hi]) => rng.random_range(lo..hi),
+                    None => rng.random_range(-std::f64::consts::PI..std::f64::consts::PI),
+                })
+                .collect();
+            let a = analyze_ascent_within(&kernel.evaluate(&theta), 0.05);
+            assert!(
+                a.solved >= 1 && a.solved <= robot.dof(),
+                "{key}: {} solves",
+                a.solved
+            );
+            solves += a.solved;
+            count += 1;
+        }
+        let mean = solves as f64 / count as f64;
+        eprintln!("{key}: {mean:.3} failures solved per ascent analysis (of 7)");
+        assert!(
+            (0.85 * measured..=1.15 * measured).contains(&mean),
+            "{key}: {mean:.3} solves per analysis, measured {measured}"
+        );
+    }
+}
+
+/// Mean failures solved per ascent analysis (window 0.05, 2000 seeded configurations), Table
+/// III arm and Panda, measured 2026-12-18.
+const MEAN_SOLVES: [f64; 2] = [1.490, 1.400];

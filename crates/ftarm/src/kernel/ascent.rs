@@ -85,6 +85,9 @@ pub struct AscentAnalysis {
     /// The LDLᵀ factors of G = JJᵀ (all n columns) when G is numerically positive definite
     /// and n > 6: what [`crate::solvers::GramSolver::new`] would compute for J.
     pub gram: Option<Ldlt>,
+    /// Failures whose σ₆ was computed (the branch and bound proved the others above K, or
+    /// above the runner-up window, without computing them); n on the full lane path.
+    pub solved: usize,
 }
 
 impl AscentAnalysis {
@@ -102,6 +105,7 @@ impl AscentAnalysis {
             runner_up,
             probes,
             gram: None,
+            solved: eval.n,
         }
     }
 }
@@ -305,6 +309,8 @@ struct Failures<'a> {
     /// that enough remain besides F and f′).
     solved: [(usize, [f64; 6]); PROBE_FAILURES + 2],
     solved_count: usize,
+    /// Failures solved in all.
+    solves: usize,
 }
 
 impl<'a> Failures<'a> {
@@ -337,6 +343,7 @@ impl<'a> Failures<'a> {
             best: [None, None],
             solved: [(0, [0.0; 6]); PROBE_FAILURES + 2],
             solved_count: 0,
+            solves: 0,
         }
     }
 
@@ -346,6 +353,7 @@ impl<'a> Failures<'a> {
     }
 
     fn solve(&mut self, f: usize) {
+        self.solves += 1;
         let (g, columns, scale) = (self.g, self.columns, self.scale);
         let found =
             secular(g, self.base, columns, f, self.pole, self.floor, scale).unwrap_or_else(|| {
@@ -477,6 +485,7 @@ pub fn analyze_ascent_within(eval: &ChainEval, reach: f64) -> AscentAnalysis {
         runner_up: None,
         probes: None,
         gram: Some(base),
+        solved: 0,
     };
     if let Some((_, u, v)) = vectors(&first, columns, Some(worst)) {
         contract(eval, &u, &v[..n], &mut out.grad_k[..n]);
@@ -490,6 +499,7 @@ pub fn analyze_ascent_within(eval: &ChainEval, reach: f64) -> AscentAnalysis {
     } else {
         window
     });
+    out.solved = failures.solves;
     let second_f = second.map_or(worst, |(f, _)| f);
     out.runner_up = second.map(|(f, s)| RunnerUp::new(f, s.sigma, s.u, s.vector_ok));
     let (Some((s1, u1, v1)), Some((s6, u6, v6))) = (
