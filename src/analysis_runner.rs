@@ -183,6 +183,20 @@ fn step_caught(job: &mut AnyJob) -> Result<bool, String> {
     })
 }
 
+/// The work a time-sliced run gets in a frame, ms: half the last frame's duration `frame_dt`
+/// (seconds), between [`crate::analysis_panel::FRAME_BUDGET_MS`] and
+/// [`crate::analysis_panel::MAX_FRAME_BUDGET_MS`] — a slow (software) renderer then still
+/// gives the work a fair share without stalling the UI.
+pub fn slice_budget_ms(frame_dt: f64) -> f64 {
+    use crate::analysis_panel::{FRAME_BUDGET_MS, MAX_FRAME_BUDGET_MS};
+    let budget = (0.5 * frame_dt * 1e3).clamp(FRAME_BUDGET_MS, MAX_FRAME_BUDGET_MS);
+    if budget.is_finite() {
+        budget
+    } else {
+        FRAME_BUDGET_MS
+    }
+}
+
 /// Where a run stands.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum RunState {
@@ -368,18 +382,11 @@ impl Runner {
         }
     }
 
-    /// A frame of a time-sliced run: units for half the last frame's duration `frame_dt`
-    /// (seconds), between [`crate::analysis_panel::FRAME_BUDGET_MS`] and
-    /// [`crate::analysis_panel::MAX_FRAME_BUDGET_MS`], and another frame asked for while it
-    /// runs (threaded runs ask from their thread).
+    /// A frame of a time-sliced run: units for [`slice_budget_ms`] of the last frame's
+    /// duration `frame_dt` (seconds), and another frame asked for while it runs (threaded runs
+    /// ask from their thread).
     pub fn on_frame_dt(&mut self, ctx: &egui::Context, frame_dt: f64) {
-        use crate::analysis_panel::{FRAME_BUDGET_MS, MAX_FRAME_BUDGET_MS};
-        let budget = (0.5 * frame_dt * 1e3).clamp(FRAME_BUDGET_MS, MAX_FRAME_BUDGET_MS);
-        self.on_frame(if budget.is_finite() {
-            budget
-        } else {
-            FRAME_BUDGET_MS
-        });
+        self.on_frame(slice_budget_ms(frame_dt));
         if self.state() == RunState::Running {
             ctx.request_repaint();
         }

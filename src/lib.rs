@@ -348,7 +348,7 @@ impl FtApp {
             ctx.request_repaint();
         }
         self.analyses.on_frame(ctx, dt);
-        self.manifold.on_frame(ctx);
+        self.manifold.on_frame(ctx, dt);
         if let Some(theta) = self.manifold.advance_glide(&self.model, motion_dt) {
             // Gliding along the traced manifold (a click on its plot): the pose is held.
             self.selfmotion.pause();

@@ -11,7 +11,8 @@
 //! The trace is the core's resumable [`ManifoldJob`] (the same units as `trace_manifold`, so
 //! the same result): natively a thread steps it and publishes the partial curve at most every
 //! [`SNAPSHOT_MS`]; in the browser (and with [`ManifoldPanel::set_threaded`]`(false)`) it is
-//! stepped for [`FRAME_BUDGET_MS`] per frame on the UI thread. Either way K against s of the
+//! stepped on the UI thread for [`crate::analysis_runner::slice_budget_ms`] per frame (half
+//! the frame's duration, 12–60 ms), as the Analyses window's runs are. Either way K against s of the
 //! points traced so far is drawn while the loop grows ("tracing… N points").
 
 use std::sync::atomic::AtomicBool;
@@ -156,9 +157,6 @@ fn spawn(mut job: Box<ManifoldJob>, slot: Slot, cancel: Arc<AtomicBool>, ctx: eg
     }
 }
 
-/// The browser steps a trace for this long per frame, ms.
-pub const FRAME_BUDGET_MS: f64 = 8.0;
-
 /// The Manifold window's state for the status element.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ManifoldStatus {
@@ -182,6 +180,8 @@ pub struct ManifoldStatus {
     pub seconds: Option<f64>,
     /// Ghost arms drawn in the 3D view.
     pub ghosts: usize,
+    /// Whether the arm is gliding along the manifold to a clicked point.
+    pub gliding: bool,
     /// While tracing, the points traced so far of the curve in progress (0 once done).
     pub partial_points: usize,
 }
@@ -199,7 +199,8 @@ pub struct ManifoldPanel {
     /// Draw ghost arms along the shown component in the 3D view.
     pub show_ghosts: bool,
     threaded: bool,
-    frame_budget_ms: f64,
+    /// A fixed budget per frame (tests), else the Analyses window's by frame time.
+    frame_budget_ms: Option<f64>,
     trace: Option<Trace>,
     shown: usize,
     transform: Option<PlotTransform>,
@@ -214,7 +215,7 @@ impl Default for ManifoldPanel {
             show_sigma: false,
             show_ghosts: true,
             threaded: cfg!(not(target_arch = "wasm32")),
-            frame_budget_ms: FRAME_BUDGET_MS,
+            frame_budget_ms: None,
             trace: None,
             shown: 0,
             transform: None,
@@ -230,14 +231,11 @@ impl ManifoldPanel {
         self.threaded = threaded;
     }
 
-    /// How long a time-sliced trace is stepped per frame, ms ([`FRAME_BUDGET_MS`] by default;
-    /// 0: one unit a frame, which makes the frames of a trace deterministic for tests).
+    /// How long a time-sliced trace is stepped per frame, ms (by default
+    /// [`crate::analysis_runner::slice_budget_ms`] of the frame time; 0: one unit a frame,
+    /// which makes the frames of a trace deterministic for tests; not finite: the default).
     pub fn set_frame_budget_ms(&mut self, ms: f64) {
-        self.frame_budget_ms = if ms.is_finite() {
-            ms.max(0.0)
-        } else {
-            FRAME_BUDGET_MS
-        };
+        self.frame_budget_ms = ms.is_finite().then(|| ms.max(0.0));
     }
 
     /// Traces the manifold through `model`'s configuration with ρ = `rho` (replacing a trace
@@ -284,12 +282,16 @@ impl ManifoldPanel {
         self.poll();
     }
 
-    /// Steps a time-sliced trace for [`FRAME_BUDGET_MS`] and picks up its partial curve and
-    /// result (a threaded trace's too); called every frame.
-    pub fn on_frame(&mut self, ctx: &egui::Context) {
+    /// Steps a time-sliced trace for its budget of the last frame's duration `frame_dt`
+    /// (seconds) and picks up its partial curve and result (a threaded trace's too); called
+    /// every frame.
+    pub fn on_frame(&mut self, ctx: &egui::Context, frame_dt: f64) {
+        let budget = self
+            .frame_budget_ms
+            .unwrap_or_else(|| super::analysis_runner::slice_budget_ms(frame_dt));
         if let Some(t) = &mut self.trace
             && let Some(job) = &mut t.sliced
-            && !advance(job, &t.slot, self.frame_budget_ms)
+            && !advance(job, &t.slot, budget)
         {
             t.sliced = None;
         }
@@ -455,6 +457,7 @@ impl ManifoldPanel {
                 .map(|(c, i, _)| m.as_ref().map_or(0.0, |m| m.components[c].points[i].s)),
             seconds: t.seconds,
             ghosts: self.ghosts(model).len(),
+            gliding: self.is_gliding(),
             partial_points: t.partial.len(),
         })
     }

@@ -85,8 +85,10 @@ export async function manifoldChecks(page, view, shot = "") {
     const after = await waitFor(async () => {
       await page.mouse.move(view[0] + view[2] / 2, view[1] + view[3] / 2 + Math.random() * 4);
       const s = await status(page);
-      return s && s.theta_deg.some((t, i) => Math.abs(t - before.theta_deg[i]) > 1e-3) ? s : null;
-    }, `θ to move after a click on the manifold plot at ${frac}`, 10000);
+      const moved = s && s.theta_deg.some((t, i) => Math.abs(t - before.theta_deg[i]) > 1e-3);
+      // The arm glides there through the traced points: wait for the end of the glide.
+      return moved && !s.manifold.gliding ? s : null;
+    }, `θ to move after a click on the manifold plot at ${frac}`, 15000);
     const gap = poseGap(after, s0);
     if (!(gap < 1e-6)) throw new Error(`the pose moved by ${gap} along the manifold`);
     moves.push({ at: frac, k: after.k, s: after.manifold.current_s, pose_gap: gap });
