@@ -544,7 +544,7 @@ impl FtApp {
             analysis_start: analysis_rects.start.map(rect_px),
             analysis_cancel: analysis_rects.cancel.map(rect_px),
             analysis: self.analysis_status(),
-            manifold: self.manifold.status(&self.model),
+            manifold: self.manifold.status(&self.model, self.view.ghosts_drawn()),
             compare_open: self.compare_button.map(rect_px),
             compare_run: self.compare.run_rect().map(rect_px),
             compare: self.compare.status(),

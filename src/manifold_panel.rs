@@ -430,8 +430,9 @@ impl ManifoldPanel {
             .map(|t| t.position_from_point(&egui_plot::PlotPoint::new(s, y)))
     }
 
-    /// The status, once a trace was started.
-    pub fn status(&self, model: &ArmModel) -> Option<ManifoldStatus> {
+    /// The status, once a trace was started; `ghosts_drawn` is the 3D view's count of this
+    /// frame's ghost arms (computed once, by the view).
+    pub fn status(&self, model: &ArmModel, ghosts_drawn: usize) -> Option<ManifoldStatus> {
         let t = self.trace.as_ref()?;
         let result = t.result();
         let state = match (&result, self.is_stale(model)) {
@@ -456,7 +457,7 @@ impl ManifoldPanel {
                 .filter(|&(c, _, _)| c == self.shown)
                 .map(|(c, i, _)| m.as_ref().map_or(0.0, |m| m.components[c].points[i].s)),
             seconds: t.seconds,
-            ghosts: self.ghosts(model).len(),
+            ghosts: ghosts_drawn,
             gliding: self.is_gliding(),
             partial_points: t.partial.len(),
         })
