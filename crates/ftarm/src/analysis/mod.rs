@@ -5,6 +5,7 @@
 //! - [`optimize`]: multi-start maximisation of K (eq. 3) and of ρK + I (eq. 8) over θ;
 //! - [`design_search`]: §III — the σave table (eq. 6) over a and d7, and the best K per d7;
 //! - [`workspace`]: §IV.A and Table IV — Monte Carlo reachable and fault-tolerant volumes;
+//!   [`workspace_cloud`] puts any workspace result (samples, slice, 3-D grid) in one 3-D form;
 //! - [`trajectory`]: §IV.B–C — max K along lines through the design point (Figs. 4 and 7).
 //!
 //! The building blocks are [`sampling`] (uniform joint configurations, uniform positions in a
@@ -35,6 +36,7 @@ pub mod shard;
 pub mod slice;
 pub mod trajectory;
 pub mod workspace;
+pub mod workspace_cloud;
 
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
