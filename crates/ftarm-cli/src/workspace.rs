@@ -49,6 +49,10 @@ pub struct WorkspaceArgs {
     /// Random IK starts per position, each ascended on the position manifold (global 3D).
     #[arg(long, default_value_t = 32)]
     pub position_starts: usize,
+    /// Stop a position's search once this many ascents have reached the best K found (not
+    /// above γ, within 1e-4); 0 ascends every start.
+    #[arg(long, default_value_t = 8)]
+    pub confirmations: usize,
     /// Random IK starts per pose (6D).
     #[arg(long, default_value_t = 6)]
     pub ik_starts: usize,
@@ -98,6 +102,7 @@ pub fn config(a: &WorkspaceArgs) -> Result<WorkspaceConfig> {
         orientations: a.orientations,
         ik_starts: a.ik_starts,
         position_starts: a.position_starts,
+        confirmations: a.confirmations,
         threshold: a.threshold,
         radius: a.radius,
         global: a.mode != WorkspaceMode::Local,
@@ -189,6 +194,7 @@ fn to_json(
         "orientations": res.orientations,
         "ik_starts": c.ik_starts,
         "position_starts": c.position_starts,
+        "confirmations": c.confirmations,
         "seconds": secs,
         "summary": res.summary,
         "convergence": res.convergence,

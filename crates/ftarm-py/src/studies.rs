@@ -83,7 +83,7 @@ pub fn optimize<'py>(
 /// (rad; the robot's home when None). Returns {"radius", "threshold", "orientations",
 /// "summary", "convergence", "samples" (columns per position)}; volumes in percent.
 #[pyfunction]
-#[pyo3(signature = (robot, *, design=None, threshold=0.2, mode="both", positions=200, orientations=8, position_starts=32, ik_starts=6, radius=None, seed=1, threads=None, progress=None))]
+#[pyo3(signature = (robot, *, design=None, threshold=0.2, mode="both", positions=200, orientations=8, position_starts=32, confirmations=8, ik_starts=6, radius=None, seed=1, threads=None, progress=None))]
 #[expect(
     clippy::too_many_arguments,
     reason = "the CLI's parameters as keywords"
@@ -97,6 +97,7 @@ pub fn workspace<'py>(
     positions: usize,
     orientations: usize,
     position_starts: usize,
+    confirmations: usize,
     ik_starts: usize,
     radius: Option<f64>,
     seed: u64,
@@ -109,6 +110,7 @@ pub fn workspace<'py>(
         positions,
         orientations,
         position_starts,
+        confirmations,
         ik_starts,
         threshold,
         radius,

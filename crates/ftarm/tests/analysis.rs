@@ -314,3 +314,39 @@ fn design_search_basics() {
     assert_eq!(t1.rows.len(), 4);
     assert!(t1.rows.iter().all(|r| r.se > 0.0 && r.mean > 0.5));
 }
+
+/// The stopping rule of the position search (`confirmations`) only ever ends a search early
+/// at a position where no K > γ has been found: per position, k3_global is the exhaustive
+/// search's, or lower and not above γ; every other quantity is the same (the pose IK is
+/// seeded by the first two solutions either way). It fires: some searches end early.
+#[test]
+fn confirmations_end_only_unsuccessful_searches_early() {
+    let r = robot("optimized");
+    let config = |confirmations| WorkspaceConfig {
+        positions: 24,
+        orientations: 1,
+        position_starts: 96,
+        ik_starts: 2,
+        local: false,
+        seed: 11,
+        confirmations,
+        ..WorkspaceConfig::default()
+    };
+    let full = run_workspace(&r, &config(0), 2);
+    let ruled = run_workspace(&r, &config(2), 2);
+    let g = full.threshold;
+    let mut earlier = 0;
+    for (a, b) in full.samples.iter().zip(&ruled.samples) {
+        assert_eq!(
+            (a.position, a.reach3, a.orient_reach, a.orient_ft_global),
+            (b.position, b.reach3, b.orient_reach, b.orient_ft_global)
+        );
+        if a.k3_global != b.k3_global {
+            assert!(b.k3_global <= g && b.k3_global < a.k3_global, "{a:?} vs {b:?}");
+            earlier += 1;
+        }
+    }
+    let unsuccessful = full.samples.iter().filter(|s| s.k3_global <= g).count();
+    assert!(unsuccessful >= 3, "only {unsuccessful} positions without K > γ");
+    assert!(earlier >= 1, "the rule never ended a search early");
+}

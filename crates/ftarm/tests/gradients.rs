@@ -260,3 +260,43 @@ fn rng_unit(rng: &mut rand::rngs::SmallRng) -> f64 {
     use rand::Rng as _;
     rng.random_range(-1.0..1.0)
 }
+
+/// The kernel's per-failure gradients (the max-min ascent's bundle) equal the reference's
+/// ∇(fσm) from the SVD of ᶠJ, for every failure f, where fσm is simple.
+#[test]
+fn kernel_failure_gradients_match_the_reference() {
+    use ftarm::analysis::sampling::uniform_config;
+    use ftarm::kernel::{FaultKernel, analyze_with_failure_vectors};
+    use rand::SeedableRng;
+    let mut rng = rand::rngs::SmallRng::seed_from_u64(11);
+    let mut compared = 0;
+    for name in ["optimized", "panda", "iiwa14"] {
+        let robot = preset(name).expect("preset");
+        let kernel = FaultKernel::new(&robot);
+        for _ in 0..300 {
+            let theta = uniform_config(&robot, &mut rng);
+            let eval = kernel.evaluate(&theta);
+            let (_, vectors) = analyze_with_failure_vectors(&eval);
+            let vectors = vectors.expect("7 joints");
+            let kin = Kinematics::new(&robot, &theta);
+            let j = kin.jacobian();
+            for f in 0..7 {
+                let s = failure_svd(&j, f).sigma;
+                if s[4] - s[5] < 1e-3 || s[5] < 1e-3 {
+                    continue;
+                }
+                let reference = failure_gradient(&kin, &j, f);
+                let fast = vectors.gradient(&eval, f);
+                let scale = reference.iter().fold(1.0f64, |m, x| m.max(x.abs()));
+                assert!(
+                    common::max_abs_diff(&fast[..7], &reference) < 1e-9 * scale,
+                    "{name} f = {f}: {:?} vs {reference:?}",
+                    &fast[..7]
+                );
+                compared += 1;
+            }
+            assert_eq!(vectors.gradient(&eval, 7), [0.0; ftarm::model::robot::MAX_JOINTS]);
+        }
+    }
+    assert!(compared > 5000, "only {compared} simple failures compared");
+}

@@ -13,14 +13,12 @@
 //! onto the manifold by its one Newton corrector ([`super::ik::newton`]) and accepted only if
 //! K rises.
 
-use nalgebra::Matrix6;
+use nalgebra::{Matrix6, Vector6};
 
 use super::Arm;
 use super::ik::{NewtonOptions, Task, newton};
 use super::sampling::config_distance;
 use crate::kernel::ChainEval;
-use crate::reference::gradients::failure_gradient;
-use crate::reference::kinematics::Kinematics;
 use crate::solvers::NullspaceProjector;
 
 pub use crate::solvers::min_norm_hull;
@@ -77,7 +75,7 @@ pub fn ascend_k(
     let mut eval = ChainEval::default();
     let mut h = opts.initial_step;
     let mut steps = 0;
-    let mut fa = arm.kernel.analyze(&theta);
+    let (mut fa, mut vectors) = arm.kernel.analyze_with_vectors(&theta);
     let mut k = fa.failures.k;
     let mut direction: Option<Vec<f64>> = None;
     for _ in 0..opts.max_iterations {
@@ -93,15 +91,12 @@ pub fn ascend_k(
                 (0..n).filter(|&f| gk.sigma_fail[f] - k <= delta).collect();
             active.sort_by(|&a, &b| gk.sigma_fail[a].total_cmp(&gk.sigma_fail[b]));
             active.truncate(5);
-            let raw: Vec<Vec<f64>> = if nullity == 1 || active.len() <= 1 {
-                vec![fa.grad_k[..n].to_vec()]
-            } else {
-                let kin = Kinematics::new(&arm.robot, &theta);
-                let j = kin.jacobian();
-                active
+            let raw: Vec<Vec<f64>> = match &vectors {
+                Some(v) if nullity > 1 && active.len() > 1 => active
                     .iter()
-                    .map(|&f| failure_gradient(&kin, &j, f))
-                    .collect()
+                    .map(|&f| v.gradient(&eval, f)[..n].to_vec())
+                    .collect(),
+                _ => vec![fa.grad_k[..n].to_vec()],
             };
             let projector = (m > 0).then(|| NullspaceProjector::certified(&eval.columns[..n], m));
             let projected: Vec<Vec<f64>> = raw
@@ -128,14 +123,19 @@ pub fn ascend_k(
             Some(t) => newton(arm, t, trial, NewtonOptions::CORRECT),
             None => arm.robot.within_limits(&trial).then_some(trial),
         };
-        let accepted = next.and_then(|th| {
-            let fa2 = arm.kernel.analyze(&th);
-            (fa2.failures.k > k).then_some((th, fa2))
-        });
+        // The threshold test K > k (a fraction of the analysis' cost) rejects most trials;
+        // the analysis of an accepted one has the final word.
+        let accepted = next
+            .filter(|th| arm.kernel.k_exceeds(th, k))
+            .and_then(|th| {
+                let (fa2, v2) = arm.kernel.analyze_with_vectors(&th);
+                (fa2.failures.k > k).then_some((th, fa2, v2))
+            });
         match accepted {
-            Some((th, fa2)) => {
+            Some((th, fa2, v2)) => {
                 theta = th;
                 fa = fa2;
+                vectors = v2;
                 k = fa.failures.k;
                 steps += 1;
                 h = (h * 1.5).min(opts.max_step);
@@ -157,10 +157,35 @@ pub fn ascend_k(
 /// The unit null vector of a 6×7 Jacobian by the generalised cross product
 /// `n_i = (−1)^i det(J without column i)`: smooth along the self-motion loop, so its sign
 /// orients the loop consistently. `None` at a singularity.
+///
+/// With A = the first six columns and b = the seventh, Cramer's rule gives
+/// det(J without column i) = (−1)^{5−i}·x_i·det A for i < 6, where A x = b, so
+/// n = det A·(−x, 1): one LU of A instead of seven determinants. Where A is ill-conditioned
+/// (|n₆| < 10⁻³‖n‖, so x is large and inaccurate) the seven minors are taken instead.
 pub(crate) fn null_vector_7(eval: &ChainEval) -> Option<[f64; 7]> {
     if eval.n != 7 {
         return None;
     }
+    let a = Matrix6::from_fn(|r, c| eval.columns[c][r]);
+    let b = Vector6::from_fn(|r, _| eval.columns[6][r]);
+    let lu = a.lu();
+    let det = lu.determinant();
+    let cramer = lu.solve(&b).and_then(|x| {
+        let norm2 = 1.0 + x.norm_squared();
+        (det.is_finite() && det != 0.0 && norm2.is_finite() && norm2 < 1e6).then(|| {
+            let mut v = [0.0; 7];
+            for (vi, xi) in v.iter_mut().zip(x.iter()) {
+                *vi = -det * xi;
+            }
+            v[6] = det;
+            v
+        })
+    });
+    unit(cramer.unwrap_or_else(|| null_vector_of_minors(eval)))
+}
+
+/// `n_i = (−1)^i det(J without column i)` from the seven 6×6 minors.
+fn null_vector_of_minors(eval: &ChainEval) -> [f64; 7] {
     let mut v = [0.0; 7];
     for (i, vi) in v.iter_mut().enumerate() {
         let m = Matrix6::from_fn(|r, c| {
@@ -170,6 +195,11 @@ pub(crate) fn null_vector_7(eval: &ChainEval) -> Option<[f64; 7]> {
         let det = m.determinant();
         *vi = if i % 2 == 0 { det } else { -det };
     }
+    v
+}
+
+/// `v/‖v‖`; `None` when ‖v‖ is not finite or ≤ 10⁻¹².
+fn unit(mut v: [f64; 7]) -> Option<[f64; 7]> {
     let norm = v.iter().map(|x| x * x).sum::<f64>().sqrt();
     if norm.is_nan() || norm <= 1e-12 {
         return None;
@@ -345,4 +375,44 @@ pub fn global_max_k(
     loop_maxima(arm, task, solutions, trace, stop_above)
         .into_iter()
         .max_by(|a, b| a.0.total_cmp(&b.0))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::sampling::uniform_config;
+    use crate::model::presets::preset;
+    use rand::SeedableRng;
+
+    /// The Cramer path equals the seven minors (normalised) to round-off on random
+    /// configurations of three arms, and the minors' path is taken where A is singular.
+    #[test]
+    fn null_vector_by_cramer_matches_the_minors() {
+        let mut rng = rand::rngs::SmallRng::seed_from_u64(7);
+        let mut worst = 0.0_f64;
+        for name in ["optimized", "pa10", "panda"] {
+            let robot = preset(name).expect("preset");
+            let arm = Arm::new(robot.clone());
+            for _ in 0..2000 {
+                let theta = uniform_config(&robot, &mut rng);
+                let eval = arm.kernel.chain().evaluate(&theta);
+                let (Some(fast), Some(slow)) =
+                    (null_vector_7(&eval), unit(null_vector_of_minors(&eval)))
+                else {
+                    continue;
+                };
+                let d = fast
+                    .iter()
+                    .zip(&slow)
+                    .map(|(a, b)| (a - b).abs())
+                    .fold(0.0, f64::max);
+                worst = worst.max(d);
+            }
+        }
+        assert!(worst < 1e-9, "largest difference {worst:e}");
+        // PA-10 at θ = 0 is singular: no null vector of either kind.
+        let robot = preset("pa10").expect("preset");
+        let eval = Arm::new(robot).kernel.chain().evaluate(&[0.0; 7]);
+        assert!(null_vector_7(&eval).is_none());
+    }
 }

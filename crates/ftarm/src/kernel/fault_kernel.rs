@@ -5,7 +5,9 @@ use std::cell::RefCell;
 
 use super::chain::{Chain, ChainEval};
 use super::failure::{FailureValues, failure_values, k_only};
-use super::gradients::{FastAnalysis, analyze_with_gradients};
+use super::gradients::{
+    FailureVectors, FastAnalysis, analyze_with_failure_vectors, analyze_with_gradients,
+};
 use super::threshold::k_exceeds;
 use crate::model::robot::Robot;
 
@@ -82,5 +84,12 @@ impl FaultKernel {
     #[inline]
     pub fn analyze(&self, theta: &[f64]) -> FastAnalysis {
         self.with_eval(theta, analyze_with_gradients)
+    }
+
+    /// As [`Self::analyze`], with every failure's u₆ for its gradient ([`FailureVectors`];
+    /// `None` when n ≤ 6).
+    #[inline]
+    pub fn analyze_with_vectors(&self, theta: &[f64]) -> (FastAnalysis, Option<FailureVectors>) {
+        self.with_eval(theta, analyze_with_failure_vectors)
     }
 }

@@ -317,21 +317,72 @@ impl RunnerUp {
     /// it is certified, else from the exact SVD of ᶠJ (as the reference
     /// [`crate::reference::gradients::failure_gradient`]). Entries `n..` are zero.
     pub fn gradient(&self, eval: &ChainEval) -> [f64; MAX_JOINTS] {
-        let n = eval.n;
-        let columns = &eval.columns[..n];
-        let mut out = [0.0; MAX_JOINTS];
-        let found = smallest_triplet_of(
-            self.sigma,
-            &self.u,
-            self.vector_ok,
-            columns,
-            Some(self.failure),
-        );
-        if let Some((_, u, v)) = found {
-            contract(eval, &u, &v[..n], &mut out[..n]);
-        }
-        out
+        failure_gradient_of(eval, self.failure, self.sigma, &self.u, self.vector_ok)
     }
+}
+
+/// ∇(fσm) (eq. 13) at `eval` from fσm = `sigma` and its u₆ = `u` (`vector_ok`: certified for
+/// the gradient), else from the exact SVD of ᶠJ. Entries `n..` are zero.
+fn failure_gradient_of(
+    eval: &ChainEval,
+    f: usize,
+    sigma: f64,
+    u: &[f64; 6],
+    vector_ok: bool,
+) -> [f64; MAX_JOINTS] {
+    let n = eval.n;
+    let columns = &eval.columns[..n];
+    let mut out = [0.0; MAX_JOINTS];
+    if let Some((_, u, v)) = smallest_triplet_of(sigma, u, vector_ok, columns, Some(f)) {
+        contract(eval, &u, &v[..n], &mut out[..n]);
+    }
+    out
+}
+
+/// fσm and u₆ of every failure of an analysis (the kernel's lanes, each marked certified or
+/// not), so that the gradient of any fσm (eq. 13) costs one contraction: what the max-min
+/// ascent's bundle needs at a kink, where several failures are active
+/// ([`crate::analysis::manifold::ascend_k`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FailureVectors {
+    n: usize,
+    sigma: [f64; MAX_JOINTS],
+    u: [[f64; 6]; MAX_JOINTS],
+    vector_ok: [bool; MAX_JOINTS],
+}
+
+impl FailureVectors {
+    /// ∇(fσm) (eq. 13) at `eval`, the configuration these came from: from the kernel's u
+    /// when it is certified, else from the exact SVD of ᶠJ (as the reference
+    /// [`crate::reference::gradients::failure_gradient`]). Entries `n..` are zero; zeros for
+    /// f ≥ n.
+    pub fn gradient(&self, eval: &ChainEval, f: usize) -> [f64; MAX_JOINTS] {
+        debug_assert_eq!(eval.n, self.n, "an evaluation of another robot");
+        if f >= self.n {
+            return [0.0; MAX_JOINTS];
+        }
+        failure_gradient_of(eval, f, self.sigma[f], &self.u[f], self.vector_ok[f])
+    }
+}
+
+/// As `analyze_with_gradients`, with every failure's u₆ ([`FailureVectors`]; `None` when
+/// n ≤ 6).
+pub fn analyze_with_failure_vectors(eval: &ChainEval) -> (FastAnalysis, Option<FailureVectors>) {
+    let (out, jobs, _) = analyze_jobs(eval);
+    let n = eval.n;
+    let vectors = jobs.filter(|_| n > TASK_DIM).map(|jobs| {
+        let mut v = FailureVectors {
+            n,
+            sigma: [0.0; MAX_JOINTS],
+            u: [[0.0; 6]; MAX_JOINTS],
+            vector_ok: [false; MAX_JOINTS],
+        };
+        v.sigma[..n].copy_from_slice(&jobs.sigma[..n]);
+        v.u[..n].copy_from_slice(&jobs.u[..n]);
+        v.vector_ok[..n].copy_from_slice(&jobs.vector_ok[..n]);
+        v
+    });
+    (out, vectors)
 }
 
 /// How many failures' vectors [`Probes`] keep: the smallest fσm's, which are the ones that

@@ -68,4 +68,7 @@ pub use ascent::{AscentAnalysis, analyze_ascent, analyze_ascent_within};
 pub use chain::{Chain, ChainEval, Column, Vec3};
 pub use failure::FailureValues;
 pub use fault_kernel::FaultKernel;
-pub use gradients::{FastAnalysis, Probes, RunnerUp, analyze_with_runner_up};
+pub use gradients::{
+    FailureVectors, FastAnalysis, Probes, RunnerUp, analyze_with_failure_vectors,
+    analyze_with_runner_up,
+};
