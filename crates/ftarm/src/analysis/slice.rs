@@ -154,7 +154,7 @@ impl SliceConfig {
 }
 
 /// One cell of a slice.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SliceCell {
     /// In-plane coordinates of the cell centre (first and second axis of the plane), m.
     pub u: f64,
@@ -219,7 +219,7 @@ impl SliceCell {
 }
 
 /// A slice, complete or partial.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SliceResult {
     /// The plane.
     pub plane: Plane,
@@ -534,4 +534,14 @@ pub fn slice_result(
     }
     job.done = job.total();
     Ok(job.result)
+}
+
+/// The empty slice (no pose evaluated) of `robot` under `config`: its cells and their
+/// positions, for reading a slice back from its CSV.
+pub(crate) fn empty_slice(
+    robot: &Robot,
+    design: &[f64],
+    config: &SliceConfig,
+) -> Result<SliceResult, AnalysisError> {
+    Ok(SliceJob::new(robot, design, config)?.result)
 }

@@ -129,7 +129,7 @@ pub struct PositionSample {
 }
 
 /// An estimate with its standard error, in percent.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Estimate {
     /// Estimate, %.
     pub percent: f64,
@@ -148,7 +148,7 @@ impl Estimate {
 }
 
 /// The Table IV quantities from a set of samples.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct WorkspaceSummary {
     /// Positions used.
     pub positions: usize,
@@ -172,7 +172,7 @@ pub struct WorkspaceSummary {
 }
 
 /// Result of [`workspace`].
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct WorkspaceResult {
     /// R_max used, m.
     pub radius: f64,
@@ -186,6 +186,39 @@ pub struct WorkspaceResult {
     pub convergence: Vec<WorkspaceSummary>,
     /// Every position, in sample order.
     pub samples: Vec<PositionSample>,
+}
+
+impl WorkspaceResult {
+    /// Every position as CSV (`ftarm workspace --csv`), the orientation fractions in percent.
+    pub fn to_csv(&self) -> String {
+        use std::fmt::Write as _;
+        let mut s = String::from(
+            "x,y,z,reach3,k3_global,k3_local,orient_reach_pct,orient_ft_global_pct,orient_ft_local_pct\n",
+        );
+        for p in &self.samples {
+            let _ = writeln!(
+                s,
+                "{:.5},{:.5},{:.5},{},{:.6},{:.6},{:.3},{:.3},{:.3}",
+                p.position[0],
+                p.position[1],
+                p.position[2],
+                u8::from(p.reach3),
+                p.k3_global,
+                p.k3_local,
+                100.0 * p.orient_reach,
+                100.0 * p.orient_ft_global,
+                100.0 * p.orient_ft_local
+            );
+        }
+        s
+    }
+}
+
+/// The position of sample `i` of a run seeded with `seed` in the ball of `radius` about the
+/// origin of DH frame 0 (the first draws of its pose generator, as [`workspace`] draws them).
+pub(crate) fn sample_position(robot: &Robot, seed: u64, radius: f64, i: usize) -> [f64; 3] {
+    let mut rng_pose = rng_for(seed, 0x3D, i as u64);
+    (robot.base().translation + uniform_ball(radius, &mut rng_pose)).into()
 }
 
 /// The summary of `samples` under `config`.

@@ -6,6 +6,7 @@
 use serde::Serialize;
 
 use super::slice::{SliceQuantity, SliceResult};
+use super::volume::VolumeResult;
 use super::workspace::WorkspaceResult;
 
 /// Where the points of a [`WorkspaceCloud`] come from.
@@ -124,6 +125,39 @@ impl WorkspaceCloud {
             cell_size: result.cell_size(),
             radius: result.radius,
             centre,
+            orientations: result.orientations,
+            threshold: result.threshold,
+            points,
+        }
+    }
+
+    /// The completed cells of a 3-D grid ([`super::volume`]), in flat-index order; the centre
+    /// is the volume's own.
+    pub fn from_volume(result: &VolumeResult) -> Self {
+        let points = result
+            .cells
+            .iter()
+            .filter(|c| result.complete(c))
+            .filter_map(|c| {
+                Some(CloudPoint {
+                    position: c.position,
+                    reach_pct: c.percent(SliceQuantity::Reachable)?,
+                    ft_global_pct: result
+                        .global
+                        .then(|| c.percent(SliceQuantity::FaultTolerantGlobal))
+                        .flatten(),
+                    ft_local_pct: result
+                        .local
+                        .then(|| c.percent(SliceQuantity::FaultTolerantLocal))
+                        .flatten(),
+                })
+            })
+            .collect();
+        Self {
+            source: CloudSource::Volume,
+            cell_size: result.cell_size(),
+            radius: result.radius,
+            centre: result.centre,
             orientations: result.orientations,
             threshold: result.threshold,
             points,
