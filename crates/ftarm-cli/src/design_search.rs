@@ -312,6 +312,7 @@ pub fn run(a: &DesignSearchArgs) -> Result<()> {
         csv: a.csv.clone(),
         plot: a.plot.clone(),
         seconds: 0.0,
+        result: None,
     };
     let t0 = std::time::Instant::now();
     if let Some((shard, path)) = a.run.shard.plan(&out)? {

@@ -25,7 +25,7 @@ use crate::svg::check_plot_path;
 use crate::{
     Cli, Command, bench, compare, design_search, manifold, measure, merge, optimize, selfmotion,
 };
-use crate::{slice, trajectory, workspace};
+use crate::{slice, trajectory, volume, workspace};
 
 fn cases() -> u32 {
     std::env::var("FTARM_FUZZ_CASES")
@@ -205,6 +205,7 @@ fn good_values(opt: &Opt, files: &Files) -> Option<Vec<String>> {
         "step" => v(&["0.1", "0.25"]),
         "radius" => v(&["1.5", "3"]),
         "csv" | "csv-k" => Some(vec![files.path("out.csv")]),
+        "result" => Some(vec![files.path("result.json")]),
         "base" => v(&["base"]),
         "tip" => v(&["l7"]),
         "shard" => v(&["0/1", "1/3"]),
@@ -281,6 +282,8 @@ fn bad_values(cmd: &str, opt: &Opt, files: &Files) -> Vec<String> {
         ],
         ("slice", "resolution") => v(&["1", "257", "x"]),
         ("slice", "orientations") => v(&["0", "1025", "x"]),
+        ("volume", "resolution") => v(&["1", "65", "x"]),
+        ("volume", "orientations") => v(&["0", "1025", "x"]),
         (_, "orientations") => v(&["0", "x"]),
         (_, "from" | "to") => v(&["1e4", "NaN"]),
         (_, "step") => v(&["0", "1e-9", "NaN"]),
@@ -308,6 +311,11 @@ fn validate(command: &Command) -> ftarm::error::Result<()> {
         csv: csv.clone(),
         plot: plot.clone(),
         seconds: 0.0,
+        result: None,
+    };
+    let with_result = |mut o: Outputs, result: &Option<String>| {
+        o.result.clone_from(result);
+        o
     };
     match command {
         Command::Measure(a) => {
@@ -342,14 +350,24 @@ fn validate(command: &Command) -> ftarm::error::Result<()> {
             a.design.load()?;
             workspace::config(a)?;
             check_plot_path(a.plot.as_deref())?;
-            a.run.shard.plan(&outputs(a.json, &a.csv, &a.plot))?;
+            let o = with_result(outputs(a.json, &a.csv, &a.plot), &a.result);
+            a.run.shard.plan(&o)?;
             check_threads(a.run.threads)
         }
         Command::Slice(a) => {
             a.design.load()?;
             slice::config(a)?;
             check_plot_path(a.plot.as_deref())?;
-            a.run.shard.plan(&outputs(a.json, &a.csv, &a.plot))?;
+            let o = with_result(outputs(a.json, &a.csv, &a.plot), &a.result);
+            a.run.shard.plan(&o)?;
+            check_threads(a.run.threads)
+        }
+        Command::Volume(a) => {
+            a.design.load()?;
+            volume::config(a)?;
+            check_plot_path(a.plot.as_deref())?;
+            let o = with_result(outputs(a.json, &a.csv, &a.plot), &a.result);
+            a.run.shard.plan(&o)?;
             check_threads(a.run.threads)
         }
         Command::Trajectory(a) => {
@@ -375,7 +393,7 @@ fn validate(command: &Command) -> ftarm::error::Result<()> {
 
 /// Makes the options that depend on each other agree, leaving the bad option `bad` as it
 /// is: `--base`/`--tip` need a URDF robot, `--shard` needs `--partial`, `--partial` refuses
-/// the study's outputs (`--json`, `--csv`, `--csv-k`, `--plot`), and `merge` needs its
+/// the study's outputs (`--json`, `--csv`, `--csv-k`, `--plot`, `--result`), and `merge` needs its
 /// partial files unless `--status` is given.
 fn agree(command: &str, args: &mut Vec<String>, bad: Option<&str>, files: &Files) {
     let has = |args: &[String], flag: &str| args.iter().any(|a| a == flag);
@@ -393,6 +411,7 @@ fn agree(command: &str, args: &mut Vec<String>, bad: Option<&str>, files: &Files
         ("--csv", true),
         ("--csv-k", true),
         ("--plot", true),
+        ("--result", true),
     ];
     let bad_output = outputs.iter().any(|(f, _)| bad == Some(*f));
     if bad_output {

@@ -22,6 +22,8 @@ mod svg;
 mod text;
 mod theta_list;
 mod trajectory;
+mod volume;
+mod volume_plot;
 mod workspace;
 
 use std::process::ExitCode;
@@ -62,6 +64,9 @@ enum Command {
     /// Figs. 5, 6, 8: reachable and fault-tolerant orientation volume on a grid over a plane.
     #[command(allow_negative_numbers = true)]
     Slice(slice::SliceArgs),
+    /// Figs. 5, 6, 8 in 3-D: reachable and fault-tolerant orientation volume on an N^3 grid of the workspace.
+    #[command(allow_negative_numbers = true)]
+    Volume(volume::VolumeArgs),
     /// §IV.B-C, Figs. 4 and 7: max K along a line through the design point.
     #[command(allow_negative_numbers = true)]
     Trajectory(trajectory::TrajectoryArgs),
@@ -92,6 +97,7 @@ fn main() -> ExitCode {
         Command::DesignSearch(a) => design_search::run(a),
         Command::Workspace(a) => workspace::run(a),
         Command::Slice(a) => slice::run(a),
+        Command::Volume(a) => volume::run(a),
         Command::Trajectory(a) => trajectory::run(a),
         Command::Export(a) => export::run(a),
         Command::Manifold(a) => manifold::run(a),

@@ -34,6 +34,10 @@ pub struct MergeArgs {
     /// Write design-search's best-K-per-d7 table to this CSV file.
     #[arg(long)]
     pub csv_k: Option<String>,
+    /// Write the result file of a workspace, slice or volume study (for the app's volume
+    /// view) to FILE.json.
+    #[arg(long, value_name = "FILE.json")]
+    pub result: Option<String>,
     /// Draw the study's plot into this file (SVG, or PNG by its extension).
     #[arg(long)]
     pub plot: Option<String>,
@@ -44,6 +48,20 @@ pub struct MergeArgs {
 
 /// The study's outputs of `m`.
 fn render(m: &Merged, out: &Outputs, csv_k: Option<&String>) -> Result<()> {
+    let with_result = [
+        crate::workspace::STUDY,
+        crate::slice::STUDY,
+        crate::volume::STUDY,
+    ];
+    if out.result.is_some() && !with_result.contains(&m.id.study.as_str()) {
+        return Err(Error::invalid(
+            "--result",
+            format!(
+                "result files are for workspace, slice and volume studies, the parts are of '{}'",
+                m.id.study
+            ),
+        ));
+    }
     match m.id.study.as_str() {
         crate::design_search::STUDY => crate::design_search::merged(
             m,
@@ -54,6 +72,7 @@ fn render(m: &Merged, out: &Outputs, csv_k: Option<&String>) -> Result<()> {
         ),
         crate::workspace::STUDY => crate::workspace::merged(m, out),
         crate::slice::STUDY => crate::slice::merged(m, out),
+        crate::volume::STUDY => crate::volume::merged(m, out),
         crate::optimize::STUDY => crate::optimize::merged(m, out),
         crate::trajectory::STUDY => crate::trajectory::merged(m, out),
         other => Err(Error::invalid(
@@ -113,6 +132,7 @@ pub fn run(a: &MergeArgs) -> Result<()> {
         json: a.json,
         csv: a.csv.clone(),
         plot: a.plot.clone(),
+        result: a.result.clone(),
         seconds: 0.0,
     };
     if let Some(dir) = &a.status {

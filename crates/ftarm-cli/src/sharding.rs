@@ -43,21 +43,27 @@ pub struct Outputs {
     pub csv: Option<String>,
     /// `--plot FILE`.
     pub plot: Option<String>,
+    /// `--result FILE.json` (workspace, slice and volume): the result file for the app.
+    pub result: Option<String>,
     /// Seconds to report.
     pub seconds: f64,
 }
 
 impl ShardArgs {
     /// The shard to run and its partial file, or `None` for an ordinary run. A partial run
-    /// refuses the outputs (`--json`, `--csv`, `--plot`: they are the merge's).
+    /// refuses the outputs (`--json`, `--csv`, `--plot`, `--result`: they are the merge's).
     pub fn plan(&self, outputs: &Outputs) -> Result<Option<(Shard, String)>> {
         let Some(path) = &self.partial else {
             return Ok(None);
         };
-        if outputs.json || outputs.csv.is_some() || outputs.plot.is_some() {
+        if outputs.json
+            || outputs.csv.is_some()
+            || outputs.plot.is_some()
+            || outputs.result.is_some()
+        {
             return Err(Error::invalid(
                 "--partial",
-                "a shard writes its partial file only: give --json, --csv and --plot to `ftarm merge`",
+                "a shard writes its partial file only: give --json, --csv, --plot and --result to `ftarm merge`",
             ));
         }
         Ok(Some((self.shard.unwrap_or(Shard::WHOLE), path.clone())))
@@ -99,5 +105,24 @@ pub fn write_partial<T: Serialize>(
         "shard {shard}: units {}..{} of {units} written to {path} ({seconds:.2} s)",
         r.start, r.end
     );
+    Ok(())
+}
+
+/// Writes the `--csv` (the study's CSV behind its `# ftarm-result` header) and `--result`
+/// (the result file's JSON) of `out`, building the result file only when one is asked for.
+pub fn write_result_outputs(
+    out: &Outputs,
+    file: impl FnOnce() -> Result<ftarm::analysis::result_file::ResultFile>,
+) -> Result<()> {
+    if out.csv.is_none() && out.result.is_none() {
+        return Ok(());
+    }
+    let file = file()?;
+    if let Some(path) = &out.csv {
+        crate::progress::write_file("--csv", path, &file.to_csv())?;
+    }
+    if let Some(path) = &out.result {
+        crate::progress::write_file("--result", path, &file.to_json())?;
+    }
     Ok(())
 }

@@ -5,6 +5,7 @@ use clap::{Args, ValueEnum};
 
 use ftarm::analysis::merge::Merged;
 use ftarm::analysis::partial::StudyId;
+use ftarm::analysis::result_file::{ResultBody, ResultFile};
 use ftarm::analysis::slice::{
     Plane, SliceConfig, SliceQuantity, SliceResult, slice, slice_outcomes, slice_result,
     slice_units,
@@ -13,8 +14,8 @@ use ftarm::analysis::workspace::PoseOutcome;
 use ftarm::error::{Error, Result};
 
 use crate::args::{DesignArgs, RunOptions, finite_f64, flag_named, print_json};
-use crate::progress::{with_progress, write_file};
-use crate::sharding::{Outputs, write_partial};
+use crate::progress::with_progress;
+use crate::sharding::{Outputs, write_partial, write_result_outputs};
 use crate::svg::{check_plot_path, heat_scatter, stack, write_plot};
 use crate::workspace::WorkspaceMode;
 
@@ -65,6 +66,10 @@ pub struct SliceArgs {
     /// Write every cell to this CSV.
     #[arg(long)]
     pub csv: Option<String>,
+    /// Write the result file (robot, design, configuration and every cell) that the app's
+    /// volume view loads to FILE.json.
+    #[arg(long, value_name = "FILE.json")]
+    pub result: Option<String>,
     /// Draw the slice's heatmaps into this file (SVG, or PNG at twice the size).
     #[arg(long)]
     pub plot: Option<String>,
@@ -197,18 +202,14 @@ fn print_text(robot: &str, res: &SliceResult, means: &[(SliceQuantity, f64, usiz
 /// Writes the outputs of a slice (the run's or the merge's).
 fn render(
     out: &Outputs,
-    arm: &ftarm::model::robot::Robot,
+    (arm, design): (&ftarm::model::robot::Robot, &[f64]),
     config: &SliceConfig,
     res: &SliceResult,
 ) -> Result<()> {
     let (robot, length_scale) = (arm.name(), arm.length_scale());
-    if let Some(path) = &out.csv {
-        write_file(
-            "--csv",
-            path,
-            &crate::args::csv_with_length_scale(arm, &res.to_csv()),
-        )?;
-    }
+    write_result_outputs(out, || {
+        ResultFile::new(arm, design, config, ResultBody::Slice(res.clone()))
+    })?;
     let quantities = quantities(config);
     if let Some(path) = &out.plot {
         write_plot(path, &plot(res, &quantities))?;
@@ -242,6 +243,7 @@ pub fn run(a: &SliceArgs) -> Result<()> {
         json: a.json,
         csv: a.csv.clone(),
         plot: a.plot.clone(),
+        result: a.result.clone(),
         seconds: 0.0,
     };
     let t0 = std::time::Instant::now();
@@ -266,7 +268,7 @@ pub fn run(a: &SliceArgs) -> Result<()> {
         slice(&robot, &design, &config, c)
     })?;
     out.seconds = a.run.shard.seconds(t0);
-    render(&out, &robot, &config, &res)
+    render(&out, (&robot, &design), &config, &res)
 }
 
 /// The outputs of merged slice shards: the single run's (cells of missing shards incomplete).
@@ -277,5 +279,5 @@ pub fn merged(m: &Merged, out: &Outputs) -> Result<()> {
     let outcomes: Vec<Option<PoseOutcome>> = m.decode()?;
     let res = slice_result(&robot, &design, &config, &outcomes)
         .map_err(|e| Error::invalid("the parts' slice", e.to_string()))?;
-    render(out, &robot, &config, &res)
+    render(out, (&robot, &design), &config, &res)
 }

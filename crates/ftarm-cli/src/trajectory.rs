@@ -252,6 +252,7 @@ pub fn run(a: &TrajectoryArgs) -> Result<()> {
         csv: a.csv.clone(),
         plot: a.plot.clone(),
         seconds: 0.0,
+        result: None,
     };
     let t0 = std::time::Instant::now();
     if let Some((shard, path)) = a.run.shard.plan(&out)? {

@@ -1,11 +1,10 @@
 //! `ftarm workspace`: §IV.A and Table IV (see [`ftarm::analysis::workspace`]).
 
-use std::fmt::Write as _;
-
 use clap::{Args, ValueEnum};
 
 use ftarm::analysis::merge::Merged;
 use ftarm::analysis::partial::StudyId;
+use ftarm::analysis::result_file::{ResultBody, ResultFile};
 use ftarm::analysis::workspace::{
     Estimate, PositionSample, WorkspaceConfig, WorkspaceResult, WorkspaceSummary, workspace,
     workspace_result, workspace_samples,
@@ -13,8 +12,8 @@ use ftarm::analysis::workspace::{
 use ftarm::error::Result;
 
 use crate::args::{DesignArgs, RunOptions, finite_f64, flag_named, print_json};
-use crate::progress::{with_progress, write_file};
-use crate::sharding::{Outputs, write_partial};
+use crate::progress::with_progress;
+use crate::sharding::{Outputs, write_partial, write_result_outputs};
 use crate::svg::{check_plot_path, heat_scatter, stack, write_plot};
 
 /// Which maximisation of K to use.
@@ -64,6 +63,10 @@ pub struct WorkspaceArgs {
     /// Write every position (with its orientation-volume percentages, for slices) to this CSV.
     #[arg(long)]
     pub csv: Option<String>,
+    /// Write the result file (robot, design, configuration and every position) that the app's
+    /// volume view loads to FILE.json.
+    #[arg(long, value_name = "FILE.json")]
+    pub result: Option<String>,
     /// Draw the slice |z| < R_max/8 (x–y plane through the base) coloured by the reachable,
     /// global and local fault-tolerant orientation-volume percentages into this file (SVG, or
     /// PNG at twice the size, by its extension).
@@ -107,29 +110,6 @@ pub fn config(a: &WorkspaceArgs) -> Result<WorkspaceConfig> {
     };
     config.check().map_err(flag_named)?;
     Ok(config)
-}
-
-/// Every position as CSV, the orientation fractions in percent.
-fn to_csv(res: &WorkspaceResult) -> String {
-    let mut s = String::from(
-        "x,y,z,reach3,k3_global,k3_local,orient_reach_pct,orient_ft_global_pct,orient_ft_local_pct\n",
-    );
-    for p in &res.samples {
-        let _ = writeln!(
-            s,
-            "{:.5},{:.5},{:.5},{},{:.6},{:.6},{:.3},{:.3},{:.3}",
-            p.position[0],
-            p.position[1],
-            p.position[2],
-            u8::from(p.reach3),
-            p.k3_global,
-            p.k3_local,
-            100.0 * p.orient_reach,
-            100.0 * p.orient_ft_global,
-            100.0 * p.orient_ft_local
-        );
-    }
-    s
 }
 
 /// The slice |z| < R_max/8 as heatmaps of the reachable and the fault-tolerant orientation
@@ -220,18 +200,14 @@ fn print_text(c: &WorkspaceConfig, robot: &str, res: &WorkspaceResult, secs: f64
 /// Writes the outputs of a workspace result (the run's or the merge's).
 fn render(
     out: &Outputs,
-    arm: &ftarm::model::robot::Robot,
+    (arm, design): (&ftarm::model::robot::Robot, &[f64]),
     config: &WorkspaceConfig,
     res: &WorkspaceResult,
 ) -> Result<()> {
     let (robot, length_scale) = (arm.name(), arm.length_scale());
-    if let Some(path) = &out.csv {
-        write_file(
-            "--csv",
-            path,
-            &crate::args::csv_with_length_scale(arm, &to_csv(res)),
-        )?;
-    }
+    write_result_outputs(out, || {
+        ResultFile::new(arm, design, config, ResultBody::Workspace(res.clone()))
+    })?;
     if let Some(path) = &out.plot {
         write_plot(path, &plot(res, config))?;
     }
@@ -254,6 +230,7 @@ pub fn run(a: &WorkspaceArgs) -> Result<()> {
         json: a.json,
         csv: a.csv.clone(),
         plot: a.plot.clone(),
+        result: a.result.clone(),
         seconds: 0.0,
     };
     let t0 = std::time::Instant::now();
@@ -270,7 +247,7 @@ pub fn run(a: &WorkspaceArgs) -> Result<()> {
         workspace(&robot, &design, &config, c)
     })?;
     out.seconds = a.run.shard.seconds(t0);
-    render(&out, &robot, &config, &res)
+    render(&out, (&robot, &design), &config, &res)
 }
 
 /// The study's name in partial files.
@@ -284,5 +261,5 @@ pub fn merged(m: &Merged, out: &Outputs) -> Result<()> {
     config.check().map_err(|e| e.within("the parts' config"))?;
     let samples: Vec<PositionSample> = m.decode()?.into_iter().flatten().collect();
     let res = workspace_result(&robot, &config, samples);
-    render(out, &robot, &config, &res)
+    render(out, (&robot, &m.design()?), &config, &res)
 }
