@@ -123,6 +123,23 @@ fn slice_shards_merge_to_the_single_run() {
 }
 
 #[test]
+fn volume_shards_merge_to_the_single_run() {
+    exact(
+        "volume",
+        &[
+            "volume",
+            "--resolution",
+            "6",
+            "--orientations",
+            "2",
+            "--ik-starts",
+            "2",
+            "--no-timings",
+        ],
+    );
+}
+
+#[test]
 fn design_search_shards_merge_to_the_single_run() {
     exact(
         "design",
@@ -323,7 +340,7 @@ fn partial_merges_and_status_name_the_missing_shards() {
             ],
             &dir,
         ),
-        &["give --json, --csv and --plot to `ftarm merge`"],
+        &["give --json, --csv, --plot and --result to `ftarm merge`"],
     );
     refused(
         &ftarm(
