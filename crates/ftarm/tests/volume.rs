@@ -255,6 +255,25 @@ fn result_files_round_trip_and_refuse_other_robots_and_broken_files() {
         e.starts_with("broken.csv") && e.contains(&format!("line {}", last + 1)),
         "{e}"
     );
+    // A share that is not k of the M = 1 orientations, and a cell outside the run's grid.
+    let mut bad = csv.lines().map(str::to_owned).collect::<Vec<_>>();
+    let mut f: Vec<String> = bad[last].split(',').map(str::to_owned).collect();
+    f[7] = "33.000".into();
+    bad[last] = f.join(",");
+    let e = ResultFile::parse("share.csv", &bad.join("\n"))
+        .expect_err("share")
+        .to_string();
+    assert!(
+        e.contains("share.csv") && e.contains("not a share of 1"),
+        "{e}"
+    );
+    f[7] = "0.000".into();
+    f[0] = "9".into();
+    bad[last] = f.join(",");
+    let e = ResultFile::parse("index.csv", &bad.join("\n"))
+        .expect_err("index")
+        .to_string();
+    assert!(e.contains("index.csv") && e.contains("cell [9,"), "{e}");
     let e = ResultFile::parse("cut.csv", &csv[..csv.len() / 3])
         .expect_err("truncated csv")
         .to_string();

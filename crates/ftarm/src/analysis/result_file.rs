@@ -27,6 +27,10 @@ use crate::model::spec::RobotSpec;
 /// The `format` tag of a result file.
 pub const FORMAT: &str = "ftarm-result";
 
+/// Most positions of a workspace CSV read back (each row's position is looked up among the
+/// run's samples, in order).
+const MAX_CSV_POSITIONS: usize = 1 << 27;
+
 /// The version of the format this ftarm writes and reads.
 pub const VERSION: u32 = 1;
 
@@ -485,6 +489,12 @@ mod csv {
                 let c: WorkspaceConfig =
                     serde_json::from_value(h.config.clone()).map_err(|_| config("workspace"))?;
                 c.check().map_err(|e| e.within(file))?;
+                if c.positions > MAX_CSV_POSITIONS {
+                    return Err(Error::invalid(
+                        file,
+                        format!("corrupt config: {} positions", c.positions),
+                    ));
+                }
                 ResultBody::Workspace(workspace(&rows, &robot, &c)?)
             }
             "slice" => {
@@ -587,13 +597,12 @@ mod csv {
                 }
                 return Ok(0);
             }
+            if evaluated == 0 {
+                return Err(self.bad(row + 1, format!("{what} given for a cell not evaluated")));
+            }
             let pct: f64 = self.num(row, field, what)?;
             let count = (pct * evaluated as f64 / 100.0).round();
-            let back = if evaluated == 0 {
-                f64::NAN
-            } else {
-                100.0 * count / evaluated as f64
-            };
+            let back = 100.0 * count / evaluated as f64;
             if !on || !(0.0..=evaluated as f64).contains(&count) || (back - pct).abs() > 6e-4 {
                 return Err(self.bad(
                     row + 1,
