@@ -144,6 +144,31 @@ fn volume_refuses_bad_sizes_and_outputs_of_a_shard() {
         assert_eq!(out.status.code(), Some(2), "{err}");
         assert!(err.contains(needle), "{needle}: {err}");
     }
+    // `merge --result` is for workspace, slice and volume studies only.
+    ok(&ftarm(
+        &[
+            "optimize",
+            "--starts",
+            "2",
+            "--refine",
+            "1",
+            "--max-steps",
+            "20",
+            "--shard",
+            "0/1",
+            "--partial",
+            "o.json",
+        ],
+        &dir,
+    ));
+    let out = ftarm(&["merge", "--result", "r.json", "o.json"], &dir);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("--result") && err.contains("'optimize'"),
+        "{err}"
+    );
+    assert!(!dir.join("r.json").exists());
     let _ = std::fs::remove_dir_all(&dir);
 }
 
