@@ -6,7 +6,7 @@
 
 use std::fmt::Write as _;
 
-use nalgebra::{Matrix6, Matrix6xX};
+use nalgebra::Matrix6xX;
 use std::ops::Range;
 
 use serde::{Deserialize, Serialize};
@@ -16,7 +16,7 @@ use super::optimize::{Candidate, OptimizeConfig, optimize};
 use super::sampling::uniform_config;
 use super::{AnalysisError, Control, at_least, par_map, rng_for};
 use crate::error::{Error, Result};
-use crate::kernel::Chain;
+use crate::kernel::{Chain, ChainEval, sigma_ave_of};
 use crate::model::presets::preset;
 use crate::model::robot::Robot;
 use crate::reference::measures::analyze;
@@ -162,24 +162,6 @@ impl BestKConfig {
     }
 }
 
-/// σave of one configuration from the eigenvalues of J Jᵀ.
-fn sigma_ave_at(chain: &Chain, theta: &[f64]) -> f64 {
-    let eval = chain.evaluate(theta);
-    let mut g = Matrix6::<f64>::zeros();
-    for c in &eval.columns[..eval.n] {
-        for r in 0..6 {
-            for s in 0..6 {
-                g[(r, s)] += c[r] * c[s];
-            }
-        }
-    }
-    g.symmetric_eigenvalues()
-        .iter()
-        .map(|l| l.max(0.0).sqrt())
-        .sum::<f64>()
-        / 6.0
-}
-
 /// One row of the σave table.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct SigmaAveRow {
@@ -284,11 +266,14 @@ impl SigmaAveJob {
     /// Σ σave and Σ σave² of every robot over the configurations of chunk `c`.
     fn chunk_sums(&self, c: usize) -> Vec<(f64, f64)> {
         let mut sums = vec![(0.0_f64, 0.0_f64); self.robots.len()];
+        // One evaluation buffer for the chunk (a fresh `ChainEval` is 3 KiB to zero).
+        let mut eval = ChainEval::default();
         for i in c * CHUNK..((c + 1) * CHUNK).min(self.configs) {
             let mut rng = rng_for(self.seed, 0x51A7, i as u64);
             let theta = uniform_config(&self.base, &mut rng);
             for (s, (_, _, chain)) in sums.iter_mut().zip(&self.robots) {
-                let x = sigma_ave_at(chain, &theta);
+                chain.evaluate_into(&theta, &mut eval);
+                let x = sigma_ave_of(&eval.columns[..eval.n]);
                 s.0 += x;
                 s.1 += x * x;
             }

@@ -51,8 +51,9 @@
 //! between failures (and between σ₅ and σ₆) are resolved by round-off, as in the reference;
 //! ∇K there is a one-sided derivative (see [`crate::reference::gradients`]).
 //!
-//! The fast path covers fσm, K, F, σ₁, σ₆, I and their gradients; σ₂…σ₅, σ_ave (eq. 6) and the
-//! bound of eq. 4 remain with [`crate::reference::measures::analyze`].
+//! The fast path covers fσm, K, F, σ₁, σ₆, I and their gradients, and σ_ave (eq. 6, `sigma_ave`:
+//! every eigenvalue of G by implicit QL on the same tridiagonal, for the design search);
+//! σ₂…σ₅ and the bound of eq. 4 remain with [`crate::reference::measures::analyze`].
 
 pub(crate) mod ascent;
 pub mod batch;
@@ -61,6 +62,7 @@ pub(crate) mod failure;
 pub(crate) mod fallback;
 pub(crate) mod fault_kernel;
 pub(crate) mod gradients;
+pub(crate) mod sigma_ave;
 pub(crate) mod smallest_singular;
 pub(crate) mod threshold;
 
@@ -69,3 +71,4 @@ pub use chain::{Chain, ChainEval, Column, Vec3};
 pub use failure::FailureValues;
 pub use fault_kernel::FaultKernel;
 pub use gradients::{FastAnalysis, Probes, RunnerUp, analyze_with_runner_up};
+pub use sigma_ave::sigma_ave_of;

@@ -115,6 +115,71 @@ impl<L: Lane + std::ops::Neg<Output = L>> Tridiagonal<L> {
     }
 }
 
+impl Tridiagonal<f64> {
+    /// Every eigenvalue of T (so of A), unordered: the implicit QL iteration with Wilkinson's
+    /// shift (EISPACK's `tql1`), deflating where |e_m| ≤ ε(|d_m| + |d_{m+1}|). Backward stable:
+    /// each value is within O(ε‖T‖) of an exact eigenvalue.
+    pub fn eigenvalues(&self) -> [f64; 6] {
+        let mut d = self.diag;
+        let mut e = [
+            self.off[0],
+            self.off[1],
+            self.off[2],
+            self.off[3],
+            self.off[4],
+            0.0,
+        ];
+        for l in 0..6 {
+            // 30 sweeps per eigenvalue is far above what QL needs (2–3); the cap only stops a
+            // non-finite input from spinning.
+            for _ in 0..30 {
+                let mut m = l;
+                while m < 5 && e[m].abs() > f64::EPSILON * (d[m].abs() + d[m + 1].abs()) {
+                    m += 1;
+                }
+                if m == l {
+                    break;
+                }
+                ql_sweep(&mut d, &mut e, l, m);
+            }
+        }
+        d
+    }
+}
+
+/// One implicit QL sweep with Wilkinson's shift on the unreduced block `l..=m` of the
+/// tridiagonal (d, e) (`e[m]` is negligible). Rotations are computed as √(f² + g²): with
+/// |e_l| > ε·(|d_l| + |d_{l+1}|) the shift term stays below 1/ε, far from overflow.
+#[inline(always)]
+fn ql_sweep(d: &mut [f64; 6], e: &mut [f64; 6], l: usize, m: usize) {
+    let mut g = (d[l + 1] - d[l]) / (2.0 * e[l]);
+    let r = (g * g + 1.0).sqrt();
+    g = d[m] - d[l] + e[l] / (g + r.copysign(g));
+    let (mut s, mut c, mut p) = (1.0_f64, 1.0_f64, 0.0_f64);
+    for i in (l..m).rev() {
+        let f = s * e[i];
+        let b = c * e[i];
+        let r = (f * f + g * g).sqrt();
+        e[i + 1] = r;
+        if r == 0.0 {
+            // The block splits at i + 1: recover and let the caller deflate.
+            d[i + 1] -= p;
+            e[m] = 0.0;
+            return;
+        }
+        s = f / r;
+        c = g / r;
+        g = d[i + 1] - p;
+        let r = (d[i] - g) * s + 2.0 * c * b;
+        p = s * r;
+        d[i + 1] = g + p;
+        g = c * r - b;
+    }
+    d[l] -= p;
+    e[l] = g;
+    e[m] = 0.0;
+}
+
 impl Tridiagonal<F8> {
     /// Lane `l` as a single tridiagonal with its own Q.
     pub fn lane(&self, l: usize) -> Tridiagonal<f64> {
