@@ -7,7 +7,7 @@ use std::time::Duration;
 
 use criterion::{BatchSize, Criterion, Throughput, criterion_group, criterion_main};
 use ftarm::kernel::analyze_with_runner_up;
-use ftarm::kernel::{ChainEval, FaultKernel, analyze_ascent};
+use ftarm::kernel::{ChainEval, FaultKernel, SigmaAveLanes, analyze_ascent};
 use ftarm::linalg::svd::Svd6;
 use ftarm::model::presets::preset;
 use ftarm::reference::gradients::gradients;
@@ -17,7 +17,7 @@ use ftarm::solvers::GramSolver;
 use ftarm::spatial::pose_error::{error_norms, pose_error};
 use ftarm::stepper::{StepOutcome, Stepper, StepperConfig};
 use ftarm::workload::{self, random_configurations};
-use nalgebra::{Dyn, OMatrix, U6};
+use nalgebra::{Dyn, Matrix6, OMatrix, U6};
 
 const CONFIGURATIONS: usize = 1000;
 
@@ -83,6 +83,7 @@ fn per_configuration(c: &mut Criterion) {
             }
         });
     });
+    sigma_ave_benches(&mut g, &kernel, &thetas);
     g.bench_function("fast_threshold_k_above_0.2", |b| {
         b.iter(|| {
             for t in &thetas {
@@ -98,6 +99,46 @@ fn per_configuration(c: &mut Criterion) {
         });
     });
     g.finish();
+}
+
+/// σave (eq. 6) per configuration next to K: the design search's former path (nalgebra's
+/// `symmetric_eigenvalues` of JJᵀ after an allocating FK) and the fast path, eight
+/// configurations per SIMD batch with one reused `ChainEval` (the design search's loop).
+fn sigma_ave_benches(
+    g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>,
+    kernel: &FaultKernel,
+    thetas: &[Vec<f64>],
+) {
+    g.bench_function("nalgebra_sigma_ave", |b| {
+        b.iter(|| {
+            for t in thetas {
+                let eval = kernel.evaluate(black_box(t));
+                let mut m = Matrix6::<f64>::zeros();
+                for c in &eval.columns[..eval.n] {
+                    for r in 0..6 {
+                        for s in 0..6 {
+                            m[(r, s)] += c[r] * c[s];
+                        }
+                    }
+                }
+                let ev = m.symmetric_eigenvalues();
+                black_box(ev.iter().map(|l| l.max(0.0).sqrt()).sum::<f64>() / 6.0);
+            }
+        });
+    });
+    g.bench_function("fast_sigma_ave_batched", |b| {
+        let mut eval = ChainEval::default();
+        let mut lanes = SigmaAveLanes::new();
+        b.iter(|| {
+            for block in thetas.chunks(8) {
+                for t in block {
+                    kernel.chain().evaluate_into(black_box(t), &mut eval);
+                    lanes.push(&eval.columns[..eval.n]);
+                }
+                black_box(lanes.finish());
+            }
+        });
+    });
 }
 
 /// One stepper step, from home, from a random start, on `ftarm bench`'s workload and in the

@@ -5,7 +5,7 @@
 //! reference SVD of J.
 
 use ftarm::analysis::design_search::modified_arm;
-use ftarm::kernel::{Chain, FaultKernel, sigma_ave_of};
+use ftarm::kernel::{Chain, SigmaAveLanes, sigma_ave_of};
 use ftarm::model::presets::preset;
 use ftarm::model::robot::Robot;
 use ftarm::reference::kinematics::Kinematics;
@@ -42,9 +42,11 @@ fn robots() -> Vec<Robot> {
 }
 
 /// A configuration near a singularity: every joint at a multiple of π/2 (joint axes aligned
-/// or the arm stretched), each moved by at most 10^-k, k ∈ 2..7.
+/// or the arm stretched), each moved by at most 10^-k, k ∈ 2..7, or (one time in eight) not
+/// moved at all.
 fn near_singular(rng: &mut SmallRng, n: usize) -> Vec<f64> {
-    let scale = 10f64.powi(-rng.random_range(2..7));
+    let k = rng.random_range(2..9);
+    let scale = if k > 7 { 0.0 } else { 10f64.powi(-k) };
     (0..n)
         .map(|_| {
             f64::from(rng.random_range(-2..2)) * std::f64::consts::FRAC_PI_2
@@ -59,7 +61,6 @@ fn fast_sigma_ave_matches_the_nalgebra_path_to_1e_12() {
     let (mut worst, mut worst_ratio, mut cases, mut floored) = (0.0_f64, 1.0_f64, 0, 0);
     for robot in robots() {
         let chain = Chain::new(&robot);
-        let kernel = FaultKernel::new(&robot);
         let n = robot.dof();
         for i in 0..3000 {
             let theta: Vec<f64> = if i % 2 == 0 {
@@ -76,7 +77,6 @@ fn fast_sigma_ave_matches_the_nalgebra_path_to_1e_12() {
             let old = nalgebra_sigma_ave(&chain, &theta);
             let eval = chain.evaluate(&theta);
             let new = sigma_ave_of(&eval.columns[..n]);
-            assert_eq!(new.to_bits(), kernel.sigma_ave(&theta).to_bits());
             let rel = (new - old).abs() / old;
             // Within ~1e-4 (σ₆/σ₁) of a singularity any Gram path has a √(ε·tr G) floor on
             // σ₆ (see `kernel::sigma_ave`); the comparison is held to 1e-12 outside it.
@@ -112,4 +112,32 @@ fn fast_sigma_ave_matches_the_nalgebra_path_to_1e_12() {
     eprintln!(
         "worst relative difference {worst:e} over {cases} (σ₆/σ₁ down to {worst_ratio:e}); {floored} closer to a singularity"
     );
+}
+
+#[test]
+fn a_batch_gives_every_lane_its_value_alone() {
+    let mut rng = SmallRng::seed_from_u64(16);
+    let chain = Chain::new(&modified_arm(2.0, 1.0).expect("a Table II arm"));
+    let mut lanes = SigmaAveLanes::new();
+    for len in 1..=8 {
+        let thetas: Vec<Vec<f64>> = (0..len)
+            .map(|i| {
+                if i % 3 == 2 {
+                    near_singular(&mut rng, 7)
+                } else {
+                    (0..7).map(|_| rng.random_range(-3.0..3.0)).collect()
+                }
+            })
+            .collect();
+        for t in &thetas {
+            lanes.push(&chain.evaluate(t).columns[..7]);
+        }
+        assert_eq!(lanes.len(), len);
+        let batch = lanes.finish();
+        assert!(lanes.is_empty());
+        for (t, x) in thetas.iter().zip(batch) {
+            let alone = sigma_ave_of(&chain.evaluate(t).columns[..7]);
+            assert_eq!(x.to_bits(), alone.to_bits(), "{t:?}");
+        }
+    }
 }

@@ -16,7 +16,8 @@ use super::optimize::{Candidate, OptimizeConfig, optimize};
 use super::sampling::uniform_config;
 use super::{AnalysisError, Control, at_least, par_map, rng_for};
 use crate::error::{Error, Result};
-use crate::kernel::{Chain, ChainEval, sigma_ave_of};
+use crate::kernel::{Chain, ChainEval, SigmaAveLanes};
+use crate::linalg::lanes::LANES;
 use crate::model::presets::preset;
 use crate::model::robot::Robot;
 use crate::reference::measures::analyze;
@@ -265,17 +266,24 @@ impl SigmaAveJob {
 
     /// Σ σave and Σ σave² of every robot over the configurations of chunk `c`.
     fn chunk_sums(&self, c: usize) -> Vec<(f64, f64)> {
+        let thetas: Vec<Vec<f64>> = (c * CHUNK..((c + 1) * CHUNK).min(self.configs))
+            .map(|i| uniform_config(&self.base, &mut rng_for(self.seed, 0x51A7, i as u64)))
+            .collect();
         let mut sums = vec![(0.0_f64, 0.0_f64); self.robots.len()];
-        // One evaluation buffer for the chunk (a fresh `ChainEval` is 3 KiB to zero).
+        // One evaluation buffer for the chunk (a fresh `ChainEval` is 3 KiB to zero); eight
+        // configurations of a robot at a time share the eigenvalue solve, one per SIMD lane.
         let mut eval = ChainEval::default();
-        for i in c * CHUNK..((c + 1) * CHUNK).min(self.configs) {
-            let mut rng = rng_for(self.seed, 0x51A7, i as u64);
-            let theta = uniform_config(&self.base, &mut rng);
-            for (s, (_, _, chain)) in sums.iter_mut().zip(&self.robots) {
-                chain.evaluate_into(&theta, &mut eval);
-                let x = sigma_ave_of(&eval.columns[..eval.n]);
-                s.0 += x;
-                s.1 += x * x;
+        let mut lanes = SigmaAveLanes::new();
+        for (s, (_, _, chain)) in sums.iter_mut().zip(&self.robots) {
+            for block in thetas.chunks(LANES) {
+                for theta in block {
+                    chain.evaluate_into(theta, &mut eval);
+                    lanes.push(&eval.columns[..eval.n]);
+                }
+                for &x in &lanes.finish()[..block.len()] {
+                    s.0 += x;
+                    s.1 += x * x;
+                }
             }
         }
         sums

@@ -6,7 +6,6 @@ use std::cell::RefCell;
 use super::chain::{Chain, ChainEval};
 use super::failure::{FailureValues, failure_values, k_only};
 use super::gradients::{FastAnalysis, analyze_with_gradients};
-use super::sigma_ave::sigma_ave_of;
 use super::threshold::k_exceeds;
 use crate::model::robot::Robot;
 
@@ -83,11 +82,5 @@ impl FaultKernel {
     #[inline]
     pub fn analyze(&self, theta: &[f64]) -> FastAnalysis {
         self.with_eval(theta, analyze_with_gradients)
-    }
-
-    /// σave (eq. 6) at `theta`: the mean of J's six singular values (see `super::sigma_ave`).
-    #[inline]
-    pub fn sigma_ave(&self, theta: &[f64]) -> f64 {
-        self.with_eval(theta, |eval| sigma_ave_of(&eval.columns[..eval.n]))
     }
 }

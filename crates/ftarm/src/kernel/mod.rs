@@ -71,4 +71,4 @@ pub use chain::{Chain, ChainEval, Column, Vec3};
 pub use failure::FailureValues;
 pub use fault_kernel::FaultKernel;
 pub use gradients::{FastAnalysis, Probes, RunnerUp, analyze_with_runner_up};
-pub use sigma_ave::sigma_ave_of;
+pub use sigma_ave::{SigmaAveLanes, sigma_ave_of};

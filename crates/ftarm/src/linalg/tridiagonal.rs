@@ -1,7 +1,7 @@
 //! Householder reduction of a symmetric 6×6 matrix (or eight, one per lane) to tridiagonal
 //! form, `A = Q T Qᵀ`, keeping the four reflectors so that eigenvectors of T map back to A.
 
-use super::lanes::{F8, Lane};
+use super::lanes::{F8, LANES, Lane, M8, and, any, not};
 
 /// A symmetric 6×6 matrix per lane, stored in full.
 pub type Sym6x8 = [[F8; 6]; 6];
@@ -115,11 +115,20 @@ impl<L: Lane + std::ops::Neg<Output = L>> Tridiagonal<L> {
     }
 }
 
-impl Tridiagonal<f64> {
-    /// Every eigenvalue of T (so of A), unordered: the implicit QL iteration with Wilkinson's
-    /// shift (EISPACK's `tql1`), deflating where |e_m| ≤ ε(|d_m| + |d_{m+1}|). Backward stable:
-    /// each value is within O(ε‖T‖) of an exact eigenvalue.
-    pub fn eigenvalues(&self) -> [f64; 6] {
+/// Sweeps per eigenvalue at most: QL needs two or three; the cap only stops a non-finite
+/// lane from spinning.
+const MAX_SWEEPS: usize = 30;
+
+impl Tridiagonal<F8> {
+    /// Every eigenvalue of T (so of A), unordered, in every lane: the implicit QL iteration
+    /// with Wilkinson's shift (EISPACK's `tql1`), deflating where |e_m| ≤ ε(|d_m| + |d_{m+1}|),
+    /// run in all lanes together with masks: each lane gets exactly the operations `tql1`
+    /// would do on it alone (its own block l..=m, its own restarts), so a lane's result does
+    /// not depend on the others. Backward stable: each value is within O(ε‖T‖) of an exact
+    /// eigenvalue.
+    pub fn eigenvalues(&self) -> [F8; 6] {
+        let zero = F8::splat(0.0);
+        let eps = F8::splat(f64::EPSILON);
         let mut d = self.diag;
         let mut e = [
             self.off[0],
@@ -127,57 +136,81 @@ impl Tridiagonal<f64> {
             self.off[2],
             self.off[3],
             self.off[4],
-            0.0,
+            zero,
         ];
-        for l in 0..6 {
-            // 30 sweeps per eigenvalue is far above what QL needs (2–3); the cap only stops a
-            // non-finite input from spinning.
-            for _ in 0..30 {
-                let mut m = l;
-                while m < 5 && e[m].abs() > f64::EPSILON * (d[m].abs() + d[m + 1].abs()) {
-                    m += 1;
+        for l in 0..5 {
+            for _ in 0..MAX_SWEEPS {
+                // m per lane: the first negligible e at or after l (e[5] = 0 ends the search).
+                let mut m = [5_usize; LANES];
+                for k in (l..5).rev() {
+                    let small = (eps * (d[k].abs() + d[k + 1].abs())).lt(e[k].abs());
+                    for (mi, big) in m.iter_mut().zip(small) {
+                        if !big {
+                            *mi = k;
+                        }
+                    }
                 }
-                if m == l {
+                if m.iter().all(|&mi| mi == l) {
                     break;
                 }
-                ql_sweep(&mut d, &mut e, l, m);
+                ql_sweep(&mut d, &mut e, l, &m);
             }
         }
         d
     }
 }
 
-/// One implicit QL sweep with Wilkinson's shift on the unreduced block `l..=m` of the
-/// tridiagonal (d, e) (`e[m]` is negligible). Rotations are computed as √(f² + g²): with
-/// |e_l| > ε·(|d_l| + |d_{l+1}|) the shift term stays below 1/ε, far from overflow.
+/// One implicit QL sweep with Wilkinson's shift on the block `l..=m[k]` of lane k of the
+/// tridiagonal (d, e) (`e[m[k]]` negligible; lanes with m = l are left alone). Rotations are
+/// computed as √(f² + g²): with |e_l| > ε(|d_l| + |d_{l+1}|) the shift term stays below 1/ε,
+/// far from overflow. A zero rotation radius splits the block (EISPACK's restart): that lane
+/// stops for this sweep.
 #[inline(always)]
-fn ql_sweep(d: &mut [f64; 6], e: &mut [f64; 6], l: usize, m: usize) {
-    let mut g = (d[l + 1] - d[l]) / (2.0 * e[l]);
-    let r = (g * g + 1.0).sqrt();
-    g = d[m] - d[l] + e[l] / (g + r.copysign(g));
-    let (mut s, mut c, mut p) = (1.0_f64, 1.0_f64, 0.0_f64);
-    for i in (l..m).rev() {
+fn ql_sweep(d: &mut [F8; 6], e: &mut [F8; 6], l: usize, m: &[usize; LANES]) {
+    let (zero, one, two) = (F8::splat(0.0), F8::splat(1.0), F8::splat(2.0));
+    let mut dm = zero;
+    for (k, &mk) in m.iter().enumerate() {
+        dm.0[k] = d[mk].0[k];
+    }
+    let mut g = (d[l + 1] - d[l]) / (two * e[l]);
+    let r = (g * g + one).sqrt();
+    g = dm - d[l] + e[l] / (g + r.zip(g, f64::copysign));
+    let (mut s, mut c, mut p) = (one, one, zero);
+    let mut stopped = m.map(|mk| mk == l);
+    for i in (l..5).rev() {
+        let step: M8 = std::array::from_fn(|k| i < m[k] && !stopped[k]);
+        if !any(&step) {
+            continue;
+        }
         let f = s * e[i];
         let b = c * e[i];
         let r = (f * f + g * g).sqrt();
-        e[i + 1] = r;
-        if r == 0.0 {
-            // The block splits at i + 1: recover and let the caller deflate.
-            d[i + 1] -= p;
-            e[m] = 0.0;
-            return;
+        e[i + 1] = F8::select(step, r, e[i + 1]);
+        let split: M8 = std::array::from_fn(|k| step[k] && r.0[k] == 0.0);
+        if any(&split) {
+            for k in (0..LANES).filter(|&k| split[k]) {
+                d[i + 1].0[k] -= p.0[k];
+                e[m[k]].0[k] = 0.0;
+                stopped[k] = true;
+            }
         }
-        s = f / r;
-        c = g / r;
-        g = d[i + 1] - p;
-        let r = (d[i] - g) * s + 2.0 * c * b;
-        p = s * r;
-        d[i + 1] = g + p;
-        g = c * r - b;
+        let go = and(step, not(split));
+        let sn = f / r;
+        let cn = g / r;
+        let gn = d[i + 1] - p;
+        let rn = (d[i] - gn) * sn + two * cn * b;
+        let pn = sn * rn;
+        d[i + 1] = F8::select(go, gn + pn, d[i + 1]);
+        g = F8::select(go, cn * rn - b, g);
+        s = F8::select(go, sn, s);
+        c = F8::select(go, cn, c);
+        p = F8::select(go, pn, p);
     }
-    d[l] -= p;
-    e[l] = g;
-    e[m] = 0.0;
+    for k in (0..LANES).filter(|&k| !stopped[k]) {
+        d[l].0[k] -= p.0[k];
+        e[l].0[k] = g.0[k];
+        e[m[k]].0[k] = 0.0;
+    }
 }
 
 impl Tridiagonal<F8> {
