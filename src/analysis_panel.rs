@@ -1,6 +1,7 @@
 //! The Analyses window: the paper's §III–IV analyses on the current robot, with the current
 //! configuration as the design configuration — trajectories (Figs. 4, 7), workspace slices
-//! (Figs. 5, 6, 8) and the σave table (§III). Runs are seeded, never block the UI (see
+//! (Figs. 5, 6, 8), the workspace as a 3-D grid drawn in the 3D view
+//! ([`super::volume_panel`]) and the σave table (§III). Runs are seeded, never block the UI (see
 //! [`super::analysis_runner`]), show a progress bar and can be cancelled; results refine as
 //! they run and export as CSV. Quick mode picks sample counts that give a rough answer within
 //! seconds in the browser.
@@ -12,9 +13,11 @@ use super::analysis_views;
 use super::file_io::{TextKind, save_text};
 use super::model::ArmModel;
 use super::palette;
+use super::volume_panel::VolumePanel;
 use ftarm::analysis::design_search::SigmaAveConfig;
 use ftarm::analysis::slice::{Plane, SliceConfig, SliceQuantity};
 use ftarm::analysis::trajectory::{Mode, TrajectoryConfig};
+use ftarm::analysis::volume::VolumeConfig;
 
 /// Accessible name of the top bar's button that opens the window.
 pub const OPEN: &str = "analyses";
@@ -37,19 +40,22 @@ pub enum Kind {
     Trajectory,
     /// Figs. 5, 6 and 8.
     Slice,
+    /// Figs. 5, 6 and 8 in 3-D.
+    Volume,
     /// §III step 1.
     SigmaAve,
 }
 
 impl Kind {
     /// Every kind.
-    pub const ALL: [Self; 3] = [Self::Trajectory, Self::Slice, Self::SigmaAve];
+    pub const ALL: [Self; 4] = [Self::Trajectory, Self::Slice, Self::Volume, Self::SigmaAve];
 
     /// Tab label.
     pub fn label(self) -> &'static str {
         match self {
             Self::Trajectory => "Trajectory (Figs. 4, 7)",
             Self::Slice => "Workspace slice (Figs. 5, 6, 8)",
+            Self::Volume => "3-D volume",
             Self::SigmaAve => "σave table (§III)",
         }
     }
@@ -59,6 +65,7 @@ impl Kind {
         match self {
             Self::Trajectory => "trajectory",
             Self::Slice => "slice",
+            Self::Volume => "volume",
             Self::SigmaAve => "sigma_ave",
         }
     }
@@ -78,6 +85,8 @@ struct Run {
     kind: Kind,
     runner: Runner,
     label: String,
+    /// The tool position at the design configuration, m.
+    design_point: [f64; 3],
 }
 
 /// Screen rectangles for the browser tests.
@@ -99,6 +108,9 @@ pub struct AnalysisPanel {
     trajectory: TrajectoryConfig,
     slice: SliceConfig,
     slice_modes: SliceModes,
+    volume_config: VolumeConfig,
+    /// The 3-D volume section and what the 3D view draws of it.
+    pub volume: VolumePanel,
     quantity: SliceQuantity,
     sigma_configs: usize,
     seed: u64,
@@ -118,6 +130,8 @@ impl Default for AnalysisPanel {
             trajectory: TrajectoryConfig::default(),
             slice: SliceConfig::default(),
             slice_modes: SliceModes::Both,
+            volume_config: VolumeConfig::default(),
+            volume: VolumePanel::default(),
             quantity: SliceQuantity::FaultTolerantGlobal,
             sigma_configs: 0,
             seed: 1,
@@ -145,6 +159,9 @@ impl AnalysisPanel {
             self.slice.resolution = 16;
             self.slice.orientations = 4;
             self.slice.ik_starts = 3;
+            self.volume_config.resolution = 8;
+            self.volume_config.orientations = 2;
+            self.volume_config.ik_starts = 3;
             self.sigma_configs = 2048;
         } else {
             self.trajectory.step = t.step;
@@ -152,8 +169,17 @@ impl AnalysisPanel {
             self.slice.resolution = 32;
             self.slice.orientations = s.orientations;
             self.slice.ik_starts = s.ik_starts;
+            let v = VolumeConfig::default();
+            self.volume_config.resolution = v.resolution;
+            self.volume_config.orientations = v.orientations;
+            self.volume_config.ik_starts = v.ik_starts;
             self.sigma_configs = 20_000;
         }
+    }
+
+    /// The 3-D volume's configuration (tests).
+    pub fn volume_config_mut(&mut self) -> &mut VolumeConfig {
+        &mut self.volume_config
     }
 
     /// Runs time-sliced on the UI thread even natively (tests).
@@ -217,6 +243,7 @@ impl AnalysisPanel {
             kind: self.kind,
             runner: Runner::start(job, self.threaded, ctx),
             label: "a test job".to_owned(),
+            design_point: [0.0; 3],
         });
     }
 
@@ -247,6 +274,12 @@ impl AnalysisPanel {
                 local: self.slice_modes != SliceModes::Global,
                 ..self.slice.clone()
             }),
+            Kind::Volume => Spec::Volume(VolumeConfig {
+                seed: self.seed,
+                global: self.slice_modes != SliceModes::Local,
+                local: self.slice_modes != SliceModes::Global,
+                ..self.volume_config.clone()
+            }),
             Kind::SigmaAve => Spec::SigmaAve(SigmaAveConfig {
                 configs: self.sigma_configs,
                 seed: self.seed,
@@ -268,7 +301,11 @@ impl AnalysisPanel {
                     .iter()
                     .map(|d| format!("{d:.0}"))
                     .collect();
+                if self.kind == Kind::Volume {
+                    self.volume.run_started();
+                }
                 self.run = Some(Run {
+                    design_point: model.kinematics().end_effector.translation.into(),
                     kind: self.kind,
                     runner: Runner::start(job, self.threaded, ctx),
                     label: format!(
@@ -295,6 +332,15 @@ impl AnalysisPanel {
     pub fn on_frame(&mut self, ctx: &egui::Context, frame_dt: f64) {
         if let Some(r) = &mut self.run {
             r.runner.on_frame_dt(ctx, frame_dt);
+            let (done, _) = r.runner.progress();
+            // The result is copied out of the runner only when it has grown.
+            if r.kind == Kind::Volume
+                && self.volume.is_stale(done)
+                && let Some(Outcome::Volume(v)) = r.runner.outcome()
+            {
+                let label = format!("3-D grid {}³ of {}", v.resolution, r.label);
+                self.volume.show_run(&v, done, label, Some(r.design_point));
+            }
         }
     }
 
@@ -321,6 +367,7 @@ impl AnalysisPanel {
         match self.kind {
             Kind::Trajectory => self.trajectory_controls(ui),
             Kind::Slice => self.slice_controls(ui),
+            Kind::Volume => self.volume_controls(ui),
             Kind::SigmaAve => {
                 ui.label(
                     "The modified arm of Table II with a2 = a4 = a of 1, 2 or 3 m and d7 = 0 … a; \
@@ -338,7 +385,8 @@ impl AnalysisPanel {
         }
         ui.horizontal(|ui| {
             ui.label("seed");
-            ui.add(DragValue::new(&mut self.seed).speed(1));
+            ui.add(DragValue::new(&mut self.seed).speed(1))
+                .accessible_name("analysis seed");
             let mut quick = self.quick;
             if ui
                 .checkbox(&mut quick, "quick mode")
@@ -352,7 +400,45 @@ impl AnalysisPanel {
         });
         self.run_controls(ui, model);
         ui.separator();
-        self.results(ui);
+        if self.kind == Kind::Volume {
+            self.volume.show(ui);
+        } else {
+            self.results(ui);
+        }
+    }
+
+    fn volume_controls(&mut self, ui: &mut Ui) {
+        let v = &mut self.volume_config;
+        ui.label(
+            "The workspace on a 3-D grid of cells over the cube [−R_max, R_max]³ (the cells \
+             inside the ball): the percentage of the orientation volume (M Haar-uniform \
+             orientations per cell) that is reachable or fault tolerant, drawn in the 3D view; \
+             cells fill in coarse to fine.",
+        );
+        ui.horizontal(|ui| {
+            ui.label("grid");
+            ui.add(DragValue::new(&mut v.resolution).range(2..=64).suffix("³"))
+                .accessible_name("volume grid");
+            ui.label("orientations");
+            ui.add(DragValue::new(&mut v.orientations).range(1..=256))
+                .accessible_name("volume orientations");
+            ui.label("IK starts");
+            ui.add(DragValue::new(&mut v.ik_starts).range(1..=64))
+                .accessible_name("volume IK starts");
+            ui.label("γ");
+            ui.add(
+                DragValue::new(&mut v.threshold)
+                    .range(0.0..=2.0)
+                    .speed(0.01),
+            )
+            .accessible_name("volume gamma");
+        });
+        ui.horizontal(|ui| {
+            ui.label("modes");
+            ui.radio_value(&mut self.slice_modes, SliceModes::Global, "global");
+            ui.radio_value(&mut self.slice_modes, SliceModes::Local, "local");
+            ui.radio_value(&mut self.slice_modes, SliceModes::Both, "both");
+        });
     }
 
     fn trajectory_controls(&mut self, ui: &mut Ui) {
@@ -539,6 +625,9 @@ impl AnalysisPanel {
                 analysis_views::slice(ui, &s, q);
             }
             Some(Outcome::SigmaAve(t)) => analysis_views::sigma_ave(ui, &t),
+            Some(Outcome::Volume(_)) => {
+                ui.label("The 3-D volume is drawn in the 3D view (its tab has the controls).");
+            }
             Some(Outcome::Compare(_)) => {
                 ui.label("Comparisons of arms are shown in the Compare window.");
             }

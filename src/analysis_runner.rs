@@ -10,6 +10,7 @@ use ftarm::analysis::design_search::{SigmaAveConfig, SigmaAveJob, SigmaAveTable}
 use ftarm::analysis::job::Job;
 use ftarm::analysis::slice::{SliceConfig, SliceJob, SliceResult};
 use ftarm::analysis::trajectory::{TrajectoryConfig, TrajectoryJob, TrajectoryResult};
+use ftarm::analysis::volume::{VolumeConfig, VolumeJob, VolumeResult};
 use ftarm::model::robot::Robot;
 
 /// The background thread publishes at most this often, ms.
@@ -22,6 +23,8 @@ pub enum Spec {
     Trajectory(TrajectoryConfig),
     /// Figs. 5, 6 and 8.
     Slice(SliceConfig),
+    /// Figs. 5, 6 and 8 as a 3-D grid (issue 18).
+    Volume(VolumeConfig),
     /// §III step 1: the σave table (the paper's a ∈ {1, 2, 3}, d7 = 0 … a by default).
     SigmaAve(SigmaAveConfig),
     /// Arms side by side (issue 14): the robots, in order, each with its length scale.
@@ -45,6 +48,8 @@ pub enum Outcome {
     Trajectory(TrajectoryResult),
     /// A slice.
     Slice(SliceResult),
+    /// A 3-D grid.
+    Volume(VolumeResult),
     /// The σave table.
     SigmaAve(SigmaAveTable),
     /// A comparison of arms.
@@ -57,6 +62,7 @@ impl Outcome {
         match self {
             Self::Trajectory(t) => t.to_csv(),
             Self::Slice(s) => s.to_csv(),
+            Self::Volume(v) => v.to_csv(),
             Self::SigmaAve(t) => t.to_csv(),
             Self::Compare(c) => ftarm::analysis::compare::to_csv(&c.rows),
         }
@@ -71,6 +77,7 @@ impl Outcome {
                 s.plane.label().replace('–', ""),
                 s.offset
             ),
+            Self::Volume(v) => format!("volume-{}.csv", v.resolution),
             Self::SigmaAve(_) => "sigma-ave.csv".to_owned(),
             Self::Compare(_) => "compare.csv".to_owned(),
         }
@@ -91,6 +98,8 @@ pub enum AnyJob {
     Trajectory(TrajectoryJob),
     /// A slice.
     Slice(SliceJob),
+    /// A 3-D grid.
+    Volume(VolumeJob),
     /// The σave table.
     SigmaAve(SigmaAveJob),
     /// A comparison of arms.
@@ -108,6 +117,7 @@ impl AnyJob {
         Ok(match spec {
             Spec::Trajectory(c) => Self::Trajectory(TrajectoryJob::new(robot, design, c)?),
             Spec::Slice(c) => Self::Slice(SliceJob::new(robot, design, c)?),
+            Spec::Volume(c) => Self::Volume(VolumeJob::new(robot, design, c)?),
             Spec::SigmaAve(c) => Self::SigmaAve(SigmaAveJob::with_config(c)?),
             Spec::Compare(robots, c) => Self::Compare(CompareJob::new(robots.clone(), c)?),
         })
@@ -125,6 +135,7 @@ impl AnyJob {
         match self {
             Self::Trajectory(j) => j.step(),
             Self::Slice(j) => j.step(),
+            Self::Volume(j) => j.step(),
             Self::SigmaAve(j) => j.step(),
             Self::Compare(j) => j.step(),
             Self::Panicking(j, units) => {
@@ -139,6 +150,7 @@ impl AnyJob {
         match self {
             Self::Trajectory(j) => (j.done(), j.total()),
             Self::Slice(j) => (j.done(), j.total()),
+            Self::Volume(j) => (j.done(), j.total()),
             Self::SigmaAve(j) => (j.done(), j.total()),
             Self::Compare(j) => (j.done(), j.total()),
             Self::Panicking(j, _) => j.progress(),
@@ -150,6 +162,7 @@ impl AnyJob {
         match self {
             Self::Trajectory(j) => Outcome::Trajectory(j.result()),
             Self::Slice(j) => Outcome::Slice(j.result().clone()),
+            Self::Volume(j) => Outcome::Volume(j.result().clone()),
             Self::SigmaAve(j) => Outcome::SigmaAve(j.table()),
             Self::Compare(j) => Outcome::Compare(CompareOutcome {
                 rows: j.results().to_vec(),

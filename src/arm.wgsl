@@ -42,6 +42,26 @@ fn vs_mesh(v: MeshIn) -> MeshOut {
     return out;
 }
 
+struct CellIn {
+    @location(0) pos: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    // xyz: centre, w: edge length
+    @location(2) centre_size: vec4<f32>,
+    @location(3) color: vec4<f32>,
+};
+
+// A box of the volume view: the unit cube scaled about its centre.
+@vertex
+fn vs_cell(v: CellIn) -> MeshOut {
+    let world = v.centre_size.xyz + v.pos * v.centre_size.w;
+    var out: MeshOut;
+    out.clip = g.view_proj * vec4<f32>(world, 1.0);
+    out.world = world;
+    out.normal = v.normal;
+    out.color = v.color;
+    return out;
+}
+
 fn encode(c: vec3<f32>) -> vec3<f32> {
     if (g.params.x > 0.5) {
         return pow(clamp(c, vec3<f32>(0.0), vec3<f32>(1.0)), vec3<f32>(1.0 / 2.2));

@@ -24,6 +24,17 @@ pub struct Instance {
     pub color: [f32; 4],
 }
 
+/// One box of the volume view ([`crate::volume_view`]): the unit cube scaled by `size` about
+/// its centre, in one colour.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Pod, Zeroable)]
+pub struct CellInstance {
+    /// Centre (m) and edge length (m).
+    pub centre_size: [f32; 4],
+    /// RGBA, gamma space.
+    pub color: [f32; 4],
+}
+
 /// One vertex of a grid line.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Pod, Zeroable)]
@@ -198,6 +209,17 @@ pub fn ghost(model: &ArmModel, color: [f32; 3]) -> Vec<Cylinder> {
         c.color = color;
     }
     cyl
+}
+
+/// A marker at `p` (the volume's design point): three crossed bars of half-length `size`.
+pub fn marker(p: Vec3, size: f32) -> [Cylinder; 3] {
+    [Vec3::X, Vec3::Y, Vec3::Z].map(|axis| Cylinder {
+        from: p - axis * size,
+        to: p + axis * size,
+        radius: 0.15 * size,
+        color: palette::DESIGN_POINT,
+        part: Part::Axis,
+    })
 }
 
 /// The links, of radius `link_r`, and the tool offset to the end effector.
@@ -433,6 +455,37 @@ pub fn unit_cylinder(segments: usize) -> Vec<MeshVertex> {
             cap(c1, s1, 0.0, -1.0),
             cap(c0, s0, 0.0, -1.0),
         ]);
+    }
+    v
+}
+
+/// The cube [−½, ½]³ as 12 triangles with face normals, wound counter-clockwise seen from
+/// outside (front faces outward, as [`unit_sphere`]).
+pub fn unit_cube() -> Vec<MeshVertex> {
+    let mut v = Vec::with_capacity(36);
+    for axis in 0..3 {
+        for sign in [-1.0_f32, 1.0] {
+            let mut normal = [0.0; 3];
+            normal[axis] = sign;
+            // (u, w) span the face so that u × w = normal.
+            let (u, w) = ((axis + 1) % 3, (axis + 2) % 3);
+            let corner = |a: f32, b: f32| {
+                let mut p = [0.0; 3];
+                p[axis] = 0.5 * sign;
+                p[u] = a * sign;
+                p[w] = b;
+                MeshVertex { pos: p, normal }
+            };
+            let quad = [
+                corner(-0.5, -0.5),
+                corner(0.5, -0.5),
+                corner(0.5, 0.5),
+                corner(-0.5, 0.5),
+            ];
+            for i in [0, 1, 2, 0, 2, 3] {
+                v.push(quad[i]);
+            }
+        }
     }
     v
 }

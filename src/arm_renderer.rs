@@ -1,13 +1,18 @@
-//! GPU side of the 3D view: wgpu pipelines for instanced, lit cylinders, for grid lines and for
-//! translucent ellipsoids (instanced spheres, depth-tested without depth writes, drawn after
-//! the opaque arm: back faces, then front faces), drawn inside egui's render pass through an
-//! egui-wgpu paint callback with a depth buffer.
+//! GPU side of the 3D view: wgpu pipelines for instanced, lit cylinders, for grid lines, for
+//! the volume view's translucent boxes (instanced cubes, far to near, depth-tested without
+//! depth writes, re-uploaded only when they change) and for translucent ellipsoids (instanced
+//! spheres, depth-tested without depth writes, drawn after the opaque arm: back faces, then
+//! front faces), drawn inside egui's render pass through an egui-wgpu paint callback with a
+//! depth buffer.
 
 use bytemuck::{Pod, Zeroable};
 use egui_wgpu::wgpu;
 use egui_wgpu::wgpu::util::DeviceExt as _;
 
-use super::arm_mesh::{Instance, LineVertex, MeshVertex, unit_cylinder, unit_sphere};
+use super::arm_mesh::{
+    CellInstance, Instance, LineVertex, MeshVertex, unit_cube, unit_cylinder, unit_sphere,
+};
+use super::volume_view::CellBatch;
 
 /// Depth bits requested from eframe (`NativeOptions::depth_buffer`, `WebOptions::depth_buffer`);
 /// the pipelines below must use the same format.
@@ -33,6 +38,12 @@ pub struct ArmRenderer {
     shell_pipelines: [wgpu::RenderPipeline; 2],
     sphere: wgpu::Buffer,
     sphere_len: u32,
+    /// The volume view's boxes: pipeline, cube, instances and the key of the batch uploaded.
+    cell_pipeline: wgpu::RenderPipeline,
+    cube: wgpu::Buffer,
+    cube_len: u32,
+    cells: InstanceBuffer<CellInstance>,
+    cells_key: Option<u64>,
     shells: InstanceBuffer,
     ghosts: InstanceBuffer,
     bind_group: wgpu::BindGroup,
@@ -69,32 +80,36 @@ pub struct Geometry<'a> {
     pub ghosts: &'a [Instance],
     /// Translucent ellipsoids, drawn last, innermost first.
     pub shells: &'a [Instance],
+    /// The volume view's boxes, drawn after the opaque arm, before the ghosts.
+    pub cells: Option<&'a CellBatch>,
 }
 
-/// A growable vertex buffer of [`Instance`]s.
-struct InstanceBuffer {
+/// A growable vertex buffer of instances ([`Instance`]s unless said otherwise).
+struct InstanceBuffer<T = Instance> {
     label: &'static str,
     buffer: wgpu::Buffer,
     cap: usize,
     len: u32,
+    kind: std::marker::PhantomData<T>,
 }
 
-impl InstanceBuffer {
+impl<T: Pod> InstanceBuffer<T> {
     fn new(device: &wgpu::Device, label: &'static str, cap: usize) -> Self {
         Self {
             label,
             buffer: buffer(
                 device,
                 label,
-                cap * size_of::<Instance>(),
+                cap * size_of::<T>(),
                 wgpu::BufferUsages::VERTEX,
             ),
             cap,
             len: 0,
+            kind: std::marker::PhantomData,
         }
     }
 
-    fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, instances: &[Instance]) {
+    fn upload(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, instances: &[T]) {
         if instances.len() > self.cap {
             *self = Self::new(device, self.label, instances.len().next_power_of_two());
         }
@@ -158,6 +173,55 @@ fn mesh_pipeline(
     })
 }
 
+/// The pipeline of the volume view's boxes (`vs_cell`, `fs_mesh`): front faces only, depth
+/// tested without depth writes (translucent, drawn far to near).
+fn cell_pipeline(
+    device: &wgpu::Device,
+    layout: &wgpu::PipelineLayout,
+    shader: &wgpu::ShaderModule,
+    depth: Option<wgpu::DepthStencilState>,
+    targets: &[Option<wgpu::ColorTargetState>],
+) -> wgpu::RenderPipeline {
+    let mesh_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
+    let inst_attrs = wgpu::vertex_attr_array![2 => Float32x4, 3 => Float32x4];
+    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+        label: Some("volume cells"),
+        layout: Some(layout),
+        vertex: wgpu::VertexState {
+            module: shader,
+            entry_point: Some("vs_cell"),
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            buffers: &[
+                Some(wgpu::VertexBufferLayout {
+                    array_stride: size_of::<MeshVertex>() as u64,
+                    step_mode: wgpu::VertexStepMode::Vertex,
+                    attributes: &mesh_attrs,
+                }),
+                Some(wgpu::VertexBufferLayout {
+                    array_stride: size_of::<CellInstance>() as u64,
+                    step_mode: wgpu::VertexStepMode::Instance,
+                    attributes: &inst_attrs,
+                }),
+            ],
+        },
+        primitive: wgpu::PrimitiveState {
+            topology: wgpu::PrimitiveTopology::TriangleList,
+            cull_mode: Some(wgpu::Face::Back),
+            ..wgpu::PrimitiveState::default()
+        },
+        depth_stencil: depth,
+        multisample: wgpu::MultisampleState::default(),
+        fragment: Some(wgpu::FragmentState {
+            module: shader,
+            entry_point: Some("fs_mesh"),
+            compilation_options: wgpu::PipelineCompilationOptions::default(),
+            targets,
+        }),
+        multiview_mask: None,
+        cache: None,
+    })
+}
+
 /// The pipeline of the grid lines (`vs_line`, `fs_line`).
 fn line_pipeline(
     device: &wgpu::Device,
@@ -195,6 +259,16 @@ fn line_pipeline(
         multiview_mask: None,
         cache: None,
     })
+}
+
+/// A vertex buffer holding `vertices`, with their count.
+fn mesh_buffer(device: &wgpu::Device, label: &str, vertices: &[MeshVertex]) -> (wgpu::Buffer, u32) {
+    let buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some(label),
+        contents: bytemuck::cast_slice(vertices),
+        usage: wgpu::BufferUsages::VERTEX,
+    });
+    (buffer, vertices.len() as u32)
 }
 
 /// The bind group layout of the uniforms ([`Globals`], binding 0).
@@ -272,30 +346,27 @@ impl ArmRenderer {
                 Some(face),
             )
         });
-        let sphere_verts = unit_sphere(24, 40);
-        let sphere = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("unit sphere"),
-            contents: bytemuck::cast_slice(&sphere_verts),
-            usage: wgpu::BufferUsages::VERTEX,
-        });
-        let verts = unit_cylinder(28);
-        let mesh = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("unit cylinder"),
-            contents: bytemuck::cast_slice(&verts),
-            usage: wgpu::BufferUsages::VERTEX,
-        });
+        let cell_pipeline = cell_pipeline(device, &layout, &shader, tested.clone(), targets);
+        let (cube, cube_len) = mesh_buffer(device, "unit cube", &unit_cube());
+        let (sphere, sphere_len) = mesh_buffer(device, "unit sphere", &unit_sphere(24, 40));
+        let (mesh, mesh_len) = mesh_buffer(device, "unit cylinder", &unit_cylinder(28));
         Self {
             mesh_pipeline: arm_pipeline,
             line_pipeline,
             shell_pipelines,
             sphere,
-            sphere_len: sphere_verts.len() as u32,
+            sphere_len,
+            cell_pipeline,
+            cube,
+            cube_len,
+            cells: InstanceBuffer::new(device, "volume cells", 1024),
+            cells_key: None,
             shells: InstanceBuffer::new(device, "ellipsoid instances", 4),
             ghosts: InstanceBuffer::new(device, "ghost instances", 64),
             bind_group,
             uniforms,
             mesh,
-            mesh_len: verts.len() as u32,
+            mesh_len,
             instances: InstanceBuffer::new(device, "arm instances", 64),
             lines: buffer(
                 device,
@@ -324,6 +395,17 @@ impl ArmRenderer {
         self.instances.upload(device, queue, geometry.cylinders);
         self.ghosts.upload(device, queue, geometry.ghosts);
         self.shells.upload(device, queue, geometry.shells);
+        match geometry.cells {
+            Some(batch) if self.cells_key != Some(batch.key) => {
+                self.cells.upload(device, queue, &batch.cells);
+                self.cells_key = Some(batch.key);
+            }
+            Some(_) => {}
+            None => {
+                self.cells.len = 0;
+                self.cells_key = None;
+            }
+        }
         if lines.len() > self.line_cap {
             self.line_cap = lines.len().next_power_of_two();
             self.lines = buffer(
@@ -352,6 +434,12 @@ impl ArmRenderer {
             pass.set_vertex_buffer(0, self.mesh.slice(..));
             pass.set_vertex_buffer(1, self.instances.buffer.slice(..));
             pass.draw(0..self.mesh_len, 0..self.instances.len);
+        }
+        if self.cells.len > 0 {
+            pass.set_pipeline(&self.cell_pipeline);
+            pass.set_vertex_buffer(0, self.cube.slice(..));
+            pass.set_vertex_buffer(1, self.cells.buffer.slice(..));
+            pass.draw(0..self.cube_len, 0..self.cells.len);
         }
         if self.ghosts.len > 0 {
             // Translucent cylinders: back faces, then front faces.

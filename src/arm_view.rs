@@ -1,8 +1,11 @@
 //! The 3D view: an egui-wgpu paint callback drawing the [`Scene`] of the arm with a depth
 //! buffer and simple lighting, the velocity ellipsoids of J and ᶠJ at the tool point
-//! ([`crate::ellipsoids`]), orbit / pan / zoom by mouse, wheel and touch, and a reset.
+//! ([`crate::ellipsoids`]), the workspace volume ([`crate::volume_view`]) with its design
+//! point and colour bar, orbit / pan / zoom by mouse, wheel and touch, and a reset.
 //! Without a wgpu render state (headless tests) it falls back to a flat projection drawn
 //! with egui's painter, so the app still works and can be tested without a GPU.
+
+use std::sync::Arc;
 
 use egui::{Color32, Pos2, Rect, Sense, Stroke, Ui, Vec2};
 use egui_wgpu::wgpu;
@@ -14,6 +17,7 @@ use super::camera::OrbitCamera;
 use super::ellipsoids::{self, EllipsoidOptions, EllipsoidShape};
 use super::model::ArmModel;
 use super::palette;
+use super::volume_view::{CellBatch, VolumeView};
 
 /// The paint callback: this frame's uniforms and geometry.
 struct ArmCallback {
@@ -21,6 +25,7 @@ struct ArmCallback {
     instances: Vec<Instance>,
     ghosts: Vec<Instance>,
     shells: Vec<Instance>,
+    cells: Option<Arc<CellBatch>>,
     lines: Vec<arm_mesh::LineVertex>,
 }
 
@@ -38,6 +43,7 @@ impl egui_wgpu::CallbackTrait for ArmCallback {
                 cylinders: &self.instances,
                 ghosts: &self.ghosts,
                 shells: &self.shells,
+                cells: self.cells.as_deref(),
             };
             r.prepare(device, queue, &self.globals, &geometry, &self.lines);
         }
@@ -85,6 +91,8 @@ pub struct ArmView {
     pub ghosts: Vec<Ghost>,
     /// The cylinders of the last ghosts, for the robot they were built for.
     ghost_cache: Option<GhostCache>,
+    /// The volume's boxes drawn last frame.
+    cells_drawn: usize,
 }
 
 /// A translucent pose of the arm (a point of the traced self-motion manifold).
@@ -195,12 +203,26 @@ impl ArmView {
         &self.shown
     }
 
-    /// Draws the view into the rest of `ui`; `gpu` says whether a wgpu renderer is installed.
-    pub fn show(&mut self, ui: &mut Ui, model: &ArmModel, gpu: bool) {
+    /// The volume's boxes drawn last frame.
+    pub fn cells_drawn(&self) -> usize {
+        self.cells_drawn
+    }
+
+    /// Draws the view into the rest of `ui`, with `volume`'s boxes; `gpu` says whether a
+    /// wgpu renderer is installed.
+    pub fn show(&mut self, ui: &mut Ui, model: &ArmModel, gpu: bool, volume: &mut VolumeView) {
         let rect = ui.available_rect_before_wrap();
         let resp = ui.allocate_rect(rect, Sense::click_and_drag());
         self.interact(ui, &resp, rect);
-        let scene = arm_mesh::build(model, self.show_frames);
+        let mut scene = arm_mesh::build(model, self.show_frames);
+        if volume.show
+            && let Some(p) = volume.source().and_then(|s| s.design_point)
+        {
+            scene.cylinders.extend(arm_mesh::marker(
+                p.map(|x| x as f32).into(),
+                0.03 * scene.reach,
+            ));
+        }
         let m = model.measures();
         let best = palette::best_failure(m);
         self.shown = ellipsoids::shapes(model, &self.ellipsoids, |f| {
@@ -216,8 +238,10 @@ impl ArmView {
         let view_proj = self.camera.view_proj(scene.reach, aspect);
         let painter = ui.painter_at(rect);
         painter.rect_filled(rect, 0.0, Color32::from_rgb(28, 30, 36));
+        let eye = self.camera.eye(scene.reach);
+        let cells = volume.batch(eye);
+        self.cells_drawn = cells.as_ref().map_or(0, |b| b.cells.len());
         if gpu {
-            let eye = self.camera.eye(scene.reach);
             let callback = ArmCallback {
                 globals: Globals {
                     view_proj: view_proj.to_cols_array_2d(),
@@ -239,6 +263,7 @@ impl ArmView {
                     .iter()
                     .filter_map(|e| e.instance(0.004 * scene.reach))
                     .collect(),
+                cells,
                 lines: scene.lines.clone(),
             };
             painter.add(egui_wgpu::Callback::new_paint_callback(rect, callback));
@@ -249,11 +274,15 @@ impl ArmView {
                 reach: scene.reach,
             };
             paint_flat(&painter, rect, view_proj, &ghosts);
+            if let Some(b) = &cells {
+                paint_flat_cells(&painter, rect, view_proj, b);
+            }
             paint_flat(&painter, rect, view_proj, &scene);
             for e in self.shown.iter().rev() {
                 paint_flat_ellipsoid(&painter, rect, view_proj, e);
             }
         }
+        volume.paint_colour_bar(&painter, rect);
         self.overlay(ui, rect, model);
     }
 
@@ -386,6 +415,21 @@ fn paint_flat(painter: &egui::Painter, rect: Rect, vp: Mat4, scene: &Scene) {
     items.sort_by(|x, y| y.0.total_cmp(&x.0));
     for (_, a, b, w, color) in items {
         painter.line_segment([a, b], Stroke::new(w, color));
+    }
+}
+
+/// Most boxes the flat fallback draws (as dots; the GPU draws them all).
+const FLAT_CELLS: usize = 20_000;
+
+/// Flat fallback of the volume: a dot per box (far to near, at most [`FLAT_CELLS`]).
+fn paint_flat_cells(painter: &egui::Painter, rect: Rect, vp: Mat4, batch: &CellBatch) {
+    let step = batch.cells.len().div_ceil(FLAT_CELLS).max(1);
+    for c in batch.cells.iter().step_by(step) {
+        let [x, y, z, _] = c.centre_size;
+        if let Some((p, _)) = project(vp, rect, Vec3::new(x, y, z)) {
+            let [r, g, b, a] = c.color;
+            painter.circle_filled(p, 2.0, palette::rgb32([r, g, b]).gamma_multiply(a));
+        }
     }
 }
 

@@ -1,5 +1,6 @@
-//! Loading and saving robot files (JSON or URDF): a native file dialog (rfd) on the desktop, a
-//! file picker and a download in the browser, and files dropped onto the window or the page
+//! Loading and saving files — robot files (JSON or URDF), analysis result files (JSON or CSV),
+//! CSV exports and PNG pictures: a native file dialog (rfd) on the desktop, a file picker and
+//! a download in the browser, and files dropped onto the window or the page
 //! ([`read_dropped`]). Loads arrive asynchronously on the web, so the app polls
 //! [`FileIo::take_loaded`] every frame.
 
@@ -12,6 +13,39 @@ pub const MAX_READ_BYTES: usize = MAX_URDF_BYTES;
 /// The extensions the Load dialog offers.
 pub const LOAD_EXTENSIONS: [&str; 4] = ["json", "urdf", "xml", "xacro"];
 
+/// What a [`FileIo`] opens: the dialog's filter and the largest file read.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct OpenFilter {
+    /// Name of the dialog's filter.
+    pub name: &'static str,
+    /// Extensions offered natively.
+    pub extensions: &'static [&'static str],
+    /// The browser picker's `accept`.
+    pub accept: &'static str,
+    /// Largest file read, bytes.
+    pub max_bytes: usize,
+    /// What the files are, for the size message ("robot files").
+    pub what: &'static str,
+}
+
+/// Robot JSON or URDF files.
+pub const ROBOT_FILES: OpenFilter = OpenFilter {
+    name: "robot JSON or URDF",
+    extensions: &LOAD_EXTENSIONS,
+    accept: ".json,.urdf,.xml,.xacro,application/json",
+    max_bytes: MAX_READ_BYTES,
+    what: "robot files",
+};
+
+/// Result files of `ftarm volume`, `slice` and `workspace` (`--result` JSON or `--csv`).
+pub const RESULT_FILES: OpenFilter = OpenFilter {
+    name: "ftarm result (JSON or CSV)",
+    extensions: &["json", "csv"],
+    accept: ".json,.csv,application/json,text/csv",
+    max_bytes: 256 << 20,
+    what: "result files",
+};
+
 /// A loaded file: its name and text.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Loaded {
@@ -22,12 +56,30 @@ pub struct Loaded {
 }
 
 /// Pending file operations.
-#[derive(Debug, Default)]
+#[derive(Debug)]
 pub struct FileIo {
+    filter: OpenFilter,
     #[cfg(target_arch = "wasm32")]
     pending: std::rc::Rc<std::cell::RefCell<Option<Loaded>>>,
     #[cfg(not(target_arch = "wasm32"))]
     pending: Option<Loaded>,
+}
+
+impl Default for FileIo {
+    /// Robot files.
+    fn default() -> Self {
+        Self::new(ROBOT_FILES)
+    }
+}
+
+impl FileIo {
+    /// Opens files of `filter`.
+    pub fn new(filter: OpenFilter) -> Self {
+        Self {
+            filter,
+            pending: Default::default(),
+        }
+    }
 }
 
 /// The kinds of text file the app writes.
@@ -39,6 +91,8 @@ pub enum TextKind {
     Urdf,
     /// Analysis results.
     Csv,
+    /// A picture of the 3D view.
+    Png,
 }
 
 impl TextKind {
@@ -48,6 +102,7 @@ impl TextKind {
             Self::RobotJson => "json",
             Self::Urdf => "urdf",
             Self::Csv => "csv",
+            Self::Png => "png",
         }
     }
 
@@ -57,6 +112,7 @@ impl TextKind {
             Self::RobotJson => "robot JSON",
             Self::Urdf => "URDF",
             Self::Csv => "CSV",
+            Self::Png => "PNG image",
         }
     }
 
@@ -66,6 +122,7 @@ impl TextKind {
             Self::RobotJson => "application/json",
             Self::Urdf => "application/xml",
             Self::Csv => "text/csv",
+            Self::Png => "image/png",
         }
     }
 }
@@ -102,14 +159,17 @@ pub fn file_name_as(name: &str, kind: TextKind) -> String {
     }
 }
 
-/// Text of a file's bytes: UTF-8 (a byte-order mark dropped), at most [`MAX_READ_BYTES`].
+/// Text of a robot file's bytes: UTF-8 (a byte-order mark dropped), at most
+/// [`MAX_READ_BYTES`].
 pub fn text_of(bytes: Vec<u8>) -> Result<String, String> {
-    if bytes.len() > MAX_READ_BYTES {
-        return Err(format!(
-            "file is {} bytes; robot files are limited to {} MiB",
-            bytes.len(),
-            MAX_READ_BYTES >> 20
-        ));
+    text_within(bytes, &ROBOT_FILES)
+}
+
+/// Text of the bytes of a file of `filter`: UTF-8 (a byte-order mark dropped), at most its
+/// `max_bytes`.
+pub fn text_within(bytes: Vec<u8>, filter: &OpenFilter) -> Result<String, String> {
+    if bytes.len() > filter.max_bytes {
+        return Err(too_big(bytes.len() as u64, filter));
     }
     let text = String::from_utf8(bytes).map_err(|e| {
         format!(
@@ -121,6 +181,15 @@ pub fn text_of(bytes: Vec<u8>) -> Result<String, String> {
         Some(t) => t.to_owned(),
         None => text,
     })
+}
+
+/// "file is N bytes; robot files are limited to M MiB".
+fn too_big(n: u64, filter: &OpenFilter) -> String {
+    format!(
+        "file is {n} bytes; {} are limited to {} MiB",
+        filter.what,
+        filter.max_bytes >> 20
+    )
 }
 
 /// The name shown for a dropped file: its file name (the path's last part).
@@ -151,24 +220,21 @@ pub fn read_dropped(file: &egui::DroppedFileHandle) -> Loaded {
 
 #[cfg(not(target_arch = "wasm32"))]
 impl FileIo {
-    /// Asks for a robot file to open.
+    /// Asks for a file to open.
     pub fn open(&mut self, _ctx: &egui::Context) {
+        let f = self.filter;
         let Some(path) = rfd::FileDialog::new()
-            .add_filter("robot JSON or URDF", &LOAD_EXTENSIONS)
+            .add_filter(f.name, f.extensions)
             .pick_file()
         else {
             return;
         };
         let name = path.display().to_string();
         let text = match std::fs::metadata(&path) {
-            Ok(m) if m.len() > MAX_READ_BYTES as u64 => Err(format!(
-                "file is {} bytes; robot files are limited to {} MiB",
-                m.len(),
-                MAX_READ_BYTES >> 20
-            )),
+            Ok(m) if m.len() > f.max_bytes as u64 => Err(too_big(m.len(), &f)),
             _ => std::fs::read(&path)
                 .map_err(|e| e.to_string())
-                .and_then(text_of),
+                .and_then(|b| text_within(b, &f)),
         };
         self.pending = Some(Loaded { name, text });
     }
@@ -208,14 +274,20 @@ impl FileIo {
 
 /// Asks where to save `text` (a file of `kind`) and writes it; `None` if the user cancelled,
 /// else a status message.
-#[cfg(not(target_arch = "wasm32"))]
 pub fn save_text(kind: TextKind, suggested: &str, text: &str) -> Option<Result<String, String>> {
+    save_bytes(kind, suggested, text.as_bytes())
+}
+
+/// Asks where to save `bytes` (a file of `kind`) and writes them; `None` if the user
+/// cancelled, else a status message.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn save_bytes(kind: TextKind, suggested: &str, bytes: &[u8]) -> Option<Result<String, String>> {
     let path = rfd::FileDialog::new()
         .add_filter(kind.filter_name(), &[kind.extension()])
         .set_file_name(suggested)
         .save_file()?;
     Some(
-        std::fs::write(&path, text)
+        std::fs::write(&path, bytes)
             .map(|()| format!("saved {}", path.display()))
             .map_err(|e| format!("cannot write {}: {e}", path.display())),
     )
@@ -236,8 +308,9 @@ impl FileIo {
         else {
             return;
         };
+        let f = self.filter;
         input.set_type("file");
-        input.set_accept(".json,.urdf,.xml,.xacro,application/json");
+        input.set_accept(f.accept);
         // Some browsers only open the picker for an input that is in the document.
         let _ = input.set_attribute("style", "display:none");
         if let Some(body) = document.body() {
@@ -253,10 +326,10 @@ impl FileIo {
                 return;
             };
             let name = file.name();
-            if file.size() > MAX_READ_BYTES as f64 {
+            if file.size() > f.max_bytes as f64 {
                 *pending.borrow_mut() = Some(Loaded {
                     name,
-                    text: Err(format!("file is larger than {} MiB", MAX_READ_BYTES >> 20)),
+                    text: Err(format!("file is larger than {} MiB", f.max_bytes >> 20)),
                 });
                 ctx.request_repaint();
                 return;
@@ -290,9 +363,10 @@ impl FileIo {
         let pending = self.pending.clone();
         let ctx = ctx.clone();
         let file = file.clone();
+        let f = self.filter;
         wasm_bindgen_futures::spawn_local(async move {
             let name = dropped_name(&file);
-            let text = file.bytes_async().await.and_then(text_of);
+            let text = file.bytes_async().await.and_then(|b| text_within(b, &f));
             *pending.borrow_mut() = Some(Loaded { name, text });
             ctx.request_repaint();
         });
@@ -310,24 +384,25 @@ impl FileIo {
     }
 }
 
-/// Offers `text` (a file of `kind`) as a download called `suggested`; returns a status
+/// Offers `bytes` (a file of `kind`) as a download called `suggested`; returns a status
 /// message.
 #[cfg(target_arch = "wasm32")]
-pub fn save_text(kind: TextKind, suggested: &str, text: &str) -> Option<Result<String, String>> {
-    Some(download(kind, suggested, text).map(|()| format!("downloaded {suggested}")))
+pub fn save_bytes(kind: TextKind, suggested: &str, bytes: &[u8]) -> Option<Result<String, String>> {
+    Some(download(kind, suggested, bytes).map(|()| format!("downloaded {suggested}")))
 }
 
 #[cfg(target_arch = "wasm32")]
-fn download(kind: TextKind, name: &str, text: &str) -> Result<(), String> {
+fn download(kind: TextKind, name: &str, bytes: &[u8]) -> Result<(), String> {
     use wasm_bindgen::JsCast as _;
     let err = |e: wasm_bindgen::JsValue| format!("download failed: {e:?}");
     let document = web_sys::window()
         .and_then(|w| w.document())
         .ok_or("no document")?;
-    let parts = js_sys::Array::of1(&wasm_bindgen::JsValue::from_str(text));
+    let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
     let props = web_sys::BlobPropertyBag::new();
     props.set_type(kind.mime());
-    let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &props).map_err(err)?;
+    let blob =
+        web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &props).map_err(err)?;
     let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(err)?;
     let a = document
         .create_element("a")

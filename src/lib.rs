@@ -34,6 +34,9 @@ pub mod robot_panel;
 pub mod selfmotion;
 pub mod selfmotion_panel;
 pub mod shown_text;
+pub mod view_picture;
+pub mod volume_panel;
+pub mod volume_view;
 pub mod web_status;
 
 use egui::{RichText, Ui};
@@ -77,6 +80,12 @@ pub struct FtApp {
     last_ui_ms: f64,
     frame_dt: f64,
     failure_bars: Vec<egui::Rect>,
+    /// The 3D view's rectangle last frame (what a PNG of the view crops).
+    view_rect: egui::Rect,
+    /// The screenshot asked for the PNG of the view, once it arrives.
+    picture: std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>,
+    /// *Load results…* on screen this frame.
+    volume_load: Option<egui::Rect>,
 }
 
 /// Where this frame's controls went on screen (for the status).
@@ -134,6 +143,9 @@ impl FtApp {
             last_ui_ms: 0.0,
             frame_dt: 0.0,
             failure_bars: Vec::new(),
+            view_rect: egui::Rect::NOTHING,
+            picture: std::sync::Arc::default(),
+            volume_load: None,
         }
     }
 
@@ -322,6 +334,7 @@ impl FtApp {
         let t_start = web_time::Instant::now();
         self.logic(ui.ctx());
         let rects = self.ui(ui);
+        self.view_rect = rects.view;
         let status = self.build_status(&rects);
         web_status::publish(&status);
         self.status = Some(status);
@@ -357,6 +370,8 @@ impl FtApp {
             ctx.request_repaint();
         }
         self.compare.on_frame(ctx, dt);
+        self.analyses.volume.poll(self.model.robot());
+        self.picture(ctx);
         // A robot file dropped onto the window or the page loads like one from Load….
         let dropped = ctx.input(|i| i.raw.dropped_files.clone());
         if let Some(file) = dropped.first() {
@@ -367,6 +382,31 @@ impl FtApp {
                     dropped.len()
                 ));
             }
+        }
+    }
+
+    /// The PNG of the 3D view: *Save PNG…* asks for a screenshot of the window, which arrives
+    /// in a later frame's events; the view's part of it is saved (a file dialog natively, a
+    /// download in the browser).
+    fn picture(&mut self, ctx: &egui::Context) {
+        if self.analyses.volume.take_png_request() {
+            let slot = self.picture.clone();
+            let repaint = ctx.clone();
+            ctx.request_screenshot(move |image| {
+                if let Ok(mut s) = slot.lock() {
+                    *s = Some(image);
+                }
+                repaint.request_repaint();
+            });
+        }
+        let shot = self.picture.lock().ok().and_then(|mut s| s.take());
+        if let Some(image) = shot {
+            let ppp = ctx.pixels_per_point();
+            let saved = match view_picture::png_of(&image, self.view_rect, ppp) {
+                Ok(png) => file_io::save_bytes(file_io::TextKind::Png, "ftarm-view.png", &png),
+                Err(e) => Some(Err(e)),
+            };
+            self.analyses.volume.png_saved(saved);
         }
     }
 
@@ -399,7 +439,8 @@ impl FtApp {
             .frame(egui::Frame::NONE)
             .show(ui, |ui| {
                 let rect = ui.available_rect_before_wrap();
-                self.view.show(ui, &self.model, self.gpu);
+                self.view
+                    .show(ui, &self.model, self.gpu, &mut self.analyses.volume.view);
                 if ui.input(|i| !i.raw.hovered_files.is_empty()) {
                     ui.painter().text(
                         rect.center(),
@@ -415,6 +456,7 @@ impl FtApp {
         if self.analyses.open {
             self.analyses.show(ui.ctx(), &self.model, view);
         }
+        self.volume_load = self.analyses.volume.take_load_rect();
         if self.manifold.open
             && let Some(theta) =
                 self.manifold
@@ -558,6 +600,8 @@ impl FtApp {
             },
             failure_bars: self.failure_bars.iter().map(|r| rect_px(*r)).collect(),
             ellipsoids: self.ellipsoid_status(),
+            volume: self.analyses.volume.status(self.view.cells_drawn()),
+            volume_load: self.volume_load.map(rect_px),
         }
     }
 

@@ -17,6 +17,8 @@ pub const LOCKED: [f32; 3] = [0.42, 0.48, 0.62];
 pub const LINK: [f32; 3] = [0.78, 0.78, 0.80];
 /// The base.
 pub const BASE: [f32; 3] = [0.30, 0.31, 0.34];
+/// The design point of the volume view (white).
+pub const DESIGN_POINT: [f32; 3] = [0.96, 0.96, 0.98];
 /// A ghost arm (a pose along the traced self-motion manifold).
 pub const GHOST: [f32; 3] = [0.62, 0.70, 0.86];
 /// The ghost arm at the manifold's best K.

@@ -107,6 +107,33 @@ pub struct Status {
     pub failure_bars: Vec<RectPx>,
     /// The velocity ellipsoids in the 3D view.
     pub ellipsoids: EllipsoidStatus,
+    /// The workspace volume in the 3D view (issue 18), when something is loaded or run.
+    pub volume: Option<VolumeStatus>,
+    /// The Analyses window's *Load results…* button (its 3-D volume tab, while open).
+    pub volume_load: Option<RectPx>,
+}
+
+/// The workspace volume drawn in the 3D view ([`crate::volume_view`]).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct VolumeStatus {
+    /// Where the points came from (a file name, or the run).
+    pub source: String,
+    /// "samples", "slice" or "volume".
+    pub kind: String,
+    /// Points in the source.
+    pub points: usize,
+    /// Boxes that pass the threshold and the clipping plane.
+    pub drawn: usize,
+    /// Boxes drawn in the 3D view last frame (0 when hidden).
+    pub cells_drawn: usize,
+    /// The quantity shown.
+    pub quantity: String,
+    /// The threshold, %.
+    pub threshold_pct: f64,
+    /// The clipping plane, when on: axis ("x", "y", "z") and offset, m.
+    pub clip: Option<(String, f64)>,
+    /// The last load, refusal or export message.
+    pub message: Option<String>,
 }
 
 /// The velocity ellipsoids drawn at the tool point ([`crate::ellipsoids`]).

@@ -342,11 +342,17 @@ fn confirmations_end_only_unsuccessful_searches_early() {
             (b.position, b.reach3, b.orient_reach, b.orient_ft_global)
         );
         if a.k3_global != b.k3_global {
-            assert!(b.k3_global <= g && b.k3_global < a.k3_global, "{a:?} vs {b:?}");
+            assert!(
+                b.k3_global <= g && b.k3_global < a.k3_global,
+                "{a:?} vs {b:?}"
+            );
             earlier += 1;
         }
     }
     let unsuccessful = full.samples.iter().filter(|s| s.k3_global <= g).count();
-    assert!(unsuccessful >= 3, "only {unsuccessful} positions without K > γ");
+    assert!(
+        unsuccessful >= 3,
+        "only {unsuccessful} positions without K > γ"
+    );
     assert!(earlier >= 1, "the rule never ended a search early");
 }

@@ -295,7 +295,10 @@ fn kernel_failure_gradients_match_the_reference() {
                 );
                 compared += 1;
             }
-            assert_eq!(vectors.gradient(&eval, 7), [0.0; ftarm::model::robot::MAX_JOINTS]);
+            assert_eq!(
+                vectors.gradient(&eval, 7),
+                [0.0; ftarm::model::robot::MAX_JOINTS]
+            );
         }
     }
     assert!(compared > 5000, "only {compared} simple failures compared");
