@@ -96,6 +96,8 @@ pub struct PanelRects {
     pub start: Option<egui::Rect>,
     /// The cancel button (while a run is going).
     pub cancel: Option<egui::Rect>,
+    /// The 3-D volume tab (when the window is open).
+    pub volume_tab: Option<egui::Rect>,
 }
 
 /// The window's state.
@@ -360,7 +362,10 @@ impl AnalysisPanel {
     fn contents(&mut self, ui: &mut Ui, model: &ArmModel) {
         ui.horizontal_wrapped(|ui| {
             for k in Kind::ALL {
-                ui.selectable_value(&mut self.kind, k, k.label());
+                let tab = ui.selectable_value(&mut self.kind, k, k.label());
+                if k == Kind::Volume {
+                    self.rects.volume_tab = Some(tab.rect);
+                }
             }
         });
         ui.separator();

@@ -35,6 +35,7 @@ pub mod selfmotion;
 pub mod selfmotion_panel;
 pub mod shown_text;
 pub mod view_picture;
+pub mod volume_bench;
 pub mod volume_panel;
 pub mod volume_view;
 pub mod web_status;
@@ -74,6 +75,7 @@ pub struct FtApp {
     notice: Option<String>,
     frames: u64,
     kernel_bench: Option<kernel_bench::KernelBench>,
+    volume_bench: Option<volume_bench::VolumeBenchRun>,
     exit_after: Option<u64>,
     status: Option<Status>,
     link_copied: Option<String>,
@@ -137,6 +139,7 @@ impl FtApp {
             notice: None,
             frames: 0,
             kernel_bench: None,
+            volume_bench: None,
             exit_after: None,
             status: None,
             link_copied: None,
@@ -351,8 +354,23 @@ impl FtApp {
         if self.frames == 3 && kernel_bench::requested() {
             self.kernel_bench = Some(kernel_bench::run(self.model.robot()));
         }
+        if self.frames == 3
+            && let Some(n) = volume_bench::requested()
+        {
+            let robot = self.model.robot();
+            let radius = ftarm::analysis::sampling::reach_bound(robot);
+            let centre = robot.base().translation.into();
+            let view = &mut self.analyses.volume.view;
+            self.volume_bench = Some(volume_bench::VolumeBenchRun::start(view, n, radius, centre));
+        }
         let dt = f64::from(ctx.input(|i| i.unstable_dt));
         self.frame_dt = dt;
+        if let Some(b) = &mut self.volume_bench
+            && !b.figures.done
+        {
+            b.on_frame(&mut self.analyses.volume.view, dt, self.last_ui_ms);
+            ctx.request_repaint();
+        }
         // The shown motion is paced by the stable frame time (egui's prediction after an
         // idle gap), so pressing play after a pause does not jump.
         let motion_dt = f64::from(ctx.input(|i| i.stable_dt));
@@ -581,10 +599,12 @@ impl FtApp {
             }),
             notice: self.notice.clone(),
             kernel_bench: self.kernel_bench,
+            volume_bench: self.volume_bench.as_ref().map(|b| b.figures),
             finish: self.selfmotion.finish().map(|f| f.message().to_owned()),
             analysis_open: self.analyses_button.map(rect_px),
             analysis_start: analysis_rects.start.map(rect_px),
             analysis_cancel: analysis_rects.cancel.map(rect_px),
+            analysis_volume_tab: analysis_rects.volume_tab.map(rect_px),
             analysis: self.analysis_status(),
             manifold: self.manifold.status(&self.model, self.view.ghosts_drawn()),
             compare_open: self.compare_button.map(rect_px),
@@ -657,6 +677,12 @@ impl FtApp {
                 self.selfmotion.steps_per_second(),
                 self.selfmotion.step_micros()
             );
+            if let Some(b) = &self.volume_bench {
+                println!(
+                    "ftarm-app: volume bench: {}",
+                    serde_json::to_string(&b.figures).unwrap_or_default()
+                );
+            }
             ctx.send_viewport_cmd(egui::ViewportCommand::Close);
             self.exit_after = None;
         }

@@ -73,6 +73,8 @@ pub struct Status {
     pub file_status: Option<String>,
     /// Kernel throughput, when the page asked for it with `?kernelbench`.
     pub kernel_bench: Option<crate::kernel_bench::KernelBench>,
+    /// The volume view's draw cost, when the page asked for it with `?volumebench`.
+    pub volume_bench: Option<crate::volume_bench::VolumeBench>,
     /// Notice shown to the user (for example a discarded saved state).
     pub notice: Option<String>,
     /// The self-motion's finish message, once it has finished.
@@ -83,6 +85,8 @@ pub struct Status {
     pub analysis_start: Option<RectPx>,
     /// Screen rectangle of its cancel button (while a run is going).
     pub analysis_cancel: Option<RectPx>,
+    /// Screen rectangle of its 3-D volume tab (when the window is open).
+    pub analysis_volume_tab: Option<RectPx>,
     /// The last analysis run, if any.
     pub analysis: Option<AnalysisStatus>,
     /// The Manifold window's last trace: `{state, points, closed, k_max, components, …}`.
