@@ -87,6 +87,8 @@ struct Run {
     label: String,
     /// The tool position at the design configuration, m.
     design_point: [f64; 3],
+    /// The robot it runs on.
+    robot: ftarm::model::robot::Robot,
 }
 
 /// Screen rectangles for the browser tests.
@@ -246,6 +248,7 @@ impl AnalysisPanel {
             runner: Runner::start(job, self.threaded, ctx),
             label: "a test job".to_owned(),
             design_point: [0.0; 3],
+            robot: ftarm::model::presets::preset("optimized").expect("a preset"),
         });
     }
 
@@ -308,6 +311,7 @@ impl AnalysisPanel {
                 }
                 self.run = Some(Run {
                     design_point: model.kinematics().end_effector.translation.into(),
+                    robot: model.robot().clone(),
                     kind: self.kind,
                     runner: Runner::start(job, self.threaded, ctx),
                     label: format!(
@@ -341,7 +345,8 @@ impl AnalysisPanel {
                 && let Some(Outcome::Volume(v)) = r.runner.outcome()
             {
                 let label = format!("3-D grid {}³ of {}", v.resolution, r.label);
-                self.volume.show_run(&v, done, label, Some(r.design_point));
+                self.volume
+                    .show_run(&v, done, label, Some(r.design_point), &r.robot);
             }
         }
     }

@@ -229,7 +229,16 @@ impl ArmView {
             palette::gradient(palette::rank(m.sigma_fail[f], m.k, best))
         });
         let aspect = rect.width() / rect.height().max(1.0);
-        let points = arm_points(&scene);
+        let mut points = arm_points(&scene);
+        if volume.take_fit() {
+            self.fit_pending = true;
+        }
+        if self.fit_pending
+            && let Some(corners) = volume.bounds()
+        {
+            // A volume is framed whole, the arm inside it.
+            points.extend(corners);
+        }
         if self.fit_pending {
             self.camera = OrbitCamera::framing(&points, scene.reach, aspect);
             self.fit_pending = false;

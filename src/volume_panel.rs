@@ -33,6 +33,10 @@ pub struct VolumePanel {
     synced: Option<usize>,
     /// *Load results…* on screen last frame.
     load_rect: Option<egui::Rect>,
+    /// The robot (with its length scale) of what is shown.
+    for_robot: Option<Robot>,
+    /// The run's snapshots are no longer shown (the robot changed since it started).
+    ignore_run: bool,
 }
 
 impl Default for VolumePanel {
@@ -44,6 +48,8 @@ impl Default for VolumePanel {
             png_requested: false,
             synced: None,
             load_rect: None,
+            for_robot: None,
+            ignore_run: false,
         }
     }
 }
@@ -56,7 +62,7 @@ fn design_point(robot: &Robot, design: &[f64]) -> Option<[f64; 3]> {
 impl VolumePanel {
     /// Whether a run's snapshot after `done` units is newer than what is shown.
     pub fn is_stale(&self, done: usize) -> bool {
-        self.synced != Some(done)
+        !self.ignore_run && self.synced != Some(done)
     }
 
     /// Shows a 3-D grid run's result so far (`done` units; a repeat of the last is ignored).
@@ -66,11 +72,13 @@ impl VolumePanel {
         done: usize,
         label: String,
         design: Option<[f64; 3]>,
+        robot: &Robot,
     ) {
-        if self.synced == Some(done) {
+        if !self.is_stale(done) {
             return;
         }
         self.synced = Some(done);
+        self.for_robot = Some(robot.clone());
         self.view.set_source(VolumeSource {
             cloud: Arc::new(WorkspaceCloud::from_volume(result)),
             label,
@@ -82,6 +90,7 @@ impl VolumePanel {
     pub fn run_started(&mut self) {
         self.synced = None;
         self.message = None;
+        self.ignore_run = false;
     }
 
     /// Loads a result file for `robot`: shown when it is for this robot and length scale,
@@ -112,6 +121,8 @@ impl VolumePanel {
                 );
                 self.message = Some(Ok(format!("loaded {label}")));
                 self.synced = None;
+                self.ignore_run = true;
+                self.for_robot = Some(robot.clone());
                 self.view.set_source(VolumeSource {
                     cloud: Arc::new(cloud),
                     label,
@@ -122,8 +133,18 @@ impl VolumePanel {
         }
     }
 
-    /// Polls the file picker (every frame).
+    /// Polls the file picker, and clears what is shown once the robot (or its length scale)
+    /// is no longer the one it was computed for (every frame).
     pub fn poll(&mut self, robot: &Robot) {
+        if let Some(old) = self.for_robot.as_ref().filter(|r| *r != robot) {
+            self.message = Some(Ok(format!(
+                "the volume of '{}' was cleared: the robot or its length scale changed",
+                old.name()
+            )));
+            self.view.clear();
+            self.for_robot = None;
+            self.ignore_run = true;
+        }
         if let Some(loaded) = self.io.take_loaded() {
             self.load(loaded, robot);
         }
@@ -185,7 +206,8 @@ impl VolumePanel {
             }
             if has && ui.button("Clear").clicked() {
                 self.view.clear();
-                self.synced = None;
+                self.for_robot = None;
+                self.ignore_run = true;
             }
         });
         match &self.message {

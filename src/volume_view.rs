@@ -28,6 +28,10 @@ pub fn clip_axis_name(i: usize) -> String {
     format!("volume clip axis {}", ["x", "y", "z"][i.min(2)])
 }
 
+/// The threshold at start, %: cells with no share at all (the bulk of a fault-tolerant view)
+/// are hidden so that the rest can be seen; 0 shows every cell.
+pub const DEFAULT_THRESHOLD_PCT: f64 = 1.0;
+
 /// Edge of a drawn box as a fraction of its cell (the gaps let the eye see inside).
 pub const BOX_FRACTION: f64 = 0.7;
 
@@ -108,6 +112,8 @@ pub struct VolumeView {
     /// Bumped by every new source.
     generation: u64,
     batch: Option<(BatchKey, Arc<CellBatch>)>,
+    /// A new source: the 3D view frames the whole ball on its next draw.
+    fit: bool,
 }
 
 impl Default for VolumeView {
@@ -115,12 +121,13 @@ impl Default for VolumeView {
         Self {
             show: true,
             quantity: SliceQuantity::FaultTolerantGlobal,
-            threshold_pct: 0.0,
+            threshold_pct: DEFAULT_THRESHOLD_PCT,
             clip: Clip::default(),
             opacity: 0.45,
             source: None,
             generation: 0,
             batch: None,
+            fit: false,
         }
     }
 }
@@ -137,8 +144,10 @@ struct BatchKey {
 }
 
 impl VolumeView {
-    /// Shows `source` (replacing what was shown).
+    /// Shows `source` (replacing what was shown); the view frames the whole ball unless the
+    /// source is a newer snapshot of the same run (same label).
     pub fn set_source(&mut self, source: VolumeSource) {
+        self.fit |= self.source.as_ref().is_none_or(|s| s.label != source.label);
         if !source.cloud.has(self.quantity) {
             self.quantity = SliceQuantity::ALL
                 .into_iter()
@@ -155,6 +164,22 @@ impl VolumeView {
         self.source = None;
         self.generation += 1;
         self.batch = None;
+    }
+
+    /// Whether the view should frame the ball (once per new source).
+    pub fn take_fit(&mut self) -> bool {
+        std::mem::take(&mut self.fit) && self.show
+    }
+
+    /// The corners of the cube around the ball, m, when something is shown (for framing).
+    pub fn bounds(&self) -> Option<[Vec3; 8]> {
+        let s = self.source.as_ref().filter(|_| self.show)?;
+        let c = Vec3::from(s.cloud.centre.map(|x| x as f32));
+        let r = s.cloud.radius as f32;
+        Some(std::array::from_fn(|i| {
+            let sign = |b: usize| if i >> b & 1 == 1 { 1.0 } else { -1.0 };
+            c + Vec3::new(sign(0), sign(1), sign(2)) * r
+        }))
     }
 
     /// What is shown, if anything.

@@ -19,7 +19,9 @@ use ftarm_app::analysis_panel::{Kind, OPEN, START};
 use ftarm_app::analysis_runner::{Outcome, RunState};
 use ftarm_app::file_io::Loaded;
 use ftarm_app::model::ArmModel;
-use ftarm_app::volume_view::{CLIP, CLIP_OFFSET, THRESHOLD, VolumeView, clip_axis_name};
+use ftarm_app::volume_view::{
+    CLIP, CLIP_OFFSET, DEFAULT_THRESHOLD_PCT, THRESHOLD, VolumeView, clip_axis_name,
+};
 
 fn optimized() -> Robot {
     preset("optimized").expect("preset")
@@ -65,6 +67,9 @@ fn a_grid_run_fills_the_view_and_the_threshold_and_clipping_plane_count_what_is_
         a.set_threaded(false);
         a.set_kind(Kind::Volume);
         *a.volume_config_mut() = small_config();
+        // Every cell, those with no share included (the default hides them).
+        assert_eq!(a.volume.view.threshold_pct, DEFAULT_THRESHOLD_PCT);
+        a.volume.view.threshold_pct = 0.0;
     }
     let mut h = harness(app);
     h.get_by_label(OPEN).click();
@@ -136,6 +141,7 @@ fn load(robot: Robot, name: &str, text: String) -> Harness<'static, FtApp> {
     let mut app = FtApp::with_model(ArmModel::new(robot));
     app.analyses_mut().set_kind(Kind::Volume);
     app.analyses_mut().open = true;
+    app.analyses_mut().volume.view.threshold_pct = 0.0;
     app.analyses_mut().volume.deliver(Loaded {
         name: name.to_owned(),
         text: Ok(text),
@@ -256,4 +262,20 @@ fn the_box_mesh_winds_outward_and_the_picture_is_the_views_crop() {
     assert_eq!(&buf[..16], &want[..]);
     let outside = egui::Rect::from_min_max(egui::pos2(10.0, 10.0), egui::pos2(20.0, 20.0));
     assert!(ftarm_app::view_picture::png_of(&image, outside, 2.0).is_err());
+}
+
+#[test]
+fn a_volume_is_cleared_when_the_robot_changes() {
+    let (file, _) = result_file(&optimized());
+    let mut h = load(optimized(), "v.json", file.to_json());
+    assert!(h.state().view().cells_drawn() > 0);
+    h.get_by_label("Panda").click();
+    h.run_steps(3);
+    assert!(h.state().analyses().volume.view.source().is_none());
+    assert_eq!(h.state().view().cells_drawn(), 0);
+    let m = message(&h).expect("a notice");
+    assert!(
+        m.contains("cleared") && m.contains(optimized().name()),
+        "{m}"
+    );
 }

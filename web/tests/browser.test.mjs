@@ -28,7 +28,7 @@ import { execFileSync } from "node:child_process";
 import { fileURLToPath } from "node:url";
 import { decodePng, imageStats } from "./png.mjs";
 import { COMMON_FLAGS, MODE_FLAGS, freePort, sleep, status, waitFor } from "./harness.mjs";
-import { ellipsoidChecks, manifoldChecks } from "./view_checks.mjs";
+import { ellipsoidChecks, manifoldChecks, volumeBench, volumeChecks } from "./view_checks.mjs";
 
 const here = dirname(fileURLToPath(import.meta.url));
 const dist = process.env.FTARM_DIST || join(here, "..", "..", "dist");
@@ -433,6 +433,21 @@ async function runMode(mode, port) {
     result.ellipsoids = await ellipsoidChecks(page, [vx, vy, vw, vh]);
     result.manifold = await manifoldChecks(page, [vx, vy, vw, vh], shots && join(shots, `manifold-${mode}.png`));
 
+    // 3b'. The 3-D volume (issue 18): a result file of another robot is refused by name, one of
+    //      this robot is drawn cell by cell (the files come from the native CLI).
+    if (cli) {
+      const own = join(profile, "volume-optimized.json"), other = join(profile, "volume-panda.json");
+      const run = (robot, n, file) => JSON.parse(execFileSync(cli, ["volume", "--robot", robot,
+        "--resolution", String(n), "--orientations", "1", "--ik-starts", "1", "--seed", "3",
+        "--result", file, "--json"], { encoding: "utf8" }));
+      const mine = run("optimized", 5, own);
+      run("panda", 3, other);
+      result.volume = await volumeChecks(page, [vx, vy, vw, vh],
+        { own, cells: mine.cells_inside, other, otherName: "Panda" }, shots && join(shots, `volume-${mode}.png`));
+    } else {
+      result.volume = "skipped (no target/debug/ftarm to write the result files)";
+    }
+
     // 3c. Load JSON (file picker) loads a robot file; Save JSON downloads the robot.
     {
       const spec = JSON.parse(readFileSync(join(dist, "assets", "robots", "modified.json"), "utf8"));
@@ -511,6 +526,9 @@ async function runMode(mode, port) {
     if (b.kernel_bench.manifold_trace_ms > 100) {
       throw new Error(`the manifold trace took ${b.kernel_bench.manifold_trace_ms} ms in the browser (limit 100)`);
     }
+
+    // 4'. The volume view's draw cost per 10⁵ cells (issue 18).
+    result.volume_bench = await volumeBench(page, `http://127.0.0.1:${port}/?volumebench#${START}`);
 
     // 5. Persistence: a reload without a hash restores the robot and θ; a broken saved state
     //    falls back to the defaults with a notice.

@@ -102,3 +102,55 @@ export async function manifoldChecks(page, view, shot = "") {
     trace_s: m.seconds, wall_s: (Date.now() - t0) / 1000, k_start: s0.k, moves,
   };
 }
+
+// The 3-D volume (issue 18): opens the Analyses window on its 3-D volume tab, loads a result
+// file computed for another robot (refused, naming it, nothing drawn) and one for this robot
+// (every cell drawn in the 3D view), then closes the window. `files`: {own, cells, other,
+// otherName}.
+export async function volumeChecks(page, view, files, shot = "") {
+  await clickUntil(page, (s) => s.analysis_open, (s) => s.analysis_volume_tab, "the Analyses window", view);
+  await clickUntil(page, (s) => s.analysis_volume_tab, (s) => s.volume_load, "the 3-D volume tab", view);
+  const load = async (file, pred, what) => {
+    for (let attempt = 0; attempt < 5; attempt++) {
+      const s0 = await status(page);
+      const chooser = page.waitForEvent("filechooser", { timeout: 8000 }).catch(() => null);
+      await page.mouse.click(...centre(s0.volume_load));
+      const fc = await chooser;
+      if (fc) {
+        await fc.setFiles(file);
+        return pointerUntil(page, centre(view), pred, what, 30000);
+      }
+      await sleep(300);
+    }
+    throw new Error(`${what}: Load results… opened no file picker`);
+  };
+  const refused = await load(files.other,
+    (s) => s.volume && /not loaded/.test(s.volume.message || ""), "the refusal of another robot's result");
+  if (!refused.volume.message.includes(files.otherName) || refused.volume.points !== 0 || refused.volume.cells_drawn !== 0) {
+    throw new Error(`another robot's result: ${JSON.stringify(refused.volume)}`);
+  }
+  const loaded = await load(files.own,
+    (s) => s.volume && s.volume.points > 0 && s.volume.cells_drawn > 0, "the loaded result");
+  const v = loaded.volume;
+  if (v.kind !== "volume" || v.points !== files.cells || v.drawn !== files.cells || v.cells_drawn !== files.cells) {
+    throw new Error(`loaded result: ${JSON.stringify(v)}, the file has ${files.cells} cells`);
+  }
+  if (shot) writeFileSync(shot, await page.screenshot());
+  await clickUntil(page, (s) => s.analysis_open, (s) => !s.analysis_volume_tab, "the Analyses window to close", view);
+  return { refused: refused.volume.message, points: v.points, cells_drawn: v.cells_drawn, source: v.source };
+}
+
+// The volume view's draw cost (`?volumebench`): the synthetic grid of 10⁵ cells is built once
+// and drawn for 60 frames, then hidden for 60; returns the status's figures.
+export async function volumeBench(page, url) {
+  await page.goto(url);
+  const s = await waitFor(async () => {
+    const st = await status(page);
+    return st && st.volume_bench && st.volume_bench.done ? st : null;
+  }, "the volume benchmark", 180000);
+  const b = s.volume_bench;
+  if (!(b.cells >= 90000 && b.batch_ms > 0 && b.frame_ms_shown > 0 && b.frame_ms_hidden > 0)) {
+    throw new Error(`volume benchmark: ${JSON.stringify(b)}`);
+  }
+  return b;
+}
