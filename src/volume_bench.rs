@@ -3,7 +3,7 @@
 //! the app measures how long building its boxes takes (filter, colour, sort far to near) and
 //! how long frames take with the volume shown and then hidden. The page asks for it with
 //! `?volumebench` (or `?volumebench=N`); natively the `FTARM_VOLUME_BENCH` environment
-//! variable (N) does, with the app's `--exit-after` frames. The figures go to the status
+//! variable (N) does, with `FTARM_EXIT_AFTER_FRAMES`. The figures go to the status
 //! element (`volume_bench`) and, natively, to standard output.
 
 use std::sync::Arc;
