@@ -114,6 +114,17 @@ pub struct VolumeView {
     batch: Option<(BatchKey, Arc<CellBatch>)>,
     /// A new source: the 3D view frames the whole ball on its next draw.
     fit: bool,
+    /// [`Self::counts`] for the selection it was counted with (the status asks every frame).
+    counted: std::cell::Cell<Option<(CountKey, (usize, usize))>>,
+}
+
+/// What [`VolumeView::counts`] depends on.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct CountKey {
+    generation: u64,
+    quantity: SliceQuantity,
+    threshold_pct: f64,
+    clip: Clip,
 }
 
 impl Default for VolumeView {
@@ -128,6 +139,7 @@ impl Default for VolumeView {
             generation: 0,
             batch: None,
             fit: false,
+            counted: std::cell::Cell::new(None),
         }
     }
 }
@@ -204,8 +216,25 @@ impl VolumeView {
         self.share(p).is_some_and(|s| s >= self.threshold_pct) && self.clip.keeps(rel)
     }
 
-    /// (points drawn, points in the source).
+    /// (points drawn, points in the source), counted once per selection.
     pub fn counts(&self) -> (usize, usize) {
+        let key = CountKey {
+            generation: self.generation,
+            quantity: self.quantity,
+            threshold_pct: self.threshold_pct,
+            clip: self.clip,
+        };
+        if let Some((k, c)) = self.counted.get()
+            && k == key
+        {
+            return c;
+        }
+        let c = self.count();
+        self.counted.set(Some((key, c)));
+        c
+    }
+
+    fn count(&self) -> (usize, usize) {
         self.source.as_ref().map_or((0, 0), |s| {
             let drawn = s
                 .cloud
