@@ -120,27 +120,32 @@ impl<T: Pod> InstanceBuffer<T> {
     }
 }
 
-/// The pipeline of instanced, lit meshes (`vs_mesh`, `fs_mesh`): the cylinders (no culling,
-/// depth written) or the ellipsoids' shells (`cull` one side, depth tested only).
-fn mesh_pipeline(
+/// An instanced, lit mesh pipeline: the mesh's vertices (position, normal) in buffer 0, the
+/// instances (`instance_attrs`, `stride` bytes each, from location 2) in buffer 1, vertex
+/// entry point `vertex`, fragment `fs_mesh`; `cull` one side or none.
+struct Instanced<'a> {
+    label: &'a str,
+    vertex: &'a str,
+    instance_attrs: &'a [wgpu::VertexAttribute],
+    stride: u64,
+    cull: Option<wgpu::Face>,
+}
+
+fn instanced_pipeline(
     device: &wgpu::Device,
     layout: &wgpu::PipelineLayout,
     shader: &wgpu::ShaderModule,
     depth: Option<wgpu::DepthStencilState>,
     targets: &[Option<wgpu::ColorTargetState>],
-    cull: Option<wgpu::Face>,
+    p: &Instanced<'_>,
 ) -> wgpu::RenderPipeline {
     let mesh_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
-    let inst_attrs = wgpu::vertex_attr_array![
-        2 => Float32x4, 3 => Float32x4, 4 => Float32x4, 5 => Float32x4,
-        6 => Float32x4, 7 => Float32x4, 8 => Float32x4, 9 => Float32x4
-    ];
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("arm mesh"),
+        label: Some(p.label),
         layout: Some(layout),
         vertex: wgpu::VertexState {
             module: shader,
-            entry_point: Some("vs_mesh"),
+            entry_point: Some(p.vertex),
             compilation_options: wgpu::PipelineCompilationOptions::default(),
             buffers: &[
                 Some(wgpu::VertexBufferLayout {
@@ -149,15 +154,15 @@ fn mesh_pipeline(
                     attributes: &mesh_attrs,
                 }),
                 Some(wgpu::VertexBufferLayout {
-                    array_stride: size_of::<Instance>() as u64,
+                    array_stride: p.stride,
                     step_mode: wgpu::VertexStepMode::Instance,
-                    attributes: &inst_attrs,
+                    attributes: p.instance_attrs,
                 }),
             ],
         },
         primitive: wgpu::PrimitiveState {
             topology: wgpu::PrimitiveTopology::TriangleList,
-            cull_mode: cull,
+            cull_mode: p.cull,
             ..wgpu::PrimitiveState::default()
         },
         depth_stencil: depth,
@@ -173,8 +178,32 @@ fn mesh_pipeline(
     })
 }
 
-/// The pipeline of the volume view's boxes (`vs_cell`, `fs_mesh`): front faces only, depth
-/// tested without depth writes (translucent, drawn far to near).
+/// The pipeline of [`Instance`]d meshes (`vs_mesh`): the cylinders (no culling, depth
+/// written) or the ellipsoids' shells (`cull` one side, depth tested only).
+fn mesh_pipeline(
+    device: &wgpu::Device,
+    layout: &wgpu::PipelineLayout,
+    shader: &wgpu::ShaderModule,
+    depth: Option<wgpu::DepthStencilState>,
+    targets: &[Option<wgpu::ColorTargetState>],
+    cull: Option<wgpu::Face>,
+) -> wgpu::RenderPipeline {
+    let inst_attrs = wgpu::vertex_attr_array![
+        2 => Float32x4, 3 => Float32x4, 4 => Float32x4, 5 => Float32x4,
+        6 => Float32x4, 7 => Float32x4, 8 => Float32x4, 9 => Float32x4
+    ];
+    let p = Instanced {
+        label: "arm mesh",
+        vertex: "vs_mesh",
+        instance_attrs: &inst_attrs,
+        stride: size_of::<Instance>() as u64,
+        cull,
+    };
+    instanced_pipeline(device, layout, shader, depth, targets, &p)
+}
+
+/// The pipeline of the volume view's boxes (`vs_cell`, [`CellInstance`]s): front faces only,
+/// depth tested without depth writes (translucent, drawn far to near).
 fn cell_pipeline(
     device: &wgpu::Device,
     layout: &wgpu::PipelineLayout,
@@ -182,44 +211,15 @@ fn cell_pipeline(
     depth: Option<wgpu::DepthStencilState>,
     targets: &[Option<wgpu::ColorTargetState>],
 ) -> wgpu::RenderPipeline {
-    let mesh_attrs = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3];
     let inst_attrs = wgpu::vertex_attr_array![2 => Float32x4, 3 => Float32x4];
-    device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-        label: Some("volume cells"),
-        layout: Some(layout),
-        vertex: wgpu::VertexState {
-            module: shader,
-            entry_point: Some("vs_cell"),
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
-            buffers: &[
-                Some(wgpu::VertexBufferLayout {
-                    array_stride: size_of::<MeshVertex>() as u64,
-                    step_mode: wgpu::VertexStepMode::Vertex,
-                    attributes: &mesh_attrs,
-                }),
-                Some(wgpu::VertexBufferLayout {
-                    array_stride: size_of::<CellInstance>() as u64,
-                    step_mode: wgpu::VertexStepMode::Instance,
-                    attributes: &inst_attrs,
-                }),
-            ],
-        },
-        primitive: wgpu::PrimitiveState {
-            topology: wgpu::PrimitiveTopology::TriangleList,
-            cull_mode: Some(wgpu::Face::Back),
-            ..wgpu::PrimitiveState::default()
-        },
-        depth_stencil: depth,
-        multisample: wgpu::MultisampleState::default(),
-        fragment: Some(wgpu::FragmentState {
-            module: shader,
-            entry_point: Some("fs_mesh"),
-            compilation_options: wgpu::PipelineCompilationOptions::default(),
-            targets,
-        }),
-        multiview_mask: None,
-        cache: None,
-    })
+    let p = Instanced {
+        label: "volume cells",
+        vertex: "vs_cell",
+        instance_attrs: &inst_attrs,
+        stride: size_of::<CellInstance>() as u64,
+        cull: Some(wgpu::Face::Back),
+    };
+    instanced_pipeline(device, layout, shader, depth, targets, &p)
 }
 
 /// The pipeline of the grid lines (`vs_line`, `fs_line`).

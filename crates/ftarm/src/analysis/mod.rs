@@ -32,6 +32,7 @@ pub mod manifold_job;
 pub mod merge;
 pub mod optimize;
 pub mod partial;
+pub(crate) mod pose_grid;
 pub mod result_file;
 pub mod sampling;
 pub mod self_motion_manifold;

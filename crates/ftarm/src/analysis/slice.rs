@@ -17,10 +17,11 @@ use serde::{Deserialize, Serialize};
 
 use super::ik::{Task, end_frame};
 use super::job::{Job, coarse_to_fine_grid, grid_ancestor};
+use super::pose_grid::{PoseGridJob, from_outcomes, outcomes_of, run_all};
 use super::sampling::{haar_rotation, reach_bound};
 use super::trajectory::FollowOptions;
 use super::workspace::{PoseOutcome, WorkspaceConfig, pose_outcome};
-use super::{AnalysisError, Arm, Control, at_least, par_map, rng_for};
+use super::{AnalysisError, Arm, Control, at_least, rng_for};
 use crate::error::Error;
 use crate::model::robot::Robot;
 use crate::spatial::frame::Frame;
@@ -467,6 +468,24 @@ impl Job for SliceJob {
     }
 }
 
+impl PoseGridJob for SliceJob {
+    type Output = SliceResult;
+    const NAME: &'static str = "slice";
+
+    fn evaluate(&self, k: usize) -> PoseOutcome {
+        self.evaluate(k)
+    }
+
+    fn record(&mut self, k: usize, o: PoseOutcome) {
+        self.record(k, o);
+    }
+
+    fn into_output(mut self) -> SliceResult {
+        self.done = self.total();
+        self.result
+    }
+}
+
 /// The whole slice, its poses evaluated in parallel (`par_map`); the same result as stepping
 /// a [`SliceJob`] to the end.
 pub fn slice(
@@ -475,14 +494,7 @@ pub fn slice(
     config: &SliceConfig,
     control: Control<'_>,
 ) -> Result<SliceResult, AnalysisError> {
-    let mut job = SliceJob::new(robot, design, config)?;
-    let total = job.total();
-    let outcomes = par_map(total, control, |k| job.evaluate(k))?;
-    for (k, o) in outcomes.into_iter().enumerate() {
-        job.record(k, o);
-    }
-    job.done = total;
-    Ok(job.result)
+    run_all(SliceJob::new(robot, design, config)?, control)
 }
 
 /// The poses `range` of the slice (its units in [`SliceJob`] order: the units of a shard,
@@ -494,12 +506,7 @@ pub fn slice_outcomes(
     range: Range<usize>,
     control: Control<'_>,
 ) -> Result<Vec<PoseOutcome>, AnalysisError> {
-    let job = SliceJob::new(robot, design, config)?;
-    if range.end > job.total() {
-        return Err(Error::invalid("range", "beyond the slice's poses").into());
-    }
-    let start = range.start;
-    par_map(range.len(), control, |k| job.evaluate(start + k))
+    outcomes_of(&SliceJob::new(robot, design, config)?, range, control)
 }
 
 /// The units of the slice: its poses inside the ball.
@@ -519,21 +526,7 @@ pub fn slice_result(
     config: &SliceConfig,
     outcomes: &[Option<PoseOutcome>],
 ) -> Result<SliceResult, AnalysisError> {
-    let mut job = SliceJob::new(robot, design, config)?;
-    if outcomes.len() != job.total() {
-        return Err(Error::invalid(
-            "outcomes",
-            format!("{} for a slice of {} poses", outcomes.len(), job.total()),
-        )
-        .into());
-    }
-    for (k, o) in outcomes.iter().enumerate() {
-        if let Some(o) = o {
-            job.record(k, *o);
-        }
-    }
-    job.done = job.total();
-    Ok(job.result)
+    from_outcomes(SliceJob::new(robot, design, config)?, outcomes)
 }
 
 /// The empty slice (no pose evaluated) of `robot` under `config`: its cells and their

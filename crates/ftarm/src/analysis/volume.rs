@@ -19,11 +19,12 @@ use serde::{Deserialize, Serialize};
 
 use super::ik::{Task, end_frame};
 use super::job::{Job, coarse_to_fine_grid_3d, grid_ancestor_3d};
+use super::pose_grid::{PoseGridJob, from_outcomes, outcomes_of, run_all};
 use super::sampling::{haar_rotation, reach_bound};
 use super::slice::SliceQuantity;
 use super::trajectory::FollowOptions;
 use super::workspace::{PoseOutcome, WorkspaceConfig, pose_outcome};
-use super::{AnalysisError, Arm, Control, at_least, par_map, rng_for};
+use super::{AnalysisError, Arm, Control, at_least, rng_for};
 use crate::error::Error;
 use crate::model::robot::Robot;
 use crate::spatial::frame::Frame;
@@ -408,6 +409,24 @@ impl Job for VolumeJob {
     }
 }
 
+impl PoseGridJob for VolumeJob {
+    type Output = VolumeResult;
+    const NAME: &'static str = "volume";
+
+    fn evaluate(&self, k: usize) -> PoseOutcome {
+        self.evaluate(k)
+    }
+
+    fn record(&mut self, k: usize, o: PoseOutcome) {
+        self.record(k, o);
+    }
+
+    fn into_output(mut self) -> VolumeResult {
+        self.done = self.total();
+        self.result
+    }
+}
+
 /// The whole volume, its poses evaluated in parallel (`par_map`); the same result as stepping
 /// a [`VolumeJob`] to the end.
 pub fn volume(
@@ -416,14 +435,7 @@ pub fn volume(
     config: &VolumeConfig,
     control: Control<'_>,
 ) -> Result<VolumeResult, AnalysisError> {
-    let mut job = VolumeJob::new(robot, design, config)?;
-    let total = job.total();
-    let outcomes = par_map(total, control, |k| job.evaluate(k))?;
-    for (k, o) in outcomes.into_iter().enumerate() {
-        job.record(k, o);
-    }
-    job.done = total;
-    Ok(job.result)
+    run_all(VolumeJob::new(robot, design, config)?, control)
 }
 
 /// The poses `range` of the volume (its units in [`VolumeJob`] order: the units of a shard,
@@ -435,12 +447,7 @@ pub fn volume_outcomes(
     range: Range<usize>,
     control: Control<'_>,
 ) -> Result<Vec<PoseOutcome>, AnalysisError> {
-    let job = VolumeJob::new(robot, design, config)?;
-    if range.end > job.total() {
-        return Err(Error::invalid("range", "beyond the volume's poses").into());
-    }
-    let start = range.start;
-    par_map(range.len(), control, |k| job.evaluate(start + k))
+    outcomes_of(&VolumeJob::new(robot, design, config)?, range, control)
 }
 
 /// The units of the volume: its poses inside the ball.
@@ -460,21 +467,7 @@ pub fn volume_result(
     config: &VolumeConfig,
     outcomes: &[Option<PoseOutcome>],
 ) -> Result<VolumeResult, AnalysisError> {
-    let mut job = VolumeJob::new(robot, design, config)?;
-    if outcomes.len() != job.total() {
-        return Err(Error::invalid(
-            "outcomes",
-            format!("{} for a volume of {} poses", outcomes.len(), job.total()),
-        )
-        .into());
-    }
-    for (k, o) in outcomes.iter().enumerate() {
-        if let Some(o) = o {
-            job.record(k, *o);
-        }
-    }
-    job.done = job.total();
-    Ok(job.result)
+    from_outcomes(VolumeJob::new(robot, design, config)?, outcomes)
 }
 
 /// The empty volume (no pose evaluated) of `robot` under `config`: the cells and their

@@ -101,25 +101,8 @@ impl WorkspaceCloud {
     /// [`Self::from_samples`].
     pub fn from_slice(result: &SliceResult, centre: [f64; 3]) -> Self {
         let m = result.orientations.max(1);
-        let points = result
-            .cells
-            .iter()
-            .filter(|c| c.inside && c.evaluated >= m)
-            .filter_map(|c| {
-                Some(CloudPoint {
-                    position: c.position,
-                    reach_pct: c.percent(SliceQuantity::Reachable)?,
-                    ft_global_pct: result
-                        .global
-                        .then(|| c.percent(SliceQuantity::FaultTolerantGlobal))
-                        .flatten(),
-                    ft_local_pct: result
-                        .local
-                        .then(|| c.percent(SliceQuantity::FaultTolerantLocal))
-                        .flatten(),
-                })
-            })
-            .collect();
+        let done = result.cells.iter().filter(|c| c.inside && c.evaluated >= m);
+        let modes = (result.global, result.local);
         Self {
             source: CloudSource::Slice,
             cell_size: result.cell_size(),
@@ -127,32 +110,15 @@ impl WorkspaceCloud {
             centre,
             orientations: result.orientations,
             threshold: result.threshold,
-            points,
+            points: cell_points(done.map(|c| (c.position, |q| c.percent(q))), modes),
         }
     }
 
     /// The completed cells of a 3-D grid ([`super::volume`]), in flat-index order; the centre
     /// is the volume's own.
     pub fn from_volume(result: &VolumeResult) -> Self {
-        let points = result
-            .cells
-            .iter()
-            .filter(|c| result.complete(c))
-            .filter_map(|c| {
-                Some(CloudPoint {
-                    position: c.position,
-                    reach_pct: c.percent(SliceQuantity::Reachable)?,
-                    ft_global_pct: result
-                        .global
-                        .then(|| c.percent(SliceQuantity::FaultTolerantGlobal))
-                        .flatten(),
-                    ft_local_pct: result
-                        .local
-                        .then(|| c.percent(SliceQuantity::FaultTolerantLocal))
-                        .flatten(),
-                })
-            })
-            .collect();
+        let done = result.cells.iter().filter(|c| result.complete(c));
+        let modes = (result.global, result.local);
         Self {
             source: CloudSource::Volume,
             cell_size: result.cell_size(),
@@ -160,7 +126,7 @@ impl WorkspaceCloud {
             centre: result.centre,
             orientations: result.orientations,
             threshold: result.threshold,
-            points,
+            points: cell_points(done.map(|c| (c.position, |q| c.percent(q))), modes),
         }
     }
 
@@ -170,4 +136,26 @@ impl WorkspaceCloud {
             .first()
             .is_some_and(|p| p.percent(quantity).is_some())
     }
+}
+
+/// The points of grid cells given as (position, their share of a quantity, %), with the
+/// (global, local) modes that ran.
+fn cell_points<F: Fn(SliceQuantity) -> Option<f64>>(
+    cells: impl Iterator<Item = ([f64; 3], F)>,
+    (global, local): (bool, bool),
+) -> Vec<CloudPoint> {
+    cells
+        .filter_map(|(position, percent)| {
+            Some(CloudPoint {
+                position,
+                reach_pct: percent(SliceQuantity::Reachable)?,
+                ft_global_pct: global
+                    .then(|| percent(SliceQuantity::FaultTolerantGlobal))
+                    .flatten(),
+                ft_local_pct: local
+                    .then(|| percent(SliceQuantity::FaultTolerantLocal))
+                    .flatten(),
+            })
+        })
+        .collect()
 }
