@@ -440,10 +440,12 @@ async function runMode(mode, port) {
       const run = (robot, n, file) => JSON.parse(execFileSync(cli, ["volume", "--robot", robot,
         "--resolution", String(n), "--orientations", "1", "--ik-starts", "1", "--seed", "3",
         "--result", file, "--json"], { encoding: "utf8" }));
-      const mine = run("optimized", 5, own);
+      run("optimized", 5, own);
       run("panda", 3, other);
+      const cells = JSON.parse(readFileSync(own, "utf8")).body.volume.cells;
+      const shares = cells.map((c) => 100 * c.ft_global / c.evaluated);
       result.volume = await volumeChecks(page, [vx, vy, vw, vh],
-        { own, cells: mine.cells_inside, other, otherName: "Panda" }, shots && join(shots, `volume-${mode}.png`));
+        { own, shares, other, otherName: "Panda" }, shots && join(shots, `volume-${mode}.png`));
     } else {
       result.volume = "skipped (no target/debug/ftarm to write the result files)";
     }

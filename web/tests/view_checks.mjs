@@ -105,8 +105,8 @@ export async function manifoldChecks(page, view, shot = "") {
 
 // The 3-D volume (issue 18): opens the Analyses window on its 3-D volume tab, loads a result
 // file computed for another robot (refused, naming it, nothing drawn) and one for this robot
-// (every cell drawn in the 3D view), then closes the window. `files`: {own, cells, other,
-// otherName}.
+// (its cells at or above the threshold drawn in the 3D view), then closes the window. `files`:
+// {own, shares (the FT-global % of each of its cells), other, otherName}.
 export async function volumeChecks(page, view, files, shot = "") {
   await clickUntil(page, (s) => s.analysis_open, (s) => s.analysis_volume_tab, "the Analyses window", view);
   await clickUntil(page, (s) => s.analysis_volume_tab, (s) => s.volume_load, "the 3-D volume tab", view);
@@ -132,12 +132,15 @@ export async function volumeChecks(page, view, files, shot = "") {
   const loaded = await load(files.own,
     (s) => s.volume && s.volume.points > 0 && s.volume.cells_drawn > 0, "the loaded result");
   const v = loaded.volume;
-  if (v.kind !== "volume" || v.points !== files.cells || v.drawn !== files.cells || v.cells_drawn !== files.cells) {
-    throw new Error(`loaded result: ${JSON.stringify(v)}, the file has ${files.cells} cells`);
+  // Drawn: the cells at or above the threshold (1 % of the FT-global share at start), counted
+  // from the file's own cells.
+  const shown = files.shares.filter((p) => p >= v.threshold_pct).length;
+  if (v.kind !== "volume" || v.points !== files.shares.length || v.drawn !== shown || v.cells_drawn !== shown || !(shown > 0)) {
+    throw new Error(`loaded result: ${JSON.stringify(v)}; the file has ${files.shares.length} cells, ${shown} at ≥ ${v.threshold_pct} %`);
   }
   if (shot) writeFileSync(shot, await page.screenshot());
   await clickUntil(page, (s) => s.analysis_open, (s) => !s.analysis_volume_tab, "the Analyses window to close", view);
-  return { refused: refused.volume.message, points: v.points, cells_drawn: v.cells_drawn, source: v.source };
+  return { refused: refused.volume.message, points: v.points, cells_drawn: v.cells_drawn, threshold_pct: v.threshold_pct, source: v.source };
 }
 
 // The volume view's draw cost (`?volumebench`): the synthetic grid of 10⁵ cells is built once

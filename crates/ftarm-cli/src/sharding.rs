@@ -2,13 +2,19 @@
 //! block of the study's units ([`ftarm::analysis::shard`]) and writes them to a partial file
 //! for `ftarm merge`; the outputs (`--json`, `--csv`, `--plot`) are the merge's.
 
+use std::ops::Range;
 use std::time::Instant;
 
 use serde::Serialize;
 
 use ftarm::analysis::partial::{Partial, StudyId};
 use ftarm::analysis::shard::Shard;
+use ftarm::analysis::workspace::PoseOutcome;
+use ftarm::analysis::{AnalysisError, Control};
 use ftarm::error::{Error, Result};
+
+use crate::args::RunOptions;
+use crate::progress::with_progress;
 
 /// The sharding options of a study.
 #[derive(Debug, Clone, clap::Args)]
@@ -125,4 +131,40 @@ pub fn write_result_outputs(
         crate::progress::write_file("--result", path, &file.to_json())?;
     }
     Ok(())
+}
+
+/// Runs a study of independent poses (`slice`, `volume`) under `run`: shard I of N of its
+/// `units` into the partial file `out` names (`Ok(None)`), or the whole study (`Ok(Some(r))`,
+/// with `out.seconds` set). `id` identifies the run in the partial file.
+pub fn run_pose_grid<R: Send>(
+    study: &str,
+    run: &RunOptions,
+    out: &mut Outputs,
+    id: impl FnOnce() -> Result<StudyId>,
+    units: impl FnOnce() -> std::result::Result<usize, AnalysisError>,
+    outcomes: impl FnOnce(
+        Range<usize>,
+        Control<'_>,
+    ) -> std::result::Result<Vec<PoseOutcome>, AnalysisError>
+    + Send,
+    whole: impl FnOnce(Control<'_>) -> std::result::Result<R, AnalysisError> + Send,
+) -> Result<Option<R>> {
+    let t0 = Instant::now();
+    if let Some((shard, path)) = run.shard.plan(out)? {
+        let units = units().map_err(|e| Error::invalid(study, e.to_string()))?;
+        let done = with_progress(study, run.threads, |c| outcomes(shard.range(units), c))?;
+        write_partial(
+            &path,
+            id()?,
+            (shard, units),
+            &done,
+            t0,
+            run.threads,
+            Vec::new(),
+        )?;
+        return Ok(None);
+    }
+    let r = with_progress(study, run.threads, whole)?;
+    out.seconds = run.shard.seconds(t0);
+    Ok(Some(r))
 }

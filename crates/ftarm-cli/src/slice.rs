@@ -14,8 +14,7 @@ use ftarm::analysis::workspace::PoseOutcome;
 use ftarm::error::{Error, Result};
 
 use crate::args::{DesignArgs, RunOptions, finite_f64, flag_named, print_json};
-use crate::progress::with_progress;
-use crate::sharding::{Outputs, write_partial, write_result_outputs};
+use crate::sharding::{Outputs, run_pose_grid, write_result_outputs};
 use crate::svg::{check_plot_path, heat_scatter, stack, write_plot};
 use crate::workspace::WorkspaceMode;
 
@@ -246,28 +245,18 @@ pub fn run(a: &SliceArgs) -> Result<()> {
         result: a.result.clone(),
         seconds: 0.0,
     };
-    let t0 = std::time::Instant::now();
-    if let Some((shard, path)) = a.run.shard.plan(&out)? {
-        let units = slice_units(&robot, &design, &config)
-            .map_err(|e| Error::invalid("slice", e.to_string()))?;
-        let outcomes = with_progress("slice", a.run.threads, |c| {
-            slice_outcomes(&robot, &design, &config, shard.range(units), c)
-        })?;
-        let id = StudyId::new(STUDY, Some(robot.spec()), Some(&design), &config)?;
-        return write_partial(
-            &path,
-            id,
-            (shard, units),
-            &outcomes,
-            t0,
-            a.run.threads,
-            Vec::new(),
-        );
-    }
-    let res = with_progress("slice", a.run.threads, |c| {
-        slice(&robot, &design, &config, c)
-    })?;
-    out.seconds = a.run.shard.seconds(t0);
+    let Some(res) = run_pose_grid(
+        "slice",
+        &a.run,
+        &mut out,
+        || StudyId::new(STUDY, Some(robot.spec()), Some(&design), &config),
+        || slice_units(&robot, &design, &config),
+        |range, c| slice_outcomes(&robot, &design, &config, range, c),
+        |c| slice(&robot, &design, &config, c),
+    )?
+    else {
+        return Ok(());
+    };
     render(&out, (&robot, &design), &config, &res)
 }
 

@@ -15,8 +15,7 @@ use ftarm::error::{Error, Result};
 use ftarm::model::robot::Robot;
 
 use crate::args::{DesignArgs, RunOptions, finite_f64, flag_named, print_json};
-use crate::progress::with_progress;
-use crate::sharding::{Outputs, write_partial, write_result_outputs};
+use crate::sharding::{Outputs, run_pose_grid, write_result_outputs};
 use crate::svg::{check_plot_path, write_plot};
 use crate::workspace::WorkspaceMode;
 
@@ -187,28 +186,18 @@ pub fn run(a: &VolumeArgs) -> Result<()> {
         result: a.result.clone(),
         seconds: 0.0,
     };
-    let t0 = std::time::Instant::now();
-    if let Some((shard, path)) = a.run.shard.plan(&out)? {
-        let units = volume_units(&robot, &design, &config)
-            .map_err(|e| Error::invalid("volume", e.to_string()))?;
-        let outcomes = with_progress("volume", a.run.threads, |c| {
-            volume_outcomes(&robot, &design, &config, shard.range(units), c)
-        })?;
-        let id = StudyId::new(STUDY, Some(robot.spec()), Some(&design), &config)?;
-        return write_partial(
-            &path,
-            id,
-            (shard, units),
-            &outcomes,
-            t0,
-            a.run.threads,
-            Vec::new(),
-        );
-    }
-    let res = with_progress("volume", a.run.threads, |c| {
-        volume(&robot, &design, &config, c)
-    })?;
-    out.seconds = a.run.shard.seconds(t0);
+    let Some(res) = run_pose_grid(
+        "volume",
+        &a.run,
+        &mut out,
+        || StudyId::new(STUDY, Some(robot.spec()), Some(&design), &config),
+        || volume_units(&robot, &design, &config),
+        |range, c| volume_outcomes(&robot, &design, &config, range, c),
+        |c| volume(&robot, &design, &config, c),
+    )?
+    else {
+        return Ok(());
+    };
     render(&out, (&robot, &design), &config, &res)
 }
 
