@@ -80,8 +80,10 @@ pub fn optimize<'py>(
 /// §IV.A and Table IV (`ftarm workspace`): Monte Carlo reachable and fault-tolerant (K >
 /// `threshold`) volumes over `positions` uniform positions × `orientations` Haar-uniform
 /// orientations, `mode` "global", "local" or "both", from the design configuration `design`
-/// (rad; the robot's home when None). Returns {"radius", "threshold", "orientations",
-/// "summary", "convergence", "samples" (columns per position)}; volumes in percent.
+/// (rad; the robot's home when None); a position's search stops once `confirmations` ascents
+/// have reached the best K found (0: every one of `position_starts`). Returns {"radius",
+/// "threshold", "orientations", "summary", "convergence", "samples" (columns per position)};
+/// volumes in percent.
 #[pyfunction]
 #[pyo3(signature = (robot, *, design=None, threshold=0.2, mode="both", positions=200, orientations=8, position_starts=32, confirmations=8, ik_starts=6, radius=None, seed=1, threads=None, progress=None))]
 #[expect(

@@ -125,6 +125,7 @@ def workspace(
     positions: int = 200,
     orientations: int = 8,
     position_starts: int = 32,
+    confirmations: int = 8,
     ik_starts: int = 6,
     radius: Optional[float] = None,
     seed: int = 1,
