@@ -86,8 +86,9 @@ pub struct FtApp {
     view_rect: egui::Rect,
     /// The screenshot asked for the PNG of the view, once it arrives.
     picture: std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>,
-    /// *Load results…* on screen this frame.
+    /// *Load results…* and *Save PNG…* on screen this frame.
     volume_load: Option<egui::Rect>,
+    volume_png: Option<egui::Rect>,
 }
 
 /// Where this frame's controls went on screen (for the status).
@@ -149,6 +150,7 @@ impl FtApp {
             view_rect: egui::Rect::NOTHING,
             picture: std::sync::Arc::default(),
             volume_load: None,
+            volume_png: None,
         }
     }
 
@@ -474,7 +476,7 @@ impl FtApp {
         if self.analyses.open {
             self.analyses.show(ui.ctx(), &self.model, view);
         }
-        self.volume_load = self.analyses.volume.take_load_rect();
+        (self.volume_load, self.volume_png) = self.analyses.volume.take_rects();
         if self.manifold.open
             && let Some(theta) =
                 self.manifold
@@ -622,6 +624,7 @@ impl FtApp {
             ellipsoids: self.ellipsoid_status(),
             volume: self.analyses.volume.status(self.view.cells_drawn()),
             volume_load: self.volume_load.map(rect_px),
+            volume_png: self.volume_png.map(rect_px),
         }
     }
 

@@ -31,8 +31,9 @@ pub struct VolumePanel {
     png_requested: bool,
     /// Units done of the run last shown (a new snapshot replaces it).
     synced: Option<usize>,
-    /// *Load results…* on screen last frame.
+    /// *Load results…* and *Save PNG…* on screen last frame.
     load_rect: Option<egui::Rect>,
+    png_rect: Option<egui::Rect>,
     /// The robot (with its length scale) of what is shown.
     for_robot: Option<Robot>,
     /// The run's snapshots are no longer shown (the robot changed since it started).
@@ -48,6 +49,7 @@ impl Default for VolumePanel {
             png_requested: false,
             synced: None,
             load_rect: None,
+            png_rect: None,
             for_robot: None,
             ignore_run: false,
         }
@@ -156,9 +158,10 @@ impl VolumePanel {
         self.io.push(loaded);
     }
 
-    /// *Load results…* on screen, when the section was shown last frame (and forgets it).
-    pub fn take_load_rect(&mut self) -> Option<egui::Rect> {
-        self.load_rect.take()
+    /// *Load results…* and *Save PNG…* (while something is shown) on screen, when the
+    /// section was shown last frame (and forgets them).
+    pub fn take_rects(&mut self) -> (Option<egui::Rect>, Option<egui::Rect>) {
+        (self.load_rect.take(), self.png_rect.take())
     }
 
     /// Whether *Save PNG…* was pressed since the last call.
@@ -196,12 +199,12 @@ impl VolumePanel {
             {
                 self.message = save_text(TextKind::Csv, "volume.csv", &csv);
             }
-            if ui
+            let png = ui
                 .add_enabled(has, egui::Button::new("Save PNG…"))
                 .on_hover_text("a picture of the 3D view as it is drawn")
-                .accessible_name(PNG)
-                .clicked()
-            {
+                .accessible_name(PNG);
+            self.png_rect = has.then_some(png.rect);
+            if png.clicked() {
                 self.png_requested = true;
             }
             if has && ui.button("Clear").clicked() {

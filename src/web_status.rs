@@ -115,6 +115,8 @@ pub struct Status {
     pub volume: Option<VolumeStatus>,
     /// The Analyses window's *Load results…* button (its 3-D volume tab, while open).
     pub volume_load: Option<RectPx>,
+    /// Its *Save PNG…* button (while a volume is shown).
+    pub volume_png: Option<RectPx>,
 }
 
 /// The workspace volume drawn in the 3D view ([`crate::volume_view`]).

@@ -1,6 +1,7 @@
 // Browser checks of the velocity ellipsoids (issue 14, item 4) and the Manifold window (issue
 // 16, item 3), driven through the app's status JSON (README, "Status keys").
-import { writeFileSync } from "node:fs";
+import { readFileSync, writeFileSync } from "node:fs";
+import { decodePng, imageStats } from "./png.mjs";
 import { sleep, status, waitFor } from "./harness.mjs";
 
 const centre = ([x, y, w, h]) => [x + w / 2, y + h / 2];
@@ -139,8 +140,28 @@ export async function volumeChecks(page, view, files, shot = "") {
     throw new Error(`loaded result: ${JSON.stringify(v)}; the file has ${files.shares.length} cells, ${shown} at ≥ ${v.threshold_pct} %`);
   }
   if (shot) writeFileSync(shot, await page.screenshot());
+  // Save PNG… downloads a picture of the 3D view: a PNG the view's size, the cells in it.
+  let download = null;
+  for (let attempt = 0; attempt < 3 && !download; attempt++) {
+    const s = await status(page);
+    const dl = page.waitForEvent("download", { timeout: 10000 }).catch(() => null);
+    await page.mouse.click(...centre(s.volume_png));
+    for (let i = 0; i < 10; i++) await page.mouse.move(view[0] + view[2] / 2, view[1] + view[3] / 2 + i);
+    download = await dl;
+  }
+  if (!download) throw new Error("Save PNG… did not download");
+  const png = decodePng(readFileSync(await download.path()));
+  const dpr = await page.evaluate(() => window.devicePixelRatio);
+  if (Math.abs(png.width - view[2] * dpr) > 2 || Math.abs(png.height - view[3] * dpr) > 2) {
+    throw new Error(`the PNG is ${png.width}×${png.height}, the view ${view[2]}×${view[3]} at ${dpr}`);
+  }
+  const picture = imageStats(png);
+  if (!(picture.distinct >= 20)) throw new Error(`the PNG of the view looks empty: ${JSON.stringify(picture)}`);
   await clickUntil(page, (s) => s.analysis_open, (s) => !s.analysis_volume_tab, "the Analyses window to close", view);
-  return { refused: refused.volume.message, points: v.points, cells_drawn: v.cells_drawn, threshold_pct: v.threshold_pct, source: v.source };
+  return {
+    refused: refused.volume.message, points: v.points, cells_drawn: v.cells_drawn, threshold_pct: v.threshold_pct,
+    source: v.source, png: { file: download.suggestedFilename(), width: png.width, height: png.height, distinct: picture.distinct },
+  };
 }
 
 // The volume view's draw cost (`?volumebench`): the synthetic grid of 10⁵ cells is built once
