@@ -172,6 +172,14 @@ fn result_files_load_for_this_robot_and_are_refused_for_another_robot_or_length_
         let tool = ftarm::analysis::ik::end_frame(&optimized(), optimized().home()).translation;
         assert_eq!(source.design_point, Some(tool.into()));
         assert!(h.query_by_label_contains("32 of 32 points drawn").is_some());
+        // Export grid CSV…: every point, whatever is hidden, with the three shares.
+        let csv = h.state().analyses().volume.view.to_csv().expect("csv");
+        let rows: Vec<&str> = csv.lines().filter(|l| !l.starts_with('#')).collect();
+        assert_eq!(rows[0], "x,y,z,reach_pct,ft_global_pct,ft_local_pct");
+        assert_eq!(rows.len(), complete + 1);
+        let p = source.cloud.points[0];
+        let first: Vec<f64> = rows[1].split(',').map(|x| x.parse().expect("number")).collect();
+        assert!((first[0] - p.position[0]).abs() < 1e-5 && (first[3] - p.reach_pct).abs() < 1e-3);
     }
     let panda = preset("panda").expect("preset");
     let h = load(panda.clone(), "v.json", file.to_json());
