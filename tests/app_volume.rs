@@ -178,7 +178,10 @@ fn result_files_load_for_this_robot_and_are_refused_for_another_robot_or_length_
         assert_eq!(rows[0], "x,y,z,reach_pct,ft_global_pct,ft_local_pct");
         assert_eq!(rows.len(), complete + 1);
         let p = source.cloud.points[0];
-        let first: Vec<f64> = rows[1].split(',').map(|x| x.parse().expect("number")).collect();
+        let first: Vec<f64> = rows[1]
+            .split(',')
+            .map(|x| x.parse().expect("number"))
+            .collect();
         assert!((first[0] - p.position[0]).abs() < 1e-5 && (first[3] - p.reach_pct).abs() < 1e-3);
     }
     let panda = preset("panda").expect("preset");
