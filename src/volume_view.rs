@@ -112,6 +112,9 @@ pub struct VolumeView {
     /// Bumped by every new source.
     generation: u64,
     batch: Option<(BatchKey, Arc<CellBatch>)>,
+    /// The key of the last batch built: never reused, so the renderer re-uploads every new
+    /// batch (whatever source it is of).
+    last_key: u64,
     /// A new source: the 3D view frames the whole ball on its next draw.
     fit: bool,
     /// [`Self::counts`] for the selection it was counted with (the status asks every frame).
@@ -138,6 +141,7 @@ impl Default for VolumeView {
             source: None,
             generation: 0,
             batch: None,
+            last_key: 0,
             fit: false,
             counted: std::cell::Cell::new(None),
         }
@@ -290,9 +294,9 @@ impl VolumeView {
             .collect();
         // Ascending along the eye's octant diagonal: far first.
         cells.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let previous = self.batch.as_ref().map_or(0, |(_, b)| b.key);
+        self.last_key += 1;
         let batch = Arc::new(CellBatch {
-            key: previous.wrapping_add(1),
+            key: self.last_key,
             cells: cells.into_iter().map(|(_, c)| c).collect(),
         });
         self.batch = Some((key, batch.clone()));

@@ -240,7 +240,22 @@ fn boxes_are_sorted_far_to_near_and_rebuilt_only_when_something_changes() {
             .all(|w| depth(&w[0]) <= depth(&w[1]) + 1e-4)
     );
     view.threshold_pct = 50.0;
-    assert_ne!(view.batch(eye).expect("a batch").key, other.key);
+    let thresholded = view.batch(eye).expect("a batch");
+    assert_ne!(thresholded.key, other.key);
+    // A new source never reuses a key the renderer may hold (it would skip the upload).
+    let mut keys = vec![a.key, other.key, thresholded.key];
+    for _ in 0..2 {
+        view.set_source(ftarm_app::volume_view::VolumeSource {
+            cloud: std::sync::Arc::new(file.cloud()),
+            label: "again".to_owned(),
+            design_point: None,
+        });
+        keys.push(view.batch(eye).expect("a batch").key);
+    }
+    let mut unique = keys.clone();
+    unique.sort_unstable();
+    unique.dedup();
+    assert_eq!(unique.len(), keys.len(), "{keys:?}");
 }
 
 #[test]
