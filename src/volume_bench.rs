@@ -59,6 +59,7 @@ pub fn synthetic_cloud(n: usize, radius: f64, centre: [f64; 3]) -> WorkspaceClou
                     reach_pct: reach,
                     ft_global_pct: Some(reach * (0.5 + 0.5 * (3.0 * p[0] / radius).cos())),
                     ft_local_pct: Some(0.3 * reach),
+                    estimated: false,
                 });
             }
         }

@@ -67,7 +67,8 @@ impl VolumePanel {
         !self.ignore_run && self.synced != Some(done)
     }
 
-    /// Shows a 3-D grid run's result so far (`done` units; a repeat of the last is ignored).
+    /// Shows a 3-D grid run's result so far (`done` units; a repeat of the last is ignored):
+    /// the cells not yet computed with their coarser cells' shares, drawn faded.
     pub fn show_run(
         &mut self,
         result: &VolumeResult,
@@ -82,7 +83,7 @@ impl VolumePanel {
         self.synced = Some(done);
         self.for_robot = Some(robot.clone());
         self.view.set_source(VolumeSource {
-            cloud: Arc::new(WorkspaceCloud::from_volume(result)),
+            cloud: Arc::new(WorkspaceCloud::from_volume_filled(result)),
             label,
             design_point: design,
         });
@@ -237,6 +238,7 @@ impl VolumePanel {
                 source: String::new(),
                 kind: String::new(),
                 points: 0,
+                estimated: 0,
                 drawn: 0,
                 cells_drawn: 0,
                 quantity: v.quantity.label().to_owned(),
@@ -255,6 +257,7 @@ impl VolumePanel {
             }
             .to_owned(),
             points,
+            estimated: v.estimated(),
             drawn,
             cells_drawn,
             quantity: v.quantity.label().to_owned(),

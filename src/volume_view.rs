@@ -112,6 +112,8 @@ pub struct VolumeView {
     /// Bumped by every new source.
     generation: u64,
     batch: Option<(BatchKey, Arc<CellBatch>)>,
+    /// Points of the source estimated from coarser cells.
+    estimated: usize,
     /// The key of the last batch built: never reused, so the renderer re-uploads every new
     /// batch (whatever source it is of).
     last_key: u64,
@@ -142,6 +144,7 @@ impl Default for VolumeView {
             generation: 0,
             batch: None,
             last_key: 0,
+            estimated: 0,
             fit: false,
             counted: std::cell::Cell::new(None),
         }
@@ -170,6 +173,7 @@ impl VolumeView {
                 .find(|&q| source.cloud.has(q))
                 .unwrap_or(SliceQuantity::Reachable);
         }
+        self.estimated = source.cloud.points.iter().filter(|p| p.estimated).count();
         self.source = Some(source);
         self.generation += 1;
         self.batch = None;
@@ -178,6 +182,7 @@ impl VolumeView {
     /// Shows nothing.
     pub fn clear(&mut self) {
         self.source = None;
+        self.estimated = 0;
         self.generation += 1;
         self.batch = None;
     }
@@ -218,6 +223,11 @@ impl VolumeView {
             p.position[2] - c[2],
         ];
         self.share(p).is_some_and(|s| s >= self.threshold_pct) && self.clip.keeps(rel)
+    }
+
+    /// Points of the source still estimated from coarser cells (a grid in progress).
+    pub fn estimated(&self) -> usize {
+        self.estimated
     }
 
     /// (points drawn, points in the source), counted once per selection.
@@ -287,7 +297,8 @@ impl VolumeView {
                     depth,
                     CellInstance {
                         centre_size: [q[0] as f32, q[1] as f32, q[2] as f32, size],
-                        color: [r, g, b, self.opacity],
+                        // Estimated from a coarser cell (a grid in progress): faded.
+                        color: [r, g, b, self.opacity * if p.estimated { 0.4 } else { 1.0 }],
                     },
                 ))
             })

@@ -128,6 +128,8 @@ pub struct VolumeStatus {
     pub kind: String,
     /// Points in the source.
     pub points: usize,
+    /// Of those, still estimated from coarser cells (a grid in progress, drawn faded).
+    pub estimated: usize,
     /// Boxes that pass the threshold and the clipping plane.
     pub drawn: usize,
     /// Boxes drawn in the 3D view last frame (0 when hidden).

@@ -76,12 +76,14 @@ fn a_grid_run_fills_the_view_and_the_threshold_and_clipping_plane_count_what_is_
     h.run_steps(2);
     h.get_by_label(START).click();
     h.run_steps(1);
-    // Coarse to fine: the boxes drawn grow frame by frame, never shrink.
-    let mut drawn = Vec::new();
+    // Coarse to fine: once the centre cell is done every cell is drawn, those not computed
+    // yet with the shares of their nearest completed coarser cell (faded), fewer and fewer.
+    let mut frames = Vec::new();
     let t0 = Instant::now();
     while h.state().analyses().state() == Some(RunState::Running) {
         h.run_steps(1);
-        drawn.push(h.state().view().cells_drawn());
+        let v = &h.state().analyses().volume.view;
+        frames.push((h.state().view().cells_drawn(), v.estimated()));
         assert!(t0.elapsed() < Duration::from_secs(120), "still running");
     }
     h.run_steps(2);
@@ -89,11 +91,15 @@ fn a_grid_run_fills_the_view_and_the_threshold_and_clipping_plane_count_what_is_
         panic!("no volume outcome");
     };
     assert_eq!(v.cells.len(), 32, "cells inside the ball");
-    assert!(drawn.windows(2).all(|w| w[0] <= w[1]), "{drawn:?}");
     assert!(
-        drawn.iter().any(|&d| d > 0 && d < 32),
-        "a partial grid was drawn: {drawn:?}"
+        frames.windows(2).all(|w| w[0].1 >= w[1].1 || w[0].0 == 0),
+        "{frames:?}"
     );
+    assert!(
+        frames.iter().any(|&(d, e)| d == 32 && 0 < e && e < 32),
+        "a partial grid, filled from coarser cells, was drawn: {frames:?}"
+    );
+    assert_eq!(h.state().analyses().volume.view.estimated(), 0);
     let all = h.state().view().cells_drawn();
     assert_eq!(
         all,

@@ -286,3 +286,39 @@ fn result_files_round_trip_and_refuse_other_robots_and_broken_files() {
         "{e}"
     );
 }
+
+/// A grid in progress as a cloud: every cell with a completed coarser cell is there, the ones
+/// not computed yet marked estimated with `filled`'s shares; finished, it is `from_volume`.
+#[test]
+fn a_partial_volume_is_a_coarser_picture_of_the_whole() {
+    let robot = robot("optimized");
+    let config = small(4, 2);
+    let mut job = VolumeJob::new(&robot, robot.home(), &config).expect("job");
+    let m = config.orientations;
+    // The centre cell, then a few more.
+    for _ in 0..3 * m {
+        job.step();
+    }
+    let partial = job.result();
+    let cloud = WorkspaceCloud::from_volume_filled(partial);
+    let complete = partial.cells.iter().filter(|c| partial.complete(c)).count();
+    assert_eq!(complete, 3);
+    assert_eq!(
+        cloud.points.len(),
+        partial.cells.len(),
+        "every cell has an estimate"
+    );
+    assert_eq!(
+        cloud.points.iter().filter(|p| !p.estimated).count(),
+        complete
+    );
+    let filled = partial.filled(SliceQuantity::FaultTolerantGlobal);
+    for (p, f) in cloud.points.iter().zip(&filled) {
+        let (share, done) = f.expect("filled");
+        assert_eq!((p.ft_global_pct, p.estimated), (Some(share), !done));
+    }
+    while job.step() {}
+    let done = job.result();
+    let whole = WorkspaceCloud::from_volume_filled(done);
+    assert_eq!(whole, WorkspaceCloud::from_volume(done));
+}

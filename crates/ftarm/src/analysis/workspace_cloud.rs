@@ -32,6 +32,9 @@ pub struct CloudPoint {
     pub ft_global_pct: Option<f64>,
     /// Fault-tolerant orientation volume, local mode, % (`None`: mode not run).
     pub ft_local_pct: Option<f64>,
+    /// Not computed yet: the shares are those of the nearest completed coarser cell (a grid
+    /// in progress, [`WorkspaceCloud::from_volume_filled`]).
+    pub estimated: bool,
 }
 
 impl CloudPoint {
@@ -84,6 +87,7 @@ impl WorkspaceCloud {
                 reach_pct: 100.0 * s.orient_reach,
                 ft_global_pct: global.then_some(100.0 * s.orient_ft_global),
                 ft_local_pct: local.then_some(100.0 * s.orient_ft_local),
+                estimated: false,
             })
             .collect();
         Self {
@@ -130,6 +134,45 @@ impl WorkspaceCloud {
         }
     }
 
+    /// Every cell of a 3-D grid in progress: the completed ones, and the others with the
+    /// shares of their nearest completed coarser cell ([`VolumeResult::filled`], marked
+    /// `estimated`), so that a partial grid is a coarser picture of the whole.
+    pub fn from_volume_filled(result: &VolumeResult) -> Self {
+        let of = |q| result.has(q).then(|| result.filled(q));
+        let (reach, global, local) = (
+            result.filled(SliceQuantity::Reachable),
+            of(SliceQuantity::FaultTolerantGlobal),
+            of(SliceQuantity::FaultTolerantLocal),
+        );
+        let share = |v: &Option<Vec<Option<(f64, bool)>>>, i: usize| {
+            v.as_ref().and_then(|v| v[i]).map(|(p, _)| p)
+        };
+        let points = result
+            .cells
+            .iter()
+            .enumerate()
+            .filter_map(|(i, c)| {
+                let (reach_pct, complete) = reach[i]?;
+                Some(CloudPoint {
+                    position: c.position,
+                    reach_pct,
+                    ft_global_pct: share(&global, i),
+                    ft_local_pct: share(&local, i),
+                    estimated: !complete,
+                })
+            })
+            .collect();
+        Self {
+            source: CloudSource::Volume,
+            cell_size: result.cell_size(),
+            radius: result.radius,
+            centre: result.centre,
+            orientations: result.orientations,
+            threshold: result.threshold,
+            points,
+        }
+    }
+
     /// Whether the points carry `quantity` (its mode ran).
     pub fn has(&self, quantity: SliceQuantity) -> bool {
         self.points
@@ -155,6 +198,7 @@ fn cell_points<F: Fn(SliceQuantity) -> Option<f64>>(
                 ft_local_pct: local
                     .then(|| percent(SliceQuantity::FaultTolerantLocal))
                     .flatten(),
+                estimated: false,
             })
         })
         .collect()
