@@ -242,3 +242,55 @@ fn generated_trees_never_panic_and_mostly_import() {
         "only {a} of {t} generated trees were accepted: the accepted-robot property barely runs"
     );
 }
+
+/// A case the generated trees once found: two coaxial joints whose first axis is 2.5e-6 rad
+/// from the base x axis (rpy pitch 1.5708). Frame 0's x axis was then the base x made
+/// perpendicular to z₀ — a difference of nearly equal vectors — and its roll–pitch–yaw, next
+/// to gimbal lock, amplified the lost digits into a model 3e-5 off the file. Now the model
+/// equals the file's joint product to round-off.
+#[test]
+fn a_first_axis_next_to_the_base_x_axis_keeps_the_model_exact() {
+    let joints = vec![
+        (
+            0,
+            0,
+            "0 0 0".into(),
+            "1 1.5708 1".into(),
+            "0 0 1.4013785281813624".into(),
+            None,
+            false,
+        ),
+        (
+            0,
+            0,
+            "0 0 -1.4280109466664457".into(),
+            "0 0 0".into(),
+            "0 0 -0.5514774539161382".into(),
+            None,
+            false,
+        ),
+    ];
+    let accepted = check(&urdf_text(&joints, 0), None).map_err(|e| e.to_string());
+    assert_eq!(accepted, Ok(true));
+    // Near gimbal lock as well: every pitch within 1e-4 of ±90° and a first axis along x.
+    for (rpy, axis) in [
+        ("0.3 1.5707 -2", "1 0 0"),
+        ("2 -1.5708 0.5", "0 0 1"),
+        ("0 1.57079 0", "1 0.2 0"),
+    ] {
+        let joints = vec![
+            (0, 0, "0.1 0 0".into(), rpy.into(), axis.into(), None, false),
+            (
+                0,
+                0,
+                "0 0.4 0.2".into(),
+                "0 0 0".into(),
+                "0 1 0".into(),
+                None,
+                false,
+            ),
+        ];
+        let accepted = check(&urdf_text(&joints, 0), None).map_err(|e| e.to_string());
+        assert_eq!(accepted, Ok(true), "rpy {rpy}, axis {axis}");
+    }
+}

@@ -30,17 +30,20 @@ pub fn is_urdf_path(name: &str) -> bool {
 }
 
 /// A frame as a spec: `None` for the identity, else the position and the rotation as
-/// roll–pitch–yaw in degrees.
+/// roll–pitch–yaw in degrees — or as the matrix near gimbal lock (|cos pitch| < 10⁻³), where
+/// roll and yaw are ill-conditioned and would lose digits.
 fn frame_spec(f: &Frame) -> Option<FrameSpec> {
     if f.is_identity() {
         return None;
     }
-    let rotation = (f.rotation != nalgebra::Matrix3::identity())
-        .then(|| matrix_rpy(&f.rotation).map(f64::to_degrees));
+    let r = &f.rotation;
+    let turned = *r != nalgebra::Matrix3::identity();
+    let near_lock = r[(0, 0)].hypot(r[(1, 0)]) < 1e-3;
     Some(FrameSpec {
         position: f.translation.into(),
-        rpy_deg: rotation,
-        matrix: None,
+        rpy_deg: (turned && !near_lock).then(|| matrix_rpy(r).map(f64::to_degrees)),
+        matrix: (turned && near_lock)
+            .then(|| std::array::from_fn(|i| std::array::from_fn(|j| r[(i, j)]))),
     })
 }
 

@@ -5,7 +5,7 @@
 //! Given the axis lines L_1 … L_n at the zero pose (a point and a unit direction each, the
 //! direction being the joint's positive sense) and the tip frame:
 //! - **frame 0**: z₀ along L_1, origin the point of L_1 nearest the base link's origin, x₀ the
-//!   base x axis made perpendicular to z₀ (the base y axis if x is along z₀). The base frame of
+//!   base x axis made perpendicular to z₀ (the base y axis if x is within 30° of z₀). The base frame of
 //!   the model is frame 0, so an arm whose first axis is the base z axis gets the identity.
 //! - **frame i** (1 ≤ i < n): z_i along L_{i+1}. If L_i and L_{i+1} are not parallel, x_i is
 //!   z_{i−1} × z_i / ‖·‖ and the origin is the foot on L_{i+1} of their common normal (intersecting
@@ -80,16 +80,18 @@ fn angle_about(a: &Vector3<f64>, b: &Vector3<f64>, axis: &Vector3<f64>) -> f64 {
 }
 
 /// A unit vector perpendicular to `z`: `hint` made perpendicular, or another axis when `hint`
-/// is (nearly) along `z`.
+/// is within 30° of `z`. (Closer, `hint − z(z·hint)` loses digits to cancellation: at 2.5e-6
+/// rad its direction was off by 2e-5 in one fuzzed file, and the base frame's roll–pitch–yaw,
+/// then next to gimbal lock, amplified that into a 3e-5 error of the model.)
 fn perpendicular(z: &Vector3<f64>, hint: &Vector3<f64>) -> Vector3<f64> {
     for h in [*hint, Vector3::x(), Vector3::y(), Vector3::z()] {
         let v = h - z * z.dot(&h);
         let n = v.norm();
-        if n > 1e-6 {
+        if n > 0.5 {
             return v / n;
         }
     }
-    Vector3::x() // unreachable for a unit z
+    Vector3::x() // unreachable for a unit z: two of x, y, z are at least 45° from it
 }
 
 fn frame(x: Vector3<f64>, z: Vector3<f64>, origin: Vector3<f64>) -> Frame {
