@@ -193,6 +193,7 @@ fn good_values(opt: &Opt, files: &Files) -> Option<Vec<String>> {
         "d7-max" => v(&["2", "0"]),
         "d7-step" => v(&["0.1", "0.5"]),
         "starts" | "refine" | "ik-starts" | "position-starts" | "positions" => v(&["1", "4"]),
+        "confirmations" => v(&["0", "8"]),
         "rho" => v(&["1", "0.5"]),
         "max-steps" => v(&["1", "100"]),
         "lock" => v(&["4", "4,5", "1,7"]),
@@ -269,6 +270,8 @@ fn bad_values(cmd: &str, opt: &Opt, files: &Files) -> Vec<String> {
         // `manifold --starts 0` is its default: the number of IK starts chosen for the arm.
         ("manifold", "starts") => v(&["x", "-1"]),
         (_, "starts" | "refine" | "ik-starts" | "position-starts" | "positions") => v(&["0", "x"]),
+        // Any count is valid (0: every start); only a non-number is refused, by clap.
+        (_, "confirmations") => v(&["x", "-1"]),
         ("selfmotion", "max-steps") => v(&["x", "1.5"]),
         (_, "max-steps") => v(&["0", "x"]),
         (_, "lock") => v(&["8", "0", "x", "4,x"]),
