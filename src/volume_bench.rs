@@ -17,7 +17,7 @@ use super::volume_view::{VolumeSource, VolumeView};
 /// Cells when N is not given.
 pub const DEFAULT_CELLS: usize = 100_000;
 /// Frames timed with the volume shown, then as many hidden.
-pub const FRAMES: usize = 60;
+pub const FRAMES: usize = 24;
 
 /// N, when the benchmark was asked for.
 pub fn requested() -> Option<usize> {

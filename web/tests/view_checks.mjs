@@ -165,13 +165,13 @@ export async function volumeChecks(page, view, files, shot = "") {
 }
 
 // The volume view's draw cost (`?volumebench`): the synthetic grid of 10⁵ cells is built once
-// and drawn for 60 frames, then hidden for 60; returns the status's figures.
+// and drawn for 24 frames, then hidden for 24 (a software renderer takes about 2 s a frame of 10⁵ boxes); returns the status's figures.
 export async function volumeBench(page, url) {
   await page.goto(url);
   const s = await waitFor(async () => {
     const st = await status(page);
     return st && st.volume_bench && st.volume_bench.done ? st : null;
-  }, "the volume benchmark", 180000);
+  }, "the volume benchmark", 300000);
   const b = s.volume_bench;
   if (!(b.cells >= 90000 && b.batch_ms > 0 && b.frame_ms_shown > 0 && b.frame_ms_hidden > 0)) {
     throw new Error(`volume benchmark: ${JSON.stringify(b)}`);
