@@ -5,9 +5,10 @@
 //! - [`optimize`]: multi-start maximisation of K (eq. 3) and of ρK + I (eq. 8) over θ;
 //! - [`design_search`]: §III — the σave table (eq. 6) over a and d7, and the best K per d7;
 //! - [`workspace`]: §IV.A and Table IV — Monte Carlo reachable and fault-tolerant volumes;
-//!   [`slice`] and [`volume`]: the orientation shares on a plane grid and a 3-D grid (Figs. 5,
-//!   6, 8); [`workspace_cloud`] puts any workspace result (samples, slice, 3-D grid) in one
-//!   3-D form, and [`result_file`] stores a result with its robot for the app to load;
+//!   [`slice`](mod@slice) and [`volume`]: the orientation shares on a plane grid and a 3-D
+//!   grid (Figs. 5, 6, 8); [`workspace_cloud`] puts any workspace result (samples, slice,
+//!   3-D grid) in one 3-D form, and [`result_file`] stores a result with its robot for the
+//!   app to load;
 //! - [`trajectory`]: §IV.B–C — max K along lines through the design point (Figs. 4 and 7).
 //!
 //! The building blocks are [`sampling`] (uniform joint configurations, uniform positions in a

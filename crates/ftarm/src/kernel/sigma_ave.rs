@@ -47,7 +47,7 @@ impl SigmaAveLanes {
         self.len == 0
     }
 
-    /// Adds the 6×n Jacobian with `columns` (at most [`LANES`] per batch).
+    /// Adds the 6×n Jacobian with `columns` (at most eight per batch).
     #[inline]
     pub fn push(&mut self, columns: &[Column]) {
         assert!(self.len < LANES, "at most eight Jacobians per batch");
