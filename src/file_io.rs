@@ -230,12 +230,11 @@ impl FileIo {
             return;
         };
         let name = path.display().to_string();
-        let text = match std::fs::metadata(&path) {
-            Ok(m) if m.len() > f.max_bytes as u64 => Err(too_big(m.len(), &f)),
-            _ => std::fs::read(&path)
+        // Bounded, and a FIFO or device refused before it is opened.
+        let text =
+            ftarm::file::read_limited_bytes(&name, f.what.trim_end_matches(" files"), f.max_bytes)
                 .map_err(|e| e.to_string())
-                .and_then(|b| text_within(b, &f)),
-        };
+                .and_then(|b| text_within(b, &f));
         self.pending = Some(Loaded { name, text });
     }
 
@@ -286,10 +285,11 @@ pub fn save_bytes(kind: TextKind, suggested: &str, bytes: &[u8]) -> Option<Resul
         .add_filter(kind.filter_name(), &[kind.extension()])
         .set_file_name(suggested)
         .save_file()?;
+    let shown = path.display().to_string();
     Some(
-        std::fs::write(&path, bytes)
-            .map(|()| format!("saved {}", path.display()))
-            .map_err(|e| format!("cannot write {}: {e}", path.display())),
+        ftarm::file::write_atomic(kind.filter_name(), &shown, bytes)
+            .map(|()| format!("saved {shown}"))
+            .map_err(|e| e.to_string()),
     )
 }
 

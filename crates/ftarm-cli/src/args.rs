@@ -1,9 +1,11 @@
 //! Shared argument handling: robots by preset or file, angle lists, finite numbers, the
 //! core's field names as option names.
 
+use crate::out::outln;
 use crate::theta_list::parse_list;
 use ftarm::error::{Error, Result};
 use ftarm::io::robot_file::load_robot_with;
+use ftarm::model::joint_angles::OutsideLimits;
 use ftarm::model::length_scale::LengthScale;
 use ftarm::model::robot::Robot;
 use ftarm::model::urdf::ChainChoice;
@@ -64,7 +66,17 @@ impl ChainArgs {
                 base: self.base.clone(),
                 tip: self.tip.clone(),
             },
-        )?;
+        )
+        .map_err(|e| match e {
+            // The core names its inputs (`robot 'x'`, `base/tip`); here they are options.
+            Error::Invalid { what, why } if what.starts_with("robot '") || what == "base/tip" => {
+                Error::Invalid {
+                    what: format!("--{}", what.replace("base/tip", "base/--tip")),
+                    why,
+                }
+            }
+            other => other,
+        })?;
         match &self.length_scale {
             Some(text) => LengthScale::parse(text, LENGTH_SCALE)?.apply(&robot, LENGTH_SCALE),
             None => Ok(robot),
@@ -74,24 +86,47 @@ impl ChainArgs {
 
 /// The robot named by `--robot` (and `--base`/`--tip`) and the configuration of `--theta-deg`
 /// (rad); the robot's home configuration when `--theta-deg` is absent.
+/// Angles past ±360° are reduced modulo 360° and an angle outside its joint's limits is
+/// refused unless `--allow-outside-limits` ([`ftarm::model::joint_angles`]).
 pub fn robot_and_theta(
     robot: &str,
     chain: &ChainArgs,
-    theta_deg: Option<&str>,
+    theta: &ThetaArgs,
 ) -> Result<(Robot, Vec<f64>)> {
     let robot = chain.load(robot)?;
-    let theta = match theta_deg {
+    let theta = match &theta.theta_deg {
         Some(text) => {
-            let theta: Vec<f64> = parse_list(text, "--theta-deg")?
-                .iter()
-                .map(|d| d.to_radians())
-                .collect();
-            robot.check_theta(&theta, "--theta-deg")?;
-            theta
+            let deg = parse_list(text, "--theta-deg")?;
+            let outside = if theta.allow_outside_limits {
+                OutsideLimits::Allow
+            } else {
+                OutsideLimits::Refuse
+            };
+            robot
+                .admit_theta_deg(&deg, "--theta-deg", outside)
+                .map_err(|e| match e {
+                    Error::Invalid { what, why } => Error::Invalid {
+                        what,
+                        why: why.replace("allow it explicitly", "--allow-outside-limits"),
+                    },
+                    other => other,
+                })?
         }
         None => robot.home().to_vec(),
     };
     Ok((robot, theta))
+}
+
+/// `--theta-deg` and `--allow-outside-limits`.
+#[derive(Debug, Clone, Default, clap::Args)]
+pub struct ThetaArgs {
+    /// Joint angles in degrees, "t1,...,tn" (default: the robot's home configuration); angles
+    /// past ±360° are reduced modulo 360°.
+    #[arg(long, allow_hyphen_values = true)]
+    pub theta_deg: Option<String>,
+    /// Accept --theta-deg outside the robot's joint limits (refused by default).
+    #[arg(long)]
+    pub allow_outside_limits: bool,
 }
 
 /// The robot and design configuration of an analysis (`--robot`, `--theta-deg`).
@@ -104,14 +139,14 @@ pub struct DesignArgs {
     #[command(flatten)]
     pub chain: ChainArgs,
     /// Design configuration in degrees (default: the robot's home, eq. 18 for "optimized").
-    #[arg(long, allow_hyphen_values = true)]
-    pub theta_deg: Option<String>,
+    #[command(flatten)]
+    pub theta: ThetaArgs,
 }
 
 impl DesignArgs {
     /// The robot and the design configuration (rad), see [`robot_and_theta`].
     pub fn load(&self) -> Result<(Robot, Vec<f64>)> {
-        robot_and_theta(&self.robot, &self.chain, self.theta_deg.as_deref())
+        robot_and_theta(&self.robot, &self.chain, &self.theta)
     }
 }
 
@@ -138,7 +173,7 @@ pub fn flag_named(e: Error) -> Error {
 pub fn print_json(value: &impl serde::Serialize) -> Result<()> {
     let text = serde_json::to_string_pretty(value)
         .map_err(|e| Error::invalid("--json", format!("cannot encode the result: {e}")))?;
-    println!("{text}");
+    outln!("{text}");
     Ok(())
 }
 

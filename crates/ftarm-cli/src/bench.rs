@@ -1,6 +1,7 @@
 //! `ftarm bench`: throughput of the fast kernel (K, K > γ, measures + ∇K + ∇I), of the
 //! reference path and of one eq. 8 stepper step, in operations per second.
 
+use crate::out::outln;
 use ftarm::analysis::Control;
 use ftarm::analysis::self_motion_manifold::{ManifoldConfig, trace_manifold};
 use std::hint::black_box;
@@ -134,8 +135,9 @@ fn rate(per_pass: usize, min_time: Duration, clock: Clock, mut pass: impl FnMut(
 }
 
 fn read_configurations(path: &str, n: usize) -> Result<Vec<f64>> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| Error::invalid("--input", format!("cannot read '{path}': {e}")))?;
+    // 64 MiB: 10⁶ configurations of 7 angles with full digits.
+    let text = ftarm::file::read_limited(path, "configurations", 64 << 20)
+        .map_err(|e| Error::invalid("--input", e.to_string()))?;
     let mut out = Vec::new();
     for (i, line) in text.lines().enumerate() {
         let line = line.split('#').next().unwrap_or("").trim();
@@ -319,11 +321,14 @@ fn measure(a: &BenchArgs, s: &Setup) -> (BenchReport, Vec<f64>) {
 }
 
 /// The text report: operations per second and µs per operation.
-fn print_text(report: &BenchReport) {
+fn print_text(report: &BenchReport) -> Result<()> {
     let us = |ops: f64| 1e6 / ops;
-    println!(
+    outln!(
         "ftarm bench: {} ({} configurations, {} threads; length scale L = {} m)",
-        report.robot, report.configurations, report.threads, report.length_scale
+        report.robot,
+        report.configurations,
+        report.threads,
+        report.length_scale
     );
     let rows = [
         ("K (fast, 1 thread)", report.k_eval_single),
@@ -334,17 +339,20 @@ fn print_text(report: &BenchReport) {
         ("K (reference SVD, 1 thread)", report.reference_k_single),
     ];
     for (name, ops) in rows {
-        println!("{name:<38} {ops:>14.0} /s {:>10.3} µs", us(ops));
+        outln!("{name:<38} {ops:>14.0} /s {:>10.3} µs", us(ops));
     }
-    println!(
+    outln!(
         "{:<38} {:>14} pt {:>10.3} ms",
-        "self-motion manifold trace (1 thread)", report.manifold_points, report.manifold_trace_ms
+        "self-motion manifold trace (1 thread)",
+        report.manifold_points,
+        report.manifold_trace_ms
     );
-    println!(
+    outln!(
         "speed-up of the fast K over the reference: {:.1}×; fallbacks per configuration: {:.4}",
         report.k_eval_single / report.reference_k_single,
         report.fallbacks_per_configuration
     );
+    Ok(())
 }
 
 /// Runs `ftarm bench`.
@@ -358,6 +366,6 @@ pub fn run(a: &BenchArgs) -> Result<()> {
     if a.json {
         return print_json(&report);
     }
-    print_text(&report);
+    print_text(&report)?;
     Ok(())
 }

@@ -3,6 +3,7 @@
 //! with their reason, the best K of a short optimize run, σave (eq. 6), reach and the length
 //! scale L of each arm.
 
+use crate::out::out;
 use std::fmt::Write as _;
 
 use clap::Args;
@@ -164,6 +165,6 @@ pub fn run(a: &CompareArgs) -> Result<()> {
     if a.json {
         return print_json(&serde_json::json!({ "robots": rows, "seconds": seconds }));
     }
-    print!("{}", to_text(&rows, seconds));
+    out!("{}", to_text(&rows, seconds));
     Ok(())
 }

@@ -1,6 +1,7 @@
 //! `ftarm design-search`: §III's σave table and best K per d7 (see
 //! [`ftarm::analysis::design_search`]).
 
+use crate::out::outln;
 use std::fmt::Write as _;
 
 use clap::{Args, ValueEnum};
@@ -187,32 +188,42 @@ fn plot(
 }
 
 /// The text report of the σave table.
-fn print_sigma(t: &SigmaAveTable, secs: f64) {
-    println!(
+fn print_sigma(t: &SigmaAveTable, secs: f64) -> Result<()> {
+    outln!(
         "sigma_ave (eq. 6) over {} uniform configurations; eq. 5: {:.5}  ({secs:.1} s)",
-        t.configs, t.eq5
+        t.configs,
+        t.eq5
     );
-    println!("     a   d7/a     d7   mean sigma_ave     se     |diff|");
+    outln!("     a   d7/a     d7   mean sigma_ave     se     |diff|");
     for (i, r) in t.rows.iter().enumerate() {
         let mark = if i == t.closest { "  <- closest" } else { "" };
-        println!(
+        outln!(
             "{:>6} {:>6.1} {:>6.2} {:>14.5} {:>8.5} {:>10.5}{mark}",
-            r.a, r.fraction, r.d7, r.mean, r.se, r.distance
+            r.a,
+            r.fraction,
+            r.d7,
+            r.mean,
+            r.se,
+            r.distance
         );
     }
+    Ok(())
 }
 
 /// The text report of the best K per d7.
-fn print_best_k(c: &BestKConfig, rows: &[D7Row], secs: f64) {
-    println!(
+fn print_best_k(c: &BestKConfig, rows: &[D7Row], secs: f64) -> Result<()> {
+    outln!(
         "best K per d7 (a = {}, {} starts, {} refined, rho = {})  ({secs:.1} s)",
-        c.a, c.optimize.starts, c.optimize.refine, c.optimize.rho
+        c.a,
+        c.optimize.starts,
+        c.optimize.refine,
+        c.optimize.rho
     );
-    println!(
+    outln!(
         "    d7   K(stepper best)     I   rho*K+I best   K(refined)  theta of stepper best [deg]"
     );
     for r in rows {
-        println!(
+        outln!(
             "{:>6.2} {:>17.5} {:>6.3} {:>14.5} {:>12.5}  [{}]",
             r.d7,
             r.stepper_best_k.k,
@@ -227,6 +238,7 @@ fn print_best_k(c: &BestKConfig, rows: &[D7Row], secs: f64) {
                 .join(", ")
         );
     }
+    Ok(())
 }
 
 /// The results of a design search, with the seconds of each part.
@@ -237,8 +249,27 @@ struct Found {
     t_k: f64,
 }
 
+/// Refuses an output of a part that is not run: `--csv` is the σave table (part sigma),
+/// `--csv-k` the best-K table (part k).
+fn check_outputs(a: &Rendering, config: &DesignSearchConfig) -> Result<()> {
+    if a.out.csv.is_some() && config.sigma.is_none() {
+        return Err(Error::invalid(
+            "--csv",
+            "writes the sigma_ave table of part sigma, which this run does not have (--csv-k writes part k's table)",
+        ));
+    }
+    if a.csv_k.is_some() && config.best_k.is_none() {
+        return Err(Error::invalid(
+            "--csv-k",
+            "writes the best-K table of part k, which this run does not have (--csv writes part sigma's table)",
+        ));
+    }
+    Ok(())
+}
+
 /// Writes the outputs of a design search (the run's or the merge's).
 fn render(a: &Rendering, config: &DesignSearchConfig, f: &Found) -> Result<()> {
+    check_outputs(a, config)?;
     // The design arms of §III (`modified_arm`) keep the preset's L = 1 m: the paper's units.
     let length_scale =
         ftarm::analysis::design_search::modified_arm(1.0, 0.0).map_or(1.0, |r| r.length_scale());
@@ -277,12 +308,12 @@ fn render(a: &Rendering, config: &DesignSearchConfig, f: &Found) -> Result<()> {
         });
         return print_json(&v);
     }
-    println!("length scale L = {length_scale} m (sigma_ave, K in units of L: the paper's)");
+    outln!("length scale L = {length_scale} m (sigma_ave, K in units of L: the paper's)");
     if let Some(t) = &f.sigma {
-        print_sigma(t, f.t_sigma);
+        print_sigma(t, f.t_sigma)?;
     }
     if let (Some(rows), Some(k)) = (&f.rows, k) {
-        print_best_k(k, rows, f.t_k);
+        print_best_k(k, rows, f.t_k)?;
     }
     Ok(())
 }
@@ -314,8 +345,13 @@ pub fn run(a: &DesignSearchArgs) -> Result<()> {
         seconds: 0.0,
         result: None,
     };
+    let rendering = Rendering {
+        out,
+        csv_k: a.csv_k.clone(),
+    };
+    check_outputs(&rendering, &config)?;
     let t0 = std::time::Instant::now();
-    if let Some((shard, path)) = a.run.shard.plan(&out)? {
+    if let Some((shard, path)) = a.run.shard.plan(&rendering.out)? {
         if a.csv_k.is_some() {
             return Err(Error::invalid("--partial", "give --csv-k to `ftarm merge`"));
         }
@@ -364,14 +400,7 @@ pub fn run(a: &DesignSearchArgs) -> Result<()> {
         t_sigma,
         t_k,
     };
-    render(
-        &Rendering {
-            out,
-            csv_k: a.csv_k.clone(),
-        },
-        &config,
-        &found,
-    )
+    render(&rendering, &config, &found)
 }
 
 /// The outputs of merged design-search shards: the single run's.

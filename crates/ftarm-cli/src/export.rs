@@ -1,7 +1,8 @@
 //! `ftarm export`: any robot (a preset, a robot JSON or a URDF file) written as URDF (for ROS,
 //! MoveIt, Pinocchio, Drake or the Robotics Toolbox) or as ftarm's robot JSON.
 
-use ftarm::error::{Error, Result};
+use crate::out::out;
+use ftarm::error::Result;
 use ftarm::model::urdf::to_urdf;
 
 use crate::args::ChainArgs;
@@ -41,13 +42,10 @@ pub fn run(a: &ExportArgs) -> Result<()> {
     };
     match &a.out {
         Some(path) => {
-            std::fs::write(path, text).map_err(|e| Error::Io {
-                path: path.clone(),
-                why: e.to_string(),
-            })?;
+            crate::progress::write_file("--out", path, &text)?;
             eprintln!("wrote {path}");
         }
-        None => print!("{text}"),
+        None => out!("{text}"),
     }
     Ok(())
 }

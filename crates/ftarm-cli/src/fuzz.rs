@@ -167,7 +167,9 @@ fn good_values(opt: &Opt, files: &Files) -> Option<Vec<String>> {
     let v =
         |xs: &[&str]| -> Option<Vec<String>> { Some(xs.iter().map(|s| (*s).to_owned()).collect()) };
     match opt.long.as_str() {
-        "json" | "no-timings" | "allow-partial" => Some(vec![String::new()]),
+        "json" | "no-timings" | "allow-partial" | "allow-outside-limits" => {
+            Some(vec![String::new()])
+        }
         "robot" => Some(vec![
             "pa10".into(),
             "optimized".into(),
@@ -322,7 +324,7 @@ fn validate(command: &Command) -> ftarm::error::Result<()> {
     };
     match command {
         Command::Measure(a) => {
-            crate::args::robot_and_theta(&a.robot, &a.chain, a.theta_deg.as_deref()).map(|_| ())
+            crate::args::robot_and_theta(&a.robot, &a.chain, &a.theta).map(|_| ())
         }
         Command::MeasureJacobian(a) => measure::read_matrix(&a.matrix).map(|_| ()),
         Command::Selfmotion(a) => selfmotion::prepare(a).map(|_| ()),

@@ -12,6 +12,7 @@ mod manifold;
 mod measure;
 mod merge;
 mod optimize;
+mod out;
 mod progress;
 mod raster;
 mod report;

@@ -2,6 +2,7 @@
 //! [`ftarm::analysis::self_motion_manifold`]), with K along it, the other components of the same
 //! pose and, for comparison, where the eq. 8 stepper ends from the same start.
 
+use crate::out::outln;
 use std::fmt::Write as _;
 
 use clap::{Args, ValueEnum};
@@ -226,19 +227,19 @@ pub fn run(a: &ManifoldArgs) -> Result<()> {
             "stepper": { "k": stepper_k, "theta_deg": stepper_theta },
         }));
     }
-    println!(
+    outln!(
         "robot {}  self-motion manifold of dimension {}  ({secs:.3} s)",
         robot.name(),
         m.nullity
     );
-    println!("{}", crate::args::length_scale_line(&robot));
+    outln!("{}", crate::args::length_scale_line(&robot));
     if let Some(note) = &m.note {
-        println!("{note}");
+        outln!("{note}");
     }
     for (i, c) in m.components.iter().enumerate() {
         let (k_max, k_min, k_mean) = c.k_stats();
         let best = &c.best;
-        println!(
+        outln!(
             "component {i}: {} ({} points, length {:.3} rad)  K max {k_max:.6} min {k_min:.6} mean {k_mean:.6}; best at θ = [{}]°",
             if c.closed {
                 "closed loop".to_owned()
@@ -260,7 +261,7 @@ pub fn run(a: &ManifoldArgs) -> Result<()> {
                 .join(", ")
         );
     }
-    println!(
+    outln!(
         "the eq. 8 stepper from the same start ends at K = {stepper_k:.6}, θ = [{}]°",
         stepper_theta
             .iter()

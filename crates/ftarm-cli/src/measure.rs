@@ -1,11 +1,12 @@
 //! `ftarm measure` and `ftarm measure-jacobian`.
 
+use crate::out::out;
 use clap::Args;
 
 use crate::report::MeasureReport;
 use ftarm::error::Result;
+use ftarm::file::read_limited;
 use ftarm::io::matrix_file::parse_matrix;
-use ftarm::io::text_file::read_limited;
 use ftarm::reference::kinematics::Jacobian;
 
 use crate::args::{print_json, robot_and_theta};
@@ -20,9 +21,9 @@ pub struct MeasureArgs {
     /// The chain of a URDF robot.
     #[command(flatten)]
     pub chain: crate::args::ChainArgs,
-    /// Joint angles in degrees, "t1,...,tn" (default: the robot's home configuration).
-    #[arg(long, allow_hyphen_values = true)]
-    pub theta_deg: Option<String>,
+    /// The configuration.
+    #[command(flatten)]
+    pub theta: crate::args::ThetaArgs,
     /// Print one JSON object instead of text.
     #[arg(long)]
     pub json: bool,
@@ -41,7 +42,7 @@ pub struct MatrixArgs {
 
 /// Runs `ftarm measure`.
 pub fn run(a: &MeasureArgs) -> Result<()> {
-    let (robot, theta) = robot_and_theta(&a.robot, &a.chain, a.theta_deg.as_deref())?;
+    let (robot, theta) = robot_and_theta(&a.robot, &a.chain, &a.theta)?;
     emit(&MeasureReport::of_robot(&robot, &theta), a.json)
 }
 
@@ -67,7 +68,7 @@ fn emit(report: &MeasureReport, json: bool) -> Result<()> {
     if json {
         print_json(report)
     } else {
-        print!("{}", measure_text(report));
+        out!("{}", measure_text(report));
         Ok(())
     }
 }

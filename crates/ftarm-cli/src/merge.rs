@@ -2,6 +2,7 @@
 //! `--json`, `--csv`, `--plot` and text outputs as the single-process run; `--status DIR`
 //! lists the done and missing shards and the estimate so far.
 
+use crate::out::outln;
 use clap::Args;
 
 use ftarm::analysis::merge::{Merged, list, merge, parts_in, read_parts};
@@ -53,6 +54,18 @@ fn render(m: &Merged, out: &Outputs, csv_k: Option<&String>) -> Result<()> {
         crate::slice::STUDY,
         crate::volume::STUDY,
     ];
+    let refuse = |option: &str, what: &str| {
+        Err(Error::invalid(
+            option,
+            format!("{what}; the parts are of '{}'", m.id.study),
+        ))
+    };
+    if csv_k.is_some() && m.id.study != crate::design_search::STUDY {
+        return refuse("--csv-k", "is design-search's best-K table");
+    }
+    if out.plot.is_some() && m.id.study == crate::optimize::STUDY {
+        return refuse("--plot", "optimize draws no plot");
+    }
     if out.result.is_some() && !with_result.contains(&m.id.study.as_str()) {
         return Err(Error::invalid(
             "--result",
@@ -106,22 +119,26 @@ pub fn status_parts(
 
 /// `--status DIR`: the readable parts, the unreadable files named.
 fn status(dir: &str, out: &Outputs) -> Result<()> {
-    let m = merge(status_parts(dir, |e| println!("unreadable: {e}"))?, true)?;
-    println!(
+    let mut unreadable = Vec::new();
+    let m = merge(status_parts(dir, |e| unreadable.push(e))?, true)?;
+    for e in unreadable {
+        outln!("unreadable: {e}");
+    }
+    outln!(
         "study {}: {} of {} shards done, {} missing",
         m.id.study,
         m.present.len(),
         m.count,
         m.missing.len()
     );
-    println!("done: {}", list(&m.present));
-    println!("missing: {}", list(&m.missing));
-    println!(
+    outln!("done: {}", list(&m.present));
+    outln!("missing: {}", list(&m.missing));
+    outln!(
         "shard time: {:.2} s in all, {:.2} s the longest",
         m.seconds(),
         m.timings.iter().map(|t| t.1).fold(0.0, f64::max)
     );
-    println!("estimate so far:");
+    outln!("estimate so far:");
     render(&m, out, None)
 }
 
@@ -135,6 +152,18 @@ pub fn run(a: &MergeArgs) -> Result<()> {
         result: a.result.clone(),
         seconds: 0.0,
     };
+    ftarm::file::refuse_overwriting_inputs(
+        &[
+            ("--csv", a.csv.as_deref().unwrap_or_default()),
+            ("--csv-k", a.csv_k.as_deref().unwrap_or_default()),
+            ("--plot", a.plot.as_deref().unwrap_or_default()),
+            ("--result", a.result.as_deref().unwrap_or_default()),
+        ]
+        .into_iter()
+        .filter(|(_, p)| !p.is_empty())
+        .collect::<Vec<_>>(),
+        &a.parts.iter().map(String::as_str).collect::<Vec<_>>(),
+    )?;
     if let Some(dir) = &a.status {
         return status(dir, &out);
     }

@@ -1,6 +1,7 @@
 //! `ftarm optimize`: multi-start maximisation of K and ρK + I (§III; see
 //! [`ftarm::analysis::optimize`]).
 
+use crate::out::outln;
 use std::fmt::Write as _;
 
 use clap::Args;
@@ -130,19 +131,19 @@ fn render(
         });
         return print_json(&v);
     }
-    println!(
+    outln!(
         "robot {}  starts {}  rho {}  ({secs:.1} s)",
         robot.name(),
         config.starts,
         config.rho
     );
-    println!("{}", length_scale_line(robot));
-    println!("{}", line("stepper best K", &res.stepper_best_k));
-    println!(
+    outln!("{}", length_scale_line(robot));
+    outln!("{}", line("stepper best K", &res.stepper_best_k));
+    outln!(
         "{}",
         line("stepper best rho*K+I", &res.stepper_best_objective)
     );
-    println!("{}", line("refined best K", &res.refined_best_k));
+    outln!("{}", line("refined best K", &res.refined_best_k));
     Ok(())
 }
 

@@ -49,16 +49,15 @@ pub fn with_progress<T: Send>(
     })
 }
 
-/// Refuses `--threads 0`.
+/// Refuses `--threads` of 0 or above [`ftarm::analysis::MAX_THREADS`].
 pub fn check_threads(threads: Option<usize>) -> Result<()> {
-    if threads == Some(0) {
-        return Err(Error::invalid("--threads", "must be at least 1"));
-    }
-    Ok(())
+    threads.map_or(Ok(()), |t| {
+        ftarm::analysis::check_threads(t).map_err(crate::args::flag_named)
+    })
 }
 
-/// Writes `text` to `path`, the value of option `option` (`--csv` …); a failure names both.
+/// Writes `text` to `path`, the value of option `option` (`--csv` …), atomically and only
+/// over a regular file (`ftarm::file::write_atomic`); a failure names both.
 pub fn write_file(option: &str, path: &str, text: &str) -> Result<()> {
-    std::fs::write(path, text)
-        .map_err(|e| Error::invalid(option, format!("cannot write '{path}': {e}")))
+    ftarm::file::write_atomic(option, path, text.as_bytes())
 }

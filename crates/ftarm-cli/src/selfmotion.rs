@@ -1,5 +1,6 @@
 //! `ftarm selfmotion`: the eq. 8 stepper run to convergence.
 
+use crate::out::outln;
 use clap::Args;
 use serde::Serialize;
 
@@ -19,9 +20,9 @@ pub struct SelfmotionArgs {
     /// The chain of a URDF robot.
     #[command(flatten)]
     pub chain: crate::args::ChainArgs,
-    /// Start configuration in degrees, "t1,...,tn" (default: the robot's home configuration).
-    #[arg(long, allow_hyphen_values = true)]
-    pub theta_deg: Option<String>,
+    /// The configuration.
+    #[command(flatten)]
+    pub theta: crate::args::ThetaArgs,
     /// Weight ρ of K against I in ρK + I (eq. 8).
     #[arg(long, default_value = "1", value_parser = finite_f64)]
     pub rho: f64,
@@ -57,7 +58,7 @@ struct SelfmotionReport {
 
 /// Validates the arguments and builds the stepper with its locked joints (0-based).
 pub fn prepare(a: &SelfmotionArgs) -> Result<(Stepper, Vec<usize>)> {
-    let (robot, theta) = robot_and_theta(&a.robot, &a.chain, a.theta_deg.as_deref())?;
+    let (robot, theta) = robot_and_theta(&a.robot, &a.chain, &a.theta)?;
     let locked = match &a.lock {
         Some(text) => parse_joints(text, robot.dof(), "--lock")?,
         None => Vec::new(),
@@ -104,31 +105,31 @@ pub fn run(a: &SelfmotionArgs) -> Result<()> {
             .join(", ")
     };
     let (s, e) = (&report.start, &report.end);
-    println!("robot        {}", s.robot.as_deref().unwrap_or(""));
-    println!("{}", crate::args::length_scale_line(stepper.robot()));
-    println!(
+    outln!("robot        {}", s.robot.as_deref().unwrap_or(""));
+    outln!("{}", crate::args::length_scale_line(stepper.robot()));
+    outln!(
         "start        K = {:.6} (F = {})  I = {:.6}  rho*K+I = {:.6}",
         s.k,
         s.worst_joint,
         s.isotropy,
         a.rho * s.k + s.isotropy
     );
-    println!(
+    outln!(
         "final        K = {:.6} (F = {})  I = {:.6}  rho*K+I = {:.6}",
         e.k,
         e.worst_joint,
         e.isotropy,
         a.rho * e.k + e.isotropy
     );
-    println!(
+    outln!(
         "start theta  [{}] deg",
         fmt(s.theta_deg.as_deref().unwrap_or(&[]))
     );
-    println!(
+    outln!(
         "final theta  [{}] deg",
         fmt(e.theta_deg.as_deref().unwrap_or(&[]))
     );
-    println!("steps        {}  ({})", report.steps, report.finish);
-    println!("pose drift   {ep:.3e} m, {eo:.3e} rad (max over all steps)");
+    outln!("steps        {}  ({})", report.steps, report.finish);
+    outln!("pose drift   {ep:.3e} m, {eo:.3e} rad (max over all steps)");
     Ok(())
 }

@@ -86,7 +86,7 @@ impl ShardArgs {
 }
 
 /// Writes the partial file of `shard` (results `data` of its units out of `units`) to `path`
-/// (through a temporary file renamed into place, so a killed shard leaves no partial file)
+/// (atomically, so a killed shard leaves no partial file)
 /// and says so on stderr; `part_seconds` are the seconds of each part of a study in parts.
 pub fn write_partial<T: Serialize>(
     path: &str,
@@ -101,11 +101,7 @@ pub fn write_partial<T: Serialize>(
     let threads = threads.unwrap_or_else(rayon::current_num_threads);
     let mut part = Partial::new(id, shard, units, data, seconds, threads)?;
     part.part_seconds = part_seconds;
-    let tmp = format!("{path}.tmp{}", std::process::id());
-    let fail =
-        |e: std::io::Error| Error::invalid("--partial", format!("cannot write '{path}': {e}"));
-    std::fs::write(&tmp, part.to_json()).map_err(fail)?;
-    std::fs::rename(&tmp, path).map_err(fail)?;
+    crate::progress::write_file("--partial", path, &part.to_json())?;
     let r = shard.range(units);
     eprintln!(
         "shard {shard}: units {}..{} of {units} written to {path} ({seconds:.2} s)",

@@ -1,6 +1,7 @@
 //! `ftarm slice`: a workspace slice on a grid (Figs. 5, 6, 8; see
 //! [`ftarm::analysis::slice`]) — the same computation as the app's Analyses window.
 
+use crate::out::outln;
 use clap::{Args, ValueEnum};
 
 use ftarm::analysis::merge::Merged;
@@ -176,9 +177,14 @@ fn to_json(
 }
 
 /// The text report: the slice and the mean of each quantity.
-fn print_text(robot: &str, res: &SliceResult, means: &[(SliceQuantity, f64, usize)], secs: f64) {
+fn print_text(
+    robot: &str,
+    res: &SliceResult,
+    means: &[(SliceQuantity, f64, usize)],
+    secs: f64,
+) -> Result<()> {
     let (_, _, nn) = axis_names(res.plane);
-    println!(
+    outln!(
         "robot {}  {} plane at {nn} = {:+.2} m  R_max {:.3} m  K > {}  {}×{} cells × M = {} \
          orientations  ({secs:.1} s)",
         robot,
@@ -191,11 +197,12 @@ fn print_text(robot: &str, res: &SliceResult, means: &[(SliceQuantity, f64, usiz
         res.orientations
     );
     for (q, m, n) in means {
-        println!(
+        outln!(
             "mean over {n} cells inside the ball: {m:6.2} % {}",
             q.label()
         );
     }
+    Ok(())
 }
 
 /// Writes the outputs of a slice (the run's or the merge's).
@@ -225,8 +232,8 @@ fn render(
         v["length_scale"] = length_scale.into();
         return print_json(&v);
     }
-    println!("{}", crate::args::length_scale_line(arm));
-    print_text(robot, res, &means, out.seconds);
+    outln!("{}", crate::args::length_scale_line(arm));
+    print_text(robot, res, &means, out.seconds)?;
     Ok(())
 }
 

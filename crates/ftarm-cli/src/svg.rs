@@ -212,7 +212,7 @@ pub fn write_plot(path: &str, svg: &str) -> Result<()> {
         Format::Svg => svg.as_bytes().to_vec(),
         Format::Png => crate::raster::svg_to_png(svg).map_err(|e| cannot_write(path, e))?,
     };
-    std::fs::write(path, bytes).map_err(|e| cannot_write(path, e))
+    ftarm::file::write_atomic("--plot", path, &bytes)
 }
 
 /// Stacks SVG documents vertically into one.

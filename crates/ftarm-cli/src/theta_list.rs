@@ -2,14 +2,19 @@
 
 use ftarm::error::{Error, Result};
 
-/// Parses comma- or space-separated finite numbers; `what` names the argument in errors.
+/// Parses comma- or space-separated finite numbers; `what` names the argument in errors. In a
+/// comma-separated list every value must be there: "0,,0" says which one is empty.
 pub(crate) fn parse_list(text: &str, what: &str) -> Result<Vec<f64>> {
     let mut out = Vec::new();
-    for (i, tok) in text
-        .split(|c: char| c == ',' || c.is_whitespace())
-        .filter(|t| !t.is_empty())
-        .enumerate()
-    {
+    let tokens: Vec<&str> = if text.contains(',') {
+        text.split(',').map(str::trim).collect()
+    } else {
+        text.split_whitespace().collect()
+    };
+    for (i, &tok) in tokens.iter().enumerate() {
+        if tok.is_empty() {
+            return Err(Error::invalid(what, format!("value {} is empty", i + 1)));
+        }
         let x: f64 = tok.parse().map_err(|_| {
             Error::invalid(what, format!("value {} ('{tok}') is not a number", i + 1))
         })?;

@@ -1,5 +1,6 @@
 //! `ftarm trajectory`: §IV.B–C, Figs. 4 and 7 (see [`ftarm::analysis::trajectory`]).
 
+use crate::out::outln;
 use clap::{Args, ValueEnum};
 
 use ftarm::analysis::merge::Merged;
@@ -180,9 +181,9 @@ fn to_json(
 }
 
 /// The text report: the summary, then K and ‖Δθ‖ at every point.
-fn print_text(robot: &str, res: &TrajectoryResult, secs: f64) {
+fn print_text(robot: &str, res: &TrajectoryResult, secs: f64) -> Result<()> {
     let s = Summary::of(res);
-    println!(
+    outln!(
         "robot {}  axis {}  mode {:?}  {} points, {} reachable  ({secs:.1} s)",
         robot,
         res.axis,
@@ -190,7 +191,7 @@ fn print_text(robot: &str, res: &TrajectoryResult, secs: f64) {
         res.points.len(),
         s.reachable
     );
-    println!(
+    outln!(
         "K at the design configuration {:.6}; K at offset 0 {:.6}; max K {:.6} at offset {:.2} m; max |dtheta| {:.3} rad",
         res.design_k,
         s.at_zero.map_or(0.0, |p| p.k),
@@ -198,9 +199,9 @@ fn print_text(robot: &str, res: &TrajectoryResult, secs: f64) {
         s.best.map_or(0.0, |p| p.offset),
         s.max_dtheta
     );
-    println!("offset      K   |dtheta|");
+    outln!("offset      K   |dtheta|");
     for p in &res.points {
-        println!(
+        outln!(
             "{:>6.2} {:>8.5} {:>8}",
             p.offset,
             p.k,
@@ -208,6 +209,7 @@ fn print_text(robot: &str, res: &TrajectoryResult, secs: f64) {
                 .map_or_else(|| "-".to_owned(), |d| format!("{d:.4}"))
         );
     }
+    Ok(())
 }
 
 /// Writes the outputs of a trajectory (the run's or the merge's).
@@ -233,8 +235,8 @@ fn render(
         v["length_scale"] = length_scale.into();
         return print_json(&v);
     }
-    println!("{}", crate::args::length_scale_line(arm));
-    print_text(robot, res, out.seconds);
+    outln!("{}", crate::args::length_scale_line(arm));
+    print_text(robot, res, out.seconds)?;
     Ok(())
 }
 

@@ -1,6 +1,7 @@
 //! `ftarm volume`: the reachable and fault-tolerant orientation volume on a 3-D grid of the
 //! workspace (§IV.A, Figs. 5, 6, 8 in 3-D; see [`ftarm::analysis::volume`]).
 
+use crate::out::outln;
 use clap::Args;
 
 use ftarm::analysis::merge::Merged;
@@ -122,9 +123,14 @@ fn to_json(
 }
 
 /// The text report: the grid and the mean of each quantity.
-fn print_text(robot: &Robot, res: &VolumeResult, means: &[(SliceQuantity, f64, usize)], secs: f64) {
+fn print_text(
+    robot: &Robot,
+    res: &VolumeResult,
+    means: &[(SliceQuantity, f64, usize)],
+    secs: f64,
+) -> Result<()> {
     let n = res.resolution;
-    println!(
+    outln!(
         "robot {}  {n}×{n}×{n} grid over [−R_max, R_max]³, cell {:.3} m  R_max {:.3} m  K > {}  \
          {} cells inside the ball × M = {} orientations  ({secs:.1} s)",
         robot.name(),
@@ -135,11 +141,12 @@ fn print_text(robot: &Robot, res: &VolumeResult, means: &[(SliceQuantity, f64, u
         res.orientations
     );
     for (q, m, c) in means {
-        println!(
+        outln!(
             "mean over {c} cells inside the ball: {m:6.2} % {} (share of the orientation volume π²)",
             q.label()
         );
     }
+    Ok(())
 }
 
 /// Writes the outputs of a volume (the run's or the merge's).
@@ -166,8 +173,8 @@ fn render(
     if out.json {
         return print_json(&to_json(config, robot, res, &means, out.seconds));
     }
-    println!("{}", crate::args::length_scale_line(robot));
-    print_text(robot, res, &means, out.seconds);
+    outln!("{}", crate::args::length_scale_line(robot));
+    print_text(robot, res, &means, out.seconds)?;
     Ok(())
 }
 

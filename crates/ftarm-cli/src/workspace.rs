@@ -1,5 +1,6 @@
 //! `ftarm workspace`: §IV.A and Table IV (see [`ftarm::analysis::workspace`]).
 
+use crate::out::outln;
 use clap::{Args, ValueEnum};
 
 use ftarm::analysis::merge::Merged;
@@ -85,8 +86,8 @@ fn fmt(e: Option<Estimate>) -> String {
     )
 }
 
-fn print_summary(s: &WorkspaceSummary) {
-    println!(
+fn print_summary(s: &WorkspaceSummary) -> Result<()> {
+    outln!(
         "{:>6}  {:>14}  {:>14}  {:>14}  {:>14}  {:>14}  {:>14}",
         s.positions,
         fmt(Some(s.reach3)),
@@ -96,6 +97,7 @@ fn print_summary(s: &WorkspaceSummary) {
         fmt(s.ft3_local),
         fmt(s.ft6_local)
     );
+    Ok(())
 }
 
 /// The core's parameters of `a`, refused by [`WorkspaceConfig::check`] under the option names.
@@ -182,25 +184,36 @@ fn to_json(
 }
 
 /// The text report: Table IV's volumes for N/8 … N positions.
-fn print_text(c: &WorkspaceConfig, robot: &str, res: &WorkspaceResult, secs: f64) {
-    println!(
+fn print_text(c: &WorkspaceConfig, robot: &str, res: &WorkspaceResult, secs: f64) -> Result<()> {
+    outln!(
         "robot {}  R_max {:.3} m  K > {}  N = {} positions x M = {} orientations  ({secs:.1} s)",
-        robot, res.radius, res.threshold, c.positions, c.orientations
+        robot,
+        res.radius,
+        res.threshold,
+        c.positions,
+        c.orientations
     );
-    println!("volumes in % (± standard error); paper: 100, 49, 78, 10, 63, 1.3");
-    println!(
+    outln!("volumes in % (± standard error); paper: 100, 49, 78, 10, 63, 1.3");
+    outln!(
         "{:>6}  {:>14}  {:>14}  {:>14}  {:>14}  {:>14}  {:>14}",
-        "N", "reach 3D", "reach 6D", "FT 3D global", "FT 6D global", "FT 3D local", "FT 6D local"
+        "N",
+        "reach 3D",
+        "reach 6D",
+        "FT 3D global",
+        "FT 6D global",
+        "FT 3D local",
+        "FT 6D local"
     );
     for s in &res.convergence {
-        print_summary(s);
+        print_summary(s)?;
     }
     let s = &res.summary;
-    println!(
+    outln!(
         "3D with >= 1 of the M sampled orientations fault tolerant: global {}  local {}",
         fmt(s.ft3_global_sampled),
         fmt(s.ft3_local_sampled)
     );
+    Ok(())
 }
 
 /// Writes the outputs of a workspace result (the run's or the merge's).
@@ -222,8 +235,8 @@ fn render(
         v["length_scale"] = length_scale.into();
         return print_json(&v);
     }
-    println!("{}", crate::args::length_scale_line(arm));
-    print_text(config, robot, res, out.seconds);
+    outln!("{}", crate::args::length_scale_line(arm));
+    print_text(config, robot, res, out.seconds)?;
     Ok(())
 }
 

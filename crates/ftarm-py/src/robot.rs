@@ -135,9 +135,8 @@ impl PyRobot {
                 .map(Self::new)
                 .map_err(to_py);
         }
-        let body =
-            ftarm::io::text_file::read_limited(&text, "robot", ftarm::model::spec::MAX_FILE_BYTES)
-                .map_err(to_py)?;
+        let body = ftarm::file::read_limited(&text, "robot", ftarm::model::spec::MAX_FILE_BYTES)
+            .map_err(to_py)?;
         ftarm::Robot::from_json(&body, &text)
             .map(Self::new)
             .map_err(to_py)
@@ -162,12 +161,9 @@ impl PyRobot {
                 .map(Self::new)
                 .map_err(to_py);
         }
-        let body = ftarm::io::text_file::read_limited(
-            &text,
-            "URDF",
-            ftarm::model::urdf::document::MAX_URDF_BYTES,
-        )
-        .map_err(to_py)?;
+        let body =
+            ftarm::file::read_limited(&text, "URDF", ftarm::model::urdf::document::MAX_URDF_BYTES)
+                .map_err(to_py)?;
         ftarm::model::urdf::robot_from_urdf(&body, &text, &choice)
             .map(Self::new)
             .map_err(to_py)

@@ -34,7 +34,7 @@ def test_presets_equal_the_cli(cli, name):
     assert_bit_equal(robot.measure(), ref)
     for _ in range(4):
         deg = rng.uniform(-180, 180, robot.dof)
-        ref = cli("measure", "--robot", name, "--theta-deg", deg_text(deg))
+        ref = cli("measure", "--robot", name, "--theta-deg", deg_text(deg), "--allow-outside-limits")
         assert_bit_equal(robot.measure(np.radians(deg)), ref)
 
 

@@ -52,11 +52,14 @@
 //!   ascent direction, shared by the stepper, the IK and the manifold ascent;
 //! - [`stepper`]: the self-motion stepper of eq. 8;
 //! - [`analysis`]: the paper's studies (§III–IV), each seeded, cancellable and resumable;
+//! - `file` (native): bounded reads and atomic writes of the files a user names;
 //! - [`io`]: robot files and raw matrices; [`workload`]: the shared benchmark workloads.
 
 pub mod analysis;
 pub mod cpu;
 pub mod error;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod file;
 pub mod io;
 pub mod kernel;
 pub mod linalg;

@@ -31,7 +31,7 @@ use serde::{Deserialize, Serialize};
 use super::manifold::{AscentOptions, ascend_k};
 use super::optimize::{Candidate, OptimizeConfig, optimize};
 use super::sampling::uniform_config;
-use super::{AnalysisError, Arm, Control, at_least, par_map, rng_for};
+use super::{AnalysisError, Arm, Control, MAX_IK_STARTS, at_least, in_range, par_map, rng_for};
 use crate::error::Error;
 use crate::model::length_scale::auto_length_scale;
 use crate::model::robot::Robot;
@@ -74,7 +74,7 @@ impl Default for CompareConfig {
 }
 
 impl CompareConfig {
-    /// Checks: 2 ≤ configs ≤ [`MAX_CONFIGS`], finite γ ≥ 0, at least one start.
+    /// Checks: 2 ≤ configs ≤ [`MAX_CONFIGS`], finite γ ≥ 0, 1 to [`MAX_IK_STARTS`] starts.
     pub fn check(&self) -> Result<(), Error> {
         at_least("configs", self.configs, 2)?;
         if self.configs > MAX_CONFIGS {
@@ -89,7 +89,7 @@ impl CompareConfig {
         if self.gamma < 0.0 {
             return Err(Error::invalid("gamma", "must be ≥ 0"));
         }
-        at_least("starts", self.starts, 1)
+        in_range("starts", self.starts, 1, MAX_IK_STARTS)
     }
 }
 

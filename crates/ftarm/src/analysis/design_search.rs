@@ -14,13 +14,16 @@ use serde::{Deserialize, Serialize};
 use super::job::Job;
 use super::optimize::{Candidate, OptimizeConfig, optimize};
 use super::sampling::uniform_config;
-use super::{AnalysisError, Control, at_least, par_map, rng_for};
+use super::{AnalysisError, Control, in_range, par_map, rng_for};
 use crate::error::{Error, Result};
 use crate::kernel::{Chain, ChainEval, SigmaAveLanes};
 use crate::linalg::lanes::LANES;
 use crate::model::presets::preset;
 use crate::model::robot::Robot;
 use crate::reference::measures::analyze;
+
+/// The most random configurations of the σave table (eq. 6), per (a, d7) cell.
+pub const MAX_DESIGN_CONFIGS: usize = 1_000_000_000;
 
 /// Eq. 5: the nearly optimally fault-tolerant 6×7 Jacobian the design is compared with.
 pub const EQ5_JACOBIAN: [[f64; 7]; 6] = [
@@ -87,7 +90,7 @@ impl Default for SigmaAveConfig {
 
 impl SigmaAveConfig {
     /// Checks: at least one a, every a in (0, 100] m, at least one finite d7 fraction, at
-    /// least 2 configurations (for the standard error).
+    /// least 2 configurations (for the standard error) and at most [`MAX_DESIGN_CONFIGS`].
     pub fn check(&self) -> Result<()> {
         if self.a_values.is_empty() {
             return Err(Error::invalid("a_values", "no values given"));
@@ -104,7 +107,7 @@ impl SigmaAveConfig {
                 "every d7 fraction must be a finite number",
             ));
         }
-        at_least("configs", self.configs, 2)
+        in_range("configs", self.configs, 2, MAX_DESIGN_CONFIGS)
     }
 }
 

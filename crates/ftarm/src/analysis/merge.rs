@@ -7,6 +7,7 @@
 use serde::de::DeserializeOwned;
 
 use super::partial::{Partial, StudyId};
+use super::unit_check::UnitCheck;
 use crate::error::{Error, Result};
 use crate::model::robot::Robot;
 
@@ -25,6 +26,8 @@ pub struct Merged {
     pub units: Vec<Option<serde_json::Value>>,
     /// Per shard present: (index, seconds, threads).
     pub timings: Vec<(usize, f64, usize)>,
+    /// Per shard present: (its first unit, its file), ascending: which file a unit came from.
+    pub sources: Vec<(usize, String)>,
     /// The sums over the shards of their seconds per part of the study (see
     /// [`Partial::part_seconds`]).
     pub part_seconds: Vec<f64>,
@@ -55,6 +58,7 @@ pub fn merge(parts: Vec<(String, Partial)>, allow_partial: bool) -> Result<Merge
     let mut owner: Vec<Option<String>> = vec![None; count];
     let mut units: Vec<Option<serde_json::Value>> = vec![None; total];
     let mut timings = Vec::new();
+    let mut sources = Vec::new();
     let mut part_seconds: Vec<f64> = Vec::new();
     for (name, p) in parts {
         if let Some(d) = p.id.difference(&id) {
@@ -89,6 +93,7 @@ pub fn merge(parts: Vec<(String, Partial)>, allow_partial: bool) -> Result<Merge
         for (k, v) in p.data.into_iter().enumerate() {
             units[p.first + k] = Some(v);
         }
+        sources.push((p.first, name));
     }
     let missing: Vec<usize> = (0..count).filter(|&i| owner[i].is_none()).collect();
     if !missing.is_empty() && !allow_partial {
@@ -102,7 +107,9 @@ pub fn merge(parts: Vec<(String, Partial)>, allow_partial: bool) -> Result<Merge
         ));
     }
     timings.sort_by_key(|t| t.0);
+    sources.sort();
     Ok(Merged {
+        sources,
         present: timings.iter().map(|t| t.0).collect(),
         id,
         count,
@@ -145,17 +152,33 @@ pub fn parts_in(dir: &str) -> Result<Vec<String>> {
 }
 
 impl Merged {
-    /// Every unit's result decoded as `T`, `None` where its shard is missing.
-    pub fn decode<T: DeserializeOwned>(&self) -> Result<Vec<Option<T>>> {
+    /// Every unit's result decoded as `T` and range-checked ([`UnitCheck`]), `None` where its
+    /// shard is missing; an error names the file, the unit and the field.
+    pub fn decode<T: DeserializeOwned + UnitCheck>(&self) -> Result<Vec<Option<T>>> {
         self.units
             .iter()
             .enumerate()
             .map(|(k, v)| {
                 v.as_ref()
-                    .map(|v| Partial::decode(v, &format!("unit {k}")))
+                    .map(|v| {
+                        let file = self.source_of(k);
+                        let t: T = Partial::decode(v, &format!("{file}: unit {k}"))?;
+                        t.check().map_err(|why| {
+                            Error::invalid(format!("{file}: unit {k}"), format!("corrupt: {why}"))
+                        })?;
+                        Ok(t)
+                    })
                     .transpose()
             })
             .collect()
+    }
+
+    /// The file unit `k` came from.
+    fn source_of(&self, k: usize) -> &str {
+        let i = self.sources.partition_point(|(first, _)| *first <= k);
+        self.sources
+            .get(i.wrapping_sub(1))
+            .map_or("merge", |(_, name)| name.as_str())
     }
 
     /// The study's configuration decoded as `C`.

@@ -40,6 +40,7 @@ pub mod self_motion_manifold;
 pub mod shard;
 pub mod slice;
 pub mod trajectory;
+pub mod unit_check;
 pub mod volume;
 pub mod workspace;
 pub mod workspace_cloud;
@@ -114,6 +115,45 @@ impl From<crate::error::Error> for AnalysisError {
     fn from(e: crate::error::Error) -> Self {
         Self::Invalid(e)
     }
+}
+
+/// The most worker threads a study may ask for (`threads`; every front end checks it with
+/// [`check_threads`]).
+pub const MAX_THREADS: usize = 1024;
+
+/// The most orientation samples per position (workspace, slice, volume).
+pub const MAX_ORIENTATIONS: usize = 1024;
+
+/// The most IK starts per pose (workspace, slice, volume, trajectory, compare).
+pub const MAX_IK_STARTS: usize = 1024;
+
+/// The most sampled positions of a workspace study.
+pub const MAX_POSITIONS: usize = 10_000_000;
+
+/// The most ascents per position (workspace `position_starts`, `confirmations`) and starts of
+/// a multi-start search (optimize `starts`).
+pub const MAX_STARTS: usize = 65_536;
+
+/// Refuses a thread count of 0 or above [`MAX_THREADS`], naming `threads`.
+pub fn check_threads(threads: usize) -> Result<(), crate::error::Error> {
+    in_range("threads", threads, 1, MAX_THREADS)
+}
+
+/// Refuses a count `value` of field `what` outside `min..=max` ("must be between 1 and 1024,
+/// got 4294967296"), for the configs' `check`.
+pub(crate) fn in_range(
+    what: &str,
+    value: usize,
+    min: usize,
+    max: usize,
+) -> Result<(), crate::error::Error> {
+    if !(min..=max).contains(&value) {
+        return Err(crate::error::Error::invalid(
+            what,
+            format!("must be between {min} and {max}, got {value}"),
+        ));
+    }
+    Ok(())
 }
 
 /// Refuses a count `value` of field `what` below `min` ("must be at least 1, got 0"), for the

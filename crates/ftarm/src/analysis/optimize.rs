@@ -13,12 +13,15 @@ use serde::Serialize;
 
 use super::manifold::{AscentOptions, ascend_k};
 use super::sampling::{uniform_config, wrap_angle};
-use super::{AnalysisError, Arm, Control, at_least, par_map, rng_for};
+use super::{AnalysisError, Arm, Control, MAX_STARTS, in_range, par_map, rng_for};
 use crate::error::Error;
 use crate::model::robot::Robot;
 use crate::reference::kinematics::Kinematics;
 use crate::reference::measures::analyze;
-use crate::stepper::{Stepper, StepperConfig};
+use crate::stepper::{Stepper, StepperConfig, check_rho};
+
+/// The most stepper steps of one start.
+pub const MAX_STEPS: usize = 10_000_000;
 
 /// Parameters of [`optimize`].
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -49,18 +52,13 @@ impl Default for OptimizeConfig {
 }
 
 impl OptimizeConfig {
-    /// Checks the sizes: at least one start and one stepper step, a finite ρ ≥ 0 (eq. 8).
+    /// Checks the sizes: 1 to [`MAX_STARTS`] starts and refinements, 1 to [`MAX_STEPS`] stepper
+    /// steps, 0 ≤ ρ ≤ [`MAX_RHO`](crate::stepper::MAX_RHO) (eq. 8).
     pub fn check(&self) -> Result<(), Error> {
-        at_least("starts", self.starts, 1)?;
-        at_least("refine", self.refine, 1)?;
-        at_least("max_steps", self.max_steps, 1)?;
-        if !self.rho.is_finite() {
-            return Err(Error::invalid("rho", "must be a finite number"));
-        }
-        if self.rho < 0.0 {
-            return Err(Error::invalid("rho", "must be ≥ 0"));
-        }
-        Ok(())
+        in_range("starts", self.starts, 1, MAX_STARTS)?;
+        in_range("refine", self.refine, 1, MAX_STARTS)?;
+        in_range("max_steps", self.max_steps, 1, MAX_STEPS)?;
+        check_rho(self.rho)
     }
 }
 

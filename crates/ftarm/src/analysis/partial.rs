@@ -11,10 +11,10 @@ use crate::error::{Error, Result};
 use crate::model::spec::RobotSpec;
 
 /// The `format` tag of a partial file.
-pub const FORMAT: &str = "ftarm-partial/1";
+pub const FORMAT: &str = "ftarm-partial/2";
 
 /// Largest partial file read, bytes.
-pub const MAX_PARTIAL_BYTES: u64 = 1 << 32;
+pub const MAX_PARTIAL_BYTES: usize = 1 << 32;
 
 /// What identifies a study run: parts merge only when every field agrees exactly.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -51,9 +51,9 @@ impl StudyId {
         })
     }
 
-    /// The first difference from `other`, as "what: this vs other", `None` when equal.
+    /// The first difference from `other`, as "what: this vs other" naming the field
+    /// (`robot.joints[2].a: 0.45 vs 0.5`), `None` when equal.
     pub fn difference(&self, other: &Self) -> Option<String> {
-        let show = |v: &dyn std::fmt::Debug| format!("{v:?}");
         if self.study != other.study {
             return Some(format!("study: {} vs {}", self.study, other.study));
         }
@@ -64,18 +64,24 @@ impl StudyId {
             ));
         }
         if self.robot != other.robot {
-            let name = |r: &Option<RobotSpec>| r.as_ref().map_or("none".into(), |r| r.name.clone());
-            return Some(format!(
-                "robot model: {} vs {} (the robot specs differ)",
-                name(&self.robot),
-                name(&other.robot)
-            ));
+            let json = |r: &Option<RobotSpec>| serde_json::to_value(r).unwrap_or_default();
+            return Some(
+                value_difference("robot", &json(&self.robot), &json(&other.robot))
+                    .unwrap_or_else(|| "robot: the robot models differ".into()),
+            );
         }
         if self.design != other.design {
+            let deg = |d: &Option<Vec<f64>>| {
+                d.as_ref().map_or("none".into(), |t| {
+                    let v: Vec<String> =
+                        t.iter().map(|x| format!("{:.6}", x.to_degrees())).collect();
+                    format!("[{}]°", v.join(", "))
+                })
+            };
             return Some(format!(
                 "design configuration: {} vs {}",
-                show(&self.design),
-                show(&other.design)
+                deg(&self.design),
+                deg(&other.design)
             ));
         }
         value_difference("config", &self.config, &other.config)
@@ -102,6 +108,11 @@ fn value_difference(path: &str, a: &serde_json::Value, b: &serde_json::Value) ->
                 .find(|k| !x.contains_key(*k))
                 .map(|k| format!("{path}.{k}: absent vs {}", y[k]))
         }
+        (Value::Array(x), Value::Array(y)) if x.len() == y.len() => x
+            .iter()
+            .zip(y)
+            .enumerate()
+            .find_map(|(i, (v, w))| value_difference(&format!("{path}[{i}]"), v, w)),
         _ if a == b => None,
         _ => Some(format!("{path}: {a} vs {b}")),
     }
@@ -128,8 +139,27 @@ pub struct Partial {
     /// For a study in several parts (the design search's two steps), the seconds of each.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub part_seconds: Vec<f64>,
+    /// SHA-256 (hex) of `data` as compact JSON: a merge refuses a file whose units were
+    /// edited or damaged after the shard wrote them.
+    pub units_sha256: String,
     /// Per-unit results of units `first ..`, in order.
     pub data: Vec<serde_json::Value>,
+}
+
+/// SHA-256 of `data` written as compact JSON (serde_json writes a value it read back the way
+/// it was written: shortest round-trip floats, sorted keys), in lower-case hex.
+fn units_hash(data: &[serde_json::Value]) -> String {
+    use sha2::Digest;
+    let mut h = sha2::Sha256::new();
+    // Values only: encoding cannot fail.
+    h.update(serde_json::to_vec(data).unwrap_or_default());
+    h.finalize()
+        .iter()
+        .fold(String::with_capacity(64), |mut s, b| {
+            use std::fmt::Write as _;
+            let _ = write!(s, "{b:02x}");
+            s
+        })
 }
 
 impl Partial {
@@ -168,6 +198,7 @@ impl Partial {
             seconds,
             threads,
             part_seconds: Vec::new(),
+            units_sha256: units_hash(&data),
             data,
         })
     }
@@ -213,20 +244,19 @@ impl Partial {
         if !(p.seconds.is_finite() && p.seconds >= 0.0) {
             return Err(Error::invalid(source, "corrupt: seconds"));
         }
+        if units_hash(&p.data) != p.units_sha256 {
+            return Err(Error::invalid(
+                source,
+                "corrupt: its units do not match their units_sha256 (edited or damaged after \
+                 the shard wrote them; rerun that shard)",
+            ));
+        }
         Ok(p)
     }
 
     /// Reads and checks the partial file at `path`.
     pub fn read(path: &str) -> Result<Self> {
-        let io = |e: std::io::Error| Error::Io {
-            path: path.to_owned(),
-            why: e.to_string(),
-        };
-        let len = std::fs::metadata(path).map_err(io)?.len();
-        if len > MAX_PARTIAL_BYTES {
-            return Err(Error::invalid(path, "larger than 4 GiB"));
-        }
-        let text = std::fs::read_to_string(path).map_err(io)?;
+        let text = crate::file::read_limited(path, "partial", MAX_PARTIAL_BYTES)?;
         Self::from_json(&text, path)
     }
 

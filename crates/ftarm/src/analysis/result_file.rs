@@ -35,7 +35,7 @@ const MAX_CSV_POSITIONS: usize = 1 << 27;
 pub const VERSION: u32 = 1;
 
 /// Largest result file read, bytes.
-pub const MAX_RESULT_BYTES: u64 = 1 << 30;
+pub const MAX_RESULT_BYTES: usize = 1 << 30;
 
 /// The result of a study.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -155,15 +155,7 @@ impl ResultFile {
 
     /// Reads and parses the result file at `path`.
     pub fn read(path: &str) -> Result<Self> {
-        let io = |e: std::io::Error| Error::Io {
-            path: path.to_owned(),
-            why: e.to_string(),
-        };
-        let len = std::fs::metadata(path).map_err(io)?.len();
-        if len > MAX_RESULT_BYTES {
-            return Err(Error::invalid(path, "larger than 1 GiB"));
-        }
-        let text = std::fs::read_to_string(path).map_err(io)?;
+        let text = crate::file::read_limited(path, "result", MAX_RESULT_BYTES)?;
         Self::parse(path, &text)
     }
 

@@ -88,12 +88,7 @@ impl Default for ManifoldConfig {
 impl ManifoldConfig {
     /// Checks the parameters, naming the bad one.
     pub fn check(&self, robot: &Robot) -> Result<(), Error> {
-        if !(self.rho.is_finite() && self.rho >= 0.0) {
-            return Err(Error::invalid(
-                "rho",
-                format!("must be a finite number ≥ 0, got {}", self.rho),
-            ));
-        }
+        crate::stepper::check_rho(self.rho)?;
         if !(self.step.is_finite() && self.step > 1e-6 && self.step <= 0.5) {
             return Err(Error::invalid(
                 "step",

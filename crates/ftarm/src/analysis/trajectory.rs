@@ -23,7 +23,7 @@ use super::ik::{NewtonOptions, Task, end_frame, newton, solve_from_starts};
 use super::job::{Job, coarse_to_fine, run_to_end};
 use super::manifold::{AscentOptions, TraceOptions, ascend_k, loop_maxima};
 use super::sampling::{config_distance, wrap_angle};
-use super::{AnalysisError, Arm, Control, at_least, par_map, rng_for};
+use super::{AnalysisError, Arm, Control, MAX_IK_STARTS, in_range, par_map, rng_for};
 use crate::error::Error;
 use crate::model::robot::Robot;
 use crate::spatial::frame::Frame;
@@ -171,7 +171,7 @@ impl Default for TrajectoryConfig {
 
 impl TrajectoryConfig {
     /// Checks the line: an axis 0–2, step > 0, from ≤ to within ±1000 m, at most 100 000
-    /// points, and at least one IK start.
+    /// points, and 1 to [`MAX_IK_STARTS`] IK starts.
     pub fn check(&self) -> Result<(), Error> {
         if self.axis > 2 {
             return Err(Error::invalid("axis", "must be 0 (x), 1 (y) or 2 (z)"));
@@ -194,7 +194,7 @@ impl TrajectoryConfig {
                 "gives more than 100 000 points from `from` to `to`",
             ));
         }
-        at_least("starts", self.starts, 1)
+        in_range("starts", self.starts, 1, MAX_IK_STARTS)
     }
 }
 

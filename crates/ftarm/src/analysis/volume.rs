@@ -24,7 +24,7 @@ use super::sampling::{haar_rotation, reach_bound};
 use super::slice::SliceQuantity;
 use super::trajectory::FollowOptions;
 use super::workspace::{PoseOutcome, WorkspaceConfig, pose_outcome};
-use super::{AnalysisError, Arm, Control, at_least, rng_for};
+use super::{AnalysisError, Arm, Control, MAX_IK_STARTS, MAX_ORIENTATIONS, in_range, rng_for};
 use crate::error::Error;
 use crate::model::robot::Robot;
 use crate::spatial::frame::Frame;
@@ -71,16 +71,14 @@ impl Default for VolumeConfig {
 }
 
 impl VolumeConfig {
-    /// Checks the sizes: 2 ≤ resolution ≤ 64, 1 ≤ orientations ≤ 1024, at least one IK
-    /// start, a finite threshold, a positive finite radius.
+    /// Checks the sizes: 2 ≤ resolution ≤ 64, 1 ≤ orientations ≤ [`MAX_ORIENTATIONS`], 1 to
+    /// [`MAX_IK_STARTS`] IK starts, a finite threshold, a positive finite radius.
     pub fn check(&self) -> Result<(), Error> {
         if !(2..=64).contains(&self.resolution) {
             return Err(Error::invalid("resolution", "must be between 2 and 64"));
         }
-        if !(1..=1024).contains(&self.orientations) {
-            return Err(Error::invalid("orientations", "must be between 1 and 1024"));
-        }
-        at_least("ik_starts", self.ik_starts, 1)?;
+        in_range("orientations", self.orientations, 1, MAX_ORIENTATIONS)?;
+        in_range("ik_starts", self.ik_starts, 1, MAX_IK_STARTS)?;
         if !self.threshold.is_finite() {
             return Err(Error::invalid("threshold", "must be a finite number"));
         }

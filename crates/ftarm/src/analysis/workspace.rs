@@ -35,7 +35,10 @@ use super::ik::{Task, end_frame, solve_from_starts, solve_until};
 use super::manifold::{AscentOptions, TraceOptions, ascend_k, global_max_k};
 use super::sampling::{haar_rotation, reach_bound, uniform_ball};
 use super::trajectory::{FollowOptions, follow_path};
-use super::{AnalysisError, Arm, Control, at_least, mean_se, par_map, rng_for};
+use super::{
+    AnalysisError, Arm, Control, MAX_IK_STARTS, MAX_ORIENTATIONS, MAX_POSITIONS, MAX_STARTS,
+    in_range, mean_se, par_map, rng_for,
+};
 use crate::error::Error;
 use crate::model::robot::Robot;
 use crate::spatial::frame::Frame;
@@ -103,13 +106,15 @@ impl Default for WorkspaceConfig {
 }
 
 impl WorkspaceConfig {
-    /// Checks the sizes: at least one position, orientation, IK start and position start, a
-    /// finite γ ≥ 0 and 0 < R_max ≤ 1000 m.
+    /// Checks the sizes: 1 to [`MAX_POSITIONS`] positions, 1 to [`MAX_ORIENTATIONS`]
+    /// orientations, 1 to [`MAX_IK_STARTS`] IK starts, 1 to [`MAX_STARTS`] position starts and at
+    /// most as many confirmations, a finite γ ≥ 0 and 0 < R_max ≤ 1000 m.
     pub fn check(&self) -> Result<(), Error> {
-        at_least("positions", self.positions, 1)?;
-        at_least("orientations", self.orientations, 1)?;
-        at_least("ik_starts", self.ik_starts, 1)?;
-        at_least("position_starts", self.position_starts, 1)?;
+        in_range("positions", self.positions, 1, MAX_POSITIONS)?;
+        in_range("orientations", self.orientations, 1, MAX_ORIENTATIONS)?;
+        in_range("ik_starts", self.ik_starts, 1, MAX_IK_STARTS)?;
+        in_range("position_starts", self.position_starts, 1, MAX_STARTS)?;
+        in_range("confirmations", self.confirmations, 0, MAX_STARTS)?;
         if !self.threshold.is_finite() {
             return Err(Error::invalid("threshold", "must be a finite number"));
         }

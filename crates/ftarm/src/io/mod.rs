@@ -1,9 +1,7 @@
-//! Reading inputs: size-limited text files ([`text_file`]) and robots by preset or path
-//! ([`robot_file`]), both native only; raw Jacobian matrices ([`matrix_file`], for eq. 5 and
-//! other printed matrices).
+//! Reading inputs: robots by preset or path ([`robot_file`], native only, read through
+//! `crate::file`'s bounded reads); raw Jacobian matrices ([`matrix_file`], for eq. 5 and other
+//! printed matrices).
 
 pub mod matrix_file;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod robot_file;
-#[cfg(not(target_arch = "wasm32"))]
-pub mod text_file;

@@ -1,8 +1,8 @@
 //! Robot files: a preset by name, a robot JSON file or a URDF file by path (`--robot` in the
 //! CLI, with `--base`/`--tip` choosing a URDF chain).
 
-use super::text_file::read_limited;
 use crate::error::{Error, Result};
+use crate::file::read_limited;
 use crate::model::presets::{preset, preset_names};
 use crate::model::robot::Robot;
 use crate::model::spec::MAX_FILE_BYTES;
@@ -17,29 +17,37 @@ pub fn load_robot(name_or_path: &str) -> Result<Robot> {
 
 /// Loads a robot by preset name or from a JSON or URDF file; `choice` picks a URDF's chain and
 /// is refused for anything else.
+/// A file is read as URDF when its name says so (`.urdf`, `.xacro`, `.urdf.xml`) or its text
+/// opens with `<` (a URDF saved as `.xml`, say), else as robot JSON.
 pub fn load_robot_with(name_or_path: &str, choice: &ChainChoice) -> Result<Robot> {
-    let urdf = is_urdf_path(name_or_path);
-    let preset = (!urdf).then(|| preset(name_or_path)).flatten();
-    if preset.is_none() && !std::path::Path::new(name_or_path).exists() {
+    let named_urdf = is_urdf_path(name_or_path);
+    let preset = (!named_urdf).then(|| preset(name_or_path)).flatten();
+    if let Some(r) = preset {
+        if *choice != ChainChoice::default() {
+            return Err(chain_of_json(name_or_path));
+        }
+        return Ok(r);
+    }
+    if !std::path::Path::new(name_or_path).exists() {
         return Err(Error::invalid(
-            format!("--robot '{name_or_path}'"),
+            format!("robot '{name_or_path}'"),
             format!("not a preset ({}) and no such file", preset_names()),
         ));
     }
-    if !urdf && *choice != ChainChoice::default() {
-        return Err(Error::invalid(
-            "--base/--tip",
-            format!("apply to URDF files (.urdf) only, not to '{name_or_path}'"),
-        ));
-    }
-    if let Some(r) = preset {
-        return Ok(r);
-    }
-    if urdf {
-        let text = read_limited(name_or_path, "URDF", MAX_URDF_BYTES)?;
+    let text = read_limited(name_or_path, "robot", MAX_URDF_BYTES.max(MAX_FILE_BYTES))?;
+    if named_urdf || text.trim_start().starts_with('<') {
         robot_from_urdf(&text, name_or_path, choice)
+    } else if *choice != ChainChoice::default() {
+        Err(chain_of_json(name_or_path))
     } else {
-        let text = read_limited(name_or_path, "robot", MAX_FILE_BYTES)?;
         Robot::from_json(&text, name_or_path)
     }
+}
+
+/// The error of a chain choice given for a robot that is not a URDF.
+fn chain_of_json(name_or_path: &str) -> Error {
+    Error::invalid(
+        "base/tip",
+        format!("apply to URDF files only, not to '{name_or_path}'"),
+    )
 }

@@ -23,7 +23,7 @@
 //! The PA-10's shoulder height d₁ = 0.317 m is therefore not part of its L, as it should be:
 //! the same arm on a taller pedestal has the same J.
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, shown};
 use crate::model::dh::Convention;
 use crate::model::robot::Robot;
 
@@ -38,16 +38,22 @@ pub fn check_length_scale(what: &str, l: f64) -> Result<f64> {
     if !l.is_finite() {
         return Err(Error::invalid(
             what,
-            format!("must be a finite number of metres, got {l}"),
+            format!("must be a finite number of metres, got {}", shown(l)),
         ));
     }
     if l <= 0.0 {
-        return Err(Error::invalid(what, format!("must be > 0 m, got {l}")));
+        return Err(Error::invalid(
+            what,
+            format!("must be > 0 m, got {}", shown(l)),
+        ));
     }
     if !(MIN_LENGTH_SCALE..=MAX_LENGTH_SCALE).contains(&l) {
         return Err(Error::invalid(
             what,
-            format!("{l} m is outside [{MIN_LENGTH_SCALE:e}, {MAX_LENGTH_SCALE:e}] m"),
+            format!(
+                "{} m is outside [{MIN_LENGTH_SCALE:e}, {MAX_LENGTH_SCALE:e}] m",
+                shown(l)
+            ),
         ));
     }
     Ok(l)

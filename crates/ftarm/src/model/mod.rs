@@ -3,6 +3,7 @@
 //! paper's three arms and ten commercial ones ([`presets`]).
 
 pub mod dh;
+pub mod joint_angles;
 pub mod length_scale;
 pub mod presets;
 pub mod robot;

@@ -2,7 +2,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, shown};
 use crate::model::dh::{Convention, DhJoint};
 use crate::model::length_scale::check_length_scale;
 use crate::model::spec::{FrameSpec, RobotSpec};
@@ -36,13 +36,13 @@ fn check_length(what: &str, x: f64) -> Result<f64> {
     if !x.is_finite() {
         return Err(Error::invalid(
             what,
-            format!("must be a finite number, got {x}"),
+            format!("must be a finite number, got {}", shown(x)),
         ));
     }
     if x.abs() > MAX_LENGTH_M {
         return Err(Error::invalid(
             what,
-            format!("|{x}| m exceeds the limit of {MAX_LENGTH_M} m"),
+            format!("|{}| m exceeds the limit of {MAX_LENGTH_M} m", shown(x)),
         ));
     }
     Ok(x)
@@ -52,13 +52,13 @@ fn check_angle(what: &str, deg: f64) -> Result<f64> {
     if !deg.is_finite() {
         return Err(Error::invalid(
             what,
-            format!("must be a finite number, got {deg}"),
+            format!("must be a finite number, got {}", shown(deg)),
         ));
     }
     if deg.abs() > MAX_ANGLE_DEG {
         return Err(Error::invalid(
             what,
-            format!("|{deg}|° exceeds the limit of {MAX_ANGLE_DEG}°"),
+            format!("|{}|° exceeds the limit of {MAX_ANGLE_DEG}°", shown(deg)),
         ));
     }
     Ok(deg.to_radians())
@@ -92,7 +92,11 @@ impl Robot {
                 if lo >= hi {
                     return Err(Error::invalid(
                         at("limits_deg"),
-                        format!("minimum {lo}° must be below maximum {hi}°"),
+                        format!(
+                            "minimum {}° must be below maximum {}°",
+                            shown(lo),
+                            shown(hi)
+                        ),
                     ));
                 }
                 joint.limits = Some([lo_r, hi_r]);
@@ -128,7 +132,12 @@ impl Robot {
                     {
                         return Err(Error::invalid(
                             what,
-                            format!("{deg}° is outside the joint limits [{lo}°, {hi}°]"),
+                            format!(
+                                "{}° is outside the joint limits [{}°, {}°]",
+                                shown(deg),
+                                shown(lo),
+                                shown(hi)
+                            ),
                         ));
                     }
                     home.push(rad);
@@ -295,7 +304,7 @@ fn rotation_of(rows: &[[f64; 3]; 3], what: &str) -> Result<Matrix3<f64>> {
     if let Some(x) = rows.iter().flatten().find(|x| !x.is_finite()) {
         return Err(Error::invalid(
             what,
-            format!("must hold finite numbers, got {x}"),
+            format!("must hold finite numbers, got {}", shown(*x)),
         ));
     }
     let r = Matrix3::from_fn(|i, j| rows[i][j]);

@@ -123,8 +123,9 @@ impl RobotSpec {
                 ),
             ));
         }
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let de = &mut serde_json::Deserializer::from_str(text);
-        let spec: Self = serde_path_to_error::deserialize(de).map_err(|e| {
+        let spec: Self = serde_path_to_error::deserialize(&mut *de).map_err(|e| {
             let path = e.path().to_string();
             let inner = e.into_inner();
             if path == "." {
@@ -132,6 +133,12 @@ impl RobotSpec {
             } else {
                 Error::invalid(source, format!("{path}: invalid robot JSON: {inner}"))
             }
+        })?;
+        de.end().map_err(|e| {
+            Error::invalid(
+                source,
+                format!("invalid robot JSON: text after the robot's object ({e})"),
+            )
         })?;
         Ok(spec)
     }

@@ -63,6 +63,24 @@ use crate::reference::kinematics::Jacobian;
 use crate::reference::measures::{FaultAnalysis, FaultMeasures, analyze};
 use crate::solvers::free_joints::JointVec;
 use crate::solvers::min_norm_hull::min_norm_segment;
+
+/// The largest weight ρ of K against I (eq. 8): past it ρK + I overflows the objective's
+/// digits (ρ = 1e308 made every step look like a singularity).
+pub const MAX_RHO: f64 = 1e6;
+
+/// Refuses a ρ that is not a finite number in [0, [`MAX_RHO`]], naming `rho`.
+pub fn check_rho(rho: f64) -> Result<()> {
+    if !(rho.is_finite() && (0.0..=MAX_RHO).contains(&rho)) {
+        return Err(Error::invalid(
+            "rho",
+            format!(
+                "must be a number in [0, {MAX_RHO:e}], got {}",
+                crate::error::shown(rho)
+            ),
+        ));
+    }
+    Ok(())
+}
 use crate::solvers::projector::task_matrix;
 use crate::solvers::{
     Damping, FreeJoints, GramSolver, NewtonOptions, NullspaceProjector, Task, correct,
@@ -313,12 +331,7 @@ impl Stepper {
                 ),
             ));
         }
-        if !config.rho.is_finite() || config.rho < 0.0 {
-            return Err(Error::invalid(
-                "rho",
-                format!("must be a finite number ≥ 0, got {}", config.rho),
-            ));
-        }
+        check_rho(config.rho)?;
         let free = FreeJoints::without(n, locked);
         let chain = Chain::new(&robot);
         let current = Box::new(Evaluated::start(

@@ -339,7 +339,11 @@ impl UrdfChain {
                 JointType::Revolute | JointType::Continuous if j.mimic => {
                     return Err(Error::invalid(
                         joint_at(j),
-                        "is a mimic joint inside the chain; ftarm needs independent joints",
+                        format!(
+                            "is a mimic joint inside the chain; ftarm needs independent joints \
+                             (a gripper's finger? end the chain before it: tip '{}')",
+                            j.parent
+                        ),
                     ));
                 }
                 JointType::Revolute | JointType::Continuous => {}

@@ -158,12 +158,51 @@ impl Lines<'_> {
     }
 }
 
+/// The namespace of xacro's elements.
+const XACRO_NAMESPACE: &str = "http://www.ros.org/wiki/xacro";
+
+/// The one `<tag>` child of `node`, if any; a second one is refused (the first used to win
+/// silently, hiding the user's edit of the other).
+fn only_child<'a, 'i>(
+    node: Node<'a, 'i>,
+    tag: &str,
+    here: &dyn Fn(&str) -> String,
+) -> Result<Option<Node<'a, 'i>>> {
+    let mut all = node
+        .children()
+        .filter(|c| c.is_element() && c.tag_name().name() == tag);
+    let first = all.next();
+    if all.next().is_some() {
+        return Err(Error::invalid(
+            here(""),
+            format!("has more than one <{tag}> element; a joint has at most one"),
+        ));
+    }
+    Ok(first)
+}
+
+/// The non-empty `name` attribute of `node` (a `<joint>` or `<link>` at `line`).
+fn name_of<'a>(node: Node<'a, '_>, line: u32) -> Result<&'a str> {
+    let tag = node.tag_name().name();
+    match node.attribute("name") {
+        Some(n) if !n.trim().is_empty() => Ok(n),
+        Some(_) => Err(Error::invalid(
+            format!("{tag} (line {line})"),
+            "has an empty name attribute",
+        )),
+        None => Err(Error::invalid(
+            format!("{tag} (line {line})"),
+            "has no name attribute",
+        )),
+    }
+}
+
 fn parse_joint(node: Node<'_, '_>, line: u32) -> Result<UrdfJoint> {
-    let name = node
-        .attribute("name")
-        .ok_or_else(|| Error::invalid(format!("joint (line {line})"), "has no name attribute"))?
-        .to_owned();
+    let name = name_of(node, line)?.to_owned();
     let here = |what: &str| at(&name, line, what);
+    for tag in ["parent", "child", "origin", "axis", "limit", "mimic"] {
+        only_child(node, tag, &here)?;
+    }
     let type_text = node
         .attribute("type")
         .ok_or_else(|| Error::invalid(here(""), "has no type attribute"))?;
@@ -229,7 +268,11 @@ fn parse_joint(node: Node<'_, '_>, line: u32) -> Result<UrdfJoint> {
             } else if lo >= hi {
                 return Err(Error::invalid(
                     here(".limit"),
-                    format!("lower {lo} must be below upper {hi}"),
+                    format!(
+                        "lower {} must be below upper {}",
+                        crate::error::shown(lo),
+                        crate::error::shown(hi)
+                    ),
                 ));
             } else {
                 Some([lo, hi])
@@ -266,15 +309,29 @@ impl UrdfDocument {
                 ),
             ));
         }
-        if text.contains("<xacro:") {
-            return Err(Error::invalid(
+        let xacro = || {
+            Error::invalid(
                 "",
                 "this is a xacro file (it has <xacro:…> elements): expand it with xacro first \
                  (`xacro FILE.urdf.xacro > FILE.urdf`, or `ros2 run xacro xacro …`)",
-            ));
+            )
+        };
+        // xacro's elements, not the text: an expanded file may keep `xmlns:xacro` and
+        // `<xacro:…>` inside comments. An undeclared `xacro:` prefix fails the XML parse.
+        let doc = Document::parse(text).map_err(|e| {
+            if text.contains("<xacro:") && e.to_string().contains("xacro") {
+                xacro()
+            } else {
+                Error::invalid("", format!("not valid XML: {e}"))
+            }
+        })?;
+        if doc.descendants().any(|n| {
+            n.is_element()
+                && (n.tag_name().namespace() == Some(XACRO_NAMESPACE)
+                    || n.tag_name().name().starts_with("xacro:"))
+        }) {
+            return Err(xacro());
         }
-        let doc =
-            Document::parse(text).map_err(|e| Error::invalid("", format!("not valid XML: {e}")))?;
         let root = doc.root_element();
         let mut lines = Lines {
             text,
@@ -297,10 +354,7 @@ impl UrdfDocument {
             match node.tag_name().name() {
                 "link" => {
                     let line = lines.of(node.range().start);
-                    let link = node.attribute("name").ok_or_else(|| {
-                        Error::invalid(format!("link (line {line})"), "has no name attribute")
-                    })?;
-                    links.push(link.to_owned());
+                    links.push(name_of(node, line)?.to_owned());
                 }
                 "joint" => joints.push(parse_joint(node, lines.of(node.range().start))?),
                 _ => {}
