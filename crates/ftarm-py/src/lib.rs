@@ -11,13 +11,15 @@
 //! - [`batch`]: K, K > γ and the measures over (N, n) arrays, GIL released, on [`pools`];
 //! - [`selfmotion`]: the stepper with KeyboardInterrupt between slices of steps;
 //! - [`studies`] and [`study`]: the studies with progress callbacks and cancellation;
-//! - [`arrays`], [`errors`], [`to_python`]: inputs, exceptions and results.
+//! - [`arrays`], [`counts`], [`errors`], [`to_python`]: inputs (arrays, integer keywords),
+//!   exceptions and results.
 //!
 //! A Rust panic reaches Python as `ftarm.PanicException` (a `BaseException`), never as an
 //! abort: the release profile unwinds.
 
 pub mod arrays;
 pub mod batch;
+pub mod counts;
 pub mod errors;
 pub mod measures;
 pub mod pools;

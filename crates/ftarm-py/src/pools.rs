@@ -12,7 +12,7 @@ use rayon::{ThreadPool, ThreadPoolBuilder};
 use crate::errors::invalid;
 
 /// Most worker threads one pool may have.
-const MAX_THREADS: usize = 1024;
+pub const MAX_THREADS: usize = 1024;
 
 /// Where a batch or a study runs.
 #[derive(Clone)]

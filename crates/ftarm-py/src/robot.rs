@@ -13,7 +13,7 @@ use crate::arrays::{configuration, configurations, numbers};
 use crate::errors::{invalid, to_py};
 use crate::measures::{Measures, Report, jacobian_array};
 use crate::pools::Workers;
-use crate::{batch, selfmotion};
+use crate::{batch, counts, selfmotion};
 
 /// (∇K, ∇I) as two numpy arrays.
 type GradientArrays<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
@@ -50,6 +50,34 @@ fn path_text(obj: &Bound<'_, PyAny>) -> PyResult<String> {
     }
     let fspath = obj.py().import("os")?.getattr("fspath")?;
     fspath.call1((obj,))?.extract()
+}
+
+/// Refuses a `str` that is neither the text of a `kind` document (which starts with `start`)
+/// nor the path of something that exists, with a `ValueError` that says both (a
+/// `FileNotFoundError` alone would hide that the text was not recognised). An os.PathLike
+/// is a path for sure: a missing one stays a `FileNotFoundError`.
+fn text_or_existing_path(
+    obj: &Bound<'_, PyAny>,
+    text: &str,
+    kind: &str,
+    start: char,
+) -> PyResult<()> {
+    if !obj.is_instance_of::<PyString>() || std::path::Path::new(text).exists() {
+        return Ok(());
+    }
+    let shown: String = text.chars().take(60).collect();
+    let shown = if shown.len() < text.len() {
+        format!("{shown:?}…")
+    } else {
+        format!("{shown:?}")
+    };
+    Err(invalid(
+        "path_or_text",
+        format!(
+            "{shown} is neither {kind} text (which starts with '{start}') nor the path of a \
+             file that exists"
+        ),
+    ))
 }
 
 /// DH rows from radians (the core stores the degrees of a robot file).
@@ -127,6 +155,8 @@ impl PyRobot {
 
     /// A robot from robot JSON (the `ftarm` file format: degrees and metres): `path_or_text`
     /// is the JSON text itself when it starts with "{", else a path (str or os.PathLike).
+    /// A str that is neither (no "{" and no such file) is a ValueError saying so; a missing
+    /// os.PathLike a FileNotFoundError; a file that is not robot JSON a ValueError naming it.
     #[staticmethod]
     fn from_json(path_or_text: &Bound<'_, PyAny>) -> PyResult<Self> {
         let text = path_text(path_or_text)?;
@@ -135,6 +165,7 @@ impl PyRobot {
                 .map(Self::new)
                 .map_err(to_py);
         }
+        text_or_existing_path(path_or_text, &text, "robot JSON", '{')?;
         let body =
             ftarm::io::text_file::read_limited(&text, "robot", ftarm::model::spec::MAX_FILE_BYTES)
                 .map_err(to_py)?;
@@ -147,7 +178,8 @@ impl PyRobot {
     /// the chain of revolute joints from `base` (default: the root link) to `tip` (default: the
     /// end of the longest chain; a ValueError lists the candidates when that is not unique),
     /// written exactly as standard DH rows with base and tool frames. θ = 0 is the file's zero
-    /// pose; limits, joint names and axis senses come from the file.
+    /// pose; limits, joint names and axis senses come from the file. A str that is neither
+    /// URDF text nor the path of a file that exists is a ValueError saying so.
     #[staticmethod]
     #[pyo3(signature = (path_or_text, base=None, tip=None))]
     fn from_urdf(
@@ -162,6 +194,7 @@ impl PyRobot {
                 .map(Self::new)
                 .map_err(to_py);
         }
+        text_or_existing_path(path_or_text, &text, "URDF", '<')?;
         let body = ftarm::io::text_file::read_limited(
             &text,
             "URDF",
@@ -244,30 +277,69 @@ impl PyRobot {
         ftarm::Robot::new(spec).map(Self::new).map_err(to_py)
     }
 
-    /// A robot from a Robotics Toolbox for Python `DHRobot` (`roboticstoolbox` is not
-    /// imported: anything with `links` carrying `a`, `d`, `alpha`, `offset` (rad), `qlim` and a
-    /// boolean `mdh` will do): its DH columns, limits, convention and tool point. The base
-    /// transform and the tool rotation are ignored (K and I do not depend on them); joints
-    /// whose zero lies outside their limits start at the middle of their range.
+    /// A robot from a Robotics Toolbox for Python robot, read by duck typing (`roboticstoolbox`
+    /// is not imported). A `DHRobot` (anything with `links` carrying `a`, `d`, `alpha`,
+    /// `offset` (rad), `qlim` and a boolean `mdh`) gives its DH columns, limits, convention and
+    /// tool point; the base transform and the tool rotation are ignored (K and I do not depend
+    /// on them). An ETS-based `Robot` (`rtb.models.Panda()`, the URDF models; also a DHRobot
+    /// with flipped joints) is read from `dhrobot.ets(start, end)` with its base and tool,
+    /// written as a URDF chain for the URDF importer (exact standard DH rows with base and tool
+    /// frames), and checked against `dhrobot.fkine`. Joints whose zero lies outside their
+    /// limits start at the middle of their range. Prismatic joints, joints out of chain order,
+    /// a branched robot without `end`, and objects that are neither are a ValueError that says
+    /// what to do instead (`Robot.from_urdf(path)`).
     #[staticmethod]
-    fn from_rtb<'py>(dhrobot: &Bound<'py, PyAny>) -> PyResult<Self> {
+    #[pyo3(signature = (dhrobot, start=None, end=None))]
+    fn from_rtb<'py>(
+        dhrobot: &Bound<'py, PyAny>,
+        start: Option<&Bound<'py, PyAny>>,
+        end: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, Self>> {
         let py = dhrobot.py();
-        let kwargs = py
-            .import("ftarm._rtb")?
-            .getattr("dh_arguments")?
-            .call1((dhrobot,))?
-            .cast_into::<PyDict>()?;
+        let adapter = py.import("ftarm._rtb")?;
+        let (kind, kwargs): (String, Bound<'py, PyDict>) = adapter
+            .getattr("arguments")?
+            .call1((dhrobot, start, end))?
+            .extract()?;
         let get = |key: &str| -> PyResult<Option<Bound<'py, PyAny>>> {
             Ok(kwargs.get_item(key)?.filter(|v| !v.is_none()))
         };
+        let name: String = get("name")?.map_or(Ok("RTB robot".to_owned()), |c| c.extract())?;
+        if kind == "urdf" {
+            let text = |key: &str| -> PyResult<String> {
+                get(key)?
+                    .ok_or_else(|| invalid("dhrobot", format!("the RTB adapter gave no {key}")))?
+                    .extract()
+            };
+            let choice = ftarm::model::urdf::ChainChoice {
+                base: Some(text("base")?),
+                tip: Some(text("tip")?),
+            };
+            let source = format!("RTB robot '{name}' (its ETS as a URDF chain)");
+            let mut spec = ftarm::model::urdf::spec_from_urdf(&text("urdf")?, &source, &choice)
+                .map_err(to_py)?;
+            spec.description = Some(format!(
+                "read from the Robotics Toolbox robot '{name}' (its ETS); standard DH by the \
+                 common-normal construction"
+            ));
+            spec.name = name;
+            spec.home_deg = get("home")?
+                .map(|h| numbers(&h, "home"))
+                .transpose()?
+                .map(|h| h.iter().map(|t| t.to_degrees()).collect());
+            let built = Bound::new(py, Self::new(ftarm::Robot::new(spec).map_err(to_py)?))?;
+            adapter
+                .getattr("check_against_fkine")?
+                .call1((dhrobot, &built, start, end))?;
+            return Ok(built);
+        }
         let (alpha, a, d) = (get("alpha")?, get("a")?, get("d")?);
         let (Some(alpha), Some(a), Some(d)) = (alpha, a, d) else {
             return Err(invalid("dhrobot", "the RTB adapter returned no DH columns"));
         };
         let convention: String =
             get("convention")?.map_or(Ok("standard".to_owned()), |c| c.extract())?;
-        let name: String = get("name")?.map_or(Ok("RTB robot".to_owned()), |c| c.extract())?;
-        Self::from_dh(
+        let robot = Self::from_dh(
             &alpha,
             &a,
             &d,
@@ -277,7 +349,8 @@ impl PyRobot {
             get("tool")?.as_ref(),
             get("home")?.as_ref(),
             &name,
-        )
+        )?;
+        Bound::new(py, robot)
     }
 
     /// The robot as `ftarm` robot JSON (degrees and metres), readable by `Robot.from_json`,
@@ -371,7 +444,7 @@ impl PyRobot {
         &self,
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
-        threads: Option<usize>,
+        #[pyo3(from_py_with = counts::threads)] threads: Option<usize>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let workers = Workers::new(threads)?;
         let q = configurations(q, self.arm.dof(), "q", true)?;
@@ -386,7 +459,7 @@ impl PyRobot {
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
         gamma: f64,
-        threads: Option<usize>,
+        #[pyo3(from_py_with = counts::threads)] threads: Option<usize>,
     ) -> PyResult<Bound<'py, PyAny>> {
         if !gamma.is_finite() {
             return Err(invalid(
@@ -408,7 +481,7 @@ impl PyRobot {
         &self,
         py: Python<'py>,
         q: &Bound<'py, PyAny>,
-        threads: Option<usize>,
+        #[pyo3(from_py_with = counts::threads)] threads: Option<usize>,
         jacobian: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
         let workers = Workers::new(threads)?;
@@ -428,8 +501,8 @@ impl PyRobot {
         py: Python<'py>,
         q: Option<&Bound<'py, PyAny>>,
         rho: f64,
-        max_steps: usize,
-        locked: Vec<i64>,
+        #[pyo3(from_py_with = counts::max_steps)] max_steps: usize,
+        #[pyo3(from_py_with = counts::locked)] locked: Vec<usize>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let theta = self.theta_or_home(q, "q")?;
         selfmotion::run(py, &self.arm.robot, theta, rho, max_steps, locked)

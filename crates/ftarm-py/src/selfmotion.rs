@@ -7,7 +7,7 @@ use pyo3::types::PyDict;
 
 use ftarm::{Robot, StepOutcome, Stepper, StepperConfig};
 
-use crate::errors::{invalid, to_py};
+use crate::errors::to_py;
 
 /// Steps between two checks for a pending KeyboardInterrupt (≈ 3 ms of stepping).
 const SLICE: usize = 1024;
@@ -19,19 +19,8 @@ pub fn run<'py>(
     theta: Vec<f64>,
     rho: f64,
     max_steps: usize,
-    locked: Vec<i64>,
+    locked: Vec<usize>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let locked: Vec<usize> = locked
-        .into_iter()
-        .map(|l| {
-            usize::try_from(l).map_err(|_| {
-                invalid(
-                    "locked",
-                    format!("joint indices are 0-based and ≥ 0, got {l}"),
-                )
-            })
-        })
-        .collect::<PyResult<_>>()?;
     let config = StepperConfig {
         rho,
         ..StepperConfig::default()

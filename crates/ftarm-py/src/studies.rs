@@ -11,6 +11,7 @@ use ftarm::analysis::trajectory::{Mode, TrajectoryConfig, trajectory as run_traj
 use ftarm::analysis::workspace::{WorkspaceConfig, workspace as run_workspace};
 
 use crate::arrays::{configuration, numbers};
+use crate::counts;
 use crate::errors::{invalid, to_py};
 use crate::robot::PyRobot;
 use crate::study::run_study;
@@ -56,12 +57,12 @@ fn modes(mode: &str, both: bool) -> PyResult<(bool, bool)> {
 pub fn optimize<'py>(
     py: Python<'py>,
     robot: &PyRobot,
-    starts: usize,
+    #[pyo3(from_py_with = counts::starts)] starts: usize,
     rho: f64,
-    max_steps: usize,
-    refine: usize,
-    seed: u64,
-    threads: Option<usize>,
+    #[pyo3(from_py_with = counts::max_steps)] max_steps: usize,
+    #[pyo3(from_py_with = counts::refine)] refine: usize,
+    #[pyo3(from_py_with = counts::seed)] seed: u64,
+    #[pyo3(from_py_with = counts::threads)] threads: Option<usize>,
     progress: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let config = OptimizeConfig {
@@ -96,14 +97,14 @@ pub fn workspace<'py>(
     design: Option<&Bound<'py, PyAny>>,
     threshold: f64,
     mode: &str,
-    positions: usize,
-    orientations: usize,
-    position_starts: usize,
-    confirmations: usize,
-    ik_starts: usize,
+    #[pyo3(from_py_with = counts::positions)] positions: usize,
+    #[pyo3(from_py_with = counts::orientations)] orientations: usize,
+    #[pyo3(from_py_with = counts::position_starts)] position_starts: usize,
+    #[pyo3(from_py_with = counts::confirmations)] confirmations: usize,
+    #[pyo3(from_py_with = counts::ik_starts)] ik_starts: usize,
     radius: Option<f64>,
-    seed: u64,
-    threads: Option<usize>,
+    #[pyo3(from_py_with = counts::seed)] seed: u64,
+    #[pyo3(from_py_with = counts::threads)] threads: Option<usize>,
     progress: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let design = design_of(robot, design)?;
@@ -143,17 +144,17 @@ pub fn workspace<'py>(
 pub fn design_search<'py>(
     py: Python<'py>,
     part: &str,
-    configs: usize,
+    #[pyo3(from_py_with = counts::configs)] configs: usize,
     a_values: Option<&Bound<'py, PyAny>>,
     a: f64,
     d7_max: f64,
     d7_step: f64,
-    starts: usize,
-    refine: usize,
+    #[pyo3(from_py_with = counts::starts)] starts: usize,
+    #[pyo3(from_py_with = counts::refine)] refine: usize,
     rho: f64,
-    max_steps: usize,
-    seed: u64,
-    threads: Option<usize>,
+    #[pyo3(from_py_with = counts::max_steps)] max_steps: usize,
+    #[pyo3(from_py_with = counts::seed)] seed: u64,
+    #[pyo3(from_py_with = counts::threads)] threads: Option<usize>,
     progress: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let (do_sigma, do_k) = match part {
@@ -233,9 +234,9 @@ pub fn trajectory<'py>(
     from_: f64,
     to: f64,
     step: f64,
-    starts: usize,
-    seed: u64,
-    threads: Option<usize>,
+    #[pyo3(from_py_with = counts::starts)] starts: usize,
+    #[pyo3(from_py_with = counts::seed)] seed: u64,
+    #[pyo3(from_py_with = counts::threads)] threads: Option<usize>,
     progress: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let design = design_of(robot, design)?;
@@ -296,14 +297,14 @@ pub fn workspace_slice<'py>(
     design: Option<&Bound<'py, PyAny>>,
     plane: &str,
     offset: f64,
-    resolution: usize,
-    orientations: usize,
-    ik_starts: usize,
+    #[pyo3(from_py_with = counts::resolution)] resolution: usize,
+    #[pyo3(from_py_with = counts::orientations)] orientations: usize,
+    #[pyo3(from_py_with = counts::ik_starts)] ik_starts: usize,
     threshold: f64,
     mode: &str,
     radius: Option<f64>,
-    seed: u64,
-    threads: Option<usize>,
+    #[pyo3(from_py_with = counts::seed)] seed: u64,
+    #[pyo3(from_py_with = counts::threads)] threads: Option<usize>,
     progress: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let design = design_of(robot, design)?;

@@ -23,6 +23,9 @@ struct Shared {
     /// (done, total) of the current phase (a study may run several, each with its own total).
     progress: Mutex<(usize, usize)>,
     cancel: AtomicBool,
+    /// Set by the worker once the study has returned (before it wakes the caller), so that
+    /// the caller does not park for another poll while the worker thread winds down.
+    finished: AtomicBool,
 }
 
 impl Shared {
@@ -69,6 +72,7 @@ pub fn run_study<T: Send>(
                     cancel: &shared.cancel,
                 })
             });
+            shared.finished.store(true, Ordering::Release);
             caller.unpark();
             out
         });
@@ -83,7 +87,8 @@ pub fn run_study<T: Send>(
             }
             Ok(())
         };
-        while !worker.is_finished() {
+        // `is_finished` too: a study that panicked never sets `finished`.
+        while !shared.finished.load(Ordering::Acquire) && !worker.is_finished() {
             py.detach(|| std::thread::park_timeout(POLL));
             if raised.is_none()
                 && let Err(e) = py.check_signals().and_then(|()| report())

@@ -34,8 +34,11 @@ def test_non_numbers_and_nan_are_refused(robot):
         robot.k(q)
     with pytest.raises(ValueError, match=r"q\[3\]: inf is not finite"):
         robot.measure(np.array([0, 0, 0, np.inf, 0, 0, 0]))
-    with pytest.raises(ValueError, match=r"^q: expected an array of joint angles"):
+    with pytest.raises(TypeError, match=r"^q: expected joint angles \(rad\) as real numbers \(int or float\), got dtype <U1"):
         robot.k(np.array([["a"] * 7]))
+    if np.lib.NumpyVersion(np.__version__) >= "1.24.0":  # older numpy made a ragged list an object array
+        with pytest.raises(ValueError, match=r"^q: expected joint angles \(rad\) as an array of real numbers: setting an array element with a sequence"):
+            robot.k([[0.0] * 7, [0.0] * 6])
     with pytest.raises(ValueError, match="gamma: must be a finite number"):
         robot.k_above(np.zeros((1, 7)), float("nan"))
 
@@ -78,8 +81,10 @@ def test_bad_dh_columns():
 def test_bad_options(robot):
     with pytest.raises(ValueError, match=r"threads: must be between 1 and 1024"):
         robot.k(np.zeros((2, 7)), threads=0)
-    with pytest.raises(OverflowError):
+    with pytest.raises(ValueError, match=r"^threads: must be between 1 and 1024 \(or None for every core\), got -1"):
         robot.k(np.zeros((2, 7)), threads=-1)
+    with pytest.raises(TypeError, match=r"^threads: expected an integer, got bool \(True\)"):
+        robot.k(np.zeros((2, 7)), threads=True)
     with pytest.raises(ValueError, match=r"locked: joint 8 does not exist \(the robot has 7 joints\)"):
         robot.selfmotion(locked=[7])
     with pytest.raises(ValueError, match=r"locked: joint indices are 0-based and ≥ 0, got -1"):

@@ -3,6 +3,12 @@ parameters, whatever the thread count; progress is reported; Ctrl-C (KeyboardInt
 an exception in the progress callback cancel the run cleanly."""
 
 import _thread
+import contextlib
+import faulthandler
+import signal
+import subprocess
+import sys
+import textwrap
 import threading
 import time
 
@@ -69,17 +75,95 @@ def test_workspace_and_slice_run(robot):
     assert s["cells"]["evaluated"].shape == (4,)
 
 
+@contextlib.contextmanager
+def default_sigint_handler():
+    """Python's own SIGINT handler (KeyboardInterrupt) for the block, restored after. A process
+    started with SIGINT ignored (any background job of a non-interactive shell, and so possibly
+    CI) has none, and there `_thread.interrupt_main()` does nothing at all."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+@contextlib.contextmanager
+def hard_deadline(seconds):
+    """The last resort if cancellation is broken and even the watchdog below cannot stop the
+    study: faulthandler's own C thread prints every thread's stack and exits the process."""
+    faulthandler.dump_traceback_later(seconds, exit=True, file=sys.__stderr__)
+    try:
+        yield
+    finally:
+        faulthandler.cancel_dump_traceback_later()
+
+
+# A study that runs for minutes on two threads (100,000 positions × 8 orientations): one that
+# finished within seconds by itself would not show that Ctrl-C cancelled it.
+LONG = dict(positions=100_000, orientations=8, threads=2)
+WATCHDOG_S = 30
+
+
 def test_keyboard_interrupt_cancels_a_study(robot):
-    # Far more work than the test waits for: cancelled within a fraction of a second.
-    timer = threading.Timer(0.5, _thread.interrupt_main)
-    timer.start()
-    t = time.perf_counter()
-    with pytest.raises(KeyboardInterrupt):
-        ftarm.workspace(robot, positions=100_000, orientations=8)
-    assert time.perf_counter() - t < 10
-    timer.cancel()
+    # Ctrl-C is simulated from another thread once the study reports progress (so it is
+    # running), as a real one arrives. Should the study not stop, the progress callback is a
+    # watchdog: past WATCHDOG_S it raises, which cancels the study, so the test fails in about
+    # 30 s instead of running for minutes.
+    started, timers = [], []
+    t0 = time.perf_counter()
+
+    def progress(done, total):
+        if not started:
+            started.append(time.perf_counter())
+            timers.append(threading.Timer(0.2, _thread.interrupt_main))
+            timers[0].start()
+        elif time.perf_counter() - t0 > WATCHDOG_S:
+            raise TimeoutError(f"Ctrl-C did not cancel the study within {WATCHDOG_S} s ({done}/{total} done)")
+
+    with hard_deadline(2 * WATCHDOG_S), default_sigint_handler():
+        try:
+            with pytest.raises(KeyboardInterrupt):
+                ftarm.workspace(robot, progress=progress, **LONG)
+            stopped = time.perf_counter()
+        finally:
+            for timer in timers:
+                timer.cancel()
+                timer.join()
+    assert started, "the study never reported progress"
+    assert stopped - started[0] < 10
     # The module still works afterwards.
     assert ftarm.optimize(robot, starts=2, refine=1, max_steps=50)["starts"]["index"].shape == (2,)
+
+
+def test_keyboard_interrupt_cancels_a_study_in_a_process_that_ignores_sigint(tmp_path):
+    # The situation of a background job: SIGINT ignored from the start. The test above installs
+    # Python's handler itself; this checks that it works there, whatever shell runs pytest.
+    script = tmp_path / "interrupt.py"
+    script.write_text(textwrap.dedent(f"""
+        import _thread, signal, threading, time
+        import ftarm
+        assert signal.getsignal(signal.SIGINT) is signal.SIG_IGN
+        _thread.interrupt_main()  # ignored: nothing happens
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+        robot = ftarm.Robot.preset("optimized")
+        started = []
+        def progress(done, total):
+            if not started:
+                started.append(time.perf_counter())
+                threading.Timer(0.2, _thread.interrupt_main).start()
+            elif time.perf_counter() - started[0] > {WATCHDOG_S}:
+                raise TimeoutError("not cancelled")
+        try:
+            ftarm.workspace(robot, progress=progress, **{LONG!r})
+        except KeyboardInterrupt:
+            print(f"cancelled after {{time.perf_counter() - started[0]:.2f}} s")
+    """))
+    out = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
+                         timeout=2 * WATCHDOG_S,
+                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN))
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.startswith("cancelled after ")
+    assert float(out.stdout.split()[2]) < 10
 
 
 def test_an_exception_in_the_callback_cancels(robot):
@@ -87,6 +171,6 @@ def test_an_exception_in_the_callback_cancels(robot):
         raise RuntimeError(f"stop at {done}/{total}")
 
     t = time.perf_counter()
-    with pytest.raises(RuntimeError, match="stop at"):
-        ftarm.workspace(robot, positions=100_000, orientations=8, progress=stop)
+    with hard_deadline(2 * WATCHDOG_S), pytest.raises(RuntimeError, match="stop at"):
+        ftarm.workspace(robot, progress=stop, **LONG)
     assert time.perf_counter() - t < 10
