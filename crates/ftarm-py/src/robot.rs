@@ -22,6 +22,11 @@ type GradientArrays<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>
 /// the Python API takes or returns is in radians).
 ///
 /// Build one with `Robot.preset`, `Robot.from_json`, `Robot.from_dh` or `Robot.from_rtb`.
+///
+/// Configurations (`q`) are ndarrays of an integer or floating dtype or lists of ints and
+/// floats: another dtype (bool, complex, str, object, datetime64, …), a bool in a list or a
+/// masked array with masked entries is a TypeError naming the argument and the dtype.
+/// `threads` is None or 1–1024: a negative count is a ValueError, a bool a TypeError.
 #[pyclass(module = "ftarm", name = "Robot", frozen)]
 pub struct PyRobot {
     pub arm: Arm,

@@ -1,6 +1,8 @@
 //! The paper's studies (§III–IV) as Python functions with the CLI's parameters and defaults:
 //! each builds the core's config, refuses it by `check()` (the field names are the keyword
 //! names), runs it with [`run_study`] and returns its result as dicts of numpy arrays.
+//! Counts and `seed` are read by [`counts`] (a negative one is a `ValueError` naming the
+//! keyword, a bool a `TypeError`) and `design` by [`crate::arrays`] (real numbers only).
 
 use pyo3::prelude::*;
 

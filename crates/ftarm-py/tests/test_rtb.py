@@ -275,9 +275,19 @@ def test_real_ets_based_rtb_models_when_installed():
         rng = np.random.default_rng(5)
         for q in [model.qr] + list(rng.uniform(-2, 2, (3, 7))):
             q = np.asarray(q, dtype=float)
-            assert np.allclose(robot.jacobian(q), model.jacob0(q), atol=1e-9)
+            # ftarm keeps the base transform (its poses are RTB's fkine, base included); RTB's
+            # jacob0 is expressed in the robot's base frame: rotated into the world, they agree.
+            r = model.base.A[:3, :3]
+            world = np.block([[r, np.zeros((3, 3))], [np.zeros((3, 3)), r]]) @ model.jacob0(q)
+            assert np.allclose(robot.jacobian(q), world, atol=1e-9)
             assert np.allclose(robot.measure(q).pose, model.fkine(q).A, atol=1e-12)
-        assert robot.measure(model.qr).k > 0.01  # not the robot of zeros the old adapter built
-        assert np.allclose(robot.limits.T, model.qlim)
+            # K (eq. 3) from RTB's own Jacobian: the old adapter's robot of zeros had K = 0 everywhere.
+            j = world
+            k = min(np.linalg.svd(np.delete(j, f, axis=1), compute_uv=False)[-1] for f in range(7))
+            assert abs(robot.measure(q).k - k) < 1e-9
+        # The joints' own qlim (RTB's robot.qlim shows ±π for a joint that has none: unlimited).
+        limits = [et.qlim for et in model.ets() if et.isjoint]
+        expected = [[-np.inf, np.inf] if lim is None else lim for lim in limits]
+        assert np.allclose(robot.limits, np.array(expected, dtype=float), rtol=1e-14, atol=0)  # via degrees
     with pytest.raises(ValueError, match=r"a prismatic joint; ftarm models revolute joints only"):
         ftarm.Robot.from_rtb(rtb.models.ETS.XYPanda())

@@ -1,4 +1,23 @@
-"""Type stubs of the extension module ftarm._ftarm (re-exported by ftarm). Angles in radians."""
+"""Type stubs of the extension module ftarm._ftarm (re-exported by ftarm). Angles in radians.
+
+Inputs (every function and method below):
+
+- Angles and other number arrays (`q`, `design`, DH columns, `tool`, `home`, `a_values`): an
+  ndarray of an integer or floating dtype, or a (nested) list of ints and floats. Any other
+  dtype (bool, complex, str/bytes even when numeric, object, datetime64, timedelta64,
+  structured), a bool inside a list, or a masked array with masked entries is a TypeError
+  naming the argument and the dtype ("q: expected joint angles (rad) as real numbers (int or
+  float), got dtype <U1"); a masked array with nothing masked is used as its data. NaN or inf
+  and wrong shapes are a ValueError naming the entry or the expected shape.
+- Counts (`threads`, `starts`, `max_steps`, `refine`, `positions`, `orientations`,
+  `position_starts`, `confirmations`, `ik_starts`, `configs`, `resolution`), `seed` and the
+  entries of `locked`: ints (or numpy integers). A negative or too large value is a ValueError
+  naming the keyword ("positions: must be ≥ 0, got -1"; "threads: must be between 1 and 1024
+  (or None for every core), got -1"); a bool or a non-integer is a TypeError ("threads:
+  expected an integer, got bool (True)").
+- `path_or_text`: a str that is neither the document's text nor the path of a file that exists
+  is a ValueError saying so; a missing os.PathLike is a FileNotFoundError.
+"""
 
 from os import PathLike
 from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple, Union, overload
@@ -73,7 +92,9 @@ class Robot:
         tip: Optional[str] = None,
     ) -> "Robot": ...
     @staticmethod
-    def from_rtb(dhrobot: Any) -> "Robot": ...
+    def from_rtb(dhrobot: Any, start: Any = None, end: Any = None) -> "Robot":
+        """A Robotics Toolbox DHRobot (its DH rows) or ETS-based Robot (its ETS from start to
+        end, checked against its fkine); anything it cannot read exactly is a ValueError."""
     def to_json(self) -> str: ...
     @property
     def name(self) -> str: ...
