@@ -3,6 +3,7 @@
 # run), maturin, numpy and pytest from PyPI, the abi3 wheel built with maturin, pip-installed,
 # and its pytest suite (crates/ftarm-py/tests/). The bit-equality tests compare with the CLI
 # binary: $FTARM_CLI, or the debug `ftarm` built here (cargo test --workspace builds it first).
+# FTARM_PY_WITH_RTB=1 adds roboticstoolbox-python to the venv (its from_rtb tests run then).
 # Idempotent; `target/py` keeps the Rust build between runs.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -17,6 +18,11 @@ rm -rf "$venv"
 python3 -m venv "$venv"
 "$venv/bin/pip" install --quiet --upgrade pip
 "$venv/bin/pip" install --quiet "maturin>=1.16,<2" numpy pytest
+# FTARM_PY_WITH_RTB=1: also the Robotics Toolbox (about a minute more), for the tests of
+# Robot.from_rtb against its real models (skipped without it; they use only models it ships).
+if [ "${FTARM_PY_WITH_RTB:-0}" = 1 ]; then
+    "$venv/bin/pip" install --quiet roboticstoolbox-python
+fi
 
 # Its own target folder: pyo3's build script reruns when PYO3_* or VIRTUAL_ENV change, so
 # sharing target/ with cargo test would rebuild pyo3 at every switch (python-wheel.md).

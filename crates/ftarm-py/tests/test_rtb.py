@@ -224,6 +224,20 @@ def test_ets_robots_that_cannot_be_read_exactly_are_refused():
     with pytest.raises(ValueError, match=r"^the robot read from robot.ets\(\) does not match robot.fkine\(q\)"):
         ftarm.Robot.from_rtb(Lying(dh_ets(ALPHA, A, D)))
 
+    class Unchecked(ERobotLike):  # its fkine cannot be called for the chain: refused too
+        def fkine(self, q, start=None, end=None):
+            raise IndexError("q has the wrong length")
+
+    with pytest.raises(ValueError, match=r"^cannot check the robot read from robot.ets\(\) against robot.fkine\(q\): q has the wrong length"):
+        ftarm.Robot.from_rtb(Unchecked(dh_ets(ALPHA, A, D)))
+
+    # A sub-chain (start=…) whose joints are q[2], q[3], … of the whole robot: refused.
+    tail = dh_ets(ALPHA, A, D)
+    for k, et in enumerate(et for et in tail if et.isjoint):
+        et.jindex = k + 2
+    with pytest.raises(ValueError, match=r"^robot.ets\(\)\[0\] \(Rz\): joint q\[2\] comes in chain position 0; .* must be q\[0\], q\[1\], … in chain order"):
+        ftarm.Robot.from_rtb(ERobotLike(tail, n=9), start="link2")
+
 
 def test_links_without_dh_parameters_and_no_ets_are_refused():
     # What rtb.models.Panda() looks like without its ets(): 9 links that are not DH links.

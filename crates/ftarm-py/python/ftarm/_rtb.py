@@ -257,7 +257,8 @@ def urdf_arguments(robot, start=None, end=None):
             if jindex is not None and int(jindex) != len(joints):
                 raise ValueError(
                     f"{what}: joint q[{jindex}] comes in chain position {len(joints)}; ftarm's "
-                    f"configurations follow the chain, so the joints must be in chain order")
+                    f"configurations follow the chain, so its joints must be q[0], q[1], … "
+                    f"in chain order")
             offset = float(getattr(et, "offset", 0.0) or 0.0)
             axis = _AXES[kind[1]]
             if offset != 0.0:  # ±q + offset: a constant turn about the same axis first
@@ -278,7 +279,7 @@ def urdf_arguments(robot, start=None, end=None):
     frames += [("fixed", o) for o in _origins(_matrix(getattr(robot, "tool", None), "tool"),
                                                "tool")]
     n = getattr(robot, "n", None)
-    if n is not None and int(n) != len(joints):
+    if start is None and end is None and n is not None and int(n) != len(joints):
         raise ValueError(
             f"robot.ets() has {len(joints)} joints but the robot has n = {n}: pick the chain "
             f"with Robot.from_rtb(robot, start=…, end=…)")
@@ -324,7 +325,13 @@ def check_against_fkine(robot, built, start=None, end=None):
     rng = np.random.default_rng(0)
     qs = [np.asarray(built.home)] + [rng.uniform(-np.pi, np.pi, built.dof) for _ in range(2)]
     for q in qs:
-        theirs = _matrix(fkine(q, **kwargs), "robot.fkine(q)")
+        try:
+            theirs = fkine(q, **kwargs)
+        except Exception as e:  # noqa: BLE001 (whatever RTB raises: refused, with its message)
+            raise ValueError(
+                f"cannot check the robot read from robot.ets() against robot.fkine(q): {e}; "
+                f"{_INSTEAD}") from e
+        theirs = _matrix(theirs, "robot.fkine(q)")
         ours = built.measure(q).pose
         scale = max(1.0, float(np.max(np.abs(theirs[:3, 3]))))
         err = float(np.max(np.abs(theirs - ours)))
