@@ -1,6 +1,7 @@
 """Robot.from_urdf: the same arm as its preset, chain choice, and errors naming the file."""
 
 import os
+import pathlib
 
 import numpy as np
 import pytest
@@ -27,5 +28,9 @@ def test_urdf_text_and_chain_errors():
         ftarm.Robot.from_urdf(os.path.join(DATA, "baxter.urdf"))
     with pytest.raises(ValueError, match=r"prismatic_in_chain.urdf: joint 'slide' \(line 5\)"):
         ftarm.Robot.from_urdf(os.path.join(DATA, "bad", "prismatic_in_chain.urdf"))
-    with pytest.raises(FileNotFoundError):
+    # A str is the URDF text or the path of a file that exists; an os.PathLike is a path for sure.
+    with pytest.raises(ValueError, match=r"""^path_or_text: "/no/such/arm.urdf" is neither URDF text \(which starts with '<'\) nor the path of a file that exists"""):
         ftarm.Robot.from_urdf("/no/such/arm.urdf")
+    with pytest.raises(FileNotFoundError) as e:
+        ftarm.Robot.from_urdf(pathlib.Path("/no/such/arm.urdf"))
+    assert e.value.filename == "/no/such/arm.urdf"
