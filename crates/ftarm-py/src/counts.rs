@@ -17,8 +17,7 @@ pub fn is_bool(obj: &Bound<'_, PyAny>) -> bool {
         return true;
     }
     let ty = obj.get_type();
-    ty.module().is_ok_and(|m| m.to_string() == "numpy")
-        && ty.name().is_ok_and(|n| n == "bool" || n == "bool_")
+    ty.module().is_ok_and(|m| m == "numpy") && ty.name().is_ok_and(|n| n == "bool" || n == "bool_")
 }
 
 /// A short description of `obj` for messages: "bool (True)".

@@ -501,6 +501,10 @@ impl PyRobot {
     /// per accepted step), "steps", "converged", "finish" (the reason) and "max_pose_error"
     /// ((m, rad), the largest drift of the held pose). Ctrl-C stops it with KeyboardInterrupt.
     #[pyo3(signature = (q=None, rho=1.0, max_steps=100_000, locked=Vec::new()))]
+    #[expect(
+        clippy::needless_pass_by_value,
+        reason = "PyO3 hands the extracted `locked` over by value"
+    )]
     fn selfmotion<'py>(
         &self,
         py: Python<'py>,
@@ -510,7 +514,7 @@ impl PyRobot {
         #[pyo3(from_py_with = counts::locked)] locked: Vec<usize>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let theta = self.theta_or_home(q, "q")?;
-        selfmotion::run(py, &self.arm.robot, theta, rho, max_steps, locked)
+        selfmotion::run(py, &self.arm.robot, theta, rho, max_steps, &locked)
     }
 
     fn __repr__(&self) -> String {

@@ -19,14 +19,14 @@ pub fn run<'py>(
     theta: Vec<f64>,
     rho: f64,
     max_steps: usize,
-    locked: Vec<usize>,
+    locked: &[usize],
 ) -> PyResult<Bound<'py, PyDict>> {
     let config = StepperConfig {
         rho,
         ..StepperConfig::default()
     };
     let mut stepper =
-        Stepper::new(robot.clone(), theta, &locked, config).map_err(|e| to_py(rename_lock(e)))?;
+        Stepper::new(robot.clone(), theta, locked, config).map_err(|e| to_py(rename_lock(e)))?;
     let (k0, i0) = stepper.k_and_isotropy();
     let (mut ks, mut is) = (vec![k0], vec![i0]);
     let mut finish = None;
