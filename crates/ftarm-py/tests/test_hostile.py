@@ -105,6 +105,8 @@ def test_dh_columns_and_other_number_arrays_refuse_non_real_dtypes():
         ftarm.Robot.from_dh(np.zeros(3), np.ones(3), np.zeros(3), tool=[True, 0, 0])
     with pytest.raises(TypeError, match=r"^home: expected numbers as real numbers \(int or float\), got dtype bool"):
         ftarm.Robot.from_dh(np.zeros(3), np.ones(3), np.zeros(3), home=np.zeros(3, dtype=bool))
+    with pytest.raises(TypeError, match=r"^limits\[1\]\[0\]: expected a real number \(int or float\), got bool \(True\)"):
+        ftarm.Robot.from_dh(np.zeros(3), np.ones(3), np.zeros(3), limits=[None, (True, 2.0), None])
     with pytest.raises(TypeError, match=r"^a_values: expected numbers as real numbers \(int or float\), got dtype object"):
         ftarm.design_search(part="sigma", configs=10, a_values=np.array([1.0, None]))
 
