@@ -69,13 +69,14 @@ fn no_bool_inside(obj: &Bound<'_, PyAny>, what: &str, at: &mut Vec<usize>) -> Py
 }
 
 /// `q` as an f64 array, refusing every input that is not real numbers (see the module docs);
-/// `noun` says what was expected ("joint angles (rad)").
+/// `noun` says what the numbers are ("joint angles (rad)"), when there is more to say.
 fn real_array<'py>(
     q: &Bound<'py, PyAny>,
     what: &str,
-    noun: &str,
+    noun: Option<&str>,
 ) -> PyResult<PyArrayLikeDyn<'py, f64, AllowTypeChange>> {
     let py = q.py();
+    let as_noun = noun.map_or_else(String::new, |n| format!(" as {n}"));
     let numpy = py.import("numpy")?;
     let array = match q.cast::<PyUntypedArray>() {
         Ok(array) => {
@@ -105,7 +106,7 @@ fn real_array<'py>(
             no_bool_inside(q, what, &mut Vec::new())?;
             numpy.call_method1("asarray", (q,)).map_err(|e| {
                 let why = format!(
-                    "expected {noun} as an array of real numbers: {}",
+                    "expected an array of real numbers{as_noun}: {}",
                     e.value(py)
                 );
                 if e.is_instance_of::<PyValueError>(py) {
@@ -119,13 +120,13 @@ fn real_array<'py>(
     let untyped = array.cast::<PyUntypedArray>()?;
     if !real_dtype(untyped) {
         return Err(PyTypeError::new_err(format!(
-            "{what}: expected {noun} as real numbers (int or float), got dtype {}",
+            "{what}: expected real numbers (int or float){as_noun}, got dtype {}",
             untyped.dtype()
         )));
     }
     array.extract().map_err(|e: PyErr| {
         PyTypeError::new_err(format!(
-            "{what}: expected {noun} as real numbers: {}",
+            "{what}: expected real numbers{as_noun}: {}",
             e.value(py)
         ))
     })
@@ -163,7 +164,7 @@ pub fn configurations(
     what: &str,
     allow_single: bool,
 ) -> PyResult<Configurations> {
-    let array = real_array(q, what, "joint angles (rad)")?;
+    let array = real_array(q, what, Some("joint angles (rad)"))?;
     let shape = array.shape().to_vec();
     let expected = if allow_single {
         format!("must have shape (N, {n}) or ({n},)")
@@ -198,7 +199,7 @@ pub fn configurations(
 
 /// One configuration of `n` joints (shape (n,)).
 pub fn configuration(q: &Bound<'_, PyAny>, n: usize, what: &str) -> PyResult<Vec<f64>> {
-    let array = real_array(q, what, "joint angles (rad)")?;
+    let array = real_array(q, what, Some("joint angles (rad)"))?;
     if array.shape() != [n] {
         return Err(invalid(
             what,
@@ -220,7 +221,7 @@ pub fn configuration(q: &Bound<'_, PyAny>, n: usize, what: &str) -> PyResult<Vec
 
 /// A sequence of `len` finite numbers (a DH column), named `what` in errors.
 pub fn numbers(q: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<f64>> {
-    let array = real_array(q, what, "numbers")?;
+    let array = real_array(q, what, None)?;
     if array.ndim() != 1 {
         return Err(invalid(
             what,

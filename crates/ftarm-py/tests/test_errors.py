@@ -34,10 +34,10 @@ def test_non_numbers_and_nan_are_refused(robot):
         robot.k(q)
     with pytest.raises(ValueError, match=r"q\[3\]: inf is not finite"):
         robot.measure(np.array([0, 0, 0, np.inf, 0, 0, 0]))
-    with pytest.raises(TypeError, match=r"^q: expected joint angles \(rad\) as real numbers \(int or float\), got dtype <U1"):
+    with pytest.raises(TypeError, match=r"^q: expected real numbers \(int or float\) as joint angles \(rad\), got dtype <U1"):
         robot.k(np.array([["a"] * 7]))
     if np.lib.NumpyVersion(np.__version__) >= "1.24.0":  # older numpy made a ragged list an object array
-        with pytest.raises(ValueError, match=r"^q: expected joint angles \(rad\) as an array of real numbers: setting an array element with a sequence"):
+        with pytest.raises(ValueError, match=r"^q: expected an array of real numbers as joint angles \(rad\): setting an array element with a sequence"):
             robot.k([[0.0] * 7, [0.0] * 6])
     with pytest.raises(ValueError, match="gamma: must be a finite number"):
         robot.k_above(np.zeros((1, 7)), float("nan"))

@@ -43,7 +43,7 @@ NOT_REAL = [
 @pytest.mark.parametrize("label,what,call", ANGLE_TAKERS, ids=[t[0] for t in ANGLE_TAKERS])
 @pytest.mark.parametrize("kind,q,dtype", NOT_REAL, ids=[n[0] for n in NOT_REAL])
 def test_non_real_dtypes_are_a_type_error_naming_argument_and_dtype(label, what, call, kind, q, dtype):
-    message = f"{what}: expected joint angles (rad) as real numbers (int or float), got dtype {dtype}"
+    message = f"{what}: expected real numbers (int or float) as joint angles (rad), got dtype {dtype}"
     with pytest.raises(TypeError) as e:
         call(q)
     assert message in str(e.value)
@@ -51,16 +51,16 @@ def test_non_real_dtypes_are_a_type_error_naming_argument_and_dtype(label, what,
 
 @pytest.mark.parametrize("label,what,call", ANGLE_TAKERS, ids=[t[0] for t in ANGLE_TAKERS])
 def test_lists_of_text_bools_and_dates_are_refused(label, what, call):
-    with pytest.raises(TypeError, match=rf"^{what}: expected joint angles \(rad\) as real numbers \(int or float\), got dtype <U"):
+    with pytest.raises(TypeError, match=rf"^{what}: expected real numbers \(int or float\) as joint angles \(rad\), got dtype <U"):
         call(["0.5"] * 7)
     # numpy would read [True, 0, …] as the integers [1, 0, …]: the bool is refused by position.
     with pytest.raises(TypeError, match=rf"^{what}\[3\]: expected a real number \(int or float\), got bool \(True\)"):
         call([0, 0, 0, True, 0, 0, 0])
     with pytest.raises(TypeError, match=rf"^{what}\[0\]: expected a real number \(int or float\), got bool_? \(np.True_\)|^{what}\[0\]: expected a real number \(int or float\), got bool_? \(True\)"):
         call([np.True_, 0.0, 0, 0, 0, 0, 0])
-    with pytest.raises(TypeError, match=rf"^{what}: expected joint angles \(rad\) as real numbers"):
+    with pytest.raises(TypeError, match=rf"^{what}: expected real numbers \(int or float\) as joint angles \(rad\), got dtype object"):
         call([datetime.datetime(2026, 1, 1)] * 7)
-    with pytest.raises(TypeError, match=rf"^{what}: expected joint angles \(rad\) as real numbers \(int or float\), got dtype <U"):
+    with pytest.raises(TypeError, match=rf"^{what}: expected real numbers \(int or float\) as joint angles \(rad\), got dtype <U"):
         call("0,0,0,0,0,0,0")
 
 
@@ -97,17 +97,17 @@ def test_integer_and_other_real_dtypes_are_accepted_and_converted():
 
 
 def test_dh_columns_and_other_number_arrays_refuse_non_real_dtypes():
-    with pytest.raises(TypeError, match=r"^alpha: expected numbers as real numbers \(int or float\), got dtype <U1"):
+    with pytest.raises(TypeError, match=r"^alpha: expected real numbers \(int or float\), got dtype <U1"):
         ftarm.Robot.from_dh(["0"] * 3, np.ones(3), np.zeros(3))
-    with pytest.raises(TypeError, match=r"^d: expected numbers as real numbers \(int or float\), got dtype complex128"):
+    with pytest.raises(TypeError, match=r"^d: expected real numbers \(int or float\), got dtype complex128"):
         ftarm.Robot.from_dh(np.zeros(3), np.ones(3), np.zeros(3, dtype=complex))
     with pytest.raises(TypeError, match=r"^tool\[0\]: expected a real number \(int or float\), got bool \(True\)"):
         ftarm.Robot.from_dh(np.zeros(3), np.ones(3), np.zeros(3), tool=[True, 0, 0])
-    with pytest.raises(TypeError, match=r"^home: expected numbers as real numbers \(int or float\), got dtype bool"):
+    with pytest.raises(TypeError, match=r"^home: expected real numbers \(int or float\), got dtype bool"):
         ftarm.Robot.from_dh(np.zeros(3), np.ones(3), np.zeros(3), home=np.zeros(3, dtype=bool))
     with pytest.raises(TypeError, match=r"^limits\[1\]\[0\]: expected a real number \(int or float\), got bool \(True\)"):
         ftarm.Robot.from_dh(np.zeros(3), np.ones(3), np.zeros(3), limits=[None, (True, 2.0), None])
-    with pytest.raises(TypeError, match=r"^a_values: expected numbers as real numbers \(int or float\), got dtype object"):
+    with pytest.raises(TypeError, match=r"^a_values: expected real numbers \(int or float\), got dtype object"):
         ftarm.design_search(part="sigma", configs=10, a_values=np.array([1.0, None]))
 
 

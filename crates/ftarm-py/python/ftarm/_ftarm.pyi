@@ -6,8 +6,8 @@ Inputs (every function and method below):
   ndarray of an integer or floating dtype, or a (nested) list of ints and floats. Any other
   dtype (bool, complex, str/bytes even when numeric, object, datetime64, timedelta64,
   structured), a bool inside a list, or a masked array with masked entries is a TypeError
-  naming the argument and the dtype ("q: expected joint angles (rad) as real numbers (int or
-  float), got dtype <U1"); a masked array with nothing masked is used as its data. NaN or inf
+  naming the argument and the dtype ("q: expected real numbers (int or float) as joint angles
+  (rad), got dtype <U1"); a masked array with nothing masked is used as its data. NaN or inf
   and wrong shapes are a ValueError naming the entry or the expected shape.
 - Counts (`threads`, `starts`, `max_steps`, `refine`, `positions`, `orientations`,
   `position_starts`, `confirmations`, `ik_starts`, `configs`, `resolution`), `seed` and the
