@@ -11,8 +11,8 @@ use rayon::{ThreadPool, ThreadPoolBuilder};
 
 use crate::errors::invalid;
 
-/// Most worker threads one pool may have.
-pub const MAX_THREADS: usize = 1024;
+/// Most worker threads one pool may have: the core's bound, shared with the CLI.
+pub const MAX_THREADS: usize = ftarm::analysis::MAX_THREADS;
 
 /// Where a batch or a study runs.
 #[derive(Clone)]

@@ -500,7 +500,10 @@ impl PyRobot {
     /// "q" (final configuration), "k" and "isotropy" (their history, start first, one entry
     /// per accepted step), "steps", "converged", "finish" (the reason) and "max_pose_error"
     /// ((m, rad), the largest drift of the held pose). Ctrl-C stops it with KeyboardInterrupt.
-    #[pyo3(signature = (q=None, rho=1.0, max_steps=100_000, locked=Vec::new()))]
+    /// Angles past ±2π are reduced by whole turns, an angle outside its joint's limits is moved
+    /// by a turn into them when one does, else refused (ValueError naming the joint) unless
+    /// `allow_outside_limits=True`; ρ must lie in [0, 1e6].
+    #[pyo3(signature = (q=None, rho=1.0, max_steps=100_000, locked=Vec::new(), allow_outside_limits=false))]
     #[expect(
         clippy::needless_pass_by_value,
         reason = "PyO3 hands the extracted `locked` over by value"
@@ -512,8 +515,27 @@ impl PyRobot {
         rho: f64,
         #[pyo3(from_py_with = counts::max_steps)] max_steps: usize,
         #[pyo3(from_py_with = counts::locked)] locked: Vec<usize>,
+        allow_outside_limits: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
         let theta = self.theta_or_home(q, "q")?;
+        let outside = if allow_outside_limits {
+            ftarm::model::joint_angles::OutsideLimits::Allow
+        } else {
+            ftarm::model::joint_angles::OutsideLimits::Refuse
+        };
+        let theta = self
+            .arm
+            .robot
+            .admit_theta(&theta, "q", outside)
+            .map_err(|e| {
+                to_py(match e {
+                    ftarm::Error::Invalid { what, why } => ftarm::Error::Invalid {
+                        what,
+                        why: why.replace("allow it explicitly", "allow_outside_limits=True"),
+                    },
+                    other => other,
+                })
+            })?;
         selfmotion::run(py, &self.arm.robot, theta, rho, max_steps, &locked)
     }
 

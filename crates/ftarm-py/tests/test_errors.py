@@ -89,11 +89,11 @@ def test_bad_options(robot):
         robot.selfmotion(locked=[7])
     with pytest.raises(ValueError, match=r"locked: joint indices are 0-based and ≥ 0, got -1"):
         robot.selfmotion(locked=[-1])
-    with pytest.raises(ValueError, match=r"rho: must be a finite number ≥ 0"):
+    with pytest.raises(ValueError, match=r"rho: must be a number in \[0, 1e6\], got -1"):
         robot.selfmotion(rho=-1.0)
-    with pytest.raises(ValueError, match=r"^starts: must be at least 1, got 0"):
+    with pytest.raises(ValueError, match=r"^starts: must be between 1 and 65536, got 0"):
         ftarm.optimize(robot, starts=0)
-    with pytest.raises(ValueError, match=r"^orientations: must be at least 1"):
+    with pytest.raises(ValueError, match=r"^orientations: must be between 1 and 1024"):
         ftarm.workspace(robot, orientations=0)
     with pytest.raises(ValueError, match=r"^mode: must be 'global', 'local' or 'both', got 'all'"):
         ftarm.workspace(robot, mode="all")

@@ -237,3 +237,20 @@ def test_from_urdf_text_that_is_neither_urdf_nor_a_file(tmp_path):
         ftarm.Robot.from_urdf("not urdf")
     with pytest.raises(FileNotFoundError):
         ftarm.Robot.from_urdf(tmp_path / "missing.urdf")
+
+
+def test_selfmotion_refuses_a_start_outside_the_joint_limits():
+    panda = ftarm.Robot.preset("panda")
+    q = np.radians([170.0, 0, 0, -90, 0, 90, 45])
+    with pytest.raises(ValueError, match=r"^q: joint 1 at 170° is outside its limits \[-166\.0031°, 166\.0031°\] \(allow_outside_limits=True"):
+        panda.selfmotion(q, max_steps=1)
+    out = panda.selfmotion(q, max_steps=1, allow_outside_limits=True)
+    assert out["q"].shape == (7,)
+    # 400° is 40° by a turn, inside the ±166° limit: accepted and moved.
+    turned = panda.selfmotion(np.radians([400.0, 0, 0, -90, 0, 90, 45]), max_steps=0)
+    assert turned["q"][0] == pytest.approx(np.radians(40.0), abs=1e-12)
+
+
+def test_rho_is_bounded():
+    with pytest.raises(ValueError, match=r"^rho: must be a number in \[0, 1e6\], got 1e308"):
+        ROBOT.selfmotion(rho=1e308)

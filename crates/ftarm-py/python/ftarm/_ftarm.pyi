@@ -124,6 +124,7 @@ class Robot:
         rho: float = 1.0,
         max_steps: int = 100_000,
         locked: Sequence[int] = (),
+        allow_outside_limits: bool = False,
     ) -> Result: ...
 
 def optimize(
