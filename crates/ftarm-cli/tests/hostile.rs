@@ -195,14 +195,15 @@ fn a_closed_stdout_ends_quietly_with_status_141() {
         &["measure", "--robot", "optimized", "--json"][..],
         &["export", "--robot", "panda", "--format", "urdf"][..],
     ] {
-        let mut child = ftarm()
+        // The reader is gone before ftarm starts, so its first write meets a closed pipe.
+        let (reader, writer) = std::io::pipe().expect("pipe");
+        drop(reader);
+        let out = ftarm()
             .args(args)
-            .stdout(Stdio::piped())
+            .stdout(writer)
             .stderr(Stdio::piped())
-            .spawn()
-            .expect("spawns");
-        drop(child.stdout.take());
-        let out = child.wait_with_output().expect("ends");
+            .output()
+            .expect("runs");
         let stderr = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(141), "{args:?}: {stderr}");
         assert!(stderr.is_empty(), "{args:?}: quiet, got {stderr}");
@@ -271,7 +272,15 @@ fn a_device_node_is_refused_and_left_as_it_was() {
         .status();
     assert!(made.is_ok_and(|s| s.success()), "mknod");
     for args in [
-        vec!["export", "--robot", "pa10", "--out", &s(&node)],
+        vec![
+            "export",
+            "--robot",
+            "pa10",
+            "--format",
+            "urdf",
+            "--out",
+            &s(&node),
+        ],
         vec![
             "optimize",
             "--starts",

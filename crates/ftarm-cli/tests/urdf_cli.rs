@@ -54,17 +54,28 @@ fn sigma_fail(v: &serde_json::Value) -> Vec<f64> {
         .collect()
 }
 
+/// A configuration of every arm here; outside some joints' limits (the measures compare the
+/// kinematics, `--allow-outside-limits`).
 const Q: &str = "17.2,-28.6,40.1,-68.8,22.9,63.0,-34.4";
 
 #[test]
 fn a_urdf_robot_gives_the_measures_of_its_preset() {
-    let preset = json(&["measure", "--robot", "panda", "--theta-deg", Q, "--json"]);
+    let preset = json(&[
+        "measure",
+        "--robot",
+        "panda",
+        "--theta-deg",
+        Q,
+        "--allow-outside-limits",
+        "--json",
+    ]);
     let file = json(&[
         "measure",
         "--robot",
         &data("panda.urdf"),
         "--theta-deg",
         Q,
+        "--allow-outside-limits",
         "--json",
     ]);
     for (a, b) in sigma_fail(&preset).iter().zip(sigma_fail(&file)) {
@@ -73,7 +84,14 @@ fn a_urdf_robot_gives_the_measures_of_its_preset() {
     // An ambiguous chain names its candidates; --tip picks one.
     let baxter = data("baxter.urdf");
     refused(
-        &["measure", "--robot", &baxter, "--theta-deg", Q],
+        &[
+            "measure",
+            "--robot",
+            &baxter,
+            "--theta-deg",
+            Q,
+            "--allow-outside-limits",
+        ],
         &[&baxter, "'left_flange'", "'right_flange'", "--tip"],
     );
     let left = json(&[
@@ -84,6 +102,7 @@ fn a_urdf_robot_gives_the_measures_of_its_preset() {
         "left_flange",
         "--theta-deg",
         Q,
+        "--allow-outside-limits",
         "--json",
     ]);
     let reference = json(&[
@@ -92,6 +111,7 @@ fn a_urdf_robot_gives_the_measures_of_its_preset() {
         "baxter_left",
         "--theta-deg",
         Q,
+        "--allow-outside-limits",
         "--json",
     ]);
     for (a, b) in sigma_fail(&reference).iter().zip(sigma_fail(&left)) {
@@ -197,9 +217,25 @@ fn export_round_trips_through_urdf_and_json() {
             "{}",
             String::from_utf8_lossy(&out.stderr)
         );
-        let a = json(&["measure", "--robot", robot, "--theta-deg", Q, "--json"]);
+        let a = json(&[
+            "measure",
+            "--robot",
+            robot,
+            "--theta-deg",
+            Q,
+            "--allow-outside-limits",
+            "--json",
+        ]);
         for path in [&urdf, &json_path] {
-            let b = json(&["measure", "--robot", path, "--theta-deg", Q, "--json"]);
+            let b = json(&[
+                "measure",
+                "--robot",
+                path,
+                "--theta-deg",
+                Q,
+                "--allow-outside-limits",
+                "--json",
+            ]);
             for (x, y) in sigma_fail(&a).iter().zip(sigma_fail(&b)) {
                 assert!((x - y).abs() < 1e-12, "{robot} via {path}: {x} vs {y}");
             }
@@ -320,6 +356,6 @@ fn json_errors_name_the_field_and_negative_values_reach_their_rule() {
     );
     refused(
         &["selfmotion", "--robot", "optimized", "--rho", "-1"],
-        &["--rho: must be", "≥ 0"],
+        &["--rho: must be a number in [0, 1e6]"],
     );
 }

@@ -65,10 +65,12 @@ impl StudyId {
         }
         if self.robot != other.robot {
             let json = |r: &Option<RobotSpec>| serde_json::to_value(r).unwrap_or_default();
-            return Some(
-                value_difference("robot", &json(&self.robot), &json(&other.robot))
-                    .unwrap_or_else(|| "robot: the robot models differ".into()),
-            );
+            let (a, b) = (json(&self.robot), json(&other.robot));
+            // The name first: two different arms differ everywhere.
+            let d = value_difference("robot.name", &a["name"], &b["name"])
+                .or_else(|| value_difference("robot", &a, &b))
+                .unwrap_or_else(|| "the specs differ".into());
+            return Some(format!("robot model: {d}"));
         }
         if self.design != other.design {
             let deg = |d: &Option<Vec<f64>>| {

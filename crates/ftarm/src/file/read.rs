@@ -28,7 +28,10 @@ pub fn read_limited_bytes(path: &str, kind: &str, limit: usize) -> Result<Vec<u8
     let too_big = || {
         Error::invalid(
             path,
-            format!("is larger than {kind} files may be ({})", show_bytes(limit)),
+            format!(
+                "is too large: {kind} files are limited to {}",
+                show_bytes(limit)
+            ),
         )
     };
     if meta.len() > limit {
@@ -95,7 +98,7 @@ mod tests {
         let e = read_limited(&p, "robot", 9).expect_err("past the limit");
         assert!(
             e.to_string()
-                .contains("larger than robot files may be (9 bytes)"),
+                .contains("is too large: robot files are limited to 9 bytes"),
             "{e}"
         );
     }

@@ -34,7 +34,9 @@ pub fn load_robot_with(name_or_path: &str, choice: &ChainChoice) -> Result<Robot
             format!("not a preset ({}) and no such file", preset_names()),
         ));
     }
-    let text = read_limited(name_or_path, "robot", MAX_URDF_BYTES.max(MAX_FILE_BYTES))?;
+    // A URDF may be larger; robot JSON's own limit applies once it is known to be JSON.
+    let kind = if named_urdf { "URDF" } else { "robot" };
+    let text = read_limited(name_or_path, kind, MAX_URDF_BYTES.max(MAX_FILE_BYTES))?;
     if named_urdf || text.trim_start().starts_with('<') {
         robot_from_urdf(&text, name_or_path, choice)
     } else if *choice != ChainChoice::default() {
