@@ -46,6 +46,36 @@ pub const RESULT_FILES: OpenFilter = OpenFilter {
     what: "result files",
 };
 
+/// How many file pickers (dialogs) were opened, files loaded and files offered for saving
+/// since the start: the status's `inputs` (tests wait on them).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Counts {
+    /// File pickers (dialogs natively) opened.
+    pub pickers: u64,
+    /// Files that reached the app from a picker or a drop ([`FileIo::take_loaded`]).
+    pub loads: u64,
+    /// Files offered for saving (downloads; save dialogs natively).
+    pub downloads: u64,
+}
+
+static PICKERS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+static LOADS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+static DOWNLOADS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+
+fn bump(counter: &std::sync::atomic::AtomicU64) {
+    counter.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+}
+
+/// The counts so far (of the whole process: every [`FileIo`] and save).
+pub fn counts() -> Counts {
+    use std::sync::atomic::Ordering::Relaxed;
+    Counts {
+        pickers: PICKERS.load(Relaxed),
+        loads: LOADS.load(Relaxed),
+        downloads: DOWNLOADS.load(Relaxed),
+    }
+}
+
 /// A loaded file: its name and text.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Loaded {
@@ -223,6 +253,7 @@ impl FileIo {
     /// Asks for a file to open.
     pub fn open(&mut self, _ctx: &egui::Context) {
         let f = self.filter;
+        bump(&PICKERS);
         let Some(path) = rfd::FileDialog::new()
             .add_filter(f.name, f.extensions)
             .pick_file()
@@ -251,7 +282,11 @@ impl FileIo {
 
     /// The file opened since the last call, if any.
     pub fn take_loaded(&mut self) -> Option<Loaded> {
-        self.pending.take()
+        let loaded = self.pending.take();
+        if loaded.is_some() {
+            bump(&LOADS);
+        }
+        loaded
     }
 
     /// Hands `loaded` to the next frame as if the file dialog had opened it (tests).
@@ -282,6 +317,7 @@ pub fn save_text(kind: TextKind, suggested: &str, text: &str) -> Option<Result<S
 /// cancelled, else a status message.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn save_bytes(kind: TextKind, suggested: &str, bytes: &[u8]) -> Option<Result<String, String>> {
+    bump(&DOWNLOADS);
     let path = rfd::FileDialog::new()
         .add_filter(kind.filter_name(), &[kind.extension()])
         .set_file_name(suggested)
@@ -345,12 +381,17 @@ impl FileIo {
             });
         });
         input.set_onchange(Some(on_change.unchecked_ref()));
+        bump(&PICKERS);
         input.click();
     }
 
     /// The file opened since the last call, if any.
     pub fn take_loaded(&mut self) -> Option<Loaded> {
-        self.pending.borrow_mut().take()
+        let loaded = self.pending.borrow_mut().take();
+        if loaded.is_some() {
+            bump(&LOADS);
+        }
+        loaded
     }
 
     /// Queues a file read elsewhere (a test): the next [`Self::take_loaded`] returns it.
@@ -411,6 +452,7 @@ fn download(kind: TextKind, name: &str, bytes: &[u8]) -> Result<(), String> {
     a.set_href(&url);
     a.set_download(name);
     a.click();
+    bump(&DOWNLOADS);
     web_sys::Url::revoke_object_url(&url).map_err(err)?;
     Ok(())
 }

@@ -74,6 +74,7 @@ pub struct FtApp {
     gpu: bool,
     notice: Option<String>,
     frames: u64,
+    inputs: web_status::InputStatus,
     kernel_bench: Option<kernel_bench::KernelBench>,
     volume_bench: Option<volume_bench::VolumeBenchRun>,
     exit_after: Option<u64>,
@@ -139,6 +140,7 @@ impl FtApp {
             gpu: false,
             notice: None,
             frames: 0,
+            inputs: web_status::InputStatus::default(),
             kernel_bench: None,
             volume_bench: None,
             exit_after: None,
@@ -353,6 +355,7 @@ impl FtApp {
     /// Not [`eframe::App::logic`]: eframe also calls that while the window is hidden.
     fn logic(&mut self, ctx: &egui::Context) {
         self.frames += 1;
+        ctx.input(|i| self.inputs.count(i));
         if self.frames == 3 && kernel_bench::requested() {
             self.kernel_bench = Some(kernel_bench::run(self.model.robot()));
         }
@@ -570,6 +573,7 @@ impl FtApp {
             frame_ms: self.frame_dt * 1e3,
             ui_ms: self.last_ui_ms,
             frames: self.frames,
+            inputs: self.inputs.with_files(),
             robot: robot.name().to_owned(),
             robot_source: robot.spec().description.clone(),
             joint_names: (0..robot.dof()).map(|i| robot.joint_name(i)).collect(),

@@ -38,8 +38,11 @@ pub struct Status {
     pub frame_ms: f64,
     /// Time the previous frame spent in the app's own code (stepping included), ms.
     pub ui_ms: f64,
-    /// Frames drawn.
+    /// Frames drawn (every pass of the app's ui, also the ones eframe runs inside an input
+    /// event handler).
     pub frames: u64,
+    /// The inputs the app has received so far: tests wait on these counters, not on the clock.
+    pub inputs: InputStatus,
     /// Robot name.
     pub robot: String,
     /// The robot's description: its source (a preset's table, an imported URDF file).
@@ -117,6 +120,79 @@ pub struct Status {
     pub volume_load: Option<RectPx>,
     /// Its *Save PNG…* button (while a volume is shown).
     pub volume_png: Option<RectPx>,
+}
+
+/// Counters of the inputs the app has received and of the file operations it started, so
+/// that a test can tell whether an input arrived (and retry only when it did not) instead of
+/// guessing from the clock. Counted in the frame that handled them.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct InputStatus {
+    /// The pointer's latest position, CSS pixels (`null` before it first moves in).
+    pub pointer: Option<[f32; 2]>,
+    /// Primary-button presses.
+    pub presses: u64,
+    /// Primary-button releases.
+    pub releases: u64,
+    /// Of those, the ones egui took as clicks (a release soon and close enough to its press).
+    pub clicks: u64,
+    /// Where the last click was, CSS pixels.
+    pub last_click: Option<[f32; 2]>,
+    /// Key presses (repeats not counted).
+    pub keys: u64,
+    /// Files dropped onto the window or the page.
+    pub drops: u64,
+    /// File pickers (dialogs natively) the app opened.
+    pub pickers: u64,
+    /// Files that arrived from a picker or a drop and reached the app.
+    pub loads: u64,
+    /// Files the app offered for saving (browser downloads; save dialogs natively).
+    pub downloads: u64,
+}
+
+impl InputStatus {
+    /// Counts this pass's inputs (`input`: the pass's input state).
+    pub fn count(&mut self, input: &egui::InputState) {
+        use egui::{Event, PointerButton};
+        for event in &input.events {
+            match event {
+                Event::PointerButton {
+                    button: PointerButton::Primary,
+                    pressed,
+                    ..
+                } => {
+                    if *pressed {
+                        self.presses += 1;
+                    } else {
+                        self.releases += 1;
+                    }
+                }
+                Event::Key {
+                    pressed: true,
+                    repeat: false,
+                    ..
+                } => self.keys += 1,
+                _ => {}
+            }
+        }
+        if input.pointer.primary_clicked() {
+            self.clicks += 1;
+            self.last_click = input.pointer.interact_pos().map(|p| [p.x, p.y]);
+        }
+        if let Some(p) = input.pointer.latest_pos() {
+            self.pointer = Some([p.x, p.y]);
+        }
+        self.drops += input.raw.dropped_files.len() as u64;
+    }
+
+    /// These counts with the file counters of [`crate::file_io`] as they stand now (at the
+    /// end of a frame, after its ui opened pickers or offered downloads).
+    pub fn with_files(mut self) -> Self {
+        let files = crate::file_io::counts();
+        self.pickers = files.pickers;
+        self.loads = files.loads;
+        self.downloads = files.downloads;
+        self
+    }
 }
 
 /// The workspace volume drawn in the 3D view ([`crate::volume_view`]).
