@@ -27,7 +27,9 @@ import { join, dirname } from "node:path";
 import { execFileSync } from "node:child_process";
 import { fileURLToPath } from "node:url";
 import { decodePng, imageStats } from "./png.mjs";
-import { COMMON_FLAGS, MODE_FLAGS, freePort, sleep, status, waitFor } from "./harness.mjs";
+import {
+  COMMON_FLAGS, MODE_FLAGS, click, download, drag, dropFile, frames, freePort, pickFile, status, until, waitFor,
+} from "./harness.mjs";
 import { ellipsoidChecks, manifoldChecks, volumeBench, volumeChecks } from "./view_checks.mjs";
 
 const here = dirname(fileURLToPath(import.meta.url));
@@ -50,21 +52,6 @@ function urdfLimitsDeg(text) {
   return out;
 }
 
-// Clicks the button at status.files[index] until a file chooser opens (egui acts on a click in
-// its next frame, which can take a second on a software renderer).
-async function openChooser(page, index, [vx, vy, vw, vh]) {
-  for (let attempt = 0; attempt < 5; attempt++) {
-    await page.mouse.move(vx + vw / 2, vy + vh / 2);
-    await sleep(300);
-    const [lx, ly, lw, lh] = (await status(page)).files[index];
-    const fc = page.waitForEvent("filechooser", { timeout: 8000 }).catch(() => null);
-    await page.mouse.click(lx + lw / 2, ly + lh / 2);
-    const chooser = await fc;
-    if (chooser) return chooser;
-  }
-  return null;
-}
-
 // Whether a screenshot of the 3D view shows an arm (many colours, red and green joints).
 async function viewShowsArm(page, [vx, vy, vw, vh], shot) {
   const png = await page.screenshot({ clip: { x: vx, y: vy + 30, width: vw, height: vh - 30 } });
@@ -79,14 +66,11 @@ async function urdfChecks(page, context, port, profile, view, errors) {
   const out = {};
   const pandaText = readFileSync(join(urdfDir, "panda.urdf"), "utf8");
   const limits = urdfLimitsDeg(pandaText);
-  const chooser = await openChooser(page, 0, view);
-  if (!chooser) throw new Error("Load… did not open a file picker for the URDF");
-  await chooser.setFiles(join(urdfDir, "panda.urdf"));
-  const su = await waitFor(async () => {
-    await page.mouse.move(view[0] + view[2] / 2, view[1] + view[3] / 2 + Math.random() * 4);
-    const s = await status(page);
-    return s && s.robot === "panda" ? s : null;
-  }, "the URDF robot", 15000);
+  const viewC = centre(view);
+  await pickFile(page, (s) => s.files?.[0], join(urdfDir, "panda.urdf"), (s) => s.robot === "panda",
+    "Load… with panda.urdf", { nudge: viewC, keys: ["robot", "file_status", "chain_picker"] });
+  // A few more frames: the camera frames the new arm, the screenshot below sees it drawn.
+  const su = await frames(page, 3, viewC, "frames after the URDF loaded");
   if (su.joint_names.join(",") !== limits.map((l) => l.name).join(",")) {
     throw new Error(`joint names ${su.joint_names} vs the file's ${limits.map((l) => l.name)}`);
   }
@@ -98,24 +82,17 @@ async function urdfChecks(page, context, port, profile, view, errors) {
   });
   if (!(su.k >= 0 && Number.isFinite(su.k))) throw new Error(`K readout ${su.k}`);
   if (!/panda\.urdf/.test(su.robot_source || "")) throw new Error(`source ${su.robot_source}`);
-  await sleep(500);
   const shown = await viewShowsArm(page, su.view, shots && join(shots, "urdf-panda.png"));
   if (!shown.ok) throw new Error(`the URDF arm is not drawn: ${JSON.stringify(shown.st)}`);
   if (Math.abs(su.view_extent - 0.85) > 0.02) throw new Error(`the Panda fills ${su.view_extent} of the view, not 0.85`);
   out.load = { robot: su.robot, k: su.k, extent: su.view_extent, canvas: shown.st };
-  // The file's zero pose is singular (K = 0): drag joints 2–6 away from it until K > 0.001.
+  // The file's zero pose is singular (K = 0): drag joints 2–6 away from it (each drag waits
+  // until the app has the press, every move and the release, then until θ of that joint moved).
   let sk = su;
-  for (let attempt = 0; attempt < 4 && !(sk.k > 0.001); attempt++) {
-    for (const [j, to] of [[1, 0.35], [2, 0.65], [3, 0.35], [4, 0.65], [5, 0.35]]) {
-      const [sx, sy, sw, sh] = sk.sliders[j];
-      await page.mouse.move(sx + sw * 0.5, sy + sh / 2);
-      await page.mouse.down();
-      for (let i = 1; i <= 8; i++) await page.mouse.move(sx + sw * (0.5 + (to - 0.5) * i / 8), sy + sh / 2);
-      await page.mouse.up();
-      await sleep(300);
-    }
-    sk = await waitFor(async () => { const s = await status(page); return s && s.k > 0.001 ? s : null; },
-      "K > 0.001 after the drags", 10000).catch(async () => status(page));
+  for (const [j, to] of [[1, 0.35], [2, 0.65], [3, 0.35], [4, 0.65], [5, 0.35]]) {
+    const before = sk.theta_deg[j];
+    sk = await drag(page, (s) => s.sliders[j], 0.5, to, (s) => Math.abs(s.theta_deg[j] - before) > 1e-3,
+      `drag of slider ${j + 1} to ${to} of its width`, { keys: ["theta_deg", "k"] });
   }
   if (!(sk.k > 0.001)) throw new Error(`K = ${sk.k} after dragging joints 2–6 (θ ${sk.theta_deg})`);
   out.k_after_drag = sk.k;
@@ -130,15 +107,9 @@ async function urdfChecks(page, context, port, profile, view, errors) {
   }
   // A drag of joint 1's slider past its right end stops at the file's upper limit.
   {
-    const [sx, sy, sw, sh] = su.sliders[0];
-    await page.mouse.move(sx + sw * 0.5, sy + sh / 2);
-    await page.mouse.down();
-    for (let i = 1; i <= 10; i++) await page.mouse.move(sx + sw * (0.5 + 0.1 * i), sy + sh / 2);
-    await page.mouse.up();
-    const sd = await waitFor(async () => {
-      const s = await status(page);
-      return s && Math.abs(s.theta_deg[0] - limits[0].deg[1]) < 1e-6 ? s : null;
-    }, "θ1 at the file's upper limit", 15000).catch(async () => status(page));
+    const before = sk.theta_deg[0];
+    const sd = await drag(page, (s) => s.sliders[0], 0.5, 1.5, (s) => Math.abs(s.theta_deg[0] - before) > 1e-3,
+      "drag of slider 1 past its right end", { steps: 10, keys: ["theta_deg"] });
     if (Math.abs(sd.theta_deg[0] - limits[0].deg[1]) > 1e-6) {
       throw new Error(`θ1 = ${sd.theta_deg[0]} after a drag past the end, limit ${limits[0].deg[1]}`);
     }
@@ -146,20 +117,11 @@ async function urdfChecks(page, context, port, profile, view, errors) {
   }
   // Save as URDF downloads the robot as URDF.
   {
-    let download = null;
-    for (let attempt = 0; attempt < 3 && !download; attempt++) {
-      await page.mouse.move(view[0] + view[2] / 2, view[1] + view[3] / 2);
-      await sleep(300);
-      const [x, y, w, h] = (await status(page)).files[2];
-      const dl = page.waitForEvent("download", { timeout: 8000 }).catch(() => null);
-      await page.mouse.click(x + w / 2, y + h / 2);
-      download = await dl;
-    }
-    if (!download) throw new Error("Save as URDF did not download");
-    const text = readFileSync(await download.path(), "utf8");
+    const saved = await download(page, (s) => s.files?.[2], "Save as URDF", { nudge: viewC, keys: ["file_status"] });
+    const text = readFileSync(await saved.path(), "utf8");
     const revolute = (text.match(/type="revolute"/g) || []).length;
     if (!text.includes("<robot") || revolute !== 7) throw new Error(`downloaded URDF with ${revolute} revolute joints`);
-    out.saved = download.suggestedFilename();
+    out.saved = saved.suggestedFilename();
   }
   // The permalink of the URDF robot reopens it in a new page.
   {
@@ -168,7 +130,7 @@ async function urdfChecks(page, context, port, profile, view, errors) {
     p2.on("console", (m) => { if (m.type() === "error") errors.push(`console.error: ${m.text()}`); });
     p2.on("pageerror", (e) => errors.push(`page error: ${e.message}`));
     await p2.goto(`http://127.0.0.1:${port}/?permalink#${s.link}`);
-    const r = await frameAfter(p2, 3);
+    const r = await frameAfter(p2, 3, viewC);
     if (r.robot !== "panda" || r.joint_names.join(",") !== s.joint_names.join(",")) {
       throw new Error(`the permalink opened ${r.robot} ${r.joint_names}`);
     }
@@ -180,19 +142,8 @@ async function urdfChecks(page, context, port, profile, view, errors) {
   // A URDF dropped onto the canvas loads (the bytes come with the drop).
   {
     const text = readFileSync(join(urdfDir, "xarm7.urdf"), "utf8");
-    await page.evaluate((text) => {
-      const dt = new DataTransfer();
-      dt.items.add(new File([text], "xarm7.urdf", { type: "application/xml" }));
-      const canvas = document.getElementById("ftarm_canvas");
-      for (const type of ["dragenter", "dragover", "drop"]) {
-        canvas.dispatchEvent(new DragEvent(type, { dataTransfer: dt, bubbles: true, cancelable: true }));
-      }
-    }, text);
-    const sd = await waitFor(async () => {
-      await page.mouse.move(view[0] + view[2] / 2, view[1] + view[3] / 2 + Math.random() * 4);
-      const s = await status(page);
-      return s && s.robot === "xarm7" ? s : null;
-    }, "the dropped URDF", 15000);
+    const sd = await dropFile(page, "xarm7.urdf", text, "application/xml", (s) => s.robot === "xarm7",
+      "xarm7.urdf dropped onto the canvas", { nudge: viewC, keys: ["robot", "file_status"] });
     if (sd.joint_names[0] !== "joint1") throw new Error(`dropped robot joints ${sd.joint_names}`);
     out.dropped = { robot: sd.robot, status: sd.file_status };
   }
@@ -200,9 +151,10 @@ async function urdfChecks(page, context, port, profile, view, errors) {
 }
 
 
-async function frameAfter(page, frames) {
-  return waitFor(async () => { const s = await status(page); return s && s.frames >= frames ? s : null; },
-    `frame ${frames}`);
+// The first status at or after frame `n` of a page that just loaded (nudging at `at`, once
+// the app's view is known, so that it draws).
+async function frameAfter(page, n, at = null) {
+  return until(page, (s) => s.frames >= n, `frame ${n} of ${page.url()}`, { nudge: at, seconds: 60, frames: n + 30 });
 }
 
 async function runMode(mode, port) {
@@ -238,9 +190,9 @@ async function runMode(mode, port) {
 
     // 1. The canvas shows the arm.
     const [vx, vy, vw, vh] = s0.view;
-    // A few pointer events make egui draw more frames so the layout settles.
-    for (let i = 0; i < 5; i++) { await page.mouse.move(vx + vw / 2 + i, vy + vh / 2); await sleep(100); }
-    await sleep(300);
+    const viewC = [vx + vw / 2, vy + vh / 2];
+    // A few frames drawn on pointer moves, so the layout settles before the screenshot.
+    await frames(page, 5, viewC, "5 frames before the screenshot");
     const png = await page.screenshot({ clip: { x: vx, y: vy + 30, width: vw, height: vh - 30 } });
     if (shots) { mkdirSync(shots, { recursive: true }); writeFileSync(join(shots, `view-${mode}.png`), png); }
     const st = imageStats(decodePng(png));
@@ -251,26 +203,18 @@ async function runMode(mode, port) {
     }
 
     // 2. Drag joint 2's slider (joint 1 only turns the whole arm, K is blind to it).
-    const [sx, sy, sw, sh] = s0.sliders[1];
     const k0 = s0.k, t0 = s0.theta_deg[1];
-    await page.mouse.move(sx + sw * 0.5, sy + sh / 2);
-    await page.mouse.down();
-    for (let i = 1; i <= 10; i++) await page.mouse.move(sx + sw * (0.5 + 0.03 * i), sy + sh / 2);
-    await page.mouse.up();
-    const s1 = await waitFor(async () => {
-      const s = await status(page);
-      return s && Math.abs(s.theta_deg[1] - t0) >= 1 ? s : null;
-    }, "θ2 to follow the slider drag", 15000).catch(async () => status(page));
+    const s1 = await drag(page, (s) => s.sliders[1], 0.5, 0.8, (s) => Math.abs(s.theta_deg[1] - t0) >= 1,
+      "drag of slider 2", { steps: 10, keys: ["theta_deg", "k"] });
     result.slider = { theta2: [t0, s1.theta_deg[1]], k: [k0, s1.k] };
     if (Math.abs(s1.theta_deg[1] - t0) < 1) throw new Error(`θ2 did not move: ${t0} → ${s1.theta_deg[1]}`);
     if (Math.abs(s1.k - k0) < 1e-4) throw new Error(`K did not change: ${k0} → ${s1.k}`);
 
-    // 3. Self-motion: press play, K rises.
-    const [px, py, pw, ph] = s1.play;
-    await page.mouse.click(px + pw / 2, py + ph / 2);
+    // 3. Self-motion: press play, K rises (the stepper asks for frames while it plays).
     const kStart = s1.k;
-    await sleep(3000);
-    const s2 = await status(page);
+    await click(page, (s) => s.play, (s) => s.running || s.steps > 0, "Play", { nudge: viewC, keys: ["running", "steps"] });
+    const s2 = await until(page, (s) => s.steps > 0 && s.k > kStart + 1e-3, "K to rise while playing",
+      { seconds: 60, frames: 120, keys: ["k", "steps", "running", "finish"] }).catch(async () => status(page));
     result.selfmotion = { k: [kStart, s2.k], steps: s2.steps, running: s2.running, finish: s2.finish };
     if (s2.steps <= 0) throw new Error("self-motion took no steps");
     if (!(s2.k > kStart + 1e-3)) throw new Error(`K did not rise: ${kStart} → ${s2.k}`);
@@ -279,30 +223,15 @@ async function runMode(mode, port) {
     // 3a. Analyses: open the window, run the quick trajectory (Fig. 4) time-sliced between
     // frames; the UI keeps drawing while it runs and the run finishes with every point.
     {
-      await page.mouse.click(px + pw / 2, py + ph / 2); // pause the self-motion
-      let sa = await status(page);
-      for (let attempt = 0; attempt < 3 && !sa.analysis_start; attempt++) {
-        await page.mouse.click(...centre(sa.analysis_open));
-        sa = await waitFor(async () => {
-          await page.mouse.move(vx + vw / 2, vy + vh / 2 + Math.random() * 4);
-          const s = await status(page);
-          return s && s.analysis_start ? s : null;
-        }, "the Analyses window", 8000).catch(async () => status(page));
+      // Pause the self-motion (unless it finished on its own).
+      if ((await status(page)).running) {
+        await click(page, (s) => s.play, (s) => !s.running, "Pause", { nudge: viewC, keys: ["running"] });
       }
-      if (!sa.analysis_start) throw new Error("the Analyses window did not open");
-      // egui sizes a new window in an invisible first pass: retry the click until it runs.
-      let running = null;
-      for (let attempt = 0; attempt < 3 && !running; attempt++) {
-        await sleep(300);
-        const [rx, ry, rw, rh] = (await status(page)).analysis_start;
-        await page.mouse.click(rx + rw / 2, ry + rh / 2);
-        running = await waitFor(async () => {
-          await page.mouse.move(vx + vw / 2, vy + vh / 2 + Math.random() * 4);
-          const s = await status(page);
-          return s && s.analysis ? s : null;
-        }, "the analysis to start", 8000).catch(() => null);
-      }
-      if (!running) throw new Error("Run in the Analyses window started nothing");
+      const opts = { nudge: viewC, keys: ["analysis", "analysis_open", "analysis_start"] };
+      await click(page, (s) => s.analysis_open, (s) => !!s.analysis_start, "Analyses (opening the window)", opts);
+      // The click waits until the window's Run button stayed put for a frame (egui sizes a new
+      // window in an invisible first pass).
+      const running = await click(page, (s) => s.analysis_start, (s) => !!s.analysis, "Run in the Analyses window", opts);
       // Frames and time count from the first status that shows the run in progress.
       if (running.analysis.state !== "running") {
         throw new Error(`the analysis was never seen running: ${JSON.stringify(running.analysis)}`);
@@ -314,16 +243,15 @@ async function runMode(mode, port) {
       // (which depends on how fast the machine draws: 4 to 6 frames per run under CI's
       // software renderers).
       let lastFrames = framesRun, lastNew = tRun, longestGap = 0;
-      const done = await waitFor(async () => {
-        const s = await status(page);
+      const done = await until(page, (s) => {
         const now = Date.now();
         if (s && s.frames !== lastFrames) {
           longestGap = Math.max(longestGap, now - lastNew);
           lastFrames = s.frames;
           lastNew = now;
         }
-        return s && s.analysis && s.analysis.state !== "running" ? s : null;
-      }, "the analysis to finish", 180000);
+        return s && s.analysis && s.analysis.state !== "running";
+      }, "the analysis to finish", { seconds: 180, frames: 600, cap: 1200, keys: ["analysis"] });
       const secs = (Date.now() - tRun) / 1000;
       result.analysis = {
         kind: done.analysis.kind, state: done.analysis.state, units: done.analysis.total,
@@ -347,53 +275,21 @@ async function runMode(mode, port) {
       }
       if (shots) writeFileSync(join(shots, `analysis-${mode}.png`), await page.screenshot());
       // Close the window again so the rest of the test sees the usual layout (it would cover
-      // the buttons below). A slow software frame can swallow the click: check and retry.
-      let closed = null;
-      for (let attempt = 0; attempt < 3 && !closed; attempt++) {
-        await page.mouse.click(...centre((await status(page)).analysis_open));
-        closed = await waitFor(async () => {
-          await page.mouse.move(vx + vw / 2, vy + vh / 2 + Math.random() * 4);
-          const s = await status(page);
-          return s && !s.analysis_start ? s : null;
-        }, "the Analyses window to close", 8000).catch(() => null);
-      }
-      if (!closed) throw new Error("the Analyses window did not close");
+      // the buttons below).
+      await click(page, (s) => s.analysis_open, (s) => !s.analysis_start, "Analyses (closing the window)", opts);
     }
 
     // 3a'. Compare: open the window, run its default comparison (PA-10 and the Table III arm,
     // N = 500, time-sliced between frames) to the end; PA-10 is structurally intolerant (K ≡ 0
     // by its elbow, joint 4), the optimized arm is not.
     {
-      let sc = await status(page);
-      for (let attempt = 0; attempt < 3 && !sc.compare_run; attempt++) {
-        await page.mouse.click(...centre(sc.compare_open));
-        sc = await waitFor(async () => {
-          await page.mouse.move(vx + vw / 2, vy + vh / 2 + Math.random() * 4);
-          const s = await status(page);
-          return s && s.compare_run ? s : null;
-        }, "the Compare window", 8000).catch(async () => status(page));
-      }
-      if (!sc.compare_run) throw new Error("the Compare window did not open");
+      const opts = { nudge: viewC, keys: ["compare", "compare_open", "compare_run"] };
+      const sc = await click(page, (s) => s.compare_open, (s) => !!s.compare_run, "Compare (opening the window)", opts);
       if (!sc.compare.open) throw new Error(`compare.open is false: ${JSON.stringify(sc.compare)}`);
-      // egui sizes a new window in an invisible first pass: retry the click until it runs.
-      let started = null;
-      for (let attempt = 0; attempt < 3 && !started; attempt++) {
-        await sleep(300);
-        const [rx, ry, rw, rh] = (await status(page)).compare_run;
-        await page.mouse.click(rx + rw / 2, ry + rh / 2);
-        started = await waitFor(async () => {
-          await page.mouse.move(vx + vw / 2, vy + vh / 2 + Math.random() * 4);
-          const s = await status(page);
-          return s && s.compare.state !== "idle" ? s : null;
-        }, "the comparison to start", 8000).catch(() => null);
-      }
-      if (!started) throw new Error("Run in the Compare window started nothing");
+      await click(page, (s) => s.compare_run, (s) => s.compare.state !== "idle", "Run in the Compare window", opts);
       const tRun = Date.now();
-      const done = await waitFor(async () => {
-        await page.mouse.move(vx + vw / 2, vy + vh / 2 + Math.random() * 4);
-        const s = await status(page);
-        return s && s.compare.state !== "running" ? s : null;
-      }, "the comparison to finish", 240000);
+      const done = await until(page, (s) => s.compare.state !== "running", "the comparison to finish",
+        { ...opts, seconds: 240, frames: 600, cap: 1200 });
       const c = done.compare;
       result.compare = {
         state: c.state, units: c.total, seconds: (Date.now() - tRun) / 1000, arms: c.arms,
@@ -414,17 +310,8 @@ async function runMode(mode, port) {
         throw new Error(`the optimized arm should be tolerant: ${JSON.stringify(optimized)}`);
       }
       if (shots) writeFileSync(join(shots, `compare-${mode}.png`), await page.screenshot());
-      // Close it again (it covers the buttons below); a slow frame can swallow the click.
-      let closed = null;
-      for (let attempt = 0; attempt < 3 && !closed; attempt++) {
-        await page.mouse.click(...centre((await status(page)).compare_open));
-        closed = await waitFor(async () => {
-          await page.mouse.move(vx + vw / 2, vy + vh / 2 + Math.random() * 4);
-          const s = await status(page);
-          return s && !s.compare.open && !s.compare_run ? s : null;
-        }, "the Compare window to close", 8000).catch(() => null);
-      }
-      if (!closed) throw new Error("the Compare window did not close");
+      // Close it again (it covers the buttons below).
+      await click(page, (s) => s.compare_open, (s) => !s.compare.open && !s.compare_run, "Compare (closing the window)", opts);
     }
 
     // 3b. The velocity ellipsoids follow the hovered bar (issue 14); the Manifold window
@@ -456,42 +343,18 @@ async function runMode(mode, port) {
       spec.name = "Loaded arm";
       const file = join(profile, "loaded.json");
       writeFileSync(file, JSON.stringify(spec));
-      // egui acts on a click in its next frame; with a software renderer a frame can take a
-      // second, so give the picker a few tries.
-      let chooser = null;
-      for (let attempt = 0; attempt < 5 && !chooser; attempt++) {
-        await page.mouse.move(vx + vw / 2, vy + vh / 2);
-        await sleep(300);
-        const [lx, ly, lw, lh] = (await status(page)).files[0];
-        const fc = page.waitForEvent("filechooser", { timeout: 8000 }).catch(() => null);
-        await page.mouse.click(lx + lw / 2, ly + lh / 2);
-        chooser = await fc;
-      }
-      if (!chooser) {
-        if (shots) writeFileSync(join(shots, `no-picker-${mode}.png`), await page.screenshot());
-        throw new Error(`Load JSON at ${(await status(page)).files[0]} did not open a file picker`);
-      }
-      await chooser.setFiles(file);
-      const sl = await waitFor(async () => {
-        await page.mouse.move(vx + vw / 2, vy + vh / 2 + Math.random() * 4);
-        const s = await status(page);
-        return s && s.robot === "Loaded arm" ? s : null;
-      }, "the loaded robot", 15000);
-      let download = null;
-      for (let attempt = 0; attempt < 3 && !download; attempt++) {
-        await page.mouse.move(vx + vw / 2, vy + vh / 2);
-        await sleep(300);
-        const [vx2, vy2, vw2, vh2] = (await status(page)).files[1];
-        const dl = page.waitForEvent("download", { timeout: 8000 }).catch(() => null);
-        await page.mouse.click(vx2 + vw2 / 2, vy2 + vh2 / 2);
-        download = await dl;
-      }
-      if (!download) throw new Error("Save JSON did not download");
-      const saved = JSON.parse(readFileSync(await download.path(), "utf8"));
+      const opts = { nudge: viewC, keys: ["robot", "file_status", "files"] };
+      const sl = await pickFile(page, (s) => s.files?.[0], file, (s) => s.robot === "Loaded arm", "Load… with loaded.json", opts)
+        .catch(async (e) => {
+          if (shots) writeFileSync(join(shots, `no-picker-${mode}.png`), await page.screenshot());
+          throw e;
+        });
+      const dl = await download(page, (s) => s.files?.[1], "Save JSON", opts);
+      const saved = JSON.parse(readFileSync(await dl.path(), "utf8"));
       if (saved.name !== "Loaded arm" || saved.joints.length !== 7) {
         throw new Error(`downloaded ${saved.name} with ${saved.joints.length} joints`);
       }
-      result.files = { loaded: sl.robot, status: sl.file_status, downloaded: download.suggestedFilename() };
+      result.files = { loaded: sl.robot, status: sl.file_status, downloaded: dl.suggestedFilename() };
     }
 
     // 3d. URDF in and out (issue 13).
@@ -500,13 +363,13 @@ async function runMode(mode, port) {
     // 4. Benchmark: fresh page at speed 2000 steps/frame, steps/s while drawing; timed after the
     //    kernel benchmark (which blocks frame 3 for about 2.5 s) has finished.
     await page.goto(`http://127.0.0.1:${port}/?bench&kernelbench#${START}&speed=2000&play=1&repeat=1`);
-    const b0 = await waitFor(async () => {
-      const s = await status(page);
-      return s && s.kernel_bench && s.frames >= 5 ? s : null;
-    }, "the kernel benchmark");
+    const b0 = await until(page, (s) => s.kernel_bench && s.frames >= 5, "the kernel benchmark",
+      { seconds: 60, frames: 30, keys: ["kernel_bench"] });
+    // Steps/s over at least 3 s and 10 frames (a measurement; it decides nothing).
     const tA = Date.now(), a = await status(page);
-    await sleep(3000);
-    const b = await status(page), tB = Date.now();
+    const b = await until(page, (s) => s.frames >= a.frames + 10 && Date.now() - tA >= 3000, "10 frames and 3 s of the benchmark",
+      { seconds: 60, frames: 30 });
+    const tB = Date.now();
     const secs = (tB - tA) / 1000;
     result.bench = {
       steps_per_s: (b.steps - a.steps) / secs,
@@ -536,6 +399,7 @@ async function runMode(mode, port) {
     //    falls back to the defaults with a notice.
     await page.goto(`http://127.0.0.1:${port}/#robot=pa10&theta=0,30,0,-60,0,40,0`);
     await frameAfter(page, 2);
+    // The state is saved when the page goes away.
     await page.goto(`http://127.0.0.1:${port}/?reloaded`);
     const r1 = await frameAfter(page, 2);
     if (r1.robot !== "PA-10" || Math.abs(r1.theta_deg[1] - 30) > 1e-6) {

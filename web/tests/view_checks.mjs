@@ -2,35 +2,20 @@
 // 16, item 3), driven through the app's status JSON (README, "Status keys").
 import { readFileSync, writeFileSync } from "node:fs";
 import { decodePng, imageStats } from "./png.mjs";
-import { sleep, status, waitFor } from "./harness.mjs";
+import { click, download, pickFile, status, until } from "./harness.mjs";
 
 const centre = ([x, y, w, h]) => [x + w / 2, y + h / 2];
 
-// Moves the pointer, nudging it so that egui draws frames, until `pred(status)` holds.
-async function pointerUntil(page, [x, y], pred, what, timeoutMs = 10000) {
-  return waitFor(async () => {
-    await page.mouse.move(x, y + Math.random() * 2);
-    const s = await status(page);
-    return s && pred(s) ? s : null;
-  }, what, timeoutMs);
+// Moves the pointer to [x, y] (a pixel up and down, so that egui draws frames) until
+// `pred(status)` holds; the deadline in seconds and app frames (harness.mjs, `until`).
+async function pointerUntil(page, [x, y], pred, what, opts = {}) {
+  return until(page, pred, what, { ...opts, nudge: [x, y] });
 }
 
-// Clicks the rect that `rectOf(status)` gives until `pred(status)` holds: egui can swallow a
-// click in a window's first (sizing) frame or in a slow software frame.
-async function clickUntil(page, rectOf, pred, what, view) {
-  for (let attempt = 0; attempt < 4; attempt++) {
-    const s0 = await status(page);
-    const r = rectOf(s0);
-    if (r) await page.mouse.click(...centre(r));
-    const s = await waitFor(async () => {
-      await page.mouse.move(view[0] + view[2] / 2, view[1] + view[3] / 2 + Math.random() * 4);
-      const s1 = await status(page);
-      return s1 && pred(s1) ? s1 : null;
-    }, what, 6000).catch(() => null);
-    if (s) return s;
-    await sleep(300);
-  }
-  throw new Error(`${what}: no effect after 4 clicks`);
+// Clicks the control `rectOf(status)` gives until the app has the click, then waits until
+// `pred(status)` (harness.mjs, `click`: a click is retried only when it was not received).
+async function clickUntil(page, rectOf, pred, what, view, opts = {}) {
+  return click(page, rectOf, pred, what, { nudge: centre(view), ...opts });
 }
 
 // The ellipsoids of J and ᶠJ are drawn for the worst failure; hovering another bar of the fσm
@@ -71,7 +56,8 @@ export async function manifoldChecks(page, view, shot = "") {
   await clickUntil(page, (s) => s.manifold_open, (s) => s.manifold_trace, "the Manifold window", view);
   const t0 = Date.now();
   const traced = await clickUntil(page, (s) => s.manifold_trace,
-    (s) => s.manifold && s.manifold.state !== "tracing" && s.manifold_plot, "the trace", view);
+    (s) => s.manifold && s.manifold.state !== "tracing" && s.manifold_plot, "the trace", view,
+    { seconds: 60, frames: 120, keys: ["manifold"] });
   const m = traced.manifold;
   if (m.state !== "done" || !(m.points > 50) || !(m.k_max >= s0.k - 1e-9)) {
     throw new Error(`manifold trace: ${JSON.stringify(m)} (K here ${s0.k})`);
@@ -80,16 +66,16 @@ export async function manifoldChecks(page, view, shot = "") {
   if (shot) writeFileSync(shot, await page.screenshot());
   const moves = [];
   for (const frac of [0.3, 0.7]) {
-    const [px, py, pw, ph] = traced.manifold_plot;
-    const before = await status(page);
-    await page.mouse.click(px + frac * pw, py + 0.5 * ph);
-    const after = await waitFor(async () => {
-      await page.mouse.move(view[0] + view[2] / 2, view[1] + view[3] / 2 + Math.random() * 4);
-      const s = await status(page);
-      const moved = s && s.theta_deg.some((t, i) => Math.abs(t - before.theta_deg[i]) > 1e-3);
+    let before = null;
+    const after = await clickUntil(page, (s) => s.manifold_plot, (s) => {
+      const moved = s.theta_deg.some((t, i) => Math.abs(t - before.theta_deg[i]) > 1e-3);
       // The arm glides there through the traced points: wait for the end of the glide.
-      return moved && !s.manifold.gliding ? s : null;
-    }, `θ to move after a click on the manifold plot at ${frac}`, 15000);
+      return moved && !s.manifold.gliding;
+    }, `θ to move after a click on the manifold plot at ${frac}`, view, {
+      at: ([px, py, pw, ph]) => [px + frac * pw, py + 0.5 * ph],
+      before: (s) => { before = s; },
+      keys: ["theta_deg", "manifold"],
+    });
     const gap = poseGap(after, s0);
     if (!(gap < 1e-6)) throw new Error(`the pose moved by ${gap} along the manifold`);
     moves.push({ at: frac, k: after.k, s: after.manifold.current_s, pose_gap: gap });
@@ -111,20 +97,8 @@ export async function manifoldChecks(page, view, shot = "") {
 export async function volumeChecks(page, view, files, shot = "") {
   await clickUntil(page, (s) => s.analysis_open, (s) => s.analysis_volume_tab, "the Analyses window", view);
   await clickUntil(page, (s) => s.analysis_volume_tab, (s) => s.volume_load, "the 3-D volume tab", view);
-  const load = async (file, pred, what) => {
-    for (let attempt = 0; attempt < 5; attempt++) {
-      const s0 = await status(page);
-      const chooser = page.waitForEvent("filechooser", { timeout: 8000 }).catch(() => null);
-      await page.mouse.click(...centre(s0.volume_load));
-      const fc = await chooser;
-      if (fc) {
-        await fc.setFiles(file);
-        return pointerUntil(page, centre(view), pred, what, 30000);
-      }
-      await sleep(300);
-    }
-    throw new Error(`${what}: Load results… opened no file picker`);
-  };
+  const load = async (file, pred, what) => pickFile(page, (s) => s.volume_load, file, pred,
+    `Load results… (${what})`, { nudge: centre(view), keys: ["volume"] });
   const refused = await load(files.other,
     (s) => s.volume && /not loaded/.test(s.volume.message || ""), "the refusal of another robot's result");
   if (!refused.volume.message.includes(files.otherName) || refused.volume.points !== 0 || refused.volume.cells_drawn !== 0) {
@@ -141,16 +115,9 @@ export async function volumeChecks(page, view, files, shot = "") {
   }
   if (shot) writeFileSync(shot, await page.screenshot());
   // Save PNG… downloads a picture of the 3D view: a PNG the view's size, the cells in it.
-  let download = null;
-  for (let attempt = 0; attempt < 3 && !download; attempt++) {
-    const s = await status(page);
-    const dl = page.waitForEvent("download", { timeout: 10000 }).catch(() => null);
-    await page.mouse.click(...centre(s.volume_png));
-    for (let i = 0; i < 10; i++) await page.mouse.move(view[0] + view[2] / 2, view[1] + view[3] / 2 + i);
-    download = await dl;
-  }
-  if (!download) throw new Error("Save PNG… did not download");
-  const png = decodePng(readFileSync(await download.path()));
+  // The picture is taken from a later frame's screenshot: the nudges draw those frames.
+  const dl = await download(page, (s) => s.volume_png, "Save PNG…", { nudge: centre(view), keys: ["volume"] });
+  const png = decodePng(readFileSync(await dl.path()));
   const dpr = await page.evaluate(() => window.devicePixelRatio);
   if (Math.abs(png.width - view[2] * dpr) > 2 || Math.abs(png.height - view[3] * dpr) > 2) {
     throw new Error(`the PNG is ${png.width}×${png.height}, the view ${view[2]}×${view[3]} at ${dpr}`);
@@ -160,7 +127,7 @@ export async function volumeChecks(page, view, files, shot = "") {
   await clickUntil(page, (s) => s.analysis_open, (s) => !s.analysis_volume_tab, "the Analyses window to close", view);
   return {
     refused: refused.volume.message, points: v.points, cells_drawn: v.cells_drawn, threshold_pct: v.threshold_pct,
-    source: v.source, png: { file: download.suggestedFilename(), width: png.width, height: png.height, distinct: picture.distinct },
+    source: v.source, png: { file: dl.suggestedFilename(), width: png.width, height: png.height, distinct: picture.distinct },
   };
 }
 
@@ -168,10 +135,9 @@ export async function volumeChecks(page, view, files, shot = "") {
 // and drawn for 24 frames, then hidden for 24 (a software renderer takes about 2 s a frame of 10⁵ boxes); returns the status's figures.
 export async function volumeBench(page, url) {
   await page.goto(url);
-  const s = await waitFor(async () => {
-    const st = await status(page);
-    return st && st.volume_bench && st.volume_bench.done ? st : null;
-  }, "the volume benchmark", 300000);
+  // 48 frames of about 2 s each on a software renderer; the app asks for every frame itself.
+  const s = await until(page, (st) => st.volume_bench && st.volume_bench.done, "the volume benchmark",
+    { seconds: 300, frames: 200, cap: 1500, keys: ["volume_bench"] });
   const b = s.volume_bench;
   if (!(b.cells >= 90000 && b.batch_ms > 0 && b.frame_ms_shown > 0 && b.frame_ms_hidden > 0)) {
     throw new Error(`volume benchmark: ${JSON.stringify(b)}`);
