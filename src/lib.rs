@@ -57,6 +57,11 @@ use ftarm::model::robot::Robot;
 /// Environment variable: exit after this many frames (native smoke tests under Xvfb).
 pub const EXIT_AFTER_ENV: &str = "FTARM_EXIT_AFTER_FRAMES";
 
+/// Environment variable, with [`EXIT_AFTER_ENV`]: the app also waits (drawing) until this
+/// file exists before it exits, and says when it has drawn 20 frames, so that a test can take
+/// its screenshot of a drawn window on a machine of any speed and then let it go.
+pub const EXIT_WHEN_FILE_ENV: &str = "FTARM_EXIT_WHEN_FILE";
+
 /// The application state.
 #[derive(Debug)]
 pub struct FtApp {
@@ -78,6 +83,7 @@ pub struct FtApp {
     kernel_bench: Option<kernel_bench::KernelBench>,
     volume_bench: Option<volume_bench::VolumeBenchRun>,
     exit_after: Option<u64>,
+    exit_when_file: Option<std::path::PathBuf>,
     status: Option<Status>,
     link_copied: Option<String>,
     last_ui_ms: f64,
@@ -144,6 +150,7 @@ impl FtApp {
             kernel_bench: None,
             volume_bench: None,
             exit_after: None,
+            exit_when_file: None,
             status: None,
             link_copied: None,
             last_ui_ms: 0.0,
@@ -175,6 +182,7 @@ impl FtApp {
         app.exit_after = std::env::var(EXIT_AFTER_ENV)
             .ok()
             .and_then(|v| v.parse().ok());
+        app.exit_when_file = std::env::var_os(EXIT_WHEN_FILE_ENV).map(std::path::PathBuf::from);
         app
     }
 
@@ -665,15 +673,20 @@ impl FtApp {
         })
     }
 
-    /// Smoke-test mode ([`EXIT_AFTER_ENV`]): keeps drawing, reports the first frame and
-    /// closes the window after n frames.
+    /// Smoke-test mode ([`EXIT_AFTER_ENV`]): keeps drawing, reports the first frame and the
+    /// 20th, and closes the window after n frames (and once the [`EXIT_WHEN_FILE_ENV`] file
+    /// exists, if set).
     fn exit_after_frames(&mut self, ctx: &egui::Context) {
         let Some(n) = self.exit_after else { return };
         ctx.request_repaint();
         if self.frames == 2 {
             println!("ftarm-app: first frame drawn (renderer {})", self.renderer);
         }
-        if self.frames >= n {
+        if self.frames == 20 {
+            println!("ftarm-app: 20 frames drawn");
+        }
+        let released = self.exit_when_file.as_ref().is_none_or(|f| f.exists());
+        if self.frames >= n && released {
             println!(
                 "ftarm-app: drew {} frames with renderer {}, K = {:.4}, self-motion {} steps \
                  ({:.0} steps/s while drawing, {:.0} µs per step)",

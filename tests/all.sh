@@ -7,7 +7,37 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-step() { printf '\n== %s\n' "$*"; }
+# Each step's time, printed at the end (also when a step fails: the EXIT trap), so that a
+# user can see where a cold run spends its time.
+T_ALL=$SECONDS
+STEP_NAMES=()
+STEP_SECS=()
+CUR_STEP=""
+CUR_T0=$SECONDS
+end_step() {
+  if [[ -n "$CUR_STEP" ]]; then
+    STEP_NAMES+=("$CUR_STEP")
+    STEP_SECS+=($((SECONDS - CUR_T0)))
+    CUR_STEP=""
+  fi
+}
+step() { end_step; CUR_STEP="$*"; CUR_T0=$SECONDS; printf '\n== %s\n' "$*"; }
+mmss() { printf '%d:%02d' $(($1 / 60)) $(($1 % 60)); }
+summary() {
+  local rc=$? failed="" i
+  [[ $rc != 0 && -n "$CUR_STEP" ]] && failed="$CUR_STEP"
+  end_step
+  printf '\n== time per step (min:s)\n'
+  for i in "${!STEP_NAMES[@]}"; do
+    if [[ -n "$failed" && "${STEP_NAMES[$i]}" == "$failed" ]]; then
+      printf '%8s  %s  <- FAILED (exit status %d)\n' "$(mmss "${STEP_SECS[$i]}")" "${STEP_NAMES[$i]}" "$rc"
+    else
+      printf '%8s  %s\n' "$(mmss "${STEP_SECS[$i]}")" "${STEP_NAMES[$i]}"
+    fi
+  done
+  printf '%8s  total%s\n' "$(mmss $((SECONDS - T_ALL)))" "$([[ $rc != 0 ]] && echo " (failed)")"
+}
+trap summary EXIT
 
 step "cargo fmt --check"
 cargo fmt --all --check
@@ -54,4 +84,5 @@ if [[ -f web/test.sh ]]; then
   bash web/build.sh --core
 fi
 
-step "all tests passed"
+end_step
+printf '\n== all tests passed\n'

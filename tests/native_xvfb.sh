@@ -3,6 +3,11 @@
 # (`import -window root`) and checks that the app drew frames through wgpu without an error
 # and that the screenshot is not blank.
 #
+# Every step waits on the app, not on the clock: the screenshot is taken once the app says it
+# has drawn 20 frames, and the app (FTARM_EXIT_WHEN_FILE) keeps drawing until the screenshot
+# is taken; the deadlines (seconds, FTARM_WAIT_SCALE times) only catch an app that stops
+# drawing or never exits, and a dead app fails at once.
+#
 # Usage: tests/native_xvfb.sh            (builds target/release/ftarm-app if missing)
 #        FTARM_APP_BIN=path tests/native_xvfb.sh
 # Writes target/xvfb/shot-<backend>.png and target/xvfb/app-<backend>.log.
@@ -44,33 +49,50 @@ cleanup() {
     kill "$XVFB_PID" 2>/dev/null || true
 }
 trap cleanup EXIT
-for _ in $(seq 50); do [ -e "/tmp/.X11-unix/X$DISPLAY_NUM" ] && break; sleep 0.1; done
+WAIT_SCALE="${FTARM_WAIT_SCALE:-1}"
+# wait_for SECONDS WHAT CMD…: polls CMD until it succeeds; fails naming WHAT after SECONDS
+# (times FTARM_WAIT_SCALE) or as soon as the app (once started) has exited.
+wait_for() {
+    local secs=$(( $1 * WAIT_SCALE )) what="$2"; shift 2
+    local t0=$SECONDS
+    until "$@"; do
+        if [ -n "$APP_PID" ] && ! kill -0 "$APP_PID" 2>/dev/null; then
+            "$@" && return 0
+            log "FAIL ($BACKEND): the app exited while waiting for $what"; return 1
+        fi
+        if [ $(( SECONDS - t0 )) -ge "$secs" ]; then
+            log "FAIL ($BACKEND): timed out after $secs s waiting for $what"; return 1
+        fi
+        sleep 0.1
+    done
+}
+wait_for 60 "Xvfb's display :$DISPLAY_NUM" test -e "/tmp/.X11-unix/X$DISPLAY_NUM" || exit 1
 
 FRAMES="${FTARM_XVFB_FRAMES:-150}"
 # Start on the Table III arm away from eq. 18 and run the self-motion (restarting whenever it
 # converges) so the run also reports the native steps/s while drawing.
 LINK="${FTARM_XVFB_LINK:-#robot=optimized&theta=0,40,100,300,300,250,90&play=1&repeat=1&speed=2000}"
-rm -f "$OUT/shot-$BACKEND.png"
+rm -f "$OUT/shot-$BACKEND.png" "$OUT/shot-$BACKEND.taken"
 WGPU_BACKEND="$BACKEND" DISPLAY=":$DISPLAY_NUM" WAYLAND_DISPLAY= XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp}" \
-    FTARM_EXIT_AFTER_FRAMES="$FRAMES" RUST_BACKTRACE=1 \
+    FTARM_EXIT_AFTER_FRAMES="$FRAMES" FTARM_EXIT_WHEN_FILE="$OUT/shot-$BACKEND.taken" RUST_BACKTRACE=1 \
     "$BIN" "$LINK" >"$OUT/app-$BACKEND.log" 2>&1 &
 APP_PID=$!
 
-# Wait for the first drawn frame, then take the screenshot while the app keeps drawing.
+# Wait until the app has drawn 20 frames (the layout settled), then take the screenshot; the
+# app keeps drawing until the screenshot is taken.
 ok=0
-for _ in $(seq 600); do
-    if grep -q "ftarm-app: first frame" "$OUT/app-$BACKEND.log"; then ok=1; break; fi
-    kill -0 "$APP_PID" 2>/dev/null || break
-    sleep 0.1
-done
-if [ "$ok" = 1 ]; then
-    sleep 1.5
+if wait_for 600 "the app's 20th frame (\"ftarm-app: 20 frames drawn\" in $OUT/app-$BACKEND.log)" \
+    grep -q "ftarm-app: 20 frames drawn" "$OUT/app-$BACKEND.log"; then
+    ok=1
     DISPLAY=":$DISPLAY_NUM" import -window root "$OUT/shot-$BACKEND.png" || true
 fi
+touch "$OUT/shot-$BACKEND.taken"
 rc=0
-for _ in $(seq 1200); do kill -0 "$APP_PID" 2>/dev/null || break; sleep 0.1; done
+if [ "$ok" = 1 ]; then
+    wait_for 600 "the app to exit after $FRAMES frames" bash -c "! kill -0 $APP_PID 2>/dev/null" || true
+fi
 if kill -0 "$APP_PID" 2>/dev/null; then
-    log "the app did not exit after $FRAMES frames"; kill "$APP_PID"; rc=1
+    log "the app did not exit after $FRAMES frames"; kill "$APP_PID"; wait "$APP_PID" 2>/dev/null || true; rc=1
 else
     wait "$APP_PID" || rc=$?
 fi
@@ -79,7 +101,9 @@ cat "$OUT/app-$BACKEND.log" >&2
 
 fail() { log "FAIL ($BACKEND): $*"; exit 1; }
 [ "$rc" = 0 ] || fail "ftarm-app exited with status $rc"
-grep -q "ftarm-app: drew $FRAMES frames with renderer wgpu:$BACKEND" "$OUT/app-$BACKEND.log" || fail "no wgpu frames reported"
+[ "$ok" = 1 ] || fail "the app never drew 20 frames"
+drew=$(sed -n "s/.*ftarm-app: drew \([0-9]*\) frames with renderer wgpu:$BACKEND,.*/\1/p" "$OUT/app-$BACKEND.log" | tail -1)
+[ -n "$drew" ] && [ "$drew" -ge "$FRAMES" ] || fail "no wgpu frames reported (${drew:-none} of $FRAMES)"
 if grep -Eiq "panicked|\bERROR\b|validation error" "$OUT/app-$BACKEND.log"; then fail "errors in the app's output"; fi
 [ -s "$OUT/shot-$BACKEND.png" ] || fail "no screenshot"
 colours=$(identify -format '%k' "$OUT/shot-$BACKEND.png")

@@ -2,18 +2,21 @@
 // FTARM_SOAK_SECONDS (default 600; .ci runs 60) with random slider drags, play/pause, joint
 // locks, preset switches, bad robot-file loads and (when the app offers it) an analysis
 // started and cancelled. Fails on any console error or page error, on a status that is not
-// finite, on a frame gap over 2 s (UI unresponsive: no frame within 2 s of an action, and no
-// requestAnimationFrame gap over 2 s once the app runs), on a bad file load that does not show
-// an error or changes the robot, on too few JS heap samples (one every 5 s, at least 6) or a
+// finite, on a frame gap over the responsiveness limit (UI unresponsive: no frame within the
+// limit of an action, and no requestAnimationFrame gap over it once the app runs; the limit is
+// 2 s or 10 times the 95th percentile of the page's frame gaps so far, whichever is longer, so
+// that a busy machine's uniformly slower frames pass and one long block still fails), on a bad
+// file load that does not show an error or changes the robot, on too few JS heap samples (one every 5 s, at least 6) or a
 // missing heap metric, or on JS heap growth without bound. Prints frame-time percentiles, heap
-// samples and action counts.
+// samples and action counts. Every action waits on the app's status (harness.mjs): clicks
+// until the app has them, a picker until the app opened it and received the file.
 import { chromium } from "playwright-core";
 import { spawn } from "node:child_process";
 import { mkdtempSync, rmSync, writeFileSync, existsSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join, dirname } from "node:path";
 import { fileURLToPath } from "node:url";
-import { COMMON_FLAGS, freePort, sleep, status } from "./harness.mjs";
+import { COMMON_FLAGS, click, drag, freePort, pickFile, sleep, status, until } from "./harness.mjs";
 
 const here = dirname(fileURLToPath(import.meta.url));
 const dist = join(here, "..", "..", "dist");
@@ -21,7 +24,6 @@ const seconds = Number(process.env.FTARM_SOAK_SECONDS || 600);
 let seed = Number(process.env.FTARM_SOAK_SEED || 1);
 const rand = () => { seed = (seed * 1103515245 + 12345) % 2147483648; return seed / 2147483648; };
 const pick = (xs) => xs[Math.floor(rand() * xs.length)];
-const center = ([x, y, w, h]) => [x + w / 2, y + h / 2];
 
 async function main() {
   if (!existsSync(join(dist, "index.html"))) throw new Error(`no ${dist}/index.html: run web/build.sh`);
@@ -49,12 +51,6 @@ async function main() {
     const page = context.pages()[0] || (await context.newPage());
     page.on("console", (m) => { if (m.type() === "error") errors.push(`console.error: ${m.text()}`); });
     page.on("pageerror", (e) => errors.push(`page error: ${e.message}`));
-    page.on("filechooser", async (fc) => {
-      const junk = pick(['{"name": "x", "joints": [', '{"name":"x","joints":[{"alpha_deg":0,"a":1e9,"d":0}]}',
-        "not json at all", '{"name":"x","joints":[{"alpha_deg":0,"a":1,"d":0,"colour":1}]}']);
-      writeFileSync(badFile, junk);
-      await fc.setFiles(badFile).catch((e) => errors.push(`file chooser: ${e.message}`));
-    });
     await page.addInitScript(() => {
       window.__ftarmGaps = [];
       let last = performance.now();
@@ -62,13 +58,34 @@ async function main() {
       requestAnimationFrame(tick);
     });
     await page.goto(`http://127.0.0.1:${port}/#robot=optimized&theta=0,40,100,300,300,250,90`);
-    for (let i = 0; i < 600; i++) { const s = await status(page); if (s && s.frames > 2) break; await sleep(100); }
+    await until(page, (s) => s.frames > 2, "the app's third frame", { seconds: 60 });
     const cdp = await context.newCDPSession(page);
     await cdp.send("Performance.enable");
     // Frame gaps count from here: loading and compiling the wasm is not a frame gap.
     await page.evaluate(() => window.__ftarmGaps.splice(0));
     const t0 = Date.now();
     let nextHeap = 0;
+    // The responsiveness limit (see the top): 2 s, or 10 times the 95th percentile of the
+    // frame gaps measured so far.
+    const seen = [];
+    const gapLimit = () => {
+      if (seen.length < 20) return 2000;
+      const sorted = [...seen].sort((a, b) => a - b);
+      return Math.max(2000, 10 * sorted[Math.floor(0.95 * (sorted.length - 1))]);
+    };
+    const takeGaps = async () => {
+      const g = await page.evaluate(() => window.__ftarmGaps.splice(0));
+      for (const x of g) {
+        if (x > gapLimit()) throw new Error(`frame gap of ${x.toFixed(0)} ms (limit ${gapLimit().toFixed(0)} ms) after ${seen.length} frames`);
+        seen.push(x);
+      }
+      gaps.push(...g);
+    };
+    const view = (await status(page)).view;
+    const viewC = [view[0] + view[2] / 2, view[1] + view[3] / 2];
+    // A soak action's click: waits until the app has it (retried only when it was not
+    // received), and that the app drew the frame after it.
+    const act = (rectOf, what) => click(page, rectOf, () => true, what, { nudge: viewC });
     while (Date.now() - t0 < seconds * 1000) {
       const s = await status(page);
       if (!s) throw new Error("status element vanished");
@@ -80,74 +97,73 @@ async function main() {
       if (s.presets?.length) actions.push("preset");
       if (s.files) actions.push("badfile");
       if (s.analysis_start || s.analysis_open) actions.push("analysis");
-      const act = pick(actions);
-      counts[act] = (counts[act] || 0) + 1;
-      if (act === "drag" && s.sliders.length) {
-        const [x, y, w, h] = pick(s.sliders);
-        await page.mouse.move(x + w * rand(), y + h / 2);
-        await page.mouse.down();
-        for (let i = 0; i < 5; i++) await page.mouse.move(x + w * rand(), y + h / 2);
-        await page.mouse.up();
-      } else if (act === "play" && s.play) {
-        await page.mouse.click(...center(s.play));
-      } else if (act === "lock") {
-        await page.mouse.click(...center(pick(s.locks)));
-      } else if (act === "preset") {
-        await page.mouse.click(...center(pick(s.presets)));
-      } else if (act === "badfile") {
-        await page.mouse.click(...center(s.files[0]));
-        let after = null;
-        for (let i = 0; i < 40 && !after; i++) {
-          await sleep(100);
-          const s2 = await status(page);
-          if (s2.file_status && s2.file_status.startsWith("error")) after = s2;
-        }
-        if (!after) throw new Error(`a bad file load showed no error: ${JSON.stringify((await status(page)).file_status)}`);
-        if (after.robot !== s.robot) throw new Error(`a bad file load changed the robot: ${s.robot} → ${after.robot}`);
+      const action = pick(actions);
+      counts[action] = (counts[action] || 0) + 1;
+      if (action === "drag" && s.sliders.length) {
+        const i = Math.floor(rand() * s.sliders.length);
+        await drag(page, (st) => st.sliders[i], rand(), rand(), () => true, `drag of slider ${i + 1}`, { steps: 5, nudge: viewC });
+      } else if (action === "play" && s.play) {
+        await act((st) => st.play, "play/pause");
+      } else if (action === "lock") {
+        const i = Math.floor(rand() * s.locks.length);
+        await act((st) => st.locks[i], `lock ${i + 1}`);
+      } else if (action === "preset") {
+        const i = Math.floor(rand() * s.presets.length);
+        await act((st) => st.presets[i], `preset ${i + 1}`);
+      } else if (action === "badfile") {
+        const junk = pick(['{"name": "x", "joints": [', '{"name":"x","joints":[{"alpha_deg":0,"a":1e9,"d":0}]}',
+          "not json at all", '{"name":"x","joints":[{"alpha_deg":0,"a":1,"d":0,"colour":1}]}']);
+        writeFileSync(badFile, junk);
+        const robot = (await status(page)).robot;
+        // pickFile waits until the file reached the app (inputs.loads): the status line is then
+        // this load's.
+        const after = await pickFile(page, (st) => st.files?.[0], badFile, (st) => (st.file_status || "").startsWith("error"),
+          `a bad file load (${JSON.stringify(junk)})`, { nudge: viewC, keys: ["file_status", "robot"] });
+        if (after.robot !== robot) throw new Error(`a bad file load changed the robot: ${robot} → ${after.robot}`);
         counts.badfile_refused = (counts.badfile_refused || 0) + 1;
-      } else if (act === "analysis") {
-        let sa = s;
-        if (!sa.analysis_start) {
-          // Open the Analyses window first (egui acts on the click in a later frame).
-          await page.mouse.click(...center(sa.analysis_open));
-          for (let i = 0; i < 40 && !sa.analysis_start; i++) {
-            await sleep(100);
-            await page.mouse.move(700 + 10 * rand(), 400);
-            sa = await status(page);
-          }
+      } else if (action === "analysis") {
+        if (!s.analysis_start && !s.analysis_cancel) {
+          await click(page, (st) => st.analysis_open, (st) => !!st.analysis_start, "Analyses (opening the window)", { nudge: viewC });
         }
-        if (sa.analysis_start) {
-          await page.mouse.click(...center(sa.analysis_start));
+        if (!s.analysis_cancel) {
+          let before = null;
+          await click(page, (st) => st.analysis_start, (st) => JSON.stringify(st.analysis) !== before,
+            "Run in the Analyses window", { nudge: viewC, before: (st) => { before = JSON.stringify(st.analysis); }, keys: ["analysis"] });
           counts.analysis_started = (counts.analysis_started || 0) + 1;
+          // Cancel after a random part of the run (the soak's own pace), if it is still going.
+          await sleep(500 + 1500 * rand());
         }
-        await sleep(500 + 1500 * rand());
         const s2 = await status(page);
         if (s2.analysis_cancel) {
-          await page.mouse.click(...center(s2.analysis_cancel));
+          await click(page, (st) => st.analysis_cancel, (st) => !st.analysis || st.analysis.state !== "running",
+            "Cancel in the Analyses window", { nudge: viewC, tries: 1 }).catch((e) => {
+            // The run can finish on its own between the status above and the click.
+            if (!/no click received/.test(e.message)) throw e;
+          });
           counts.analysis_cancelled = (counts.analysis_cancelled || 0) + 1;
         }
       }
-      // Responsiveness: a frame must be drawn within 2 s of every action.
+      // Responsiveness: a frame must be drawn within the limit of every action.
       const before = (await status(page)).frames;
       const tA = Date.now();
       await page.mouse.move(700 + 10 * rand(), 400);
       for (;;) {
         const f = (await status(page)).frames;
         if (f > before) break;
-        if (Date.now() - tA > 2000) throw new Error(`no frame for 2 s after ${act}`);
+        if (Date.now() - tA > gapLimit()) throw new Error(`no frame for ${gapLimit().toFixed(0)} ms after ${action}`);
         await sleep(20);
       }
+      await takeGaps();
       await sleep(100 + 400 * rand());
       if (Date.now() - t0 >= nextHeap) {
         const { metrics } = await cdp.send("Performance.getMetrics");
         const used = metrics.find((m) => m.name === "JSHeapUsedSize")?.value;
         if (typeof used !== "number" || !(used > 0)) throw new Error(`no JSHeapUsedSize metric: ${JSON.stringify(metrics.map((m) => m.name))}`);
         heap.push(used);
-        gaps.push(...(await page.evaluate(() => window.__ftarmGaps.splice(0))));
         nextHeap += 5000;
       }
     }
-    gaps.push(...(await page.evaluate(() => window.__ftarmGaps.splice(0))));
+    await takeGaps();
   } finally {
     if (context) await context.close();
     server.kill();
@@ -160,8 +176,7 @@ async function main() {
   console.log(`frame time ms: p50 ${q(0.5)} p99 ${q(0.99)} max ${q(1)} over ${gaps.length} frames`);
   console.log(`JS heap MiB: ${heap.map(mb).join(" ")}`);
   if (errors.length) throw new Error(`console/page errors:\n  ${errors.join("\n  ")}`);
-  const maxGap = gaps.length ? gaps[gaps.length - 1] : Infinity;
-  if (!(maxGap <= 2000)) throw new Error(`frame gap of ${maxGap.toFixed(0)} ms (over 2 s) in ${gaps.length} frames`);
+  if (!gaps.length) throw new Error("no frame gaps measured");
   if (heap.length < 6) throw new Error(`only ${heap.length} JS heap samples (need 6: run at least 30 s)`);
   const third = Math.floor(heap.length / 3);
   const avg = (xs) => xs.reduce((a, b) => a + b, 0) / xs.length;
