@@ -2,7 +2,11 @@
 //! the current robot and configuration, natively on a background thread or time-sliced per
 //! frame as in the browser, shows progress, cancels, and reports bad parameters by name.
 
-use std::time::{Duration, Instant};
+mod deadline;
+
+use std::time::Duration;
+
+use deadline::Deadline;
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
@@ -40,9 +44,14 @@ fn open_and_run(h: &mut Harness<'static, FtApp>) {
     h.run_steps(1);
 }
 
-/// Draws frames until the run is no longer running (at most `limit`).
+/// Draws frames until the run is no longer running (a deadline of `limit` and 40 frames a
+/// second of it: see `Deadline`).
 fn run_until_done(h: &mut Harness<'static, FtApp>, limit: Duration) -> RunState {
-    let t0 = Instant::now();
+    let mut deadline = Deadline::new(
+        "the analysis to stop running",
+        limit.as_secs(),
+        40 * limit.as_secs(),
+    );
     loop {
         h.run_steps(1);
         let s = h.state().analyses().state().expect("a run");
@@ -50,10 +59,7 @@ fn run_until_done(h: &mut Harness<'static, FtApp>, limit: Duration) -> RunState 
             h.run_steps(2);
             return s;
         }
-        assert!(
-            t0.elapsed() < limit,
-            "analysis still running after {limit:?}"
-        );
+        deadline.frame();
         std::thread::sleep(Duration::from_millis(5));
     }
 }
@@ -235,13 +241,10 @@ fn bad_parameters_are_refused_by_name() {
 
 /// Draws frames (sleeping a little between them) until `done` units are done.
 fn run_until_units(h: &mut Harness<'static, FtApp>, done: usize) {
-    let t0 = Instant::now();
+    let mut deadline = Deadline::new("the analysis to reach its units", 120, 4800);
     while h.state().analyses().progress().0 < done {
         assert_eq!(h.state().analyses().state(), Some(RunState::Running));
-        assert!(
-            t0.elapsed() < Duration::from_secs(120),
-            "{done} units not reached"
-        );
+        deadline.frame();
         h.run_steps(1);
         std::thread::sleep(Duration::from_millis(2));
     }

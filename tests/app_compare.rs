@@ -3,7 +3,11 @@
 //! `ftarm::analysis::compare::compare` exactly; a header click sorts, "Open" loads an arm,
 //! Cancel keeps the finished arms, bad settings show a message.
 
-use std::time::{Duration, Instant};
+mod deadline;
+
+use std::time::Duration;
+
+use deadline::Deadline;
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
@@ -51,9 +55,10 @@ fn open(h: &mut Harness<'static, FtApp>) {
     assert!(h.state().compare().open, "the Compare button opens it");
 }
 
-/// Draws frames until the run stops or `until` holds (at most two minutes).
+/// Draws frames until the run stops or `until` holds (a deadline of two minutes and 4800
+/// frames: see `Deadline`).
 fn run_while(h: &mut Harness<'static, FtApp>, until: impl Fn(&FtApp) -> bool) -> RunState {
-    let t0 = Instant::now();
+    let mut deadline = Deadline::new("the comparison to stop running", 120, 4800);
     loop {
         h.run_steps(1);
         let s = h.state().compare().state().expect("a run");
@@ -64,7 +69,7 @@ fn run_while(h: &mut Harness<'static, FtApp>, until: impl Fn(&FtApp) -> bool) ->
             h.run_steps(2);
             return s;
         }
-        assert!(t0.elapsed() < Duration::from_secs(120), "still running");
+        deadline.frame();
     }
 }
 
@@ -285,9 +290,9 @@ fn a_threaded_run_equals_the_core_and_exports_its_csv() {
     open(&mut h);
     h.get_by_label(RUN).click();
     h.run_steps(1);
-    let t0 = Instant::now();
+    let mut deadline = Deadline::new("the threaded comparison to finish", 120, 4800);
     while h.state().compare().state() == Some(RunState::Running) {
-        assert!(t0.elapsed() < Duration::from_secs(120), "still running");
+        deadline.frame();
         std::thread::sleep(Duration::from_millis(5));
         h.run_steps(1);
     }

@@ -5,10 +5,12 @@
 //! pose; a joint of seven locked leaves a single point.
 
 mod common;
+mod deadline;
 
 use std::time::{Duration, Instant};
 
 use common::click_at;
+use deadline::Deadline;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use ftarm::kernel::Chain;
@@ -52,12 +54,9 @@ fn trace(h: &mut Harness<'static, FtApp>) -> f64 {
     }
     h.get_by_label(manifold_panel::TRACE).click();
     h.step();
-    let t0 = Instant::now();
+    let mut deadline = Deadline::new("the manifold trace to finish", 120, 4800);
     while h.state().manifold().is_tracing() {
-        assert!(
-            t0.elapsed() < Duration::from_secs(120),
-            "trace still running"
-        );
+        deadline.frame();
         std::thread::sleep(Duration::from_millis(5));
         h.step();
     }

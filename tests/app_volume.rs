@@ -4,7 +4,9 @@
 //! for this robot and are refused, by name, for another robot or length scale; the picture's
 //! crop and the box mesh.
 
-use std::time::{Duration, Instant};
+mod deadline;
+
+use deadline::Deadline;
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
@@ -79,12 +81,12 @@ fn a_grid_run_fills_the_view_and_the_threshold_and_clipping_plane_count_what_is_
     // Coarse to fine: once the centre cell is done every cell is drawn, those not computed
     // yet with the shares of their nearest completed coarser cell (faded), fewer and fewer.
     let mut frames = Vec::new();
-    let t0 = Instant::now();
+    let mut deadline = Deadline::new("the volume run to finish", 120, 4800);
     while h.state().analyses().state() == Some(RunState::Running) {
         h.run_steps(1);
         let v = &h.state().analyses().volume.view;
         frames.push((h.state().view().cells_drawn(), v.estimated()));
-        assert!(t0.elapsed() < Duration::from_secs(120), "still running");
+        deadline.frame();
     }
     h.run_steps(2);
     let Some(Outcome::Volume(v)) = h.state().analyses().outcome() else {

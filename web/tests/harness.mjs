@@ -123,10 +123,12 @@ export async function frames(page, n, at, what = `${n} more frames`) {
 // pass). `at(rect)` picks the point (the centre by default). Returns {s, point}.
 async function hover(page, rectOf, what, opts = {}) {
   const pick = opts.at || centre;
-  let seen = null, point = null;
+  let seen = null, point = null, k = 0;
   const nudge = async () => {
     if (point) {
-      await page.mouse.move(point[0], point[1]);
+      // A pixel down every other poll: a move to where the pointer is may draw no frame.
+      k ^= 1;
+      await page.mouse.move(point[0], point[1] + k);
     } else if (opts.nudge) {
       await page.mouse.move(opts.nudge[0], opts.nudge[1] + Math.random());
     }
