@@ -2,7 +2,9 @@
 # End-to-end checks of the visualiser beyond `cargo test` (items 3–5 of issue 3):
 #   1. web/build.sh        — toolchain (if missing) + wasm build into dist/
 #   2. web/tests/          — chromium + playwright-core: canvas, slider, self-motion, no
-#                            console errors; prints steps/s while drawing and the .wasm size
+#                            console errors; prints steps/s while drawing and the .wasm size;
+#                            every step waits on the app's status (harness.mjs, issue 31;
+#                            harness.test.mjs tests that waiting first)
 #   2b. web/tests/soak.mjs — 1-minute browser soak (FTARM_SOAK_SECONDS)
 #   3. tests/native_xvfb.sh — the native binary under Xvfb renders frames through wgpu
 # Usage: web/test.sh   (FTARM_SKIP_BUILD=1 reuses dist/; FTARM_BROWSER_MODES=webgl to skip WebGPU)
@@ -25,6 +27,8 @@ fi
 if [ ! -d web/node_modules/playwright-core ]; then
     (cd web && npm ci --no-audit --no-fund 2>/dev/null || npm install --no-audit --no-fund)
 fi
+# The tests' waiting itself (harness.mjs against a simulated app; no browser, a second).
+node web/tests/harness.test.mjs
 t=$(date +%s)
 node web/tests/browser.test.mjs
 log "browser test: $(( $(date +%s) - t )) s"
