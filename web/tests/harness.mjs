@@ -161,7 +161,7 @@ export async function click(page, rectOf, acted, what, opts = {}) {
     await page.mouse.up();
     const i0 = s0.inputs;
     const got = await until(page, (s) => s.inputs.releases > i0.releases, `${what}: the release received`,
-      { nudge: point, seconds: 20, frames: 40, keys: opts.keys }).catch((e) => { notes.push(e.message); return null; });
+      { nudge: point, seconds: 20, frames: 40, cap: 120, keys: opts.keys }).catch((e) => { notes.push(e.message); return null; });
     if (!got) continue;
     if (!(got.inputs.clicks > i0.clicks) || !near(got.inputs.last_click, point)) {
       notes.push(`attempt ${attempt}: the release arrived but not as a click at ${point} (inputs ${JSON.stringify(got.inputs)})`);
