@@ -346,3 +346,50 @@ fn a_bad_robot_file_shows_an_error_and_keeps_the_robot() {
     let robot = preset("modified").expect("preset");
     assert_eq!(h.state().model().robot().spec(), robot.spec());
 }
+
+/// The status's `inputs` (issue 31): what the browser tests wait on. A click on Play counts
+/// one press, one release and one click at its position (and plays); a key press counts; a
+/// file that reaches the app counts as a load.
+#[test]
+fn the_status_counts_the_inputs_the_app_received() {
+    use ftarm_app::file_io::Loaded;
+    let mut h = harness(FtApp::default());
+    let inputs = |h: &Harness<'static, FtApp>| h.state().status().expect("status").inputs;
+    let i0 = inputs(&h);
+    assert_eq!((i0.presses, i0.releases, i0.clicks, i0.keys), (0, 0, 0, 0));
+    let play = h.state().status().expect("status").play.expect("play");
+    let pos = egui::pos2(play[0] + play[2] / 2.0, play[1] + play[3] / 2.0);
+    let button = |pressed| egui::Event::PointerButton {
+        pos,
+        button: egui::PointerButton::Primary,
+        pressed,
+        modifiers: egui::Modifiers::default(),
+    };
+    h.event(egui::Event::PointerMoved(pos));
+    h.step();
+    assert_eq!(inputs(&h).pointer, Some([pos.x, pos.y]));
+    h.event(button(true));
+    h.event(button(false));
+    h.run_steps(2);
+    let i1 = inputs(&h);
+    assert_eq!((i1.presses, i1.releases, i1.clicks), (1, 1, 1), "{i1:?}");
+    assert_eq!(i1.last_click, Some([pos.x, pos.y]));
+    assert!(h.state().selfmotion().is_running(), "the click played");
+    h.event(egui::Event::Key {
+        key: egui::Key::A,
+        physical_key: None,
+        pressed: true,
+        repeat: false,
+        modifiers: egui::Modifiers::default(),
+    });
+    h.run_steps(1);
+    assert_eq!(inputs(&h).keys, 1);
+    // The file counters are the process's (other tests may load files at the same time).
+    let loads = inputs(&h).loads;
+    h.state_mut().robot_panel_mut().files_mut().deliver(Loaded {
+        name: "good.json".to_owned(),
+        text: Ok(preset("modified").expect("preset").spec().to_json()),
+    });
+    h.run_steps(2);
+    assert!(inputs(&h).loads > loads, "{:?}", inputs(&h));
+}
