@@ -4,7 +4,7 @@
 // started and cancelled. Fails on any console error or page error, on a status that is not
 // finite, on a frame gap over the responsiveness limit (UI unresponsive: no frame within the
 // limit of an action, and no requestAnimationFrame gap over it once the app runs; the limit is
-// 2 s or 10 times the 95th percentile of the page's frame gaps so far, whichever is longer, so
+// 2 s or 5 times the 95th percentile of the page's frame gaps so far, whichever is longer, so
 // that a busy machine's uniformly slower frames pass and one long block still fails), on a bad
 // file load that does not show an error or changes the robot, on too few JS heap samples (one every 5 s, at least 6) or a
 // missing heap metric, or on JS heap growth without bound. Prints frame-time percentiles, heap
@@ -24,6 +24,13 @@ const seconds = Number(process.env.FTARM_SOAK_SECONDS || 600);
 let seed = Number(process.env.FTARM_SOAK_SEED || 1);
 const rand = () => { seed = (seed * 1103515245 + 12345) % 2147483648; return seed / 2147483648; };
 const pick = (xs) => xs[Math.floor(rand() * xs.length)];
+
+// The responsiveness limit of `gaps` (ms): 2 s, or 5 times their 95th percentile.
+function limitOf(gaps) {
+  if (!gaps.length) return 2000;
+  const sorted = [...gaps].sort((a, b) => a - b);
+  return Math.max(2000, 5 * sorted[Math.floor(0.95 * (sorted.length - 1))]);
+}
 
 async function main() {
   if (!existsSync(join(dist, "index.html"))) throw new Error(`no ${dist}/index.html: run web/build.sh`);
@@ -64,25 +71,37 @@ async function main() {
     // Frame gaps count from here: loading and compiling the wasm is not a frame gap.
     await page.evaluate(() => window.__ftarmGaps.splice(0));
     const t0 = Date.now();
-    let nextHeap = 0;
-    // The responsiveness limit (see the top): 2 s, or 10 times the 95th percentile of the
-    // frame gaps measured so far.
-    const seen = [];
-    const gapLimit = () => {
-      if (seen.length < 20) return 2000;
-      const sorted = [...seen].sort((a, b) => a - b);
-      return Math.max(2000, 10 * sorted[Math.floor(0.95 * (sorted.length - 1))]);
-    };
-    const takeGaps = async () => {
-      const g = await page.evaluate(() => window.__ftarmGaps.splice(0));
-      for (const x of g) {
-        if (x > gapLimit()) throw new Error(`frame gap of ${x.toFixed(0)} ms (limit ${gapLimit().toFixed(0)} ms) after ${seen.length} frames`);
-        seen.push(x);
+    // A JS heap sample every 5 s of the soak, on a timer of its own (a busy machine makes each
+    // action slower, not the samples fewer).
+    let nextHeap = 0, heapError = null, sampling = false;
+    const heapSample = async () => {
+      if (sampling || heapError || Date.now() - t0 < nextHeap) return;
+      sampling = true;
+      try {
+        const { metrics } = await cdp.send("Performance.getMetrics");
+        const used = metrics.find((m) => m.name === "JSHeapUsedSize")?.value;
+        if (typeof used !== "number" || !(used > 0)) throw new Error(`no JSHeapUsedSize metric: ${JSON.stringify(metrics.map((m) => m.name))}`);
+        heap.push(used);
+        nextHeap += 5000;
+      } catch (e) {
+        heapError = e;
+      } finally {
+        sampling = false;
       }
-      gaps.push(...g);
     };
+    const sampler = setInterval(() => { if (Date.now() - t0 < seconds * 1000) heapSample(); }, 500);
+    // The responsiveness limit (see the top): 2 s, or 5 times the 95th percentile of the
+    // frame gaps measured so far.
+    // (The limit is checked on every gap at the end, against all of them; while the soak runs,
+    // the wait for a frame after each action uses the limit of the gaps so far.)
+    const gapLimit = () => limitOf(gaps);
+    const takeGaps = async () => { gaps.push(...(await page.evaluate(() => window.__ftarmGaps.splice(0)))); };
     const view = (await status(page)).view;
     const viewC = [view[0] + view[2] / 2, view[1] + view[3] / 2];
+    // Calibration: 20 frame gaps of the page at rest (nudged) before the first action.
+    await until(page, () => gaps.length >= 20, "20 frame gaps before the first action", {
+      nudge: async () => { await page.mouse.move(viewC[0], viewC[1] + Math.random()); await takeGaps(); },
+    });
     // A soak action's click: waits until the app has it (retried only when it was not
     // received), and that the app drew the frame after it.
     const act = (rectOf, what) => click(page, rectOf, () => true, what, { nudge: viewC });
@@ -155,14 +174,11 @@ async function main() {
       }
       await takeGaps();
       await sleep(100 + 400 * rand());
-      if (Date.now() - t0 >= nextHeap) {
-        const { metrics } = await cdp.send("Performance.getMetrics");
-        const used = metrics.find((m) => m.name === "JSHeapUsedSize")?.value;
-        if (typeof used !== "number" || !(used > 0)) throw new Error(`no JSHeapUsedSize metric: ${JSON.stringify(metrics.map((m) => m.name))}`);
-        heap.push(used);
-        nextHeap += 5000;
-      }
+      await heapSample();
     }
+    await heapSample();
+    clearInterval(sampler);
+    if (heapError) throw heapError;
     await takeGaps();
   } finally {
     if (context) await context.close();
@@ -177,6 +193,10 @@ async function main() {
   console.log(`JS heap MiB: ${heap.map(mb).join(" ")}`);
   if (errors.length) throw new Error(`console/page errors:\n  ${errors.join("\n  ")}`);
   if (!gaps.length) throw new Error("no frame gaps measured");
+  const limit = limitOf(gaps);
+  const maxGap = Math.max(...gaps);
+  console.log(`responsiveness limit ${limit.toFixed(0)} ms (2 s or 5 × the p95 frame gap), longest gap ${maxGap.toFixed(0)} ms`);
+  if (!(maxGap <= limit)) throw new Error(`frame gap of ${maxGap.toFixed(0)} ms (limit ${limit.toFixed(0)} ms) in ${gaps.length} frames`);
   if (heap.length < 6) throw new Error(`only ${heap.length} JS heap samples (need 6: run at least 30 s)`);
   const third = Math.floor(heap.length / 3);
   const avg = (xs) => xs.reduce((a, b) => a + b, 0) / xs.length;
