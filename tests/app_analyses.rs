@@ -210,7 +210,8 @@ fn bad_parameters_are_refused_by_name() {
     let e = AnyJob::new(&Spec::SigmaAve(few.clone()), &robot, robot.home()).expect_err("few");
     assert_eq!(e, AnalysisError::Invalid(few.check().expect_err("check")));
     assert!(
-        e.to_string().starts_with("configs: must be between 2 and 1000000000, got 1"),
+        e.to_string()
+            .starts_with("configs: must be between 2 and 1000000000, got 1"),
         "{e}"
     );
     let backwards = TrajectoryConfig {

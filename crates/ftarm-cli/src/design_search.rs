@@ -7,17 +7,17 @@ use std::fmt::Write as _;
 use clap::{Args, ValueEnum};
 use ftarm::analysis::cell_list;
 use ftarm::analysis::design_search::{
-    BestKConfig, D7Row, DesignSearchConfig, DesignUnit, SigmaAveConfig, SigmaAveTable,
-    best_k_search, sigma_ave,
+    BestKConfig, D7Row, DesignSearchConfig, SigmaAveConfig, SigmaAveTable, best_k_search, sigma_ave,
 };
-use ftarm::analysis::merge::Merged;
 use ftarm::analysis::optimize::OptimizeConfig;
-use ftarm::analysis::partial::StudyId;
 use ftarm::error::{Error, Result};
+use ftarm::study::design_search::DesignSearchStudy;
+use ftarm::study::merge::Merged;
 
 use crate::args::{RunOptions, finite_f64, flag_named, print_json};
 use crate::progress::{with_progress, write_file};
-use crate::sharding::{Outputs, write_partial};
+use crate::sharding::{Outputs, run_shard};
+use crate::studies::Rendered;
 use crate::svg::{Series, check_plot_path, line_chart, stack, write_plot};
 use crate::theta_list::parse_list;
 
@@ -251,8 +251,8 @@ struct Found {
 
 /// Refuses an output of a part that is not run: `--csv` is the σave table (part sigma),
 /// `--csv-k` the best-K table (part k).
-fn check_outputs(a: &Rendering, config: &DesignSearchConfig) -> Result<()> {
-    if a.out.csv.is_some() && config.sigma.is_none() {
+fn check_outputs(a: &Outputs, config: &DesignSearchConfig) -> Result<()> {
+    if a.csv.is_some() && config.sigma.is_none() {
         return Err(Error::invalid(
             "--csv",
             "writes the sigma_ave table of part sigma, which this run does not have (--csv-k writes part k's table)",
@@ -268,19 +268,19 @@ fn check_outputs(a: &Rendering, config: &DesignSearchConfig) -> Result<()> {
 }
 
 /// Writes the outputs of a design search (the run's or the merge's).
-fn render(a: &Rendering, config: &DesignSearchConfig, f: &Found) -> Result<()> {
+fn render(a: &Outputs, config: &DesignSearchConfig, f: &Found) -> Result<()> {
     check_outputs(a, config)?;
     // The design arms of §III (`modified_arm`) keep the preset's L = 1 m: the paper's units.
     let length_scale =
         ftarm::analysis::design_search::modified_arm(1.0, 0.0).map_or(1.0, |r| r.length_scale());
     let with_l = |csv: String| format!("# length scale L = {length_scale} m\n{csv}");
-    if let (Some(path), Some(t)) = (&a.out.csv, &f.sigma) {
+    if let (Some(path), Some(t)) = (&a.csv, &f.sigma) {
         write_file("--csv", path, &with_l(t.to_csv()))?;
     }
     if let (Some(path), Some(rows)) = (&a.csv_k, &f.rows) {
         write_file("--csv-k", path, &with_l(k_csv(rows)))?;
     }
-    if let Some(path) = &a.out.plot {
+    if let Some(path) = &a.plot {
         let svg = plot(
             config.sigma.as_ref().zip(f.sigma.as_ref()),
             config.best_k.as_ref().zip(f.rows.as_deref()),
@@ -294,7 +294,7 @@ fn render(a: &Rendering, config: &DesignSearchConfig, f: &Found) -> Result<()> {
         .or(config.best_k.as_ref().map(|c| c.optimize.seed))
         .unwrap_or_default();
     let k = config.best_k.as_ref();
-    if a.out.json {
+    if a.json {
         let v = serde_json::json!({
             "length_scale": length_scale,
             "seed": seed,
@@ -318,17 +318,6 @@ fn render(a: &Rendering, config: &DesignSearchConfig, f: &Found) -> Result<()> {
     Ok(())
 }
 
-/// The outputs of a design search and the `--csv-k` file.
-pub struct Rendering {
-    /// `--json`, `--csv`, `--plot`.
-    pub out: Outputs,
-    /// `--csv-k`.
-    pub csv_k: Option<String>,
-}
-
-/// The study's name in partial files.
-pub const STUDY: &str = "design-search";
-
 /// Runs `ftarm design-search`: the whole search, or one shard of its units (σave chunks,
 /// then d7 rows) into a partial file.
 pub fn run(a: &DesignSearchArgs) -> Result<()> {
@@ -342,44 +331,19 @@ pub fn run(a: &DesignSearchArgs) -> Result<()> {
         json: a.json,
         csv: a.csv.clone(),
         plot: a.plot.clone(),
-        seconds: 0.0,
-        result: None,
-    };
-    let rendering = Rendering {
-        out,
         csv_k: a.csv_k.clone(),
+        ..Outputs::default()
     };
-    check_outputs(&rendering, &config)?;
+    check_outputs(&out, &config)?;
     let t0 = std::time::Instant::now();
-    if let Some((shard, path)) = a.run.shard.plan(&rendering.out)? {
-        if a.csv_k.is_some() {
-            return Err(Error::invalid("--partial", "give --csv-k to `ftarm merge`"));
-        }
-        let units = with_progress("design search", a.run.threads, |ctl| {
-            config.run_units(shard.range(config.units()), ctl)
-        })?;
-        let sigma_chunks = units
-            .iter()
-            .filter(|u| matches!(u, DesignUnit::SigmaChunk(_)))
-            .count();
-        let id = StudyId::new(STUDY, None, None, &config)?;
-        let secs = t0.elapsed().as_secs_f64();
-        // The σave chunks come first; their share of the time is not measured apart.
-        let parts = if sigma_chunks == units.len() {
-            vec![secs, 0.0]
-        } else {
-            vec![0.0, secs]
-        };
-        return write_partial(
-            &path,
-            id,
-            (shard, config.units()),
-            &units,
-            t0,
-            a.run.threads,
-            parts,
-        );
+    if a.csv_k.is_some() && a.run.shard.plan(&out)?.is_some() {
+        return Err(Error::invalid("--partial", "give --csv-k to `ftarm merge`"));
     }
+    let study = DesignSearchStudy { config };
+    if run_shard(&study, &a.run, &out)? {
+        return Ok(());
+    }
+    let config = &study.config;
     let sigma = match &config.sigma {
         Some(c) => Some(with_progress("sigma_ave", a.run.threads, |ctl| {
             sigma_ave(c, ctl)
@@ -400,27 +364,33 @@ pub fn run(a: &DesignSearchArgs) -> Result<()> {
         t_sigma,
         t_k,
     };
-    render(&rendering, &config, &found)
+    render(&out, config, &found)
 }
 
-/// The outputs of merged design-search shards: the single run's.
-pub fn merged(m: &Merged, r: &Rendering) -> Result<()> {
-    let config: DesignSearchConfig = m.config()?;
-    config.check().map_err(|e| e.within("the parts' config"))?;
-    let units: Vec<Option<DesignUnit>> = m.decode()?;
-    let (sigma, rows) = config.result(&units)?;
-    let t = |i: usize| {
-        if r.out.seconds > 0.0 {
-            m.part_seconds.get(i).copied().unwrap_or(0.0)
-        } else {
-            0.0
-        }
-    };
-    let found = Found {
-        sigma,
-        rows,
-        t_sigma: t(0),
-        t_k: t(1),
-    };
-    render(r, &config, &found)
+impl Rendered for DesignSearchStudy {
+    const LABEL: &'static str = "design search";
+    const CSV_K: bool = true;
+
+    /// The single run's outputs, each step's time the sum of the shards'.
+    fn render_merged(
+        &self,
+        (sigma, rows): (Option<SigmaAveTable>, Option<Vec<D7Row>>),
+        m: &Merged,
+        out: &Outputs,
+    ) -> Result<()> {
+        let t = |i: usize| {
+            if out.seconds > 0.0 {
+                m.part_seconds.get(i).copied().unwrap_or(0.0)
+            } else {
+                0.0
+            }
+        };
+        let found = Found {
+            sigma,
+            rows,
+            t_sigma: t(0),
+            t_k: t(1),
+        };
+        render(out, &self.config, &found)
+    }
 }

@@ -315,8 +315,7 @@ fn validate(command: &Command) -> ftarm::error::Result<()> {
         json,
         csv: csv.clone(),
         plot: plot.clone(),
-        seconds: 0.0,
-        result: None,
+        ..Outputs::default()
     };
     let with_result = |mut o: Outputs, result: &Option<String>| {
         o.result.clone_from(result);
@@ -389,9 +388,9 @@ fn validate(command: &Command) -> ftarm::error::Result<()> {
             check_plot_path(a.plot.as_deref())?;
             let parts = match &a.status {
                 Some(dir) => merge::status_parts(dir, |_| ())?,
-                None => ftarm::analysis::merge::read_parts(&a.parts)?,
+                None => ftarm::study::merge::read_parts(&a.parts)?,
             };
-            ftarm::analysis::merge::merge(parts, a.allow_partial || a.status.is_some()).map(|_| ())
+            ftarm::study::merge::merge(parts, a.allow_partial || a.status.is_some()).map(|_| ())
         }
     }
 }

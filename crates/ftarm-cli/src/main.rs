@@ -19,6 +19,7 @@ mod report;
 mod selfmotion;
 mod sharding;
 mod slice;
+mod studies;
 mod svg;
 mod text;
 mod theta_list;

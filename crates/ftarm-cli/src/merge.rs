@@ -1,15 +1,16 @@
-//! `ftarm merge`: the partial files of a sharded study ([`ftarm::analysis::merge`]) → the same
+//! `ftarm merge`: the partial files of a sharded study ([`ftarm::study::merge`]) → the same
 //! `--json`, `--csv`, `--plot` and text outputs as the single-process run; `--status DIR`
 //! lists the done and missing shards and the estimate so far.
 
 use crate::out::outln;
 use clap::Args;
 
-use ftarm::analysis::merge::{Merged, list, merge, parts_in, read_parts};
-use ftarm::analysis::partial::Partial;
 use ftarm::error::{Error, Result};
+use ftarm::study::merge::{Merged, list, merge, parts_in, read_parts};
+use ftarm::study::partial::Partial;
 
 use crate::sharding::Outputs;
+use crate::studies::names;
 use crate::svg::check_plot_path;
 
 /// Arguments of `ftarm merge`.
@@ -47,52 +48,42 @@ pub struct MergeArgs {
     pub no_timings: bool,
 }
 
-/// The study's outputs of `m`.
-fn render(m: &Merged, out: &Outputs, csv_k: Option<&String>) -> Result<()> {
-    let with_result = [
-        crate::workspace::STUDY,
-        crate::slice::STUDY,
-        crate::volume::STUDY,
-    ];
+/// The study's outputs of `m`, through its entry in [`crate::studies::STUDIES`].
+fn render(m: &Merged, out: &Outputs) -> Result<()> {
+    let study = crate::studies::find(&m.id.study);
     let refuse = |option: &str, what: &str| {
         Err(Error::invalid(
             option,
             format!("{what}; the parts are of '{}'", m.id.study),
         ))
     };
-    if csv_k.is_some() && m.id.study != crate::design_search::STUDY {
-        return refuse("--csv-k", "is design-search's best-K table");
+    if out.csv_k.is_some() && !study.is_some_and(|s| s.csv_k) {
+        let csv_k = names(|s| s.csv_k);
+        return refuse("--csv-k", &format!("is {csv_k}'s best-K table"));
     }
-    if out.plot.is_some() && m.id.study == crate::optimize::STUDY {
-        return refuse("--plot", "optimize draws no plot");
+    if out.plot.is_some() && study.is_some_and(|s| !s.plot) {
+        return refuse("--plot", &format!("{} draws no plot", m.id.study));
     }
-    if out.result.is_some() && !with_result.contains(&m.id.study.as_str()) {
+    if out.result.is_some() && !study.is_some_and(|s| s.result_file) {
         return Err(Error::invalid(
             "--result",
             format!(
-                "result files are for workspace, slice and volume studies, the parts are of '{}'",
+                "result files are for {} studies, the parts are of '{}'",
+                names(|s| s.result_file),
                 m.id.study
             ),
         ));
     }
-    match m.id.study.as_str() {
-        crate::design_search::STUDY => crate::design_search::merged(
-            m,
-            &crate::design_search::Rendering {
-                out: out.clone(),
-                csv_k: csv_k.cloned(),
-            },
-        ),
-        crate::workspace::STUDY => crate::workspace::merged(m, out),
-        crate::slice::STUDY => crate::slice::merged(m, out),
-        crate::volume::STUDY => crate::volume::merged(m, out),
-        crate::optimize::STUDY => crate::optimize::merged(m, out),
-        crate::trajectory::STUDY => crate::trajectory::merged(m, out),
-        other => Err(Error::invalid(
+    let Some(study) = study else {
+        return Err(Error::invalid(
             "merge",
-            format!("the parts are of study '{other}', which this ftarm cannot merge"),
-        )),
-    }
+            format!(
+                "the parts are of study '{}', which this ftarm cannot merge",
+                m.id.study
+            ),
+        ));
+    };
+    (study.merged)(m, out)
 }
 
 /// The readable partial files of `--status DIR` (each unreadable one handed to `unreadable`);
@@ -139,7 +130,11 @@ fn status(dir: &str, out: &Outputs) -> Result<()> {
         m.timings.iter().map(|t| t.1).fold(0.0, f64::max)
     );
     outln!("estimate so far:");
-    render(&m, out, None)
+    let out = Outputs {
+        csv_k: None,
+        ..out.clone()
+    };
+    render(&m, &out)
 }
 
 /// Runs `ftarm merge`.
@@ -150,6 +145,7 @@ pub fn run(a: &MergeArgs) -> Result<()> {
         csv: a.csv.clone(),
         plot: a.plot.clone(),
         result: a.result.clone(),
+        csv_k: a.csv_k.clone(),
         seconds: 0.0,
     };
     ftarm::file::refuse_overwriting_inputs(
@@ -179,5 +175,5 @@ pub fn run(a: &MergeArgs) -> Result<()> {
     if !a.no_timings {
         out.seconds = m.seconds();
     }
-    render(&m, &out, a.csv_k.as_ref())
+    render(&m, &out)
 }

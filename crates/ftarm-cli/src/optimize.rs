@@ -6,20 +6,18 @@ use std::fmt::Write as _;
 
 use clap::Args;
 
-use ftarm::analysis::merge::Merged;
-use ftarm::analysis::optimize::{
-    Candidate, OptimizeConfig, OptimizeResult, OptimizeUnit, optimize, optimize_result,
-    optimize_units,
-};
-use ftarm::analysis::partial::StudyId;
+use ftarm::analysis::optimize::{Candidate, OptimizeConfig, OptimizeResult, optimize};
 use ftarm::error::Result;
+use ftarm::study::merge::Merged;
+use ftarm::study::optimize::OptimizeStudy;
 
 use crate::args::{RunOptions, finite_f64, flag_named, length_scale_line, print_json};
 use ftarm::analysis::cell_list;
 use ftarm::model::robot::Robot;
 
 use crate::progress::{with_progress, write_file};
-use crate::sharding::{Outputs, write_partial};
+use crate::sharding::{Outputs, run_shard};
+use crate::studies::Rendered;
 
 /// Arguments of `ftarm optimize`.
 #[derive(Debug, Args)]
@@ -147,9 +145,6 @@ fn render(
     Ok(())
 }
 
-/// The study's name in partial files.
-pub const STUDY: &str = "optimize";
-
 /// Runs `ftarm optimize`: every start, or one shard of the starts (with its best `--refine`
 /// refined) into a partial file.
 pub fn run(a: &OptimizeArgs) -> Result<()> {
@@ -161,25 +156,24 @@ pub fn run(a: &OptimizeArgs) -> Result<()> {
         ..Outputs::default()
     };
     let t0 = std::time::Instant::now();
-    if let Some((shard, path)) = a.run.shard.plan(&out)? {
-        let units = with_progress("optimize", a.run.threads, |c| {
-            optimize_units(&robot, &config, shard.range(config.starts), c)
-        })?;
-        let id = StudyId::new(STUDY, Some(robot.spec()), None, &config)?;
-        let total = (shard, config.starts);
-        return write_partial(&path, id, total, &units, t0, a.run.threads, Vec::new());
+    let study = OptimizeStudy { robot, config };
+    if run_shard(&study, &a.run, &out)? {
+        return Ok(());
     }
-    let res = with_progress("optimize", a.run.threads, |c| optimize(&robot, &config, c))?;
+    let (robot, config) = (&study.robot, &study.config);
+    let res = with_progress(OptimizeStudy::LABEL, a.run.threads, |c| {
+        optimize(robot, config, c)
+    })?;
     out.seconds = a.run.shard.seconds(t0);
-    render(&out, &robot, &config, &res)
+    render(&out, robot, config, &res)
 }
 
-/// The outputs of merged optimize shards: the single run's (the starts present otherwise).
-pub fn merged(m: &Merged, out: &Outputs) -> Result<()> {
-    let robot = m.robot()?;
-    let config: OptimizeConfig = m.config()?;
-    config.check().map_err(|e| e.within("the parts' config"))?;
-    let units: Vec<OptimizeUnit> = m.decode()?.into_iter().flatten().collect();
-    let res = optimize_result(&robot, &config, &units)?;
-    render(out, &robot, &config, &res)
+impl Rendered for OptimizeStudy {
+    const LABEL: &'static str = "optimize";
+    const PLOT: bool = false;
+
+    /// The single run's outputs (the starts present otherwise).
+    fn render_merged(&self, res: OptimizeResult, _: &Merged, out: &Outputs) -> Result<()> {
+        render(out, &self.robot, &self.config, &res)
+    }
 }

@@ -1,20 +1,15 @@
 //! `--shard I/N`, `--partial FILE.json` and `--no-timings` of every study: a shard runs its
-//! block of the study's units ([`ftarm::analysis::shard`]) and writes them to a partial file
+//! block of the study's units ([`ftarm::study::shard`]) and writes them to a partial file
 //! for `ftarm merge`; the outputs (`--json`, `--csv`, `--plot`) are the merge's.
 
-use std::ops::Range;
 use std::time::Instant;
 
-use serde::Serialize;
-
-use ftarm::analysis::partial::{Partial, StudyId};
-use ftarm::analysis::shard::Shard;
-use ftarm::analysis::workspace::PoseOutcome;
-use ftarm::analysis::{AnalysisError, Control};
 use ftarm::error::{Error, Result};
+use ftarm::study::shard::Shard;
 
 use crate::args::RunOptions;
 use crate::progress::with_progress;
+use crate::studies::Rendered;
 
 /// The sharding options of a study.
 #[derive(Debug, Clone, clap::Args)]
@@ -51,6 +46,8 @@ pub struct Outputs {
     pub plot: Option<String>,
     /// `--result FILE.json` (workspace, slice and volume): the result file for the app.
     pub result: Option<String>,
+    /// `--csv-k FILE` (design-search): the best-K-per-d7 table.
+    pub csv_k: Option<String>,
     /// Seconds to report.
     pub seconds: f64,
 }
@@ -85,36 +82,35 @@ impl ShardArgs {
     }
 }
 
-/// Writes the partial file of `shard` (results `data` of its units out of `units`) to `path`
-/// (atomically, so a killed shard leaves no partial file)
-/// and says so on stderr; `part_seconds` are the seconds of each part of a study in parts.
-pub fn write_partial<T: Serialize>(
-    path: &str,
-    id: StudyId,
-    (shard, units): (Shard, usize),
-    data: &[T],
-    t0: Instant,
-    threads: Option<usize>,
-    part_seconds: Vec<f64>,
-) -> Result<()> {
+/// Runs shard I of N of `study` into the partial file the options name (`Ok(true)`,
+/// written atomically, so a killed shard leaves none, and said so on stderr), or nothing for
+/// an ordinary run (`Ok(false)`).
+pub fn run_shard<S: Rendered>(study: &S, run: &RunOptions, out: &Outputs) -> Result<bool> {
+    let t0 = Instant::now();
+    let Some((shard, path)) = run.shard.plan(out)? else {
+        return Ok(false);
+    };
+    let units = study.units()?;
+    let done = with_progress(S::LABEL, run.threads, |c| {
+        study.run_units(shard.range(units), c)
+    })?;
     let seconds = t0.elapsed().as_secs_f64();
-    let threads = threads.unwrap_or_else(rayon::current_num_threads);
-    let mut part = Partial::new(id, shard, units, data, seconds, threads)?;
-    part.part_seconds = part_seconds;
-    crate::progress::write_file("--partial", path, &part.to_json())?;
+    let threads = run.threads.unwrap_or_else(rayon::current_num_threads);
+    let part = ftarm::study::partial_of(study, (shard, units), &done, seconds, threads)?;
+    crate::progress::write_file("--partial", &path, &part.to_json())?;
     let r = shard.range(units);
     eprintln!(
         "shard {shard}: units {}..{} of {units} written to {path} ({seconds:.2} s)",
         r.start, r.end
     );
-    Ok(())
+    Ok(true)
 }
 
 /// Writes the `--csv` (the study's CSV behind its `# ftarm-result` header) and `--result`
 /// (the result file's JSON) of `out`, building the result file only when one is asked for.
 pub fn write_result_outputs(
     out: &Outputs,
-    file: impl FnOnce() -> Result<ftarm::analysis::result_file::ResultFile>,
+    file: impl FnOnce() -> Result<ftarm::study::result_file::ResultFile>,
 ) -> Result<()> {
     if out.csv.is_none() && out.result.is_none() {
         return Ok(());
@@ -127,40 +123,4 @@ pub fn write_result_outputs(
         crate::progress::write_file("--result", path, &file.to_json())?;
     }
     Ok(())
-}
-
-/// Runs a study of independent poses (`slice`, `volume`) under `run`: shard I of N of its
-/// `units` into the partial file `out` names (`Ok(None)`), or the whole study (`Ok(Some(r))`,
-/// with `out.seconds` set). `id` identifies the run in the partial file.
-pub fn run_pose_grid<R: Send>(
-    study: &str,
-    run: &RunOptions,
-    out: &mut Outputs,
-    id: impl FnOnce() -> Result<StudyId>,
-    units: impl FnOnce() -> std::result::Result<usize, AnalysisError>,
-    outcomes: impl FnOnce(
-        Range<usize>,
-        Control<'_>,
-    ) -> std::result::Result<Vec<PoseOutcome>, AnalysisError>
-    + Send,
-    whole: impl FnOnce(Control<'_>) -> std::result::Result<R, AnalysisError> + Send,
-) -> Result<Option<R>> {
-    let t0 = Instant::now();
-    if let Some((shard, path)) = run.shard.plan(out)? {
-        let units = units().map_err(|e| Error::invalid(study, e.to_string()))?;
-        let done = with_progress(study, run.threads, |c| outcomes(shard.range(units), c))?;
-        write_partial(
-            &path,
-            id()?,
-            (shard, units),
-            &done,
-            t0,
-            run.threads,
-            Vec::new(),
-        )?;
-        return Ok(None);
-    }
-    let r = with_progress(study, run.threads, whole)?;
-    out.seconds = run.shard.seconds(t0);
-    Ok(Some(r))
 }

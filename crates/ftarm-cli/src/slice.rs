@@ -4,18 +4,16 @@
 use crate::out::outln;
 use clap::{Args, ValueEnum};
 
-use ftarm::analysis::merge::Merged;
-use ftarm::analysis::partial::StudyId;
-use ftarm::analysis::result_file::{ResultBody, ResultFile};
-use ftarm::analysis::slice::{
-    Plane, SliceConfig, SliceQuantity, SliceResult, slice, slice_outcomes, slice_result,
-    slice_units,
-};
-use ftarm::analysis::workspace::PoseOutcome;
-use ftarm::error::{Error, Result};
+use ftarm::analysis::slice::{Plane, SliceConfig, SliceQuantity, SliceResult, slice};
+use ftarm::error::Result;
+use ftarm::study::merge::Merged;
+use ftarm::study::result_file::{ResultBody, ResultFile};
+use ftarm::study::slice::SliceStudy;
 
 use crate::args::{DesignArgs, RunOptions, finite_f64, flag_named, print_json};
-use crate::sharding::{Outputs, run_pose_grid, write_result_outputs};
+use crate::progress::with_progress;
+use crate::sharding::{Outputs, run_shard, write_result_outputs};
+use crate::studies::Rendered;
 use crate::svg::{check_plot_path, heat_scatter, stack, write_plot};
 use crate::workspace::WorkspaceMode;
 
@@ -237,9 +235,6 @@ fn render(
     Ok(())
 }
 
-/// The study's name in partial files.
-pub const STUDY: &str = "slice";
-
 /// Runs `ftarm slice`: the whole slice, or one shard of its poses into a partial file.
 pub fn run(a: &SliceArgs) -> Result<()> {
     let (robot, design) = a.design.load()?;
@@ -250,30 +245,31 @@ pub fn run(a: &SliceArgs) -> Result<()> {
         csv: a.csv.clone(),
         plot: a.plot.clone(),
         result: a.result.clone(),
-        seconds: 0.0,
+        ..Outputs::default()
     };
-    let Some(res) = run_pose_grid(
-        "slice",
-        &a.run,
-        &mut out,
-        || StudyId::new(STUDY, Some(robot.spec()), Some(&design), &config),
-        || slice_units(&robot, &design, &config),
-        |range, c| slice_outcomes(&robot, &design, &config, range, c),
-        |c| slice(&robot, &design, &config, c),
-    )?
-    else {
+    let t0 = std::time::Instant::now();
+    let study = SliceStudy {
+        robot,
+        design,
+        config,
+    };
+    if run_shard(&study, &a.run, &out)? {
         return Ok(());
-    };
-    render(&out, (&robot, &design), &config, &res)
+    }
+    let s = &study;
+    let res = with_progress(SliceStudy::LABEL, a.run.threads, |c| {
+        slice(&s.robot, &s.design, &s.config, c)
+    })?;
+    out.seconds = a.run.shard.seconds(t0);
+    render(&out, (&s.robot, &s.design), &s.config, &res)
 }
 
-/// The outputs of merged slice shards: the single run's (cells of missing shards incomplete).
-pub fn merged(m: &Merged, out: &Outputs) -> Result<()> {
-    let robot = m.robot()?;
-    let design = m.design()?;
-    let config: SliceConfig = m.config()?;
-    let outcomes: Vec<Option<PoseOutcome>> = m.decode()?;
-    let res = slice_result(&robot, &design, &config, &outcomes)
-        .map_err(|e| Error::invalid("the parts' slice", e.to_string()))?;
-    render(out, (&robot, &design), &config, &res)
+impl Rendered for SliceStudy {
+    const LABEL: &'static str = "slice";
+    const RESULT_FILE: bool = true;
+
+    /// The single run's outputs (cells of missing shards incomplete).
+    fn render_merged(&self, res: SliceResult, _: &Merged, out: &Outputs) -> Result<()> {
+        render(out, (&self.robot, &self.design), &self.config, &res)
+    }
 }

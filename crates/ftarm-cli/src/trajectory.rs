@@ -3,17 +3,17 @@
 use crate::out::outln;
 use clap::{Args, ValueEnum};
 
-use ftarm::analysis::merge::Merged;
-use ftarm::analysis::partial::StudyId;
 use ftarm::analysis::trajectory::{
-    Mode, PointMaxima, TrajectoryConfig, TrajectoryPoint, TrajectoryResult, trajectory,
-    trajectory_maxima, trajectory_result, trajectory_units,
+    Mode, TrajectoryConfig, TrajectoryPoint, TrajectoryResult, trajectory,
 };
-use ftarm::error::{Error, Result};
+use ftarm::error::Result;
+use ftarm::study::merge::Merged;
+use ftarm::study::trajectory::TrajectoryStudy;
 
 use crate::args::{DesignArgs, RunOptions, finite_f64, flag_named, print_json};
 use crate::progress::{with_progress, write_file};
-use crate::sharding::{Outputs, write_partial};
+use crate::sharding::{Outputs, run_shard};
+use crate::studies::Rendered;
 use crate::svg::{Series, check_plot_path, line_chart, stack, write_plot};
 
 /// Axis of motion.
@@ -240,9 +240,6 @@ fn render(
     Ok(())
 }
 
-/// The study's name in partial files.
-pub const STUDY: &str = "trajectory";
-
 /// Runs `ftarm trajectory`: the whole line, or (global mode) one shard of its points into a
 /// partial file.
 pub fn run(a: &TrajectoryArgs) -> Result<()> {
@@ -253,40 +250,30 @@ pub fn run(a: &TrajectoryArgs) -> Result<()> {
         json: a.json,
         csv: a.csv.clone(),
         plot: a.plot.clone(),
-        seconds: 0.0,
-        result: None,
+        ..Outputs::default()
     };
     let t0 = std::time::Instant::now();
-    if let Some((shard, path)) = a.run.shard.plan(&out)? {
-        let units = trajectory_units(&config)?;
-        let maxima = with_progress("trajectory", a.run.threads, |c| {
-            trajectory_maxima(&robot, &design, &config, shard.range(units), c)
-        })?;
-        let id = StudyId::new(STUDY, Some(robot.spec()), Some(&design), &config)?;
-        return write_partial(
-            &path,
-            id,
-            (shard, units),
-            &maxima,
-            t0,
-            a.run.threads,
-            Vec::new(),
-        );
+    let study = TrajectoryStudy {
+        robot,
+        design,
+        config,
+    };
+    if run_shard(&study, &a.run, &out)? {
+        return Ok(());
     }
-    let res = with_progress("trajectory", a.run.threads, |c| {
-        trajectory(&robot, &design, &config, c)
+    let s = &study;
+    let res = with_progress(TrajectoryStudy::LABEL, a.run.threads, |c| {
+        trajectory(&s.robot, &s.design, &s.config, c)
     })?;
     out.seconds = a.run.shard.seconds(t0);
-    render(&out, &robot, &config, &res)
+    render(&out, &s.robot, &s.config, &res)
 }
 
-/// The outputs of merged trajectory shards: the single run's (missing points left out).
-pub fn merged(m: &Merged, out: &Outputs) -> Result<()> {
-    let robot = m.robot()?;
-    let design = m.design()?;
-    let config: TrajectoryConfig = m.config()?;
-    let maxima: Vec<Option<PointMaxima>> = m.decode()?;
-    let res = trajectory_result(&robot, &design, &config, maxima)
-        .map_err(|e| Error::invalid("the parts' trajectory", e.to_string()))?;
-    render(out, &robot, &config, &res)
+impl Rendered for TrajectoryStudy {
+    const LABEL: &'static str = "trajectory";
+
+    /// The single run's outputs (missing points left out).
+    fn render_merged(&self, res: TrajectoryResult, _: &Merged, out: &Outputs) -> Result<()> {
+        render(out, &self.robot, &self.config, &res)
+    }
 }

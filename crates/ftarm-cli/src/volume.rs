@@ -4,19 +4,18 @@
 use crate::out::outln;
 use clap::Args;
 
-use ftarm::analysis::merge::Merged;
-use ftarm::analysis::partial::StudyId;
-use ftarm::analysis::result_file::{ResultBody, ResultFile};
 use ftarm::analysis::slice::SliceQuantity;
-use ftarm::analysis::volume::{
-    VolumeConfig, VolumeResult, volume, volume_outcomes, volume_result, volume_units,
-};
-use ftarm::analysis::workspace::PoseOutcome;
-use ftarm::error::{Error, Result};
+use ftarm::analysis::volume::{VolumeConfig, VolumeResult, volume};
+use ftarm::error::Result;
 use ftarm::model::robot::Robot;
+use ftarm::study::merge::Merged;
+use ftarm::study::result_file::{ResultBody, ResultFile};
+use ftarm::study::volume::VolumeStudy;
 
 use crate::args::{DesignArgs, RunOptions, finite_f64, flag_named, print_json};
-use crate::sharding::{Outputs, run_pose_grid, write_result_outputs};
+use crate::progress::with_progress;
+use crate::sharding::{Outputs, run_shard, write_result_outputs};
+use crate::studies::Rendered;
 use crate::svg::{check_plot_path, write_plot};
 use crate::workspace::WorkspaceMode;
 
@@ -178,9 +177,6 @@ fn render(
     Ok(())
 }
 
-/// The study's name in partial and result files.
-pub const STUDY: &str = "volume";
-
 /// Runs `ftarm volume`: the whole grid, or one shard of its poses into a partial file.
 pub fn run(a: &VolumeArgs) -> Result<()> {
     let (robot, design) = a.design.load()?;
@@ -191,30 +187,31 @@ pub fn run(a: &VolumeArgs) -> Result<()> {
         csv: a.csv.clone(),
         plot: a.plot.clone(),
         result: a.result.clone(),
-        seconds: 0.0,
+        ..Outputs::default()
     };
-    let Some(res) = run_pose_grid(
-        "volume",
-        &a.run,
-        &mut out,
-        || StudyId::new(STUDY, Some(robot.spec()), Some(&design), &config),
-        || volume_units(&robot, &design, &config),
-        |range, c| volume_outcomes(&robot, &design, &config, range, c),
-        |c| volume(&robot, &design, &config, c),
-    )?
-    else {
+    let t0 = std::time::Instant::now();
+    let study = VolumeStudy {
+        robot,
+        design,
+        config,
+    };
+    if run_shard(&study, &a.run, &out)? {
         return Ok(());
-    };
-    render(&out, (&robot, &design), &config, &res)
+    }
+    let s = &study;
+    let res = with_progress(VolumeStudy::LABEL, a.run.threads, |c| {
+        volume(&s.robot, &s.design, &s.config, c)
+    })?;
+    out.seconds = a.run.shard.seconds(t0);
+    render(&out, (&s.robot, &s.design), &s.config, &res)
 }
 
-/// The outputs of merged volume shards: the single run's (cells of missing shards incomplete).
-pub fn merged(m: &Merged, out: &Outputs) -> Result<()> {
-    let robot = m.robot()?;
-    let design = m.design()?;
-    let config: VolumeConfig = m.config()?;
-    let outcomes: Vec<Option<PoseOutcome>> = m.decode()?;
-    let res = volume_result(&robot, &design, &config, &outcomes)
-        .map_err(|e| Error::invalid("the parts' volume", e.to_string()))?;
-    render(out, (&robot, &design), &config, &res)
+impl Rendered for VolumeStudy {
+    const LABEL: &'static str = "volume";
+    const RESULT_FILE: bool = true;
+
+    /// The single run's outputs (cells of missing shards incomplete).
+    fn render_merged(&self, res: VolumeResult, _: &Merged, out: &Outputs) -> Result<()> {
+        render(out, (&self.robot, &self.design), &self.config, &res)
+    }
 }

@@ -3,18 +3,18 @@
 use crate::out::outln;
 use clap::{Args, ValueEnum};
 
-use ftarm::analysis::merge::Merged;
-use ftarm::analysis::partial::StudyId;
-use ftarm::analysis::result_file::{ResultBody, ResultFile};
 use ftarm::analysis::workspace::{
     Estimate, PositionSample, WorkspaceConfig, WorkspaceResult, WorkspaceSummary, workspace,
-    workspace_result, workspace_samples,
 };
 use ftarm::error::Result;
+use ftarm::study::merge::Merged;
+use ftarm::study::result_file::{ResultBody, ResultFile};
+use ftarm::study::workspace::WorkspaceStudy;
 
 use crate::args::{DesignArgs, RunOptions, finite_f64, flag_named, print_json};
 use crate::progress::with_progress;
-use crate::sharding::{Outputs, write_partial, write_result_outputs};
+use crate::sharding::{Outputs, run_shard, write_result_outputs};
+use crate::studies::Rendered;
 use crate::svg::{check_plot_path, heat_scatter, stack, write_plot};
 
 /// Which maximisation of K to use.
@@ -250,35 +250,32 @@ pub fn run(a: &WorkspaceArgs) -> Result<()> {
         csv: a.csv.clone(),
         plot: a.plot.clone(),
         result: a.result.clone(),
-        seconds: 0.0,
+        ..Outputs::default()
     };
     let t0 = std::time::Instant::now();
-    if let Some((shard, path)) = a.run.shard.plan(&out)? {
-        let range = shard.range(config.positions);
-        let samples = with_progress("workspace", a.run.threads, |c| {
-            workspace_samples(&robot, &design, &config, range, c)
-        })?;
-        let id = StudyId::new(STUDY, Some(robot.spec()), Some(&design), &config)?;
-        let units = (shard, config.positions);
-        return write_partial(&path, id, units, &samples, t0, a.run.threads, Vec::new());
+    let study = WorkspaceStudy {
+        robot,
+        design,
+        config,
+    };
+    if run_shard(&study, &a.run, &out)? {
+        return Ok(());
     }
-    let res = with_progress("workspace", a.run.threads, |c| {
-        workspace(&robot, &design, &config, c)
+    let s = &study;
+    let res = with_progress(WorkspaceStudy::LABEL, a.run.threads, |c| {
+        workspace(&s.robot, &s.design, &s.config, c)
     })?;
     out.seconds = a.run.shard.seconds(t0);
-    render(&out, (&robot, &design), &config, &res)
+    render(&out, (&s.robot, &s.design), &s.config, &res)
 }
 
-/// The study's name in partial files.
-pub const STUDY: &str = "workspace";
+impl Rendered for WorkspaceStudy {
+    const LABEL: &'static str = "workspace";
+    const RESULT_FILE: bool = true;
 
-/// The outputs of merged workspace shards: the same as the single run's (the estimates of
-/// the positions present when shards are missing).
-pub fn merged(m: &Merged, out: &Outputs) -> Result<()> {
-    let robot = m.robot()?;
-    let config: WorkspaceConfig = m.config()?;
-    config.check().map_err(|e| e.within("the parts' config"))?;
-    let samples: Vec<PositionSample> = m.decode()?.into_iter().flatten().collect();
-    let res = workspace_result(&robot, &config, samples);
-    render(out, (&robot, &m.design()?), &config, &res)
+    /// The single run's outputs (the estimates of the positions present when shards are
+    /// missing).
+    fn render_merged(&self, res: WorkspaceResult, _: &Merged, out: &Outputs) -> Result<()> {
+        render(out, (&self.robot, &self.design), &self.config, &res)
+    }
 }

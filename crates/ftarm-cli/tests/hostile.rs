@@ -6,7 +6,7 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 
-use ftarm::analysis::partial::Partial;
+use ftarm::study::partial::Partial;
 
 fn ftarm() -> Command {
     Command::new(env!("CARGO_BIN_EXE_ftarm"))

@@ -7,7 +7,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
-use ftarm::analysis::result_file::{ResultBody, ResultFile};
+use ftarm::study::result_file::{ResultBody, ResultFile};
 
 fn ftarm(args: &[&str], dir: &Path) -> Output {
     std::process::Command::new(env!("CARGO_BIN_EXE_ftarm"))

@@ -171,9 +171,8 @@ impl PyRobot {
                 .map_err(to_py);
         }
         text_or_existing_path(path_or_text, &text, "robot JSON", '{')?;
-        let body =
-            ftarm::file::read_limited(&text, "robot", ftarm::model::spec::MAX_FILE_BYTES)
-                .map_err(to_py)?;
+        let body = ftarm::file::read_limited(&text, "robot", ftarm::model::spec::MAX_FILE_BYTES)
+            .map_err(to_py)?;
         ftarm::Robot::from_json(&body, &text)
             .map(Self::new)
             .map_err(to_py)
@@ -200,12 +199,9 @@ impl PyRobot {
                 .map_err(to_py);
         }
         text_or_existing_path(path_or_text, &text, "URDF", '<')?;
-        let body = ftarm::file::read_limited(
-            &text,
-            "URDF",
-            ftarm::model::urdf::document::MAX_URDF_BYTES,
-        )
-        .map_err(to_py)?;
+        let body =
+            ftarm::file::read_limited(&text, "URDF", ftarm::model::urdf::document::MAX_URDF_BYTES)
+                .map_err(to_py)?;
         ftarm::model::urdf::robot_from_urdf(&body, &text, &choice)
             .map(Self::new)
             .map_err(to_py)

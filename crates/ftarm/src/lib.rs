@@ -52,6 +52,7 @@
 //!   ascent direction, shared by the stepper, the IK and the manifold ascent;
 //! - [`stepper`]: the self-motion stepper of eq. 8;
 //! - [`analysis`]: the paper's studies (§III–IV), each seeded, cancellable and resumable;
+//! - [`study`]: the studies behind one trait — shards, partial files, merging, result files;
 //! - `file` (native): bounded reads and atomic writes of the files a user names;
 //! - [`io`]: robot files and raw matrices; [`workload`]: the shared benchmark workloads.
 
@@ -68,6 +69,7 @@ pub mod reference;
 pub mod solvers;
 pub mod spatial;
 pub mod stepper;
+pub mod study;
 pub mod workload;
 
 pub use analysis::{AnalysisError, Arm, Control};

@@ -6,7 +6,6 @@
 
 use ftarm::analysis::Control;
 use ftarm::analysis::job::{Job, run_to_end};
-use ftarm::analysis::result_file::{ResultBody, ResultFile};
 use ftarm::analysis::sampling::reach_bound;
 use ftarm::analysis::slice::{Plane, SliceConfig, SliceQuantity, slice};
 use ftarm::analysis::volume::{
@@ -16,6 +15,7 @@ use ftarm::analysis::workspace::{WorkspaceConfig, workspace};
 use ftarm::analysis::workspace_cloud::{CloudSource, WorkspaceCloud};
 use ftarm::model::presets::preset;
 use ftarm::model::robot::Robot;
+use ftarm::study::result_file::{ResultBody, ResultFile};
 
 fn robot(name: &str) -> Robot {
     preset(name).expect("preset")

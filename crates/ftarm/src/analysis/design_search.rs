@@ -513,7 +513,7 @@ impl DesignSearchConfig {
         self.chunks() + self.d7s().len()
     }
 
-    /// The units `range` (those of a shard, [`super::shard`]): chunks seeded by their
+    /// The units `range` (those of a shard, [`crate::study::shard`]): chunks seeded by their
     /// configurations' indices and rows by the seed plus the row, as in the single run.
     pub fn run_units(
         &self,

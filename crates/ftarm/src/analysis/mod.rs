@@ -7,7 +7,7 @@
 //! - [`workspace`]: §IV.A and Table IV — Monte Carlo reachable and fault-tolerant volumes;
 //!   [`slice`](mod@slice) and [`volume`]: the orientation shares on a plane grid and a 3-D
 //!   grid (Figs. 5, 6, 8); [`workspace_cloud`] puts any workspace result (samples, slice,
-//!   3-D grid) in one 3-D form, and [`result_file`] stores a result with its robot for the
+//!   3-D grid) in one 3-D form, and [`crate::study::result_file`] stores a result with its robot for the
 //!   app to load;
 //! - [`trajectory`]: §IV.B–C — max K along lines through the design point (Figs. 4 and 7).
 //!
@@ -30,17 +30,12 @@ pub mod ik;
 pub mod job;
 pub mod manifold;
 pub mod manifold_job;
-pub mod merge;
 pub mod optimize;
-pub mod partial;
 pub(crate) mod pose_grid;
-pub mod result_file;
 pub mod sampling;
 pub mod self_motion_manifold;
-pub mod shard;
 pub mod slice;
 pub mod trajectory;
-pub mod unit_check;
 pub mod volume;
 pub mod workspace;
 pub mod workspace_cloud;

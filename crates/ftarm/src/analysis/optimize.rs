@@ -191,7 +191,7 @@ pub(crate) fn refine_start(arm: &Arm, config: &OptimizeConfig, start: &StartOutc
     Candidate::at(&arm.robot, &asc.theta, config.rho)
 }
 
-/// The starts `range` (a shard's units, [`super::shard`]), the best `refine` of them refined.
+/// The starts `range` (a shard's units, [`crate::study::shard`]), the best `refine` of them refined.
 pub fn optimize_units(
     robot: &Robot,
     config: &OptimizeConfig,

@@ -496,7 +496,7 @@ pub fn slice(
 }
 
 /// The poses `range` of the slice (its units in [`SliceJob`] order: the units of a shard,
-/// [`super::shard`]); the single run's outcomes, each pose seeded by its cell and orientation.
+/// [`crate::study::shard`]); the single run's outcomes, each pose seeded by its cell and orientation.
 pub fn slice_outcomes(
     robot: &Robot,
     design: &[f64],

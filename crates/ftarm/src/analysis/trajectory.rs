@@ -571,7 +571,7 @@ pub fn trajectory_units(config: &TrajectoryConfig) -> Result<usize, Error> {
     Ok(offsets(config).len())
 }
 
-/// Global mode, the points `range` (a shard's units, [`super::shard`]): each seeded by its
+/// Global mode, the points `range` (a shard's units, [`crate::study::shard`]): each seeded by its
 /// index, the single run's values.
 pub fn trajectory_maxima(
     robot: &Robot,

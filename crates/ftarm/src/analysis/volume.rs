@@ -437,7 +437,7 @@ pub fn volume(
 }
 
 /// The poses `range` of the volume (its units in [`VolumeJob`] order: the units of a shard,
-/// [`super::shard`]); the single run's outcomes, each pose seeded by its cell and orientation.
+/// [`crate::study::shard`]); the single run's outcomes, each pose seeded by its cell and orientation.
 pub fn volume_outcomes(
     robot: &Robot,
     design: &[f64],

@@ -444,7 +444,7 @@ fn sample(
     }
 }
 
-/// The positions `range` of the study (the units of a shard, [`super::shard`]): position i
+/// The positions `range` of the study (the units of a shard, [`crate::study::shard`]): position i
 /// draws from its own generators whatever the range, so they are the single run's samples.
 pub fn workspace_samples(
     robot: &Robot,

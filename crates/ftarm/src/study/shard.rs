@@ -1,6 +1,6 @@
 //! Shards: shard I of N of a study does the contiguous block of its work units
 //! ⌊U·I/N⌋ .. ⌊U·(I+1)/N⌋. Every unit draws its random numbers from its own generator
-//! ([`super::rng_for`] with the unit's global index), so a unit computes the same values in a
+//! ([`crate::analysis::rng_for`] with the unit's global index), so a unit computes the same values in a
 //! shard as in the single run and the union of the N shards is exactly the single run
 //! ([`super::merge`] puts them back together in unit order).
 

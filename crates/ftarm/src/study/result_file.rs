@@ -1,6 +1,6 @@
 //! Result files (`--result FILE.json`, and the studies' `--csv` files): a workspace study's
 //! result (the Monte Carlo positions of §IV.A / Table IV, a slice of Figs. 5, 6 and 8, or a
-//! 3-D grid of [`super::volume`]) with what identifies its run ([`StudyId`]: the study, the
+//! 3-D grid of [`crate::analysis::volume`]) with what identifies its run ([`StudyId`]: the study, the
 //! ftarm version, the robot spec with its length scale, the design configuration and the
 //! configuration with its seed), so that the app can load it, refuse it for another robot
 //! ([`ResultFile::check_robot`]) and draw it ([`ResultFile::cloud`]).
@@ -13,13 +13,17 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::Study;
 use super::partial::StudyId;
-use super::slice::{SliceConfig, SliceResult, empty_slice};
-use super::volume::{VolumeConfig, VolumeResult, empty_volume};
-use super::workspace::{
+use super::slice::SliceStudy;
+use super::volume::VolumeStudy;
+use super::workspace::WorkspaceStudy;
+use crate::analysis::slice::{SliceConfig, SliceResult, empty_slice};
+use crate::analysis::volume::{VolumeConfig, VolumeResult, empty_volume};
+use crate::analysis::workspace::{
     PositionSample, WorkspaceConfig, WorkspaceResult, sample_position, workspace_result,
 };
-use super::workspace_cloud::WorkspaceCloud;
+use crate::analysis::workspace_cloud::WorkspaceCloud;
 use crate::error::{Error, Result};
 use crate::model::robot::Robot;
 use crate::model::spec::RobotSpec;
@@ -53,9 +57,9 @@ impl ResultBody {
     /// The study's name (the CLI command).
     pub fn study(&self) -> &'static str {
         match self {
-            Self::Workspace(_) => "workspace",
-            Self::Slice(_) => "slice",
-            Self::Volume(_) => "volume",
+            Self::Workspace(_) => WorkspaceStudy::NAME,
+            Self::Slice(_) => SliceStudy::NAME,
+            Self::Volume(_) => VolumeStudy::NAME,
         }
     }
 
@@ -476,39 +480,39 @@ mod csv {
             lines: &lines[at..],
         };
         let config = |what: &str| Error::invalid(file, format!("corrupt config of a {what}"));
-        let body = match h.study.as_str() {
-            "workspace" => {
-                let c: WorkspaceConfig =
-                    serde_json::from_value(h.config.clone()).map_err(|_| config("workspace"))?;
-                c.check().map_err(|e| e.within(file))?;
-                if c.positions > MAX_CSV_POSITIONS {
-                    return Err(Error::invalid(
-                        file,
-                        format!("corrupt config: {} positions", c.positions),
-                    ));
-                }
-                ResultBody::Workspace(workspace(&rows, &robot, &c)?)
-            }
-            "slice" => {
-                let c: SliceConfig =
-                    serde_json::from_value(h.config.clone()).map_err(|_| config("slice"))?;
-                let empty = empty_slice(&robot, &h.design, &c)
-                    .map_err(|e| Error::invalid(file, e.to_string()))?;
-                ResultBody::Slice(slice(&rows, empty)?)
-            }
-            "volume" => {
-                let c: VolumeConfig =
-                    serde_json::from_value(h.config.clone()).map_err(|_| config("volume"))?;
-                let empty = empty_volume(&robot, &h.design, &c)
-                    .map_err(|e| Error::invalid(file, e.to_string()))?;
-                ResultBody::Volume(volume(&rows, empty)?)
-            }
-            other => {
+        let study = h.study.as_str();
+        let body = if study == WorkspaceStudy::NAME {
+            let c: WorkspaceConfig =
+                serde_json::from_value(h.config.clone()).map_err(|_| config(study))?;
+            c.check().map_err(|e| e.within(file))?;
+            if c.positions > MAX_CSV_POSITIONS {
                 return Err(Error::invalid(
                     file,
-                    format!("line 1: unknown study '{other}' (workspace, slice or volume)"),
+                    format!("corrupt config: {} positions", c.positions),
                 ));
             }
+            ResultBody::Workspace(workspace(&rows, &robot, &c)?)
+        } else if study == SliceStudy::NAME {
+            let c: SliceConfig =
+                serde_json::from_value(h.config.clone()).map_err(|_| config(study))?;
+            let empty = empty_slice(&robot, &h.design, &c)
+                .map_err(|e| Error::invalid(file, e.to_string()))?;
+            ResultBody::Slice(slice(&rows, empty)?)
+        } else if study == VolumeStudy::NAME {
+            let c: VolumeConfig =
+                serde_json::from_value(h.config.clone()).map_err(|_| config(study))?;
+            let empty = empty_volume(&robot, &h.design, &c)
+                .map_err(|e| Error::invalid(file, e.to_string()))?;
+            ResultBody::Volume(volume(&rows, empty)?)
+        } else {
+            let known = [WorkspaceStudy::NAME, SliceStudy::NAME, VolumeStudy::NAME];
+            return Err(Error::invalid(
+                file,
+                format!(
+                    "line 1: unknown study '{study}' ({}, {} or {})",
+                    known[0], known[1], known[2]
+                ),
+            ));
         };
         Ok(ResultFile {
             format: FORMAT.to_owned(),
@@ -619,7 +623,7 @@ mod csv {
         let cols = "x,y,z,reach3,k3_global,k3_local,orient_reach_pct,orient_ft_global_pct,orient_ft_local_pct";
         let radius = c
             .radius
-            .unwrap_or_else(|| super::super::sampling::reach_bound(robot));
+            .unwrap_or_else(|| crate::analysis::sampling::reach_bound(robot));
         let m = c.orientations;
         let mut next = 0;
         let mut samples = Vec::new();
@@ -659,7 +663,7 @@ mod csv {
 
     fn slice(rows: &Rows<'_>, mut res: SliceResult) -> Result<SliceResult> {
         let (a, b, _) = res.plane.axes();
-        let name = super::super::slice::Plane::axis_name;
+        let name = crate::analysis::slice::Plane::axis_name;
         let cols = format!(
             "u_{},v_{},x,y,z,inside,orientations,reach_pct,ft_global_pct,ft_local_pct",
             name(a),

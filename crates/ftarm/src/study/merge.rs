@@ -183,25 +183,17 @@ impl Merged {
 
     /// The study's configuration decoded as `C`.
     pub fn config<C: DeserializeOwned>(&self) -> Result<C> {
-        Partial::decode(&self.id.config, "config")
+        self.id.config()
     }
 
     /// The robot model of the run, validated again.
     pub fn robot(&self) -> Result<Robot> {
-        let spec = self
-            .id
-            .robot
-            .clone()
-            .ok_or_else(|| Error::invalid("merge", "the parts record no robot"))?;
-        Robot::new(spec).map_err(|e| e.within("the parts' robot"))
+        self.id.robot()
     }
 
     /// The design configuration of the run, rad.
     pub fn design(&self) -> Result<Vec<f64>> {
-        self.id
-            .design
-            .clone()
-            .ok_or_else(|| Error::invalid("merge", "the parts record no design configuration"))
+        self.id.design()
     }
 
     /// Sum of the shards' times, s.

@@ -3,10 +3,10 @@
 //! field, instead of merging into "125 %" (the partial's hash catches accidental edits; this
 //! catches values no run can produce).
 
-use super::design_search::{D7Row, DesignUnit};
-use super::optimize::{Candidate, OptimizeUnit};
-use super::trajectory::PointMaxima;
-use super::workspace::{PoseOutcome, PositionSample};
+use crate::analysis::design_search::{D7Row, DesignUnit};
+use crate::analysis::optimize::{Candidate, OptimizeUnit};
+use crate::analysis::trajectory::PointMaxima;
+use crate::analysis::workspace::{PoseOutcome, PositionSample};
 
 /// A unit's own check: `Err(why)` names the field that no run could have written.
 pub trait UnitCheck {

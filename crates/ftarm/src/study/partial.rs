@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 
 use super::shard::Shard;
 use crate::error::{Error, Result};
+use crate::model::robot::Robot;
 use crate::model::spec::RobotSpec;
 
 /// The `format` tag of a partial file.
@@ -20,8 +21,7 @@ pub const MAX_PARTIAL_BYTES: usize = 1 << 32;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct StudyId {
-    /// The study: the CLI command (`workspace`, `slice`, `design-search`, `optimize`,
-    /// `trajectory`).
+    /// The study: its [`super::Study::NAME`].
     pub study: String,
     /// The ftarm version that computed it.
     pub ftarm_version: String,
@@ -49,6 +49,27 @@ impl StudyId {
             config: serde_json::to_value(config)
                 .map_err(|e| Error::invalid("config", format!("cannot encode: {e}")))?,
         })
+    }
+
+    /// The configuration decoded as `C`.
+    pub fn config<C: serde::de::DeserializeOwned>(&self) -> Result<C> {
+        Partial::decode(&self.config, "config")
+    }
+
+    /// The robot model of the run, validated again.
+    pub fn robot(&self) -> Result<Robot> {
+        let spec = self
+            .robot
+            .clone()
+            .ok_or_else(|| Error::invalid("merge", "the parts record no robot"))?;
+        Robot::new(spec).map_err(|e| e.within("the parts' robot"))
+    }
+
+    /// The design configuration of the run, rad.
+    pub fn design(&self) -> Result<Vec<f64>> {
+        self.design
+            .clone()
+            .ok_or_else(|| Error::invalid("merge", "the parts record no design configuration"))
     }
 
     /// The first difference from `other`, as "what: this vs other" naming the field
