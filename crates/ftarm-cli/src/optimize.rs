@@ -169,7 +169,6 @@ pub fn run(a: &OptimizeArgs) -> Result<()> {
 }
 
 impl Rendered for OptimizeStudy {
-    const LABEL: &'static str = "optimize";
     const PLOT: bool = false;
 
     /// The single run's outputs (the starts present otherwise).

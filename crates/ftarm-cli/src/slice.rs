@@ -265,7 +265,6 @@ pub fn run(a: &SliceArgs) -> Result<()> {
 }
 
 impl Rendered for SliceStudy {
-    const LABEL: &'static str = "slice";
     const RESULT_FILE: bool = true;
 
     /// The single run's outputs (cells of missing shards incomplete).

@@ -17,7 +17,7 @@ use crate::sharding::Outputs;
 /// A study's outputs in the CLI (text, `--json`, `--csv`, `--plot`, …).
 pub trait Rendered: Study {
     /// The progress bar's label.
-    const LABEL: &'static str;
+    const LABEL: &'static str = Self::NAME;
     /// Whether it draws a `--plot`.
     const PLOT: bool = true;
     /// Whether it writes a `--result` file.

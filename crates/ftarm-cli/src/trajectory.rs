@@ -270,8 +270,6 @@ pub fn run(a: &TrajectoryArgs) -> Result<()> {
 }
 
 impl Rendered for TrajectoryStudy {
-    const LABEL: &'static str = "trajectory";
-
     /// The single run's outputs (missing points left out).
     fn render_merged(&self, res: TrajectoryResult, _: &Merged, out: &Outputs) -> Result<()> {
         render(out, &self.robot, &self.config, &res)

@@ -207,7 +207,6 @@ pub fn run(a: &VolumeArgs) -> Result<()> {
 }
 
 impl Rendered for VolumeStudy {
-    const LABEL: &'static str = "volume";
     const RESULT_FILE: bool = true;
 
     /// The single run's outputs (cells of missing shards incomplete).

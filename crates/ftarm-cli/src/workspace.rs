@@ -270,7 +270,6 @@ pub fn run(a: &WorkspaceArgs) -> Result<()> {
 }
 
 impl Rendered for WorkspaceStudy {
-    const LABEL: &'static str = "workspace";
     const RESULT_FILE: bool = true;
 
     /// The single run's outputs (the estimates of the positions present when shards are

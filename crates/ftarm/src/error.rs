@@ -74,6 +74,9 @@ pub fn shown(x: f64) -> String {
     }
 }
 
+/// Result with the core's [`Error`].
+pub type Result<T, E = Error> = std::result::Result<T, E>;
+
 #[cfg(test)]
 mod tests {
     use super::shown;
@@ -89,6 +92,3 @@ mod tests {
         assert_eq!(shown(1.234_567_890_123e-7), "1.234568e-7");
     }
 }
-
-/// Result with the core's [`Error`].
-pub type Result<T, E = Error> = std::result::Result<T, E>;
