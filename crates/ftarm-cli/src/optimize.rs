@@ -15,8 +15,8 @@ use crate::args::{RunOptions, finite_f64, flag_named, length_scale_line, print_j
 use ftarm::analysis::cell_list;
 use ftarm::model::robot::Robot;
 
-use crate::progress::{with_progress, write_file};
-use crate::sharding::{Outputs, run_shard};
+use crate::progress::write_file;
+use crate::sharding::{Outputs, run_study};
 use crate::studies::Rendered;
 
 /// Arguments of `ftarm optimize`.
@@ -155,17 +155,14 @@ pub fn run(a: &OptimizeArgs) -> Result<()> {
         csv: a.csv.clone(),
         ..Outputs::default()
     };
-    let t0 = std::time::Instant::now();
     let study = OptimizeStudy { robot, config };
-    if run_shard(&study, &a.run, &out)? {
+    let Some(res) = run_study(&study, &a.run, &mut out, |s, c| {
+        optimize(&s.robot, &s.config, c)
+    })?
+    else {
         return Ok(());
-    }
-    let (robot, config) = (&study.robot, &study.config);
-    let res = with_progress(OptimizeStudy::LABEL, a.run.threads, |c| {
-        optimize(robot, config, c)
-    })?;
-    out.seconds = a.run.shard.seconds(t0);
-    render(&out, robot, config, &res)
+    };
+    render(&out, &study.robot, &study.config, &res)
 }
 
 impl Rendered for OptimizeStudy {

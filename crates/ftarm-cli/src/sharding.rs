@@ -4,6 +4,7 @@
 
 use std::time::Instant;
 
+use ftarm::analysis::{AnalysisError, Control};
 use ftarm::error::{Error, Result};
 use ftarm::study::shard::Shard;
 
@@ -104,6 +105,26 @@ pub fn run_shard<S: Rendered>(study: &S, run: &RunOptions, out: &Outputs) -> Res
         r.start, r.end
     );
     Ok(true)
+}
+
+/// Runs `study` under `run`: shard I of N into its partial file (`Ok(None)`, [`run_shard`]),
+/// or the whole study by `whole` (`Ok(Some(result))`, with `out.seconds` set).
+pub fn run_study<S: Rendered>(
+    study: &S,
+    run: &RunOptions,
+    out: &mut Outputs,
+    whole: impl FnOnce(&S, Control<'_>) -> std::result::Result<S::Output, AnalysisError> + Send,
+) -> Result<Option<S::Output>>
+where
+    S::Output: Send,
+{
+    let t0 = Instant::now();
+    if run_shard(study, run, out)? {
+        return Ok(None);
+    }
+    let res = with_progress(S::LABEL, run.threads, |c| whole(study, c))?;
+    out.seconds = run.shard.seconds(t0);
+    Ok(Some(res))
 }
 
 /// Writes the `--csv` (the study's CSV behind its `# ftarm-result` header) and `--result`

@@ -11,8 +11,7 @@ use ftarm::study::result_file::{ResultBody, ResultFile};
 use ftarm::study::slice::SliceStudy;
 
 use crate::args::{DesignArgs, RunOptions, finite_f64, flag_named, print_json};
-use crate::progress::with_progress;
-use crate::sharding::{Outputs, run_shard, write_result_outputs};
+use crate::sharding::{Outputs, run_study, write_result_outputs};
 use crate::studies::Rendered;
 use crate::svg::{check_plot_path, heat_scatter, stack, write_plot};
 use crate::workspace::WorkspaceMode;
@@ -247,21 +246,18 @@ pub fn run(a: &SliceArgs) -> Result<()> {
         result: a.result.clone(),
         ..Outputs::default()
     };
-    let t0 = std::time::Instant::now();
     let study = SliceStudy {
         robot,
         design,
         config,
     };
-    if run_shard(&study, &a.run, &out)? {
-        return Ok(());
-    }
-    let s = &study;
-    let res = with_progress(SliceStudy::LABEL, a.run.threads, |c| {
+    let Some(res) = run_study(&study, &a.run, &mut out, |s, c| {
         slice(&s.robot, &s.design, &s.config, c)
-    })?;
-    out.seconds = a.run.shard.seconds(t0);
-    render(&out, (&s.robot, &s.design), &s.config, &res)
+    })?
+    else {
+        return Ok(());
+    };
+    render(&out, (&study.robot, &study.design), &study.config, &res)
 }
 
 impl Rendered for SliceStudy {

@@ -11,8 +11,8 @@ use ftarm::study::merge::Merged;
 use ftarm::study::trajectory::TrajectoryStudy;
 
 use crate::args::{DesignArgs, RunOptions, finite_f64, flag_named, print_json};
-use crate::progress::{with_progress, write_file};
-use crate::sharding::{Outputs, run_shard};
+use crate::progress::write_file;
+use crate::sharding::{Outputs, run_study};
 use crate::studies::Rendered;
 use crate::svg::{Series, check_plot_path, line_chart, stack, write_plot};
 
@@ -252,21 +252,18 @@ pub fn run(a: &TrajectoryArgs) -> Result<()> {
         plot: a.plot.clone(),
         ..Outputs::default()
     };
-    let t0 = std::time::Instant::now();
     let study = TrajectoryStudy {
         robot,
         design,
         config,
     };
-    if run_shard(&study, &a.run, &out)? {
-        return Ok(());
-    }
-    let s = &study;
-    let res = with_progress(TrajectoryStudy::LABEL, a.run.threads, |c| {
+    let Some(res) = run_study(&study, &a.run, &mut out, |s, c| {
         trajectory(&s.robot, &s.design, &s.config, c)
-    })?;
-    out.seconds = a.run.shard.seconds(t0);
-    render(&out, &s.robot, &s.config, &res)
+    })?
+    else {
+        return Ok(());
+    };
+    render(&out, &study.robot, &study.config, &res)
 }
 
 impl Rendered for TrajectoryStudy {

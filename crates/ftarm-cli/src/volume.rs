@@ -13,8 +13,7 @@ use ftarm::study::result_file::{ResultBody, ResultFile};
 use ftarm::study::volume::VolumeStudy;
 
 use crate::args::{DesignArgs, RunOptions, finite_f64, flag_named, print_json};
-use crate::progress::with_progress;
-use crate::sharding::{Outputs, run_shard, write_result_outputs};
+use crate::sharding::{Outputs, run_study, write_result_outputs};
 use crate::studies::Rendered;
 use crate::svg::{check_plot_path, write_plot};
 use crate::workspace::WorkspaceMode;
@@ -189,21 +188,18 @@ pub fn run(a: &VolumeArgs) -> Result<()> {
         result: a.result.clone(),
         ..Outputs::default()
     };
-    let t0 = std::time::Instant::now();
     let study = VolumeStudy {
         robot,
         design,
         config,
     };
-    if run_shard(&study, &a.run, &out)? {
-        return Ok(());
-    }
-    let s = &study;
-    let res = with_progress(VolumeStudy::LABEL, a.run.threads, |c| {
+    let Some(res) = run_study(&study, &a.run, &mut out, |s, c| {
         volume(&s.robot, &s.design, &s.config, c)
-    })?;
-    out.seconds = a.run.shard.seconds(t0);
-    render(&out, (&s.robot, &s.design), &s.config, &res)
+    })?
+    else {
+        return Ok(());
+    };
+    render(&out, (&study.robot, &study.design), &study.config, &res)
 }
 
 impl Rendered for VolumeStudy {

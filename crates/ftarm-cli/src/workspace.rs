@@ -12,8 +12,7 @@ use ftarm::study::result_file::{ResultBody, ResultFile};
 use ftarm::study::workspace::WorkspaceStudy;
 
 use crate::args::{DesignArgs, RunOptions, finite_f64, flag_named, print_json};
-use crate::progress::with_progress;
-use crate::sharding::{Outputs, run_shard, write_result_outputs};
+use crate::sharding::{Outputs, run_study, write_result_outputs};
 use crate::studies::Rendered;
 use crate::svg::{check_plot_path, heat_scatter, stack, write_plot};
 
@@ -252,21 +251,18 @@ pub fn run(a: &WorkspaceArgs) -> Result<()> {
         result: a.result.clone(),
         ..Outputs::default()
     };
-    let t0 = std::time::Instant::now();
     let study = WorkspaceStudy {
         robot,
         design,
         config,
     };
-    if run_shard(&study, &a.run, &out)? {
-        return Ok(());
-    }
-    let s = &study;
-    let res = with_progress(WorkspaceStudy::LABEL, a.run.threads, |c| {
+    let Some(res) = run_study(&study, &a.run, &mut out, |s, c| {
         workspace(&s.robot, &s.design, &s.config, c)
-    })?;
-    out.seconds = a.run.shard.seconds(t0);
-    render(&out, (&s.robot, &s.design), &s.config, &res)
+    })?
+    else {
+        return Ok(());
+    };
+    render(&out, (&study.robot, &study.design), &study.config, &res)
 }
 
 impl Rendered for WorkspaceStudy {
