@@ -2,8 +2,9 @@
 # The recorded CLI commands of the study layer check (issue 24): every shardable study run whole,
 # with --json/--csv/--plot/--result, in 3 shards, merged (whole, partial, --status, refused
 # outputs), and the merge refusals; timing fields masked. Compare two builds with
-#   tests/record_study_outputs.sh OLD/ftarm /tmp/a; tests/record_study_outputs.sh NEW/ftarm /tmp/b; diff -r /tmp/a /tmp/b
-# record.sh BIN OUTDIR: runs a fixed set of ftarm commands, writes each one's stdout, stderr,
+#   tests/record_study_outputs.sh /abs/old/ftarm /tmp/a; tests/record_study_outputs.sh /abs/new/ftarm /tmp/b
+#   diff -r /tmp/a /tmp/b   (BIN must be an absolute path: the script runs in OUTDIR)
+# record_study_outputs.sh BIN OUTDIR: runs a fixed set of ftarm commands, writes each one's stdout, stderr,
 # exit code and files (timing fields masked) into OUTDIR.
 BIN=$1; OUT=$2; rm -rf "$OUT"; mkdir -p "$OUT"; cd "$OUT"
 n=0
@@ -35,6 +36,9 @@ r merge --no-timings ws-0.json sl-1.json
 sed 's/"study":"workspace"/"study":"nonesuch"/' ws-0.json > bad-study.json
 r merge --no-timings bad-study.json
 r merge --no-timings --plot p.svg --result r.json bad-study.json
+r merge --no-timings --allow-partial bad-study.json
+r merge --no-timings --allow-partial --plot p.svg --result r.json bad-study.json
+r merge --no-timings --allow-partial --csv-k k.csv bad-study.json
 r trajectory --mode local --shard 0/2 --partial y.json
 r design-search --configs 700 --d7-max 0.2 --shard 0/2 --partial z.json --csv-k k.csv
 # mask timings in partial files
