@@ -1,71 +1,43 @@
 //! A 3-D grid of the orientation shares (the volume form of Figs. 5, 6 and 8)
-//! as a [`Study`]: one unit per pose (a cell and one of its orientations).
+//! as a [`Study`](super::Study): a [`GridStudy`] of its poses.
 
 use std::ops::Range;
 
-use super::Study;
-use super::partial::StudyId;
+use super::grid::{GridConfig, GridStudy};
 use crate::analysis::volume::{
     VolumeConfig, VolumeResult, volume_outcomes, volume_result, volume_units,
 };
 use crate::analysis::workspace::PoseOutcome;
 use crate::analysis::{AnalysisError, Control};
-use crate::error::{Error, Result};
 use crate::model::robot::Robot;
 
-/// A volume run: `robot` from `design` (rad) under `config`.
-#[derive(Debug, Clone)]
-pub struct VolumeStudy {
-    /// The robot.
-    pub robot: Robot,
-    /// The design configuration, rad.
-    pub design: Vec<f64>,
-    /// The configuration.
-    pub config: VolumeConfig,
-}
+/// A volume run.
+pub type VolumeStudy = GridStudy<VolumeConfig>;
 
-impl Study for VolumeStudy {
+impl GridConfig for VolumeConfig {
     const NAME: &'static str = "volume";
-    type Config = VolumeConfig;
-    type Unit = PoseOutcome;
     type Output = VolumeResult;
 
-    fn robot(&self) -> Option<&Robot> {
-        Some(&self.robot)
+    fn units(&self, robot: &Robot, design: &[f64]) -> Result<usize, AnalysisError> {
+        volume_units(robot, design, self)
     }
 
-    fn design(&self) -> Option<&[f64]> {
-        Some(&self.design)
-    }
-
-    fn config(&self) -> &VolumeConfig {
-        &self.config
-    }
-
-    fn from_id(id: &StudyId) -> Result<Self> {
-        Ok(Self {
-            robot: id.robot()?,
-            design: id.design()?,
-            config: id.config()?,
-        })
-    }
-
-    fn units(&self) -> Result<usize> {
-        volume_units(&self.robot, &self.design, &self.config)
-            .map_err(|e| Error::invalid(Self::NAME, e.to_string()))
-    }
-
-    fn run_units(
+    fn outcomes(
         &self,
+        robot: &Robot,
+        design: &[f64],
         range: Range<usize>,
         control: Control<'_>,
-    ) -> std::result::Result<Vec<PoseOutcome>, AnalysisError> {
-        volume_outcomes(&self.robot, &self.design, &self.config, range, control)
+    ) -> Result<Vec<PoseOutcome>, AnalysisError> {
+        volume_outcomes(robot, design, self, range, control)
     }
 
-    /// The cells of missing units stay incomplete.
-    fn result(&self, units: Vec<Option<PoseOutcome>>) -> Result<VolumeResult> {
-        volume_result(&self.robot, &self.design, &self.config, &units)
-            .map_err(|e| Error::invalid("the parts' volume", e.to_string()))
+    fn result(
+        &self,
+        robot: &Robot,
+        design: &[f64],
+        outcomes: &[Option<PoseOutcome>],
+    ) -> Result<VolumeResult, AnalysisError> {
+        volume_result(robot, design, self, outcomes)
     }
 }
