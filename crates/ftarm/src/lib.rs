@@ -53,13 +53,13 @@
 //! - [`stepper`]: the self-motion stepper of eq. 8;
 //! - [`analysis`]: the paper's studies (§III–IV), each seeded, cancellable and resumable;
 //! - [`study`]: the studies behind one trait — shards, partial files, merging, result files;
-//! - `file` (native): bounded reads and atomic writes of the files a user names;
+//! - [`file`]: bounded reads and atomic writes of the files a user names (on wasm32 every
+//!   file operation is an error);
 //! - [`io`]: robot files and raw matrices; [`workload`]: the shared benchmark workloads.
 
 pub mod analysis;
 pub mod cpu;
 pub mod error;
-#[cfg(not(target_arch = "wasm32"))]
 pub mod file;
 pub mod io;
 pub mod kernel;

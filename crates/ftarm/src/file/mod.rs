@@ -1,4 +1,5 @@
-//! Files a user points ftarm at, read and written safely (native only): every read is bounded
+//! Files a user points ftarm at, read and written safely (on wasm32, where there is no file
+//! system, every operation is an error): every read is bounded
 //! ([`read`]: a regular file only, at most its limit read), every write replaces a regular file
 //! atomically ([`write`]: a temporary file in the target's folder, renamed over it) and an
 //! output that is one of the inputs is refused ([`write::refuse_overwriting_inputs`]).
