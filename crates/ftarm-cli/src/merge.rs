@@ -93,7 +93,8 @@ pub fn status_parts(
     mut unreadable: impl FnMut(Error),
 ) -> Result<Vec<(String, Partial)>> {
     let mut parts = Vec::new();
-    for path in parts_in(dir)? {
+    let paths = parts_in(dir).map_err(|e| Error::invalid("--status", e.to_string()))?;
+    for path in paths {
         match Partial::read(&path) {
             Ok(p) => parts.push((path, p)),
             Err(e) => unreadable(e),

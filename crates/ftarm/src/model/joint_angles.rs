@@ -30,9 +30,9 @@ pub fn reduce_deg(deg: f64) -> f64 {
 
 impl Robot {
     /// The configuration `theta_deg` (degrees, as a user gives it) in radians: length n,
-    /// finite, each angle reduced by [`reduce_deg`] and, for a joint with limits, moved by
-    /// whole turns into them when it is outside; `outside` says what happens to an angle no
-    /// turn brings inside. `what` names the input in errors.
+    /// finite, each angle reduced by [`reduce_deg`]; for a joint with limits, an angle outside
+    /// them is moved by whole turns into them when one does, else refused, unless `outside` is
+    /// [`OutsideLimits::Allow`], which keeps every angle as given. `what` names the input.
     pub fn admit_theta_deg(
         &self,
         theta_deg: &[f64],
@@ -46,10 +46,11 @@ impl Robot {
             if let Some([lo, hi]) = joint.limits.map(|l| l.map(f64::to_degrees)) {
                 // The turn that brings d nearest the middle of the limits.
                 let turned = d - 360.0 * ((d - 0.5 * (lo + hi)) / 360.0).round();
-                let inside = (lo..=hi).contains(&d);
-                if !inside && (lo..=hi).contains(&turned) {
+                // An allowed angle is kept as given, so it stays the caller's bits.
+                let refused = !(lo..=hi).contains(&d) && outside == OutsideLimits::Refuse;
+                if refused && (lo..=hi).contains(&turned) {
                     d = turned;
-                } else if !inside && outside == OutsideLimits::Refuse {
+                } else if refused {
                     let name = self.joint_name(i);
                     let joint = if name == format!("joint {}", i + 1) {
                         name

@@ -15,7 +15,11 @@ use crate::model::spec::RobotSpec;
 pub const FORMAT: &str = "ftarm-partial/2";
 
 /// Largest partial file read, bytes.
-pub const MAX_PARTIAL_BYTES: usize = 1 << 32;
+pub const MAX_PARTIAL_BYTES: usize = if usize::BITS > 32 {
+    1 << 32 // 4 GiB
+} else {
+    usize::MAX
+};
 
 /// What identifies a study run: parts merge only when every field agrees exactly.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
