@@ -53,7 +53,7 @@
 //! - [`stepper`]: the self-motion stepper of eq. 8;
 //! - [`analysis`]: the paper's studies (§III–IV), each seeded, cancellable and resumable;
 //! - [`study`]: the studies behind one trait — shards, partial files, merging, result files;
-//! - [`file`]: bounded reads and atomic writes of the files a user names (on wasm32 every
+//! - [`mod@file`]: bounded reads and atomic writes of the files a user names (on wasm32 every
 //!   file operation is an error);
 //! - [`io`]: robot files and raw matrices; [`workload`]: the shared benchmark workloads.
 

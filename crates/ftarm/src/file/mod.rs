@@ -1,7 +1,7 @@
 //! Files a user points ftarm at, read and written safely (on wasm32, where there is no file
 //! system, every operation is an error): every read is bounded
 //! ([`read`]: a regular file only, at most its limit read), every write replaces a regular file
-//! atomically ([`write`]: a temporary file in the target's folder, renamed over it) and an
+//! atomically ([`mod@write`]: a temporary file in the target's folder, renamed over it) and an
 //! output that is one of the inputs is refused ([`write::refuse_overwriting_inputs`]).
 //!
 //! Symlinks are followed, as a shell's `>` and `<` follow them: a read reads the file a link
