@@ -120,6 +120,8 @@ pub struct AnalysisPanel {
     seed: u64,
     threaded: bool,
     run: Option<Run>,
+    /// Runs started so far (a rerun that ends like the last one still counts).
+    runs: u64,
     error: Option<String>,
     export: Option<Result<String, String>>,
     rects: PanelRects,
@@ -141,6 +143,7 @@ impl Default for AnalysisPanel {
             seed: 1,
             threaded: cfg!(not(target_arch = "wasm32")),
             run: None,
+            runs: 0,
             error: None,
             export: None,
             rects: PanelRects::default(),
@@ -216,6 +219,11 @@ impl AnalysisPanel {
         self.run.as_ref().map(|r| r.runner.state())
     }
 
+    /// Runs started so far.
+    pub fn runs(&self) -> u64 {
+        self.runs
+    }
+
     /// Units done and in all of the last run.
     pub fn progress(&self) -> (usize, usize) {
         self.run.as_ref().map_or((0, 0), |r| r.runner.progress())
@@ -243,6 +251,7 @@ impl AnalysisPanel {
         self.run = None;
         self.export = None;
         self.error = None;
+        self.runs += 1;
         self.run = Some(Run {
             kind: self.kind,
             runner: Runner::start(job, self.threaded, ctx),
@@ -309,6 +318,7 @@ impl AnalysisPanel {
                 if self.kind == Kind::Volume {
                     self.volume.run_started();
                 }
+                self.runs += 1;
                 self.run = Some(Run {
                     design_point: model.kinematics().end_effector.translation.into(),
                     robot: model.robot().clone(),

@@ -669,6 +669,7 @@ impl FtApp {
                 state: state.name().to_owned(),
                 done,
                 total,
+                runs: self.analyses.runs(),
             }
         })
     }

@@ -291,6 +291,8 @@ pub struct AnalysisStatus {
     pub done: usize,
     /// Units in all.
     pub total: usize,
+    /// Runs started so far: tells a rerun that ended like the last one from no run.
+    pub runs: u64,
 }
 
 /// A rectangle as [`RectPx`].
