@@ -269,8 +269,16 @@ fn a_device_node_is_refused_and_left_as_it_was() {
     let made = Command::new("mknod")
         .arg(&node)
         .args(["c", "1", "3"])
-        .status();
-    assert!(made.is_ok_and(|s| s.success()), "mknod");
+        .output();
+    match made {
+        Ok(out) if out.status.success() => {}
+        // Root without CAP_MKNOD (an unprivileged container): no node to test against.
+        Ok(out) if String::from_utf8_lossy(&out.stderr).contains("not permitted") => {
+            eprintln!("skipped: mknod is not permitted here");
+            return;
+        }
+        other => panic!("mknod: {other:?}"),
+    }
     for args in [
         vec![
             "export",
