@@ -23,11 +23,11 @@ pub enum Spec {
     Trajectory(TrajectoryConfig),
     /// Figs. 5, 6 and 8.
     Slice(SliceConfig),
-    /// Figs. 5, 6 and 8 as a 3-D grid (issue 18).
+    /// Figs. 5, 6 and 8 as a 3-D grid.
     Volume(VolumeConfig),
     /// §III step 1: the σave table (the paper's a ∈ {1, 2, 3}, d7 = 0 … a by default).
     SigmaAve(SigmaAveConfig),
-    /// Arms side by side (issue 14): the robots, in order, each with its length scale.
+    /// Arms side by side: the robots, in order, each with its length scale.
     Compare(Vec<Robot>, CompareConfig),
 }
 

@@ -1,4 +1,4 @@
-//! The Compare window (issue 14, item 3): arms side by side, as `ftarm compare` does — per arm
+//! The Compare window: arms side by side, as `ftarm compare` does — per arm
 //! the distribution of K (eq. 3) over N uniform configurations, the joint whose failure sets
 //! it, whether K is structurally zero (and why), the best K of a short optimize run, σave
 //! (eq. 6), the reach and the length scale L. The arms are any presets plus the arm in the main

@@ -40,6 +40,11 @@ pub mod volume_panel;
 pub mod volume_view;
 pub mod web_status;
 
+/// The README's Rust example, compiled and run by `cargo test --doc`.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeExample;
+
 use egui::{RichText, Ui};
 
 use self::analysis_panel::AnalysisPanel;
@@ -743,9 +748,7 @@ impl FtApp {
             self.manifold_button = Some(manifold.rect);
             let compare = ui
                 .selectable_label(self.compare.open, "Compare")
-                .on_hover_text(
-                    "arms side by side: K's distribution, structural zeros, best K (issue 14)",
-                )
+                .on_hover_text("arms side by side: K's distribution, structural zeros, best K")
                 .accessible_name(compare_panel::OPEN);
             if compare.clicked() {
                 self.compare.open = !self.compare.open;

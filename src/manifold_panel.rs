@@ -1,4 +1,4 @@
-//! The Manifold window (issue 16, item 3): the whole self-motion manifold through the current
+//! The Manifold window: the whole self-motion manifold through the current
 //! configuration, traced by the core's [`ManifoldJob`] (§IV's contrast: ∇K tracking on one
 //! manifold, eq. 8, against jumps between manifolds). K (eq. 3), I (eq. 7) and ρK + I are
 //! plotted against the joint-space arc length s with the current point marked; a click or drag

@@ -1,4 +1,4 @@
-//! Wall-clock pacing of the displayed self-motion (issue 16, item 6): the eq. 8 stepper's
+//! Wall-clock pacing of the displayed self-motion: the eq. 8 stepper's
 //! configurations are waypoints on the self-motion manifold, and the displayed configuration
 //! moves along them at a joint speed (rad/s of joint-space arc length), a step's chord
 //! interpolated and Newton-corrected back onto the held pose (footnote 1), so the arm moves

@@ -1,4 +1,4 @@
-//! A picture of the 3D view (issue 18's PNG export): the part of a screenshot of the window
+//! A picture of the 3D view (the volume view's PNG export): the part of a screenshot of the window
 //! (egui's `ViewportCommand::Screenshot`, natively and in the browser) under the view,
 //! encoded as PNG.
 

@@ -1,4 +1,4 @@
-//! The draw cost of the volume view (issue 18): a synthetic grid of about N cells inside the
+//! The draw cost of the volume view: a synthetic grid of about N cells inside the
 //! ball (10⁵ by default) with shares that vary smoothly over it is put in the 3D view, and
 //! the app measures how long building its boxes takes (filter, colour, sort far to near) and
 //! how long frames take with the volume shown and then hidden. The page asks for it with

@@ -1,4 +1,4 @@
-//! The Analyses window's 3-D volume section (issue 18): what the 3D view's volume shows — the
+//! The Analyses window's 3-D volume section: what the 3D view's volume shows — the
 //! 3-D grid run from the window, filled coarse to fine as it runs, or a result file loaded
 //! with *Load results…* (checked against the current robot and its length scale) — and the
 //! exports: the grid as CSV and a PNG of the view.

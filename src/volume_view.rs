@@ -1,4 +1,4 @@
-//! The workspace in 3-D (Figs. 5, 6 and 8 as a volume, issue 18): every point of a
+//! The workspace in 3-D (Figs. 5, 6 and 8 as a volume): every point of a
 //! [`WorkspaceCloud`] — a 3-D grid computed in the Analyses window, or a result file of
 //! `ftarm volume`, `slice` or `workspace` — drawn in the 3D view as a small translucent box
 //! coloured by its share of the orientation volume, with a threshold that hides the points

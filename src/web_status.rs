@@ -1,5 +1,5 @@
 //! Machine-readable status for browser tests: a hidden DOM element `#ftarm-status` whose
-//! text is JSON `{k, worst_joint, theta_deg, steps, running, …}` (see README.md, "Status element for tests").
+//! text is JSON `{k, worst_joint, theta_deg, steps, running, …}` (see docs/app.md, "Status element for tests").
 
 use serde::Serialize;
 
@@ -114,7 +114,7 @@ pub struct Status {
     pub failure_bars: Vec<RectPx>,
     /// The velocity ellipsoids in the 3D view.
     pub ellipsoids: EllipsoidStatus,
-    /// The workspace volume in the 3D view (issue 18), when something is loaded or run.
+    /// The workspace volume in the 3D view, when something is loaded or run.
     pub volume: Option<VolumeStatus>,
     /// The Analyses window's *Load results…* button (its 3-D volume tab, while open).
     pub volume_load: Option<RectPx>,

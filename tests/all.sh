@@ -42,6 +42,9 @@ trap summary EXIT
 step "cargo fmt --check"
 cargo fmt --all --check
 
+step "Markdown links: every internal link and anchor resolves (tests/doc_links.sh)"
+bash tests/doc_links.sh
+
 # crates/ftarm-py: pyo3 links libpython into `cargo test`'s test binaries, and its test.sh
 # makes a virtual environment.
 if ! dpkg -s python3-dev python3-venv >/dev/null 2>&1; then

@@ -1,4 +1,4 @@
-//! Headless UI tests of the Compare window (egui_kittest, issue 14 item 3): opened by its
+//! Headless UI tests of the Compare window (egui_kittest): opened by its
 //! button, it compares the picked arms time-sliced as in the browser, and its table equals
 //! `ftarm::analysis::compare::compare` exactly; a header click sorts, "Open" loads an arm,
 //! Cancel keeps the finished arms, bad settings show a message.

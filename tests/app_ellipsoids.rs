@@ -1,4 +1,4 @@
-//! The velocity ellipsoids of J and ᶠJ in the 3D view (issue 14, item 4), headless
+//! The velocity ellipsoids of J and ᶠJ in the 3D view, headless
 //! (egui_kittest): the drawn semi-axes are the singular values of J's translational (or, with
 //! the toggle, rotational) rows, with and without the worst failure's column, times L·τ; a
 //! hovered bar of the fσm chart shows that failure, a click pins it; the switch hides them.

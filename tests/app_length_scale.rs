@@ -1,4 +1,4 @@
-//! The length-scale control (issue 14, item 1), headless (egui_kittest): *auto*, a typed L and
+//! The length-scale control, headless (egui_kittest): *auto*, a typed L and
 //! *1 m* change the robot's L; K and the readouts are then those of the core at that L (and
 //! back to the paper's bits at 1 m); the status, the permalink and a later DH edit keep L.
 

@@ -1,4 +1,4 @@
-//! The Manifold window (issue 16, item 3), headless (egui_kittest): tracing the Table III arm
+//! The Manifold window, headless (egui_kittest): tracing the Table III arm
 //! at eq. 18 gives a closed loop whose best K is at least the paper's 0.366752; a click on
 //! the plot moves θ along the loop with the pose fixed and K changes; "best K" goes to the
 //! loop's best; a pose change makes the trace stale; a jump to another component keeps the

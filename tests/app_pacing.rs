@@ -1,4 +1,4 @@
-//! The shown self-motion is paced by wall-clock time (issue 16, item 6): with a simulated
+//! The shown self-motion is paced by wall-clock time: with a simulated
 //! clock (egui_kittest's step dt), the default run from the start configuration to
 //! convergence takes the same time at 30, 60 and 144 fps, a few seconds, moving at most
 //! speed·dt per frame with the end effector held; "fast" keeps the old steps per frame.
@@ -108,7 +108,7 @@ fn the_default_run_takes_the_same_seconds_at_30_60_and_144_fps() {
         "the default run took {} s",
         base.seconds
     );
-    // K climbs as README says (0.056 → 0.300) and ends where the stepper does, at every rate.
+    // K climbs as docs/app.md says (0.056 → 0.300) and ends where the stepper does, at every rate.
     assert!(base.k_end > 0.29, "K = {}", base.k_end);
     for (fps, run) in &runs[1..] {
         assert!(

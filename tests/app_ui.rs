@@ -347,7 +347,7 @@ fn a_bad_robot_file_shows_an_error_and_keeps_the_robot() {
     assert_eq!(h.state().model().robot().spec(), robot.spec());
 }
 
-/// The status's `inputs` (issue 31): what the browser tests wait on. A click on Play counts
+/// The status's `inputs`: what the browser tests wait on. A click on Play counts
 /// one press, one release and one click at its position (and plays); a key press counts; a
 /// file that reaches the app counts as a load.
 #[test]

@@ -1,4 +1,4 @@
-//! Real arms in the app (issue 13): URDF files loaded through the Load… path and by a drop,
+//! Real arms in the app: URDF files loaded through the Load… path and by a drop,
 //! the chain picker of an ambiguous file, bad files, Save as URDF…, the grouped presets, joint
 //! names on the chart and the sliders, URDF permalinks, the DH editor on an imported arm and
 //! the camera that frames a 1 m and a 5 m arm alike. egui_kittest, no GPU.

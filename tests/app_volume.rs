@@ -1,4 +1,4 @@
-//! Headless tests of the workspace volume in the 3D view (issue 18, egui_kittest): a 3-D grid
+//! Headless tests of the workspace volume in the 3D view (egui_kittest): a 3-D grid
 //! run from the Analyses window fills the view coarse to fine; the threshold slider and the
 //! clipping plane change what is drawn, counted against the core's cells; result files load
 //! for this robot and are refused, by name, for another robot or length scale; the picture's

@@ -1,5 +1,5 @@
 #!/bin/bash
-# The recorded CLI commands of the study layer check (issue 24): every shardable study run whole,
+# The recorded CLI commands of the study layer check: every shardable study run whole,
 # with --json/--csv/--plot/--result, in 3 shards, merged (whole, partial, --status, refused
 # outputs), and the merge refusals; timing fields masked. Compare two builds with
 #   tests/record_study_outputs.sh /abs/old/ftarm /tmp/a; tests/record_study_outputs.sh /abs/new/ftarm /tmp/b

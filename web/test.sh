@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# End-to-end checks of the visualiser beyond `cargo test` (items 3–5 of issue 3):
+# End-to-end checks of the visualiser beyond `cargo test`:
 #   1. web/build.sh        — toolchain (if missing) + wasm build into dist/
 #   2. web/tests/          — chromium + playwright-core: canvas, slider, self-motion, no
 #                            console errors; prints steps/s while drawing and the .wasm size;
-#                            every step waits on the app's status (harness.mjs, issue 31;
+#                            every step waits on the app's status (harness.mjs;
 #                            harness.test.mjs tests that waiting first)
 #   2b. web/tests/soak.mjs — 1-minute browser soak (FTARM_SOAK_SECONDS)
 #   3. tests/native_xvfb.sh — the native binary under Xvfb renders frames through wgpu
@@ -33,7 +33,7 @@ t=$(date +%s)
 node web/tests/browser.test.mjs
 log "browser test: $(( $(date +%s) - t )) s"
 
-# Browser soak (issue 6): random drags, play/pause, locks, presets, bad file loads; no console
+# Browser soak: random drags, play/pause, locks, presets, bad file loads; no console
 # errors, frames keep coming, the JS heap stays bounded. FTARM_SOAK_SECONDS=600 for the long run.
 t=$(date +%s)
 FTARM_SOAK_SECONDS="${FTARM_SOAK_SECONDS:-60}" node web/tests/soak.mjs

@@ -1,4 +1,4 @@
-//! A deadline for the app's headless tests that draw frames until a run ends (issue 31): it
+//! A deadline for the app's headless tests that draw frames until a run ends: it
 //! passes only when both its seconds (times `FTARM_WAIT_SCALE`, default 1) and its frames
 //! have passed, so a busy machine, which draws fewer frames a second and does less of a
 //! time-sliced run per frame, gets more time, and a run that never ends still fails.

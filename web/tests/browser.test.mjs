@@ -61,7 +61,7 @@ async function viewShowsArm(page, [vx, vy, vw, vh], shot) {
 }
 
 // Load… a URDF, drop another onto the canvas, Save as URDF, and reopen the URDF robot from its
-// permalink (issue 13).
+// permalink.
 async function urdfChecks(page, context, port, profile, view, errors) {
   const out = {};
   const pandaText = readFileSync(join(urdfDir, "panda.urdf"), "utf8");
@@ -314,13 +314,12 @@ async function runMode(mode, port) {
       await click(page, (s) => s.compare_open, (s) => !s.compare.open && !s.compare_run, "Compare (closing the window)", opts);
     }
 
-    // 3b. The velocity ellipsoids follow the hovered bar (issue 14); the Manifold window
-    //     traces the self-motion manifold and a click on its plot moves θ with the pose held
-    //     (issue 16).
+    // 3b. The velocity ellipsoids follow the hovered bar; the Manifold window
+    //     traces the self-motion manifold and a click on its plot moves θ with the pose held.
     result.ellipsoids = await ellipsoidChecks(page, [vx, vy, vw, vh]);
     result.manifold = await manifoldChecks(page, [vx, vy, vw, vh], shots && join(shots, `manifold-${mode}.png`));
 
-    // 3b'. The 3-D volume (issue 18): a result file of another robot is refused by name, one of
+    // 3b'. The 3-D volume: a result file of another robot is refused by name, one of
     //      this robot is drawn cell by cell (the files come from the native CLI).
     if (cli) {
       const own = join(profile, "volume-optimized.json"), other = join(profile, "volume-panda.json");
@@ -357,7 +356,7 @@ async function runMode(mode, port) {
       result.files = { loaded: sl.robot, status: sl.file_status, downloaded: dl.suggestedFilename() };
     }
 
-    // 3d. URDF in and out (issue 13).
+    // 3d. URDF in and out.
     result.urdf = await urdfChecks(page, context, port, profile, [vx, vy, vw, vh], errors);
 
     // 4. Benchmark: fresh page at speed 2000 steps/frame, steps/s while drawing; timed after the
@@ -387,12 +386,12 @@ async function runMode(mode, port) {
         throw new Error(`no kernel benchmark ${key} in the status: ${JSON.stringify(b.kernel_bench)}`);
       }
     }
-    // Issue 16: one loop of the Table III arm (at eq. 18, its home) traces in ≤ 100 ms in wasm.
+    // The Manifold window: one loop of the Table III arm (at eq. 18, its home) traces in ≤ 100 ms in wasm.
     if (b.kernel_bench.manifold_trace_ms > 100) {
       throw new Error(`the manifold trace took ${b.kernel_bench.manifold_trace_ms} ms in the browser (limit 100)`);
     }
 
-    // 4'. The volume view's draw cost per 10⁵ cells (issue 18).
+    // 4'. The volume view's draw cost per 10⁵ cells.
     result.volume_bench = await volumeBench(page, `http://127.0.0.1:${port}/?volumebench#${START}`);
 
     // 5. Persistence: a reload without a hash restores the robot and θ; a broken saved state

@@ -1,8 +1,8 @@
 // Shared pieces of the headless-Chromium tests (browser.test.mjs, soak.mjs, kernelbench.mjs):
 // the browser flags per rendering mode, a free local port, polling, the app's status JSON and
-// the inputs that wait on the app, not on the clock (issue 31).
+// the inputs that wait on the app, not on the clock.
 //
-// Waiting on the app. Every step reads the app's own status (README, "Status keys"): its
+// Waiting on the app. Every step reads the app's own status (docs/app.md, "Status element for tests"): its
 // `frames` counter and its `inputs` counters (pointer position, presses, releases, clicks,
 // keys, drops, pickers, loads, downloads) say whether an input arrived and the step's
 // predicate says whether the app acted on it. A wait gives up only when both its deadline in
@@ -55,7 +55,7 @@ export async function waitFor(fn, what, timeoutMs = 60000) {
   }
 }
 
-// The app's hidden `#ftarm-status` JSON (README, "Status keys"), or null before the first frame.
+// The app's hidden `#ftarm-status` JSON (docs/app.md, "Status element for tests"), or null before the first frame.
 export async function status(page) {
   const text = await page.evaluate(() => document.getElementById("ftarm-status")?.textContent || "");
   return text ? JSON.parse(text) : null;

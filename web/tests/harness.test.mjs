@@ -1,4 +1,4 @@
-// Tests of harness.mjs's waiting (issue 31) against a simulated app, without a browser: a
+// Tests of harness.mjs's waiting against a simulated app, without a browser: a
 // click that the app does not receive as a click is retried, one that it receives and does not
 // act on fails at once naming the step, and a wait's deadline counts the app's frames as well
 // as seconds (a slow app gets more time, a stalled one still fails).

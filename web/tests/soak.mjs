@@ -1,4 +1,4 @@
-// Browser soak of the built web app (issue 6): drives dist/ in headless Debian chromium for
+// Browser soak of the built web app: drives dist/ in headless Debian chromium for
 // FTARM_SOAK_SECONDS (default 600; .ci runs 60) with random slider drags, play/pause, joint
 // locks, preset switches, bad robot-file loads and (when the app offers it) an analysis
 // started and cancelled. Fails on any console error or page error, on a status that is not

@@ -1,5 +1,5 @@
-// Browser checks of the velocity ellipsoids (issue 14, item 4) and the Manifold window (issue
-// 16, item 3), driven through the app's status JSON (README, "Status keys").
+// Browser checks of the velocity ellipsoids and the Manifold window, driven through the
+// app's status JSON (docs/app.md, "Status element for tests").
 import { readFileSync, writeFileSync } from "node:fs";
 import { decodePng, imageStats } from "./png.mjs";
 import { click, download, pickFile, status, until } from "./harness.mjs";
@@ -90,7 +90,7 @@ export async function manifoldChecks(page, view, shot = "") {
   };
 }
 
-// The 3-D volume (issue 18): opens the Analyses window on its 3-D volume tab, loads a result
+// The 3-D volume: opens the Analyses window on its 3-D volume tab, loads a result
 // file computed for another robot (refused, naming it, nothing drawn) and one for this robot
 // (its cells at or above the threshold drawn in the 3D view), then closes the window. `files`:
 // {own, shares (the FT-global % of each of its cells), other, otherName}.
