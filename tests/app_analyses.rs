@@ -16,9 +16,9 @@ use ftarm::analysis::trajectory::{TrajectoryConfig, trajectory};
 use ftarm::analysis::{AnalysisError, Control};
 use ftarm::model::presets::preset;
 use ftarm_app::FtApp;
-use ftarm_app::analysis_panel::{CANCEL, Kind, OPEN, START};
-use ftarm_app::analysis_runner::{AnyJob, Outcome, RunState, Spec};
-use ftarm_app::model::ArmModel;
+use ftarm_app::panels::analysis_panel::{CANCEL, Kind, OPEN, START};
+use ftarm_app::runs::analysis_runner::{AnyJob, Outcome, RunState, Spec};
+use ftarm_app::state::model::ArmModel;
 
 /// The Table III arm at eq. 18 (its home).
 fn at_design() -> FtApp {

@@ -15,11 +15,11 @@ use ftarm::analysis::Control;
 use ftarm::analysis::compare::{ArmComparison, CompareConfig, compare};
 use ftarm::model::presets::preset;
 use ftarm_app::FtApp;
-use ftarm_app::analysis_runner::RunState;
-use ftarm_app::compare_panel::{
+use ftarm_app::panels::compare_panel::{
     CANCEL, Column, DEFAULT_CONFIGS, OPEN, RUN, Scale, THIS_ARM, open_name, pick_name, sort_name,
 };
-use ftarm_app::model::ArmModel;
+use ftarm_app::runs::analysis_runner::RunState;
+use ftarm_app::state::model::ArmModel;
 
 /// N = 40 (two blocks), one optimize start: a few seconds per arm in a test build.
 fn small() -> CompareConfig {
@@ -304,7 +304,7 @@ fn a_threaded_run_equals_the_core_and_exports_its_csv() {
     let core = compare(&robots, &cfg, Control::silent()).expect("core");
     assert_eq!(rows(&h), core);
     assert_eq!(h.state().compare().robots(), robots.as_slice());
-    let csv = ftarm_app::analysis_runner::Outcome::Compare(
+    let csv = ftarm_app::runs::analysis_runner::Outcome::Compare(
         h.state().compare().outcome().expect("outcome"),
     )
     .to_csv();

@@ -13,10 +13,10 @@ use egui_kittest::kittest::Queryable as _;
 use ftarm::model::presets::preset;
 use ftarm::reference::kinematics::Kinematics;
 use ftarm_app::FtApp;
-use ftarm_app::arm_mesh::unit_sphere;
-use ftarm_app::ellipsoids::{DRAW_SECONDS, EllipsoidShape};
-use ftarm_app::model::ArmModel;
-use ftarm_app::web_status::EllipsoidStatus;
+use ftarm_app::diagnostics::web_status::EllipsoidStatus;
+use ftarm_app::state::model::ArmModel;
+use ftarm_app::view3d::arm_mesh::unit_sphere;
+use ftarm_app::view3d::ellipsoids::{DRAW_SECONDS, EllipsoidShape};
 use glam::{Mat3, Mat4, Vec3};
 use nalgebra::DMatrix;
 

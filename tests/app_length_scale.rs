@@ -7,9 +7,10 @@ use egui_kittest::kittest::Queryable as _;
 use ftarm::model::length_scale::auto_length_scale;
 use ftarm::reference::kinematics::Kinematics;
 use ftarm::reference::measures::analyze;
-use ftarm_app::dh_editor::cell_name;
-use ftarm_app::length_scale_control::{self, AUTO, FIELD, ONE};
-use ftarm_app::{FtApp, permalink};
+use ftarm_app::FtApp;
+use ftarm_app::panels::dh_editor::cell_name;
+use ftarm_app::panels::length_scale_control::{self, AUTO, FIELD, ONE};
+use ftarm_app::state::permalink;
 
 fn harness(app: FtApp) -> Harness<'static, FtApp> {
     let mut h = Harness::builder()

@@ -1,8 +1,9 @@
 //! Tests of the app's non-UI logic: permalinks, persisted state, the arm model.
 
 use ftarm::model::presets::preset;
-use ftarm_app::model::{ArmModel, fmt_measure};
-use ftarm_app::{FtApp, permalink, persistence};
+use ftarm_app::FtApp;
+use ftarm_app::state::model::{ArmModel, fmt_measure};
+use ftarm_app::state::{permalink, persistence};
 
 #[test]
 fn permalink_round_trips_a_preset_and_a_custom_robot() {
@@ -53,7 +54,7 @@ fn bad_permalinks_are_errors_not_panics() {
 /// triads (each set away from its default, so a field that is not restored fails).
 #[test]
 fn stored_state_round_trips_and_broken_state_is_rejected() {
-    use ftarm_app::selfmotion::{Pace, TakeOver};
+    use ftarm_app::state::selfmotion::{Pace, TakeOver};
     let app = FtApp::default();
     let mut stored = app.stored();
     let defaults = stored.clone();
@@ -158,7 +159,7 @@ fn the_model_never_shows_nan_and_wraps_free_joints() {
 
 #[test]
 fn robot_file_names_are_tidy() {
-    use ftarm_app::file_io::file_name;
+    use ftarm_app::state::file_io::file_name;
     assert_eq!(
         file_name("Optimized (Table III)"),
         "optimized_table_iii.json"
@@ -172,19 +173,19 @@ fn robot_file_names_are_tidy() {
 /// builds) gets the default 0.5 rad/s; bad paces are refused by name.
 #[test]
 fn pace_links_and_old_saved_states() {
-    use ftarm_app::selfmotion::Pace;
+    use ftarm_app::state::selfmotion::Pace;
     let mut app = FtApp::default();
-    assert_eq!(app.selfmotion().pace, Pace::JointSpeed(0.5));
+    assert_eq!(app.state().motion.pace, Pace::JointSpeed(0.5));
     app.open_link("#robot=optimized&pace=0.8");
-    assert_eq!(app.selfmotion().pace, Pace::JointSpeed(0.8));
+    assert_eq!(app.state().motion.pace, Pace::JointSpeed(0.8));
     app.open_link("#robot=optimized&pace=fast");
-    assert_eq!(app.selfmotion().pace, Pace::Fast);
+    assert_eq!(app.state().motion.pace, Pace::Fast);
     let mut app = FtApp::default();
     app.open_link("#robot=optimized&speed=5&play=1&repeat=1");
-    assert_eq!(app.selfmotion().pace, Pace::Fast);
-    assert_eq!(app.selfmotion().steps_per_frame, 5);
+    assert_eq!(app.state().motion.pace, Pace::Fast);
+    assert_eq!(app.state().motion.steps_per_frame, 5);
     app.open_link("#robot=optimized&pace=1000");
-    assert_eq!(app.selfmotion().pace, Pace::JointSpeed(20.0), "clamped");
+    assert_eq!(app.state().motion.pace, Pace::JointSpeed(20.0), "clamped");
     for bad in [
         "robot=pa10&pace=-1",
         "robot=pa10&pace=slow",
@@ -199,5 +200,65 @@ fn pace_links_and_old_saved_states() {
     let mut restored = FtApp::default();
     restored.load_saved(&old);
     assert_eq!(restored.notice(), None);
-    assert_eq!(restored.selfmotion().pace, Pace::JointSpeed(0.5));
+    assert_eq!(restored.state().motion.pace, Pace::JointSpeed(0.5));
+}
+
+/// A state saved by an older build (version 1, the document written field by field before
+/// the app kept a `State`) loads into the `State` through its serde form, and the `State`
+/// serialises back to the same document; through serde a bad field is refused with the
+/// reason, and the app restores the old text without a notice.
+#[test]
+fn a_version_1_saved_state_loads_into_the_state_and_serialises_back_the_same() {
+    use ftarm_app::state::State;
+    use ftarm_app::state::selfmotion::{MotionSettings, Pace, TakeOver};
+    let spec = serde_json::to_string(preset("pa10").expect("preset").spec()).expect("json");
+    let old = format!(
+        "{{\"version\":1,\"robot\":{spec},\"theta_deg\":[0.0,30.0,0.0,-90.0,0.0,45.0,0.0],\
+         \"locked\":[false,true,false,false,false,false,false],\"rho\":0.25,\
+         \"steps_per_frame\":9,\"pace\":{{\"JointSpeed\":1.5}},\"takeover\":\"Continue\",\
+         \"camera\":{{\"yaw\":1.0,\"pitch\":0.25,\"distance\":4.0,\"target\":[0.0,0.0,0.5]}},\
+         \"show_frames\":true}}"
+    );
+    let state: State = serde_json::from_str(&old).expect("a version-1 state loads");
+    assert_eq!(state.model.robot().name(), "PA-10");
+    let theta = state.model.theta_deg();
+    for (a, b) in theta.iter().zip([0.0, 30.0, 0.0, -90.0, 0.0, 45.0, 0.0]) {
+        // Stored in degrees, held in radians: one rounding each way.
+        assert!((a - b).abs() < 1e-12, "θ {a} vs {b}");
+    }
+    assert!(state.model.locked()[1]);
+    assert_eq!(
+        state.motion,
+        MotionSettings {
+            rho: 0.25,
+            pace: Pace::JointSpeed(1.5),
+            steps_per_frame: 9,
+            takeover: TakeOver::Continue,
+        }
+    );
+    assert_eq!(state.view.camera.yaw, 1.0);
+    assert_eq!(state.view.camera.target, [0.0, 0.0, 0.5]);
+    assert!(state.view.show_frames);
+    let mut back = serde_json::to_value(&state).expect("serialises");
+    let mut want: serde_json::Value = serde_json::from_str(&old).expect("json");
+    let (bt, wt) = (back["theta_deg"].take(), want["theta_deg"].take());
+    assert_eq!(back, want, "the same document, θ aside");
+    for (a, b) in bt
+        .as_array()
+        .expect("θ")
+        .iter()
+        .zip(wt.as_array().expect("θ"))
+    {
+        let (a, b) = (a.as_f64().expect("a number"), b.as_f64().expect("a number"));
+        assert!((a - b).abs() < 1e-12, "θ {a} vs {b}");
+    }
+    let bad = old.replace("\"rho\":0.25", "\"rho\":-1.0");
+    let e = serde_json::from_str::<State>(&bad).expect_err("ρ < 0");
+    assert!(e.to_string().contains("saved ρ is invalid"), "{e}");
+    let mut app = FtApp::default();
+    app.load_saved(&old);
+    assert_eq!(app.notice(), None);
+    assert_eq!(app.state().motion, state.motion);
+    assert_eq!(app.state().view, state.view);
+    assert_eq!(app.model().robot().name(), "PA-10");
 }

@@ -16,9 +16,10 @@ use egui_kittest::kittest::Queryable as _;
 use ftarm::kernel::Chain;
 use ftarm::model::presets::preset;
 use ftarm_app::FtApp;
-use ftarm_app::joint_panel::slider_name;
-use ftarm_app::manifold_panel::{self, ManifoldStatus};
-use ftarm_app::model::ArmModel;
+use ftarm_app::diagnostics::web_status::ManifoldStatus;
+use ftarm_app::panels::joint_panel::slider_name;
+use ftarm_app::panels::manifold_panel;
+use ftarm_app::state::model::ArmModel;
 
 /// K at eq. 18 (Table III arm at its design configuration), as the paper prints it.
 const K_EQ18: f64 = 0.366752;
@@ -113,7 +114,7 @@ fn tracing_at_eq18_gives_a_closed_loop_through_the_papers_k() {
         h.state().model().robot(),
         h.state().model().theta(),
         &ftarm::analysis::self_motion_manifold::ManifoldConfig {
-            rho: h.state().selfmotion().rho,
+            rho: h.state().state().motion.rho,
             starts: manifold_panel::STARTS,
             ..Default::default()
         },
@@ -168,7 +169,7 @@ fn a_click_on_the_plot_moves_the_arm_along_the_loop_with_the_pose_held() {
     );
     let dt = f64::from(h.ctx.input(|i| i.stable_dt));
     assert!(
-        frames as f64 * dt <= ftarm_app::manifold_glide::MAX_SECONDS + 4.0 * dt,
+        frames as f64 * dt <= ftarm_app::panels::manifold_glide::MAX_SECONDS + 4.0 * dt,
         "{frames} frames of {dt} s"
     );
     let after = h.state().model().theta().to_vec();
@@ -303,7 +304,8 @@ fn the_marker_follows_the_self_motion_and_the_stepper_ends_below_the_loops_best(
     let s0 = status(&h);
     assert!(s0.closed, "{s0:?}");
     let at_start = s0.current_s.expect("the start is on its loop");
-    h.get_by_label(ftarm_app::selfmotion_panel::PLAY).click();
+    h.get_by_label(ftarm_app::panels::selfmotion_panel::PLAY)
+        .click();
     h.step();
     let mut frames = 0;
     while h.state().selfmotion().is_running() {
@@ -445,7 +447,7 @@ fn a_time_sliced_trace_grows_over_frames_and_equals_the_cores() {
     let robot = h.state().model().robot().clone();
     let theta = h.state().model().theta().to_vec();
     let config = ftarm::analysis::self_motion_manifold::ManifoldConfig {
-        rho: h.state().selfmotion().rho,
+        rho: h.state().state().motion.rho,
         starts: manifold_panel::STARTS,
         ..Default::default()
     };

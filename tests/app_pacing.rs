@@ -7,8 +7,9 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use ftarm::analysis::sampling::config_distance;
 use ftarm::kernel::Chain;
-use ftarm_app::selfmotion::Pace;
-use ftarm_app::{FtApp, selfmotion_panel};
+use ftarm_app::FtApp;
+use ftarm_app::panels::selfmotion_panel;
+use ftarm_app::state::selfmotion::Pace;
 
 fn harness(app: FtApp, fps: f32) -> Harness<'static, FtApp> {
     let mut h = Harness::builder()
@@ -127,7 +128,7 @@ fn the_default_run_takes_the_same_seconds_at_30_60_and_144_fps() {
 fn a_faster_joint_speed_takes_proportionally_less_time_and_fast_is_flat_out() {
     let slow = play_until_done(FtApp::default(), 60.0);
     let mut app = FtApp::default();
-    app.selfmotion_mut().pace = Pace::JointSpeed(2.0);
+    app.state_mut().motion.pace = Pace::JointSpeed(2.0);
     let quick = play_until_done(app, 60.0);
     let ratio = slow.seconds / quick.seconds;
     assert!(
@@ -137,8 +138,8 @@ fn a_faster_joint_speed_takes_proportionally_less_time_and_fast_is_flat_out() {
         quick.seconds
     );
     let mut app = FtApp::default();
-    app.selfmotion_mut().pace = Pace::Fast;
-    app.selfmotion_mut().steps_per_frame = 2;
+    app.state_mut().motion.pace = Pace::Fast;
+    app.state_mut().motion.steps_per_frame = 2;
     let fast = play_until_done(app, 60.0);
     // Two steps per frame: the whole run in about steps/2 frames.
     assert!(
@@ -158,7 +159,7 @@ fn the_fast_checkbox_switches_the_speed_control() {
     assert!(h.query_by_label(selfmotion_panel::JOINT_SPEED).is_some());
     h.get_by_label(selfmotion_panel::FAST).click();
     h.run_steps(2);
-    assert_eq!(h.state().selfmotion().pace, Pace::Fast);
+    assert_eq!(h.state().state().motion.pace, Pace::Fast);
     assert!(
         h.query_by_label(selfmotion_panel::STEPS_PER_FRAME)
             .is_some()
@@ -166,5 +167,5 @@ fn the_fast_checkbox_switches_the_speed_control() {
     assert!(h.query_by_label(selfmotion_panel::JOINT_SPEED).is_none());
     h.get_by_label(selfmotion_panel::FAST).click();
     h.run_steps(2);
-    assert_eq!(h.state().selfmotion().pace, Pace::JointSpeed(0.5));
+    assert_eq!(h.state().state().motion.pace, Pace::JointSpeed(0.5));
 }

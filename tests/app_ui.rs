@@ -4,11 +4,12 @@
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 use ftarm::model::presets::preset;
-use ftarm_app::dh_editor::cell_name;
-use ftarm_app::joint_panel::slider_name;
-use ftarm_app::model::ArmModel;
-use ftarm_app::readouts::k_text;
-use ftarm_app::{FtApp, selfmotion_panel};
+use ftarm_app::FtApp;
+use ftarm_app::panels::dh_editor::cell_name;
+use ftarm_app::panels::joint_panel::slider_name;
+use ftarm_app::panels::readouts::k_text;
+use ftarm_app::panels::selfmotion_panel;
+use ftarm_app::state::model::ArmModel;
 
 fn harness(app: FtApp) -> Harness<'static, FtApp> {
     let mut h = Harness::builder()
@@ -76,8 +77,8 @@ fn dragging_a_slider_while_running_pauses() {
     let start = [0.0, 40.0, 100.0, 300.0, 300.0, 250.0, 90.0];
     let mut app = optimized_at(&start);
     // Fast at one step per frame: still running after three frames of 0.25 s.
-    app.selfmotion_mut().pace = ftarm_app::selfmotion::Pace::Fast;
-    app.selfmotion_mut().steps_per_frame = 1;
+    app.state_mut().motion.pace = ftarm_app::state::selfmotion::Pace::Fast;
+    app.state_mut().motion.steps_per_frame = 1;
     let mut h = harness(app);
     h.get_by_label(selfmotion_panel::PLAY).click();
     h.run_steps(3);
@@ -226,7 +227,7 @@ fn the_convention_switch_rebuilds_the_robot() {
 fn locking_a_joint_of_a_7_joint_arm_leaves_no_self_motion() {
     let start = [0.0, 40.0, 100.0, 300.0, 300.0, 250.0, 90.0];
     let mut h = harness(optimized_at(&start));
-    h.get_by_label(&ftarm_app::joint_panel::lock_name(3))
+    h.get_by_label(&ftarm_app::panels::joint_panel::lock_name(3))
         .click();
     h.run_steps(1);
     assert!(h.state().model().locked()[3]);
@@ -266,7 +267,7 @@ fn a_locked_joint_stays_put_while_the_others_self_move() {
     spec.home_deg = Some(vec![30.0, 0.0, 40.0, 100.0, 300.0, 300.0, 250.0, 90.0]);
     let robot = ftarm::model::robot::Robot::new(spec).expect("valid");
     let mut h = harness(FtApp::with_model(ArmModel::new(robot)));
-    h.get_by_label(&ftarm_app::joint_panel::lock_name(4))
+    h.get_by_label(&ftarm_app::panels::joint_panel::lock_name(4))
         .click();
     h.run_steps(1);
     h.get_by_label(selfmotion_panel::PLAY).click();
@@ -293,7 +294,7 @@ fn a_locked_joint_stays_put_while_the_others_self_move() {
 /// an error that names the file and keep the robot and θ; a valid file is loaded at its home.
 #[test]
 fn a_bad_robot_file_shows_an_error_and_keeps_the_robot() {
-    use ftarm_app::file_io::Loaded;
+    use ftarm_app::state::file_io::Loaded;
     let mut h = harness(FtApp::default());
     let before = h.state().stored();
     for (text, reason) in [
@@ -352,7 +353,7 @@ fn a_bad_robot_file_shows_an_error_and_keeps_the_robot() {
 /// file that reaches the app counts as a load.
 #[test]
 fn the_status_counts_the_inputs_the_app_received() {
-    use ftarm_app::file_io::Loaded;
+    use ftarm_app::state::file_io::Loaded;
     let mut h = harness(FtApp::default());
     let inputs = |h: &Harness<'static, FtApp>| h.state().status().expect("status").inputs;
     let i0 = inputs(&h);

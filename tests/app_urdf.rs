@@ -16,13 +16,16 @@ use ftarm::model::robot::Robot;
 use ftarm::model::urdf::{ChainChoice, UrdfChain, UrdfDocument};
 use ftarm::reference::kinematics::Kinematics;
 use ftarm::reference::measures::analyze;
-use ftarm_app::chain_picker::{self, tip_label};
-use ftarm_app::dh_editor::cell_name;
-use ftarm_app::file_io::{Loaded, TextKind};
-use ftarm_app::joint_panel::{slider_label, slider_name};
-use ftarm_app::readouts::k_text;
-use ftarm_app::robot_panel::{self, preset_label};
-use ftarm_app::{FtApp, arm_mesh, camera, failure_chart, permalink};
+use ftarm_app::FtApp;
+use ftarm_app::panels::chain_picker::{self, tip_label};
+use ftarm_app::panels::dh_editor::cell_name;
+use ftarm_app::panels::failure_chart;
+use ftarm_app::panels::joint_panel::{slider_label, slider_name};
+use ftarm_app::panels::readouts::k_text;
+use ftarm_app::panels::robot_panel::{self, preset_label};
+use ftarm_app::state::file_io::{Loaded, TextKind};
+use ftarm_app::state::permalink;
+use ftarm_app::view3d::{arm_mesh, camera};
 
 fn data(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -564,8 +567,10 @@ fn a_urdf_robot_permalink_reopens_it() {
         assert!((a - b).abs() < 1e-4, "θ {a} vs {b}");
     }
     // The saved state (a reload) keeps it too.
-    let restored = ftarm_app::persistence::parse(&ftarm_app::persistence::to_text(&app.stored()))
-        .expect("restores");
+    let restored = ftarm_app::state::persistence::parse(&ftarm_app::state::persistence::to_text(
+        &app.stored(),
+    ))
+    .expect("restores");
     assert_same_robot(restored.model.robot(), app.model().robot());
     for (a, b) in restored.model.theta().iter().zip(app.model().theta()) {
         assert!((a - b).abs() < 1e-12, "θ {a} vs {b} (stored in degrees)");
@@ -628,7 +633,7 @@ fn the_camera_frames_a_small_and_a_large_arm_alike() {
     }
     assert!(arm_mesh::spacing(reach3) > 2.0 * arm_mesh::spacing(reach_p));
     // A URDF load frames the arm too, after the user zoomed away.
-    h.state_mut().view_mut().camera.zoom(0.3);
+    h.state_mut().state_mut().view.camera.zoom(0.3);
     h.run_steps(1);
     assert!(
         fill(&h) < 0.5,
@@ -660,7 +665,7 @@ fn mounted_arms_stand_on_the_floor_and_the_papers_arms_on_a_pedestal() {
         preset("iiwa7").expect("preset"),
     ] {
         let model =
-            ftarm_app::model::ArmModel::with_theta(robot.clone(), &[0.0; 7]).expect("valid");
+            ftarm_app::state::model::ArmModel::with_theta(robot.clone(), &[0.0; 7]).expect("valid");
         let reach = arm_mesh::reach(&model);
         assert!(arm_mesh::is_mounted(&model, reach), "{}", robot.name());
         assert_eq!(arm_mesh::ground(&model, reach), 0.0);
@@ -677,7 +682,7 @@ fn mounted_arms_stand_on_the_floor_and_the_papers_arms_on_a_pedestal() {
         );
     }
     for key in ["pa10", "optimized"] {
-        let model = ftarm_app::model::ArmModel::new(preset(key).expect("preset"));
+        let model = ftarm_app::state::model::ArmModel::new(preset(key).expect("preset"));
         let reach = arm_mesh::reach(&model);
         assert!(!arm_mesh::is_mounted(&model, reach), "{key}");
         assert_eq!(arm_mesh::ground(&model, reach), -0.25 * reach);

@@ -17,11 +17,11 @@ use ftarm::model::presets::preset;
 use ftarm::model::robot::Robot;
 use ftarm::study::result_file::{ResultBody, ResultFile};
 use ftarm_app::FtApp;
-use ftarm_app::analysis_panel::{Kind, OPEN, START};
-use ftarm_app::analysis_runner::{Outcome, RunState};
-use ftarm_app::file_io::Loaded;
-use ftarm_app::model::ArmModel;
-use ftarm_app::volume_view::{
+use ftarm_app::panels::analysis_panel::{Kind, OPEN, START};
+use ftarm_app::runs::analysis_runner::{Outcome, RunState};
+use ftarm_app::state::file_io::Loaded;
+use ftarm_app::state::model::ArmModel;
+use ftarm_app::view3d::volume_view::{
     CLIP, CLIP_OFFSET, DEFAULT_THRESHOLD_PCT, THRESHOLD, VolumeView, clip_axis_name,
 };
 
@@ -214,14 +214,14 @@ fn result_files_load_for_this_robot_and_are_refused_for_another_robot_or_length_
 fn boxes_are_sorted_far_to_near_and_rebuilt_only_when_something_changes() {
     let (file, _) = result_file(&optimized());
     let mut view = VolumeView::default();
-    view.set_source(ftarm_app::volume_view::VolumeSource {
+    view.set_source(ftarm_app::view3d::volume_view::VolumeSource {
         cloud: std::sync::Arc::new(file.cloud()),
         label: "test".to_owned(),
         design_point: None,
     });
     let eye = glam::Vec3::new(10.0, 8.0, 6.0);
     let a = view.batch(eye).expect("a batch");
-    let depth = |c: &ftarm_app::arm_mesh::CellInstance| {
+    let depth = |c: &ftarm_app::view3d::arm_mesh::CellInstance| {
         c.centre_size[0] + c.centre_size[1] + c.centre_size[2]
     };
     assert!(
@@ -238,7 +238,7 @@ fn boxes_are_sorted_far_to_near_and_rebuilt_only_when_something_changes() {
         .batch(glam::Vec3::new(-10.0, 8.0, 6.0))
         .expect("a batch");
     assert_ne!(other.key, a.key);
-    let depth = |c: &ftarm_app::arm_mesh::CellInstance| {
+    let depth = |c: &ftarm_app::view3d::arm_mesh::CellInstance| {
         -c.centre_size[0] + c.centre_size[1] + c.centre_size[2]
     };
     assert!(
@@ -253,7 +253,7 @@ fn boxes_are_sorted_far_to_near_and_rebuilt_only_when_something_changes() {
     // A new source never reuses a key the renderer may hold (it would skip the upload).
     let mut keys = vec![a.key, other.key, thresholded.key];
     for _ in 0..2 {
-        view.set_source(ftarm_app::volume_view::VolumeSource {
+        view.set_source(ftarm_app::view3d::volume_view::VolumeSource {
             cloud: std::sync::Arc::new(file.cloud()),
             label: "again".to_owned(),
             design_point: None,
@@ -268,7 +268,7 @@ fn boxes_are_sorted_far_to_near_and_rebuilt_only_when_something_changes() {
 
 #[test]
 fn the_box_mesh_winds_outward_and_the_picture_is_the_views_crop() {
-    let cube = ftarm_app::arm_mesh::unit_cube();
+    let cube = ftarm_app::view3d::arm_mesh::unit_cube();
     assert_eq!(cube.len(), 36);
     for t in cube.chunks_exact(3) {
         let p: Vec<glam::Vec3> = t.iter().map(|v| glam::Vec3::from(v.pos)).collect();
@@ -282,7 +282,7 @@ fn the_box_mesh_winds_outward_and_the_picture_is_the_views_crop() {
         .collect();
     let image = egui::ColorImage::new([4, 3], pixels.clone());
     let rect = egui::Rect::from_min_max(egui::pos2(0.5, 0.5), egui::pos2(1.5, 1.5));
-    let png = ftarm_app::view_picture::png_of(&image, rect, 2.0).expect("png");
+    let png = ftarm_app::view3d::view_picture::png_of(&image, rect, 2.0).expect("png");
     let mut reader = png::Decoder::new(std::io::Cursor::new(png))
         .read_info()
         .expect("png header");
@@ -295,7 +295,7 @@ fn the_box_mesh_winds_outward_and_the_picture_is_the_views_crop() {
         .collect();
     assert_eq!(&buf[..16], &want[..]);
     let outside = egui::Rect::from_min_max(egui::pos2(10.0, 10.0), egui::pos2(20.0, 20.0));
-    assert!(ftarm_app::view_picture::png_of(&image, outside, 2.0).is_err());
+    assert!(ftarm_app::view3d::view_picture::png_of(&image, outside, 2.0).is_err());
 }
 
 #[test]
