@@ -70,7 +70,7 @@ fn no_bool_inside(obj: &Bound<'_, PyAny>, what: &str, at: &mut Vec<usize>) -> Py
 
 /// `q` as an f64 array, refusing every input that is not real numbers (see the module docs);
 /// `noun` says what the numbers are ("joint angles (rad)"), when there is more to say.
-fn real_array<'py>(
+pub(crate) fn real_array<'py>(
     q: &Bound<'py, PyAny>,
     what: &str,
     noun: Option<&str>,
@@ -143,7 +143,7 @@ pub struct Configurations {
     pub single: bool,
 }
 
-fn shape_text(shape: &[usize]) -> String {
+pub(crate) fn shape_text(shape: &[usize]) -> String {
     match shape {
         [one] => format!("({one},)"),
         _ => format!(

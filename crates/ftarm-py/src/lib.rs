@@ -9,6 +9,8 @@
 //! - [`robot`]: `ftarm.Robot` (constructors, per-configuration and batch methods);
 //! - [`measures`]: `ftarm.Measures`, the reference measures of one configuration;
 //! - [`batch`]: K, K > γ and the measures over (N, n) arrays, GIL released, on [`pools`];
+//! - [`batch_measures`], [`own_jacobians`]: J, the pose and the fast measures over (N, n)
+//!   arrays, and K and the measures of a caller's own (N, 6, n) Jacobians;
 //! - [`selfmotion`]: the stepper with KeyboardInterrupt between slices of steps;
 //! - [`studies`] and [`study`]: the studies with progress callbacks and cancellation;
 //! - [`arrays`], [`counts`], [`errors`], [`to_python`]: inputs (arrays, integer keywords),
@@ -19,9 +21,11 @@
 
 pub mod arrays;
 pub mod batch;
+pub mod batch_measures;
 pub mod counts;
 pub mod errors;
 pub mod measures;
+pub mod own_jacobians;
 pub mod pools;
 pub mod robot;
 pub mod selfmotion;
@@ -63,6 +67,8 @@ fn ftarm_py(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(studies::design_search, m)?)?;
     m.add_function(wrap_pyfunction!(studies::trajectory, m)?)?;
     m.add_function(wrap_pyfunction!(studies::workspace_slice, m)?)?;
+    m.add_function(wrap_pyfunction!(own_jacobians::k_of_jacobian, m)?)?;
+    m.add_function(wrap_pyfunction!(own_jacobians::measures_of_jacobian, m)?)?;
     m.add_function(wrap_pyfunction!(_panic_for_tests, m)?)?;
     m.add("PRESETS", robot::preset_keys())?;
     m.add(

@@ -13,7 +13,7 @@ use crate::arrays::{configuration, configurations, numbers};
 use crate::errors::{invalid, to_py};
 use crate::measures::{Measures, Report, jacobian_array};
 use crate::pools::Workers;
-use crate::{batch, counts, selfmotion};
+use crate::{batch, batch_measures, counts, selfmotion};
 
 /// (∇K, ∇I) as two numpy arrays.
 type GradientArrays<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
@@ -424,16 +424,83 @@ impl PyRobot {
         Ok((g.grad_k.into_pyarray(py), g.grad_i.into_pyarray(py)))
     }
 
-    /// The 6×n geometric Jacobian at `q` (eq. 1): linear rows on top, base frame.
-    #[pyo3(signature = (q=None))]
+    /// The 6×n geometric Jacobian (eq. 1; linear rows on top, base frame, linear rows divided
+    /// by the length scale L). For one configuration `q` of shape (n,) (the home configuration
+    /// when omitted): a (6, n) array from the reference kinematics, bit-equal to `measure(q).
+    /// jacobian`. For an (N, n) array: an (N, 6, n) array from the fast kernel's closed-form
+    /// chain, the very J that `k(Q)` uses (`k_of_jacobian(jacobian(Q))` equals `k(Q)` bit for
+    /// bit), equal to the reference to about 1e-15; GIL released, `threads` as for `k`.
+    #[pyo3(signature = (q=None, threads=None))]
     fn jacobian<'py>(
         &self,
         py: Python<'py>,
         q: Option<&Bound<'py, PyAny>>,
-    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        #[pyo3(from_py_with = counts::threads)] threads: Option<usize>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let workers = Workers::new(threads)?;
+        let n = self.arm.dof();
+        if let Some(q) = q {
+            let q = configurations(q, n, "q", true)?;
+            if !q.single {
+                let j = batch_measures::jacobians(py, self.arm.kernel.chain(), &q.data, &workers);
+                return batch_measures::blocks(py, j, (6, n), false);
+            }
+        }
         let theta = self.theta_or_home(q, "q")?;
         let j = Kinematics::new(&self.arm.robot, &theta).jacobian();
-        Ok(jacobian_array(&j).into_pyarray(py))
+        Ok(jacobian_array(&j).into_pyarray(py).into_any())
+    }
+
+    /// The end-effector pose (the tool frame in the world) as a 4×4 homogeneous matrix
+    /// (metres). For one configuration `q` of shape (n,) (home when omitted): a (4, 4) array,
+    /// bit-equal to `measure(q).pose`. For an (N, n) array: an (N, 4, 4) array from the fast
+    /// kernel's chain, equal to the reference to about 1e-15; GIL released.
+    #[pyo3(signature = (q=None, threads=None))]
+    fn fkine<'py>(
+        &self,
+        py: Python<'py>,
+        q: Option<&Bound<'py, PyAny>>,
+        #[pyo3(from_py_with = counts::threads)] threads: Option<usize>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let workers = Workers::new(threads)?;
+        if let Some(q) = q {
+            let q = configurations(q, self.arm.dof(), "q", true)?;
+            if !q.single {
+                let t = batch_measures::poses(py, self.arm.kernel.chain(), &q.data, &workers);
+                return batch_measures::blocks(py, t, (4, 4), false);
+            }
+        }
+        let theta = self.theta_or_home(q, "q")?;
+        let kin = Kinematics::new(&self.arm.robot, &theta);
+        let ee = &kin.end_effector;
+        let t = numpy::ndarray::Array2::from_shape_fn((4, 4), |(r, c)| match (r, c) {
+            (3, 3) => 1.0,
+            (3, _) => 0.0,
+            (_, 3) => ee.translation[r],
+            _ => ee.rotation[(r, c)],
+        });
+        Ok(t.into_pyarray(py).into_any())
+    }
+
+    /// The fast kernel's measures of an (N, n) array of configurations (rad), as a dict of
+    /// arrays: "k" (N,) K = min_f fσm (eq. 3), "worst" (N,) F as a 0-based joint index (int64),
+    /// "isotropy" (N,) I = σ₆/σ₁ (eq. 7), "sigma_ave" (N,) σave (eq. 6), "sigma" (N, 6)
+    /// σ₁ ≥ … ≥ σ₆ of J, "fsigma" (N, n) every fσm (eq. 2). One configuration of shape (n,)
+    /// gives floats, an int and (6,) and (n,) arrays. Equal to `measure_batch` (the reference
+    /// SVDs) to 1e-10 relative / 1e-12 absolute for fσm, K, σ₆ and I, to ≈ ε·tr(JJᵀ)/σ_i for
+    /// σ₁…σ₅; `k` agrees with `k(Q)` to the same tolerance (another kernel routine). No
+    /// gradients (see `measure_batch`). GIL released, `threads` as for `k`.
+    #[pyo3(signature = (q, threads=None))]
+    fn measures<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        #[pyo3(from_py_with = counts::threads)] threads: Option<usize>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let workers = Workers::new(threads)?;
+        let q = configurations(q, self.arm.dof(), "q", true)?;
+        let source = batch_measures::Source::Chain(self.arm.kernel.chain());
+        batch_measures::measures(py, source, &q.data, q.single, &workers)
     }
 
     /// K = min_f fσm (eq. 3) by the fast kernel for an (N, n) array of configurations (rad):

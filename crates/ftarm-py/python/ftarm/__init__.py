@@ -13,6 +13,11 @@ value ᶠσm; K = min_f ᶠσm (eq. 3) is the arm's tolerance to one locked join
 >>> Q = np.random.default_rng(1).uniform(-np.pi, np.pi, (1000, robot.dof))
 >>> robot.k(Q).shape                                    # the fast kernel, GIL released
 (1000,)
+>>> robot.measures(Q)["fsigma"].shape                   # every fσm, fast, GIL released
+(1000, 7)
+>>> J = robot.jacobian(Q)                               # (1000, 6, 7), or your own J
+>>> bool((ftarm.k_of_jacobian(J) == robot.k(Q)).all())
+True
 """
 
 from ._ftarm import (
@@ -22,6 +27,8 @@ from ._ftarm import (
     Robot,
     __version__,
     design_search,
+    k_of_jacobian,
+    measures_of_jacobian,
     optimize,
     trajectory,
     workspace,
@@ -35,6 +42,8 @@ __all__ = [
     "Robot",
     "__version__",
     "design_search",
+    "k_of_jacobian",
+    "measures_of_jacobian",
     "optimize",
     "trajectory",
     "workspace",

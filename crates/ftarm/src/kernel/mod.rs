@@ -60,6 +60,7 @@ pub mod batch;
 pub(crate) mod chain;
 pub(crate) mod failure;
 pub(crate) mod fallback;
+pub mod fast_measures;
 pub(crate) mod fault_kernel;
 pub(crate) mod gradients;
 pub(crate) mod sigma_ave;
@@ -69,6 +70,7 @@ pub(crate) mod threshold;
 pub use ascent::{AscentAnalysis, analyze_ascent, analyze_ascent_within};
 pub use chain::{Chain, ChainEval, Column, Vec3};
 pub use failure::FailureValues;
+pub use fast_measures::{FastMeasures, fast_measures, k_of_columns};
 pub use fault_kernel::FaultKernel;
 pub use gradients::{
     FailureVectors, FastAnalysis, Probes, RunnerUp, analyze_with_failure_vectors,
