@@ -4,20 +4,37 @@
 //! configuration or of every Jacobian a caller brings. Rows are spread over the pool of
 //! `threads=` in chunks; each chunk reuses one evaluation buffer.
 
-use numpy::ndarray::{Array1, Array2, Array3};
+use numpy::ndarray::{Array2, Array3};
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::IntoPyObjectExt;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rayon::prelude::*;
 
-use ftarm::kernel::{Chain, ChainEval, Column, FastMeasures, fast_measures, k_of_columns};
+use ftarm::kernel::{Chain, ChainEval, Column, FastMeasures, fast_measures_lanes, k_of_columns};
 use ftarm::model::robot::MAX_JOINTS;
 
 use crate::pools::Workers;
 
-/// Configurations (or Jacobians) per rayon task.
+/// Configurations (or Jacobians) per rayon task: a multiple of the eight SIMD lanes.
 const CHUNK: usize = 256;
+
+/// Jacobians whose measures share one eigenvalue sweep.
+const LANES: usize = 8;
+
+/// A placeholder for a row not yet computed.
+const EMPTY: FastMeasures = FastMeasures {
+    failures: ftarm::FailureValues {
+        n: 0,
+        sigma_fail: [0.0; MAX_JOINTS],
+        k: 0.0,
+        worst: 0,
+        fallbacks: 0,
+    },
+    sigma: [0.0; 6],
+    isotropy: 0.0,
+    sigma_ave: 0.0,
+};
 
 /// Runs `row(input_c, out_c, buffer)` for every row c: `input` has `inner` numbers a row,
 /// `out` has `width`; sequentially on the caller for one thread, else in chunks on the pool.
@@ -166,35 +183,136 @@ pub fn measures<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let (n, inner) = (source.n(), source.inner());
     let count = input.len() / inner.max(1);
-    let mut out = vec![None::<FastMeasures>; count];
+    let mut out = Columns::zeros(count, n);
     py.detach(|| {
-        rows(workers, input, inner, 1, &mut out, |x, o, eval| {
-            o[0] = Some(source.with_columns(x, eval, fast_measures));
-        });
+        if workers.single() {
+            out.rows().fill(source, input);
+        } else {
+            workers.install(|| {
+                let o = &mut out;
+                o.k.par_chunks_mut(CHUNK)
+                    .zip(o.worst.par_chunks_mut(CHUNK))
+                    .zip(o.isotropy.par_chunks_mut(CHUNK))
+                    .zip(o.sigma_ave.par_chunks_mut(CHUNK))
+                    .zip(o.sigma.par_chunks_mut(CHUNK * 6))
+                    .zip(o.fsigma.par_chunks_mut(CHUNK * n))
+                    .zip(input.par_chunks(CHUNK * inner))
+                    .for_each(
+                        |((((((k, worst), isotropy), sigma_ave), sigma), fsigma), i)| {
+                            let part = Rows {
+                                n,
+                                k,
+                                worst,
+                                isotropy,
+                                sigma_ave,
+                                sigma,
+                                fsigma,
+                            };
+                            part.fill(source, i);
+                        },
+                    );
+            });
+        }
     });
-    let m: Vec<FastMeasures> = out.into_iter().flatten().collect();
     let d = PyDict::new(py);
     if single {
-        let r = &m[0];
-        d.set_item("k", r.failures.k)?;
-        d.set_item("worst", r.failures.worst)?;
-        d.set_item("isotropy", r.isotropy)?;
-        d.set_item("sigma_ave", r.sigma_ave)?;
-        d.set_item("sigma", PyArray1::from_slice(py, &r.sigma))?;
-        d.set_item("fsigma", PyArray1::from_slice(py, r.failures.sigma_fail()))?;
+        d.set_item("k", out.k[0])?;
+        d.set_item("worst", out.worst[0])?;
+        d.set_item("isotropy", out.isotropy[0])?;
+        d.set_item("sigma_ave", out.sigma_ave[0])?;
+        d.set_item("sigma", PyArray1::from_slice(py, &out.sigma))?;
+        d.set_item("fsigma", PyArray1::from_slice(py, &out.fsigma))?;
         return Ok(d);
     }
-    let scalar = |f: fn(&FastMeasures) -> f64| Array1::from_iter(m.iter().map(f)).into_pyarray(py);
-    d.set_item("k", scalar(|r| r.failures.k))?;
-    let worst: Vec<i64> = m.iter().map(|r| r.failures.worst as i64).collect();
-    d.set_item("worst", PyArray1::from_vec(py, worst))?;
-    d.set_item("isotropy", scalar(|r| r.isotropy))?;
-    d.set_item("sigma_ave", scalar(|r| r.sigma_ave))?;
-    let sigma = Array2::from_shape_fn((count, 6), |(c, i)| m[c].sigma[i]);
+    let shape =
+        |e: numpy::ndarray::ShapeError| pyo3::exceptions::PyRuntimeError::new_err(e.to_string());
+    d.set_item("k", out.k.into_pyarray(py))?;
+    d.set_item("worst", out.worst.into_pyarray(py))?;
+    d.set_item("isotropy", out.isotropy.into_pyarray(py))?;
+    d.set_item("sigma_ave", out.sigma_ave.into_pyarray(py))?;
+    let sigma = Array2::from_shape_vec((count, 6), out.sigma).map_err(shape)?;
     d.set_item("sigma", sigma.into_pyarray(py))?;
-    let fsigma = Array2::from_shape_fn((count, n), |(c, i)| m[c].failures.sigma_fail[i]);
+    let fsigma = Array2::from_shape_vec((count, n), out.fsigma).map_err(shape)?;
     d.set_item("fsigma", fsigma.into_pyarray(py))?;
     Ok(d)
+}
+
+/// The measures of rows as the columns Python gets (no per-row records in between).
+struct Columns {
+    n: usize,
+    k: Vec<f64>,
+    worst: Vec<i64>,
+    isotropy: Vec<f64>,
+    sigma_ave: Vec<f64>,
+    /// 6 a row.
+    sigma: Vec<f64>,
+    /// n a row.
+    fsigma: Vec<f64>,
+}
+
+impl Columns {
+    fn zeros(count: usize, n: usize) -> Self {
+        Self {
+            n,
+            k: vec![0.0; count],
+            worst: vec![0; count],
+            isotropy: vec![0.0; count],
+            sigma_ave: vec![0.0; count],
+            sigma: vec![0.0; count * 6],
+            fsigma: vec![0.0; count * n],
+        }
+    }
+
+    fn rows(&mut self) -> Rows<'_> {
+        Rows {
+            n: self.n,
+            k: &mut self.k,
+            worst: &mut self.worst,
+            isotropy: &mut self.isotropy,
+            sigma_ave: &mut self.sigma_ave,
+            sigma: &mut self.sigma,
+            fsigma: &mut self.fsigma,
+        }
+    }
+}
+
+/// A run of rows of [`Columns`] (a chunk of them, or all).
+struct Rows<'a> {
+    n: usize,
+    k: &'a mut [f64],
+    worst: &'a mut [i64],
+    isotropy: &'a mut [f64],
+    sigma_ave: &'a mut [f64],
+    sigma: &'a mut [f64],
+    fsigma: &'a mut [f64],
+}
+
+impl Rows<'_> {
+    /// Fills every row from `input`: eight Jacobians at a time share the eigenvalue sweep
+    /// (one per SIMD lane).
+    fn fill(self, source: Source<'_>, input: &[f64]) {
+        let (n, inner) = (self.n, source.inner());
+        let mut eval = ChainEval::default();
+        let mut cols = [[[0.0; 6]; MAX_JOINTS]; LANES];
+        let mut m = [EMPTY; LANES];
+        for (g, xs) in input.chunks(LANES * inner).enumerate() {
+            let rows = xs.len() / inner;
+            for (x, c) in xs.chunks_exact(inner).zip(cols.iter_mut()) {
+                source.with_columns(x, &mut eval, |js| c[..n].copy_from_slice(js));
+            }
+            let lanes: [&[Column]; LANES] = std::array::from_fn(|l| &cols[l][..n]);
+            fast_measures_lanes(&lanes[..rows], &mut m);
+            for (l, r) in m[..rows].iter().enumerate() {
+                let c = g * LANES + l;
+                self.k[c] = r.failures.k;
+                self.worst[c] = r.failures.worst as i64;
+                self.isotropy[c] = r.isotropy;
+                self.sigma_ave[c] = r.sigma_ave;
+                self.sigma[6 * c..6 * c + 6].copy_from_slice(&r.sigma);
+                self.fsigma[n * c..n * c + n].copy_from_slice(r.failures.sigma_fail());
+            }
+        }
+    }
 }
 
 /// Row-major blocks as an (N, a, b) array, or (a, b) when `single`.

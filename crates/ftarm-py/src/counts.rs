@@ -139,4 +139,6 @@ named_counts!(
     ik_starts,
     configs,
     resolution,
+    max_points,
+    max_components,
 );

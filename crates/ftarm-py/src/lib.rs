@@ -11,6 +11,8 @@
 //! - [`batch`]: K, K > γ and the measures over (N, n) arrays, GIL released, on [`pools`];
 //! - [`batch_measures`], [`own_jacobians`]: J, the pose and the fast measures over (N, n)
 //!   arrays, and K and the measures of a caller's own (N, 6, n) Jacobians;
+//! - [`study_layer`] (`volume` and the generic run of a core `Study`), [`compare`],
+//!   [`manifold`]: the CLI's other studies;
 //! - [`selfmotion`]: the stepper with KeyboardInterrupt between slices of steps;
 //! - [`studies`] and [`study`]: the studies with progress callbacks and cancellation;
 //! - [`arrays`], [`counts`], [`errors`], [`to_python`]: inputs (arrays, integer keywords),
@@ -22,8 +24,10 @@
 pub mod arrays;
 pub mod batch;
 pub mod batch_measures;
+pub mod compare;
 pub mod counts;
 pub mod errors;
+pub mod manifold;
 pub mod measures;
 pub mod own_jacobians;
 pub mod pools;
@@ -31,6 +35,7 @@ pub mod robot;
 pub mod selfmotion;
 pub mod studies;
 pub mod study;
+pub mod study_layer;
 pub mod to_python;
 
 use pyo3::prelude::*;
@@ -69,6 +74,8 @@ fn ftarm_py(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(studies::workspace_slice, m)?)?;
     m.add_function(wrap_pyfunction!(own_jacobians::k_of_jacobian, m)?)?;
     m.add_function(wrap_pyfunction!(own_jacobians::measures_of_jacobian, m)?)?;
+    m.add_function(wrap_pyfunction!(study_layer::volume, m)?)?;
+    m.add_function(wrap_pyfunction!(compare::compare, m)?)?;
     m.add_function(wrap_pyfunction!(_panic_for_tests, m)?)?;
     m.add("PRESETS", robot::preset_keys())?;
     m.add(

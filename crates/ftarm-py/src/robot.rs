@@ -48,6 +48,16 @@ impl PyRobot {
     }
 }
 
+/// A frame as a 4×4 homogeneous matrix.
+fn homogeneous(f: &ftarm::Frame) -> numpy::ndarray::Array2<f64> {
+    numpy::ndarray::Array2::from_shape_fn((4, 4), |(r, c)| match (r, c) {
+        (3, 3) => 1.0,
+        (3, _) => 0.0,
+        (_, 3) => f.translation[r],
+        _ => f.rotation[(r, c)],
+    })
+}
+
 /// A path-like (str or os.PathLike) as a string.
 fn path_text(obj: &Bound<'_, PyAny>) -> PyResult<String> {
     if obj.is_instance_of::<PyString>() {
@@ -360,6 +370,99 @@ impl PyRobot {
         self.arm.robot.spec().to_json()
     }
 
+    /// The robot as URDF text (links `link0` … `linkN` and `tool`, joints named as in the
+    /// robot; `ftarm to-urdf`), which `Robot.from_urdf` reads back to the same kinematics.
+    /// With `path` (str or os.PathLike) the text is also written there, atomically (an existing
+    /// file is replaced whole or not at all; a folder, device or FIFO is refused).
+    #[pyo3(signature = (path=None))]
+    fn to_urdf(&self, path: Option<&Bound<'_, PyAny>>) -> PyResult<String> {
+        let text = ftarm::model::urdf::export::to_urdf(&self.arm.robot);
+        if let Some(path) = path {
+            let path = path_text(path)?;
+            ftarm::file::write_atomic("path", &path, text.as_bytes()).map_err(to_py)?;
+        }
+        Ok(text)
+    }
+
+    /// This robot with length scale `length_scale` (the CLI's `--length-scale`): a number of
+    /// metres, or "auto" (the arm's reach, Σ√(aᵢ² + dᵢ²) + |tool|). The linear rows of J, and
+    /// so K, fσm, σ, I and their gradients, are in units of L; poses stay in metres. Studies
+    /// and comparisons run on the robot you pass, so pass the scaled one.
+    fn with_length_scale(&self, length_scale: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let what = "length_scale";
+        let scale = if let Ok(text) = length_scale.extract::<String>() {
+            ftarm::model::length_scale::LengthScale::parse(&text, what).map_err(to_py)?
+        } else {
+            if counts::is_bool(length_scale) {
+                return Err(pyo3::exceptions::PyTypeError::new_err(format!(
+                    "{what}: expected a number of metres or 'auto', got {}",
+                    counts::described(length_scale)
+                )));
+            }
+            let l: f64 = length_scale.extract().map_err(|_| {
+                pyo3::exceptions::PyTypeError::new_err(format!(
+                    "{what}: expected a number of metres or 'auto', got {}",
+                    counts::described(length_scale)
+                ))
+            })?;
+            ftarm::model::length_scale::LengthScale::Metres(
+                ftarm::model::length_scale::check_length_scale(what, l).map_err(to_py)?,
+            )
+        };
+        scale
+            .apply(&self.arm.robot, what)
+            .map(Self::new)
+            .map_err(to_py)
+    }
+
+    /// L, metres (1 unless set): K, fσm, σ and I are in units of L.
+    #[getter]
+    fn length_scale(&self) -> f64 {
+        self.arm.robot.length_scale()
+    }
+
+    /// The joints' names, one str per joint: the file's (URDF, robot JSON), else "joint i".
+    #[getter]
+    fn joint_names(&self) -> Vec<String> {
+        (0..self.arm.dof())
+            .map(|i| self.arm.robot.joint_name(i))
+            .collect()
+    }
+
+    /// DH frame 0 in the world as a 4×4 homogeneous matrix (metres): the robot's base frame.
+    #[getter]
+    fn base<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        homogeneous(self.arm.robot.base()).into_pyarray(py)
+    }
+
+    /// The tool frame in the last DH frame as a 4×4 homogeneous matrix (metres): its origin is
+    /// the tool point whose velocity J's linear rows give.
+    #[getter]
+    fn tool<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        homogeneous(self.arm.robot.tool_frame()).into_pyarray(py)
+    }
+
+    /// Pickling (joblib, multiprocessing): the robot travels as its robot JSON, which
+    /// rebuilds it exactly (`Robot.from_json`), so the copy is equal and gives the same bits.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        let ctor = slf.get_type().getattr("from_json")?;
+        Ok((ctor, (slf.get().arm.robot.spec().to_json(),)))
+    }
+
+    /// Two robots are equal when their descriptions (what `to_json` writes) are.
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<Self>()
+            .is_ok_and(|o| o.get().arm.robot.spec() == self.arm.robot.spec())
+    }
+
+    fn __hash__(&self) -> u64 {
+        use std::hash::{Hash, Hasher};
+        let mut h = std::collections::hash_map::DefaultHasher::new();
+        self.arm.robot.spec().to_json().hash(&mut h);
+        h.finish()
+    }
+
     /// Display name.
     #[getter]
     fn name(&self) -> &str {
@@ -472,14 +575,7 @@ impl PyRobot {
         }
         let theta = self.theta_or_home(q, "q")?;
         let kin = Kinematics::new(&self.arm.robot, &theta);
-        let ee = &kin.end_effector;
-        let t = numpy::ndarray::Array2::from_shape_fn((4, 4), |(r, c)| match (r, c) {
-            (3, 3) => 1.0,
-            (3, _) => 0.0,
-            (_, 3) => ee.translation[r],
-            _ => ee.rotation[(r, c)],
-        });
-        Ok(t.into_pyarray(py).into_any())
+        Ok(homogeneous(&kin.end_effector).into_pyarray(py).into_any())
     }
 
     /// The fast kernel's measures of an (N, n) array of configurations (rad), as a dict of
@@ -600,6 +696,64 @@ impl PyRobot {
                 })
             })?;
         selfmotion::run(py, &self.arm.robot, theta, rho, max_steps, &locked)
+    }
+
+    /// The self-motion manifold through `q` (`ftarm manifold`; home when omitted): every
+    /// configuration with the same end-effector pose (`task="pose"`) or tool position
+    /// (`"position"`), traced as curves of steps of at most `step` rad (joint-space arc length),
+    /// at most `max_points` points per component; with `starts` > 0, IK from that many random
+    /// starts (seeded by `seed`) looks for the other components (at most `max_components`).
+    /// `locked` (0-based joint indices) never move. Returns {"nullity" (n_free − m: 1 for a
+    /// curve), "note", "length_scale", "components": a list of dicts with the points as
+    /// columns "s" (P,), "q" (P, n), "k", "isotropy", "objective" (ρK + I), "fsigma" (P, n),
+    /// "worst" (0-based), and "closed", "sampled", "start", "ends", "length", "k_max",
+    /// "k_min", "k_mean", "best" (the largest K on it, refined by the max-min ascent)}.
+    /// `progress(done, total)` is called as it goes; Ctrl-C stops it (KeyboardInterrupt).
+    #[pyo3(signature = (q=None, *, task="pose", rho=1.0, step=0.05, starts=0, max_points=20_000, max_components=8, locked=Vec::new(), seed=1, threads=None, progress=None))]
+    #[expect(
+        clippy::too_many_arguments,
+        reason = "the CLI's parameters as keywords"
+    )]
+    fn manifold<'py>(
+        &self,
+        py: Python<'py>,
+        q: Option<&Bound<'py, PyAny>>,
+        task: &str,
+        rho: f64,
+        step: f64,
+        #[pyo3(from_py_with = counts::starts)] starts: usize,
+        #[pyo3(from_py_with = counts::max_points)] max_points: usize,
+        #[pyo3(from_py_with = counts::max_components)] max_components: usize,
+        #[pyo3(from_py_with = counts::locked)] locked: Vec<usize>,
+        #[pyo3(from_py_with = counts::seed)] seed: u64,
+        #[pyo3(from_py_with = counts::threads)] threads: Option<usize>,
+        progress: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let theta = self.theta_or_home(q, "q")?;
+        let theta = self
+            .arm
+            .robot
+            .admit_theta(
+                &theta,
+                "q",
+                ftarm::model::joint_angles::OutsideLimits::Refuse,
+            )
+            .map_err(to_py)?;
+        crate::manifold::trace(
+            py,
+            &self.arm.robot,
+            theta,
+            task,
+            rho,
+            step,
+            starts,
+            max_points,
+            max_components,
+            locked,
+            seed,
+            threads,
+            progress,
+        )
     }
 
     fn __repr__(&self) -> String {

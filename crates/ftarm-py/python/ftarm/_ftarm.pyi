@@ -2,7 +2,7 @@
 
 Inputs (every function and method below):
 
-- Angles and other number arrays (`q`, `design`, DH columns, `tool`, `home`, `a_values`): an
+- Angles and other number arrays (`q`, `design`, `j`, DH columns, `tool`, `home`, `a_values`): an
   ndarray of an integer or floating dtype, or a (nested) list of ints and floats. Any other
   dtype (bool, complex, str/bytes even when numeric, object, datetime64, timedelta64,
   structured), a bool inside a list, or a masked array with masked entries is a TypeError
@@ -10,7 +10,8 @@ Inputs (every function and method below):
   (rad), got dtype <U1"); a masked array with nothing masked is used as its data. NaN or inf
   and wrong shapes are a ValueError naming the entry or the expected shape.
 - Counts (`threads`, `starts`, `max_steps`, `refine`, `positions`, `orientations`,
-  `position_starts`, `confirmations`, `ik_starts`, `configs`, `resolution`), `seed` and the
+  `position_starts`, `confirmations`, `ik_starts`, `configs`, `resolution`, `max_points`,
+  `max_components`), `seed` and the
   entries of `locked`: ints (or numpy integers). A negative or too large value is a ValueError
   naming the keyword ("positions: must be ≥ 0, got -1"; "threads: must be between 1 and 1024
   (or None for every core), got -1"); a bool or a non-integer is a TypeError ("threads:
@@ -96,6 +97,19 @@ class Robot:
         """A Robotics Toolbox DHRobot (its DH rows) or ETS-based Robot (its ETS from start to
         end, checked against its fkine); anything it cannot read exactly is a ValueError."""
     def to_json(self) -> str: ...
+    def to_urdf(self, path: Optional[Union[str, "PathLike[str]"]] = None) -> str: ...
+    def with_length_scale(self, length_scale: Union[float, str]) -> "Robot": ...
+    @property
+    def length_scale(self) -> float: ...
+    @property
+    def joint_names(self) -> List[str]: ...
+    @property
+    def base(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def tool(self) -> npt.NDArray[np.float64]: ...
+    def __reduce__(self) -> Tuple[Callable[[str], "Robot"], Tuple[str]]: ...
+    def __eq__(self, other: object) -> bool: ...
+    def __hash__(self) -> int: ...
     @property
     def name(self) -> str: ...
     @property
@@ -110,7 +124,16 @@ class Robot:
     def gradients(
         self, q: Optional[ArrayLike] = None
     ) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
-    def jacobian(self, q: Optional[ArrayLike] = None) -> npt.NDArray[np.float64]: ...
+    def jacobian(
+        self, q: Optional[ArrayLike] = None, threads: Optional[int] = None
+    ) -> npt.NDArray[np.float64]:
+        """(6, n) for one configuration (reference), (N, 6, n) for an (N, n) array (fast)."""
+    def fkine(
+        self, q: Optional[ArrayLike] = None, threads: Optional[int] = None
+    ) -> npt.NDArray[np.float64]:
+        """(4, 4) for one configuration (reference), (N, 4, 4) for an (N, n) array (fast)."""
+    def measures(self, q: ArrayLike, threads: Optional[int] = None) -> Dict[str, Any]:
+        """Fast "k", "worst" (0-based), "isotropy", "sigma_ave", "sigma" (6), "fsigma" (n)."""
     def k(self, q: ArrayLike, threads: Optional[int] = None) -> Union[float, npt.NDArray[np.float64]]: ...
     def k_above(
         self, q: ArrayLike, gamma: float, threads: Optional[int] = None
@@ -126,6 +149,51 @@ class Robot:
         locked: Sequence[int] = (),
         allow_outside_limits: bool = False,
     ) -> Result: ...
+    def manifold(
+        self,
+        q: Optional[ArrayLike] = None,
+        *,
+        task: str = "pose",
+        rho: float = 1.0,
+        step: float = 0.05,
+        starts: int = 0,
+        max_points: int = 20_000,
+        max_components: int = 8,
+        locked: Sequence[int] = (),
+        seed: int = 1,
+        threads: Optional[int] = None,
+        progress: Progress = None,
+    ) -> Result: ...
+
+def k_of_jacobian(j: ArrayLike, threads: Optional[int] = None) -> Union[float, npt.NDArray[np.float64]]:
+    """K of your own (6, n) or (N, 6, n) Jacobians, linear rows on top (the fast kernel)."""
+def measures_of_jacobian(j: ArrayLike, threads: Optional[int] = None) -> Dict[str, Any]:
+    """`Robot.measures`' dict for your own (6, n) or (N, 6, n) Jacobians."""
+def compare(
+    robots: Sequence[Union[Robot, str]],
+    *,
+    configs: int = 2000,
+    gamma: float = 0.2,
+    starts: int = 16,
+    seed: int = 1,
+    length_scale: Optional[Union[float, str]] = None,
+    threads: Optional[int] = None,
+    progress: Progress = None,
+) -> Result: ...
+def volume(
+    robot: Robot,
+    *,
+    design: Optional[ArrayLike] = None,
+    resolution: int = 12,
+    orientations: int = 8,
+    ik_starts: int = 6,
+    threshold: float = 0.2,
+    radius: Optional[float] = None,
+    mode: str = "both",
+    seed: int = 1,
+    threads: Optional[int] = None,
+    progress: Progress = None,
+) -> Result: ...
 
 def optimize(
     robot: Robot,

@@ -70,7 +70,7 @@ pub(crate) mod threshold;
 pub use ascent::{AscentAnalysis, analyze_ascent, analyze_ascent_within};
 pub use chain::{Chain, ChainEval, Column, Vec3};
 pub use failure::FailureValues;
-pub use fast_measures::{FastMeasures, fast_measures, k_of_columns};
+pub use fast_measures::{FastMeasures, fast_measures, fast_measures_lanes, k_of_columns};
 pub use fault_kernel::FaultKernel;
 pub use gradients::{
     FailureVectors, FastAnalysis, Probes, RunnerUp, analyze_with_failure_vectors,
