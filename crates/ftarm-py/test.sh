@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The Python package's CI step: a clean virtual environment (target/py/venv, made anew each
-# run), maturin, numpy and pytest from PyPI, the abi3 wheel built with maturin, pip-installed,
-# and its pytest suite (crates/ftarm-py/tests/). The bit-equality tests compare with the CLI
+# run), maturin, numpy, pytest and mypy from PyPI, the abi3 wheel built with maturin, pip-installed,
+# its pytest suite (crates/ftarm-py/tests/) and stubtest of the stubs. The bit-equality tests compare with the CLI
 # binary: $FTARM_CLI, or the debug `ftarm` built here (cargo test --workspace builds it first).
 # FTARM_PY_WITH_RTB=1 adds roboticstoolbox-python to the venv (its from_rtb tests run then).
 # Idempotent; `target/py` keeps the Rust build between runs.
@@ -17,7 +17,7 @@ venv=target/py/venv
 rm -rf "$venv"
 python3 -m venv "$venv"
 "$venv/bin/pip" install --quiet --upgrade pip
-"$venv/bin/pip" install --quiet "maturin>=1.16,<2" numpy pytest
+"$venv/bin/pip" install --quiet "maturin>=1.16,<2" numpy pytest mypy
 # FTARM_PY_WITH_RTB=1: also the Robotics Toolbox (about a minute more), for the tests of
 # Robot.from_rtb against its real models (skipped without it; they use only models it ships).
 if [ "${FTARM_PY_WITH_RTB:-0}" = 1 ]; then
@@ -41,4 +41,7 @@ export FTARM_CLI
 # Run from the tests folder so that `import ftarm` is the installed wheel, not the source.
 python="$PWD/$venv/bin/python"
 (cd crates/ftarm-py/tests && "$python" -m pytest -q -p no:cacheprovider .)
+# The stubs (python/ftarm/_ftarm.pyi) against the installed module: every name, signature
+# and default.
+(cd crates/ftarm-py/tests && "$python" -m mypy.stubtest ftarm)
 echo "ftarm-py: wheel built, installed and tested in $((SECONDS - start)) s"

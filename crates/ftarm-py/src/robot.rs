@@ -21,7 +21,11 @@ type GradientArrays<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>
 /// A serial arm of 2–32 revolute joints described by DH rows (lengths in metres; every angle
 /// the Python API takes or returns is in radians).
 ///
-/// Build one with `Robot.preset`, `Robot.from_json`, `Robot.from_dh` or `Robot.from_rtb`.
+/// Build one with `Robot.preset`, `Robot.from_urdf`, `Robot.from_json`, `Robot.from_dh` or
+/// `Robot.from_rtb`; `to_json` and `to_urdf` write it back, and it pickles (as its JSON).
+/// Batches of configurations (N, n) run on the fast kernel with the GIL released: `k`,
+/// `k_above`, `measures`, `jacobian`, `fkine`; `measure` and `measure_batch` are the
+/// reference SVD path with gradients.
 ///
 /// Configurations (`q`) are ndarrays of an integer or floating dtype or lists of ints and
 /// floats: another dtype (bool, complex, str, object, datetime64, …), a bool in a list or a
@@ -156,8 +160,13 @@ fn limit_pairs(limits: &Bound<'_, PyAny>) -> PyResult<Vec<Option<[f64; 2]>>> {
 
 #[pymethods]
 impl PyRobot {
-    /// A shipped robot: "pa10" (Table I), "modified" (Table II, a2 = a4 = 2 m, d7 = 1 m) or
-    /// "optimized" (Table III, d7 = 1.1 m, home = the design configuration of eq. 18).
+    /// A shipped robot (`ftarm.PRESETS`): the paper's "pa10" (Table I), "modified" (Table II,
+    /// a2 = a4 = 2 m, d7 = 1 m) and "optimized" (Table III, d7 = 1.1 m, home = the design
+    /// configuration of eq. 18), and the 7-joint arms "panda" (Franka Emika Panda), "fr3"
+    /// (Franka Research 3), "iiwa7" and "iiwa14" (KUKA LBR iiwa 7 R800, 14 R820), "gen3"
+    /// (Kinova Gen3), "jaco2_7dof" (Kinova Jaco2 j2s7s300), "sawyer" (Rethink Sawyer),
+    /// "baxter_left" (one Baxter arm), "xarm7" (UFACTORY xArm 7) and "wam7" (Barrett WAM).
+    /// An unknown name is a ValueError listing them.
     #[staticmethod]
     fn preset(name: &str) -> PyResult<Self> {
         ftarm::preset(name).map(Self::new).ok_or_else(|| {
@@ -663,6 +672,9 @@ impl PyRobot {
     /// by a turn into them when one does, else refused (ValueError naming the joint) unless
     /// `allow_outside_limits=True`; ρ must lie in [0, 1e6].
     #[pyo3(signature = (q=None, rho=1.0, max_steps=100_000, locked=Vec::new(), allow_outside_limits=false))]
+    #[pyo3(
+        text_signature = "(self, /, q=None, rho=1.0, max_steps=100000, locked=(), allow_outside_limits=False)"
+    )]
     #[expect(
         clippy::needless_pass_by_value,
         reason = "PyO3 hands the extracted `locked` over by value"
@@ -710,6 +722,9 @@ impl PyRobot {
     /// "k_min", "k_mean", "best" (the largest K on it, refined by the max-min ascent)}.
     /// `progress(done, total)` is called as it goes; Ctrl-C stops it (KeyboardInterrupt).
     #[pyo3(signature = (q=None, *, task="pose", rho=1.0, step=0.05, starts=0, max_points=20_000, max_components=8, locked=Vec::new(), seed=1, threads=None, progress=None))]
+    #[pyo3(
+        text_signature = "(self, /, q=None, *, task='pose', rho=1.0, step=0.05, starts=0, max_points=20000, max_components=8, locked=(), seed=1, threads=None, progress=None)"
+    )]
     #[expect(
         clippy::too_many_arguments,
         reason = "the CLI's parameters as keywords"

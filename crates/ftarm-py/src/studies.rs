@@ -223,6 +223,9 @@ pub fn design_search<'py>(
 /// "theta_deg", "solutions")}.
 #[pyfunction]
 #[pyo3(signature = (robot, *, design=None, axis="x", mode="global", from_=-6.0, to=3.0, step=0.1, starts=24, seed=1, threads=None, progress=None))]
+#[pyo3(
+    text_signature = "(robot, *, design=None, axis='x', mode='global', from_=-6.0, to=3.0, step=0.1, starts=24, seed=1, threads=None, progress=None)"
+)]
 #[expect(
     clippy::too_many_arguments,
     reason = "the CLI's parameters as keywords"

@@ -201,3 +201,16 @@ def test_manifold_equals_the_cli(cli):
     for g, w in zip(got["components"], want["components"]):
         assert g["closed"] == w["closed"] and len(g["s"]) == w["points"]
         assert g["k_max"] == w["k_max"] and g["length"] == w["length"]
+
+
+def test_help_shows_every_default_and_the_docstrings_are_current():
+    import pydoc
+
+    text = pydoc.render_doc(ftarm, renderer=pydoc.plaintext)
+    assert "Ellipsis" not in text
+    for name in ftarm.PRESETS:
+        assert f'"{name}"' in ftarm.Robot.preset.__doc__, name
+    for ctor in ["preset", "from_urdf", "from_json", "from_dh", "from_rtb"]:
+        assert f"Robot.{ctor}" in ftarm.Robot.__doc__, ctor
+    assert "locked=()" in ftarm.Robot.selfmotion.__text_signature__
+    assert "from_=-6.0" in ftarm.trajectory.__text_signature__

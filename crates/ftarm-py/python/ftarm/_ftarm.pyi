@@ -21,21 +21,40 @@ Inputs (every function and method below):
 """
 
 from os import PathLike
-from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple, Union, overload
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple, Union, final
 
 import numpy as np
 import numpy.typing as npt
 
+__all__ = [
+    "Robot",
+    "Measures",
+    "optimize",
+    "workspace",
+    "design_search",
+    "trajectory",
+    "workspace_slice",
+    "k_of_jacobian",
+    "measures_of_jacobian",
+    "volume",
+    "compare",
+    "_panic_for_tests",
+    "PRESETS",
+    "PanicException",
+    "__version__",
+]
+
 __version__: str
 PRESETS: List[str]
 
-ArrayLike = npt.ArrayLike
-Progress = Optional[Callable[[int, int], object]]
-Result = Dict[str, Any]
+_ArrayLike = npt.ArrayLike
+_Progress = Optional[Callable[[int, int], object]]
+_Result = Dict[str, Any]
 
 class PanicException(BaseException):
     """A Rust panic inside ftarm (a bug): raised instead of aborting the interpreter."""
 
+@final
 class Measures:
     """The reference measures of one configuration (bit-equal to `ftarm measure --json`)."""
     @property
@@ -68,6 +87,7 @@ class Measures:
     def rotation(self) -> npt.NDArray[np.float64]: ...
     def to_dict(self) -> Dict[str, Any]: ...
 
+@final
 class Robot:
     """A serial arm of 2–32 revolute joints (DH rows; metres, radians)."""
     @staticmethod
@@ -76,14 +96,14 @@ class Robot:
     def from_json(path_or_text: Union[str, "PathLike[str]"]) -> "Robot": ...
     @staticmethod
     def from_dh(
-        alpha: ArrayLike,
-        a: ArrayLike,
-        d: ArrayLike,
-        offset: Optional[ArrayLike] = None,
+        alpha: _ArrayLike,
+        a: _ArrayLike,
+        d: _ArrayLike,
+        offset: Optional[_ArrayLike] = None,
         convention: str = "standard",
         limits: Optional[Sequence[Optional[Tuple[float, float]]]] = None,
-        tool: Optional[ArrayLike] = None,
-        home: Optional[ArrayLike] = None,
+        tool: Optional[_ArrayLike] = None,
+        home: Optional[_ArrayLike] = None,
         name: str = "DH robot",
     ) -> "Robot": ...
     @staticmethod
@@ -108,7 +128,7 @@ class Robot:
     @property
     def tool(self) -> npt.NDArray[np.float64]: ...
     def __reduce__(self) -> Tuple[Callable[[str], "Robot"], Tuple[str]]: ...
-    def __eq__(self, other: object) -> bool: ...
+    def __eq__(self, value: object, /) -> bool: ...
     def __hash__(self) -> int: ...
     @property
     def name(self) -> str: ...
@@ -120,38 +140,38 @@ class Robot:
     def home(self) -> npt.NDArray[np.float64]: ...
     @property
     def limits(self) -> npt.NDArray[np.float64]: ...
-    def measure(self, q: Optional[ArrayLike] = None) -> Measures: ...
+    def measure(self, q: Optional[_ArrayLike] = None) -> Measures: ...
     def gradients(
-        self, q: Optional[ArrayLike] = None
+        self, q: Optional[_ArrayLike] = None
     ) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
     def jacobian(
-        self, q: Optional[ArrayLike] = None, threads: Optional[int] = None
+        self, q: Optional[_ArrayLike] = None, threads: Optional[int] = None
     ) -> npt.NDArray[np.float64]:
         """(6, n) for one configuration (reference), (N, 6, n) for an (N, n) array (fast)."""
     def fkine(
-        self, q: Optional[ArrayLike] = None, threads: Optional[int] = None
+        self, q: Optional[_ArrayLike] = None, threads: Optional[int] = None
     ) -> npt.NDArray[np.float64]:
         """(4, 4) for one configuration (reference), (N, 4, 4) for an (N, n) array (fast)."""
-    def measures(self, q: ArrayLike, threads: Optional[int] = None) -> Dict[str, Any]:
+    def measures(self, q: _ArrayLike, threads: Optional[int] = None) -> Dict[str, Any]:
         """Fast "k", "worst" (0-based), "isotropy", "sigma_ave", "sigma" (6), "fsigma" (n)."""
-    def k(self, q: ArrayLike, threads: Optional[int] = None) -> Union[float, npt.NDArray[np.float64]]: ...
+    def k(self, q: _ArrayLike, threads: Optional[int] = None) -> Union[float, npt.NDArray[np.float64]]: ...
     def k_above(
-        self, q: ArrayLike, gamma: float, threads: Optional[int] = None
+        self, q: _ArrayLike, gamma: float, threads: Optional[int] = None
     ) -> Union[bool, npt.NDArray[np.bool_]]: ...
     def measure_batch(
-        self, q: ArrayLike, threads: Optional[int] = None, jacobian: bool = False
+        self, q: _ArrayLike, threads: Optional[int] = None, jacobian: bool = False
     ) -> Dict[str, npt.NDArray[Any]]: ...
     def selfmotion(
         self,
-        q: Optional[ArrayLike] = None,
+        q: Optional[_ArrayLike] = None,
         rho: float = 1.0,
         max_steps: int = 100_000,
         locked: Sequence[int] = (),
         allow_outside_limits: bool = False,
-    ) -> Result: ...
+    ) -> _Result: ...
     def manifold(
         self,
-        q: Optional[ArrayLike] = None,
+        q: Optional[_ArrayLike] = None,
         *,
         task: str = "pose",
         rho: float = 1.0,
@@ -162,12 +182,12 @@ class Robot:
         locked: Sequence[int] = (),
         seed: int = 1,
         threads: Optional[int] = None,
-        progress: Progress = None,
-    ) -> Result: ...
+        progress: _Progress = None,
+    ) -> _Result: ...
 
-def k_of_jacobian(j: ArrayLike, threads: Optional[int] = None) -> Union[float, npt.NDArray[np.float64]]:
+def k_of_jacobian(j: _ArrayLike, threads: Optional[int] = None) -> Union[float, npt.NDArray[np.float64]]:
     """K of your own (6, n) or (N, 6, n) Jacobians, linear rows on top (the fast kernel)."""
-def measures_of_jacobian(j: ArrayLike, threads: Optional[int] = None) -> Dict[str, Any]:
+def measures_of_jacobian(j: _ArrayLike, threads: Optional[int] = None) -> Dict[str, Any]:
     """`Robot.measures`' dict for your own (6, n) or (N, 6, n) Jacobians."""
 def compare(
     robots: Sequence[Union[Robot, str]],
@@ -178,12 +198,12 @@ def compare(
     seed: int = 1,
     length_scale: Optional[Union[float, str]] = None,
     threads: Optional[int] = None,
-    progress: Progress = None,
-) -> Result: ...
+    progress: _Progress = None,
+) -> _Result: ...
 def volume(
     robot: Robot,
     *,
-    design: Optional[ArrayLike] = None,
+    design: Optional[_ArrayLike] = None,
     resolution: int = 12,
     orientations: int = 8,
     ik_starts: int = 6,
@@ -192,8 +212,8 @@ def volume(
     mode: str = "both",
     seed: int = 1,
     threads: Optional[int] = None,
-    progress: Progress = None,
-) -> Result: ...
+    progress: _Progress = None,
+) -> _Result: ...
 
 def optimize(
     robot: Robot,
@@ -204,12 +224,12 @@ def optimize(
     refine: int = 4,
     seed: int = 1,
     threads: Optional[int] = None,
-    progress: Progress = None,
-) -> Result: ...
+    progress: _Progress = None,
+) -> _Result: ...
 def workspace(
     robot: Robot,
     *,
-    design: Optional[ArrayLike] = None,
+    design: Optional[_ArrayLike] = None,
     threshold: float = 0.2,
     mode: str = "both",
     positions: int = 200,
@@ -220,13 +240,13 @@ def workspace(
     radius: Optional[float] = None,
     seed: int = 1,
     threads: Optional[int] = None,
-    progress: Progress = None,
-) -> Result: ...
+    progress: _Progress = None,
+) -> _Result: ...
 def design_search(
     *,
     part: str = "both",
     configs: int = 100_000,
-    a_values: Optional[ArrayLike] = None,
+    a_values: Optional[_ArrayLike] = None,
     a: float = 2.0,
     d7_max: float = 2.0,
     d7_step: float = 0.1,
@@ -236,12 +256,12 @@ def design_search(
     max_steps: int = 3000,
     seed: int = 1,
     threads: Optional[int] = None,
-    progress: Progress = None,
-) -> Result: ...
+    progress: _Progress = None,
+) -> _Result: ...
 def trajectory(
     robot: Robot,
     *,
-    design: Optional[ArrayLike] = None,
+    design: Optional[_ArrayLike] = None,
     axis: str = "x",
     mode: str = "global",
     from_: float = -6.0,
@@ -250,12 +270,12 @@ def trajectory(
     starts: int = 24,
     seed: int = 1,
     threads: Optional[int] = None,
-    progress: Progress = None,
-) -> Result: ...
+    progress: _Progress = None,
+) -> _Result: ...
 def workspace_slice(
     robot: Robot,
     *,
-    design: Optional[ArrayLike] = None,
+    design: Optional[_ArrayLike] = None,
     plane: str = "xz",
     offset: float = 0.0,
     resolution: int = 24,
@@ -266,5 +286,7 @@ def workspace_slice(
     radius: Optional[float] = None,
     seed: int = 1,
     threads: Optional[int] = None,
-    progress: Progress = None,
-) -> Result: ...
+    progress: _Progress = None,
+) -> _Result: ...
+def _panic_for_tests(where_: str = "gil") -> None:
+    """Panics on purpose (tests of ftarm.PanicException)."""
