@@ -20,6 +20,9 @@ python3 -m venv "$venv"
 "$venv/bin/pip" install --quiet "maturin>=1.16,<2" numpy pytest mypy
 # FTARM_PY_WITH_RTB=1: also the Robotics Toolbox (about a minute more), for the tests of
 # Robot.from_rtb against its real models (skipped without it; they use only models it ships).
+# Pinocchio (the pin wheel, about 100 MB with its cmeel libraries) for the tests of
+# Robot.from_pinocchio against its own Jacobian; they skip, saying so, where it cannot install.
+"$venv/bin/pip" install --quiet pin || echo "ftarm-py: pin could not be installed; the from_pinocchio tests will skip"
 if [ "${FTARM_PY_WITH_RTB:-0}" = 1 ]; then
     "$venv/bin/pip" install --quiet roboticstoolbox-python
 fi

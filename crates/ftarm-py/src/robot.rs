@@ -21,8 +21,8 @@ type GradientArrays<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>
 /// A serial arm of 2–32 revolute joints described by DH rows (lengths in metres; every angle
 /// the Python API takes or returns is in radians).
 ///
-/// Build one with `Robot.preset`, `Robot.from_urdf`, `Robot.from_json`, `Robot.from_dh` or
-/// `Robot.from_rtb`; `to_json` and `to_urdf` write it back, and it pickles (as its JSON).
+/// Build one with `Robot.preset`, `Robot.from_urdf`, `Robot.from_json`, `Robot.from_dh`,
+/// `Robot.from_rtb` or `Robot.from_pinocchio`; `to_json` and `to_urdf` write it back, and it pickles (as its JSON).
 /// Batches of configurations (N, n) run on the fast kernel with the GIL released: `k`,
 /// `k_above`, `measures`, `jacobian`, `fkine`; `measure` and `measure_batch` are the
 /// reference SVD path with gradients.
@@ -371,6 +371,31 @@ impl PyRobot {
             &name,
         )?;
         Bound::new(py, robot)
+    }
+
+    /// The serial chain of a `pinocchio.Model` from `base_frame` (a frame name; default: the
+    /// world) to `tip_frame` (a frame name: the tool point is its origin): its revolute joints
+    /// (about x, y, z, an unaligned axis, or unbounded) with their placements and position
+    /// limits, and the base and tip frames' placements, written exactly as standard DH rows
+    /// with base and tool frames (through the URDF importer) and checked against pinocchio's
+    /// own forward kinematics; θ is the chain's joint angles, base first (pinocchio's (cos,
+    /// sin) pair of an unbounded joint is one angle here). Prismatic, spherical, planar and
+    /// free-flyer joints on the chain, unknown frames and a base frame off the tip's path to
+    /// the world are a ValueError saying so.
+    #[staticmethod]
+    #[pyo3(signature = (model, tip_frame, base_frame=None))]
+    fn from_pinocchio<'py>(
+        model: &Bound<'py, PyAny>,
+        tip_frame: &Bound<'py, PyAny>,
+        base_frame: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let py = model.py();
+        py.import("ftarm._pinocchio")?.getattr("build")?.call1((
+            py.get_type::<Self>(),
+            model,
+            tip_frame,
+            base_frame,
+        ))
     }
 
     /// The robot as `ftarm` robot JSON (degrees and metres), readable by `Robot.from_json`,

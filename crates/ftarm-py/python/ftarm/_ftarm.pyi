@@ -116,6 +116,10 @@ class Robot:
     def from_rtb(dhrobot: Any, start: Any = None, end: Any = None) -> "Robot":
         """A Robotics Toolbox DHRobot (its DH rows) or ETS-based Robot (its ETS from start to
         end, checked against its fkine); anything it cannot read exactly is a ValueError."""
+    @staticmethod
+    def from_pinocchio(model: Any, tip_frame: str, base_frame: Optional[str] = None) -> "Robot":
+        """The chain of a pinocchio.Model from base_frame (default: the world) to tip_frame,
+        checked against pinocchio's forward kinematics; what it cannot read is a ValueError."""
     def to_json(self) -> str: ...
     def to_urdf(self, path: Optional[Union[str, "PathLike[str]"]] = None) -> str: ...
     def with_length_scale(self, length_scale: Union[float, str]) -> "Robot": ...
