@@ -47,4 +47,7 @@ python="$PWD/$venv/bin/python"
 # The stubs (python/ftarm/_ftarm.pyi) against the installed module: every name, signature
 # and default.
 (cd crates/ftarm-py/tests && "$python" -m mypy.stubtest ftarm)
+# The example notebook, run headlessly by nbclient (any error in a cell fails).
+"$venv/bin/pip" install --quiet nbclient nbformat ipykernel matplotlib
+"$python" docs/notebooks/run.py --check
 echo "ftarm-py: wheel built, installed and tested in $((SECONDS - start)) s"

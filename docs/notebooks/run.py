@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Builds and runs the example notebook `docs/notebooks/ftarm-example.ipynb` headlessly with
-nbclient (matplotlib's Agg backend), writing it back with its outputs and figures, so that the
+nbclient (matplotlib's inline backend: no display needed), writing it back with its outputs and figures, so that the
 committed notebook is the one that ran. `--check` runs it without writing (CI: any error in a
 cell fails). Needs `pip install nbclient nbformat ipykernel matplotlib` and ftarm installed.
 
@@ -27,9 +27,8 @@ URDF, computes K over a batch of configurations, runs the self-motion of eq. 8, 
 presets and runs a study with a progress bar. Angles are radians, lengths metres."""),
     ("code", """import os, time
 import numpy as np
-import matplotlib
-matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+%matplotlib inline
 import ftarm
 print("ftarm", ftarm.__version__)"""),
     ("md", "## Load a URDF\n\nThe chain of revolute joints from the root to the tip, as exact DH rows."),
@@ -46,7 +45,7 @@ m = robot.measures(Q)
 print(f"{len(Q)} configurations in {time.perf_counter() - t:.2f} s")
 fig, ax = plt.subplots(1, 2, figsize=(10, 3.5))
 ax[0].hist(m["k"], bins=80)
-ax[0].set_xlabel("K (m)"); ax[0].set_ylabel("configurations"); ax[0].set_title("K over the joint ranges")
+ax[0].set_xlabel("K (L = 1 m)"); ax[0].set_ylabel("configurations"); ax[0].set_title("K over the joint ranges")
 ax[1].bar(np.arange(1, robot.dof + 1), np.bincount(m["worst"], minlength=robot.dof) / len(Q))
 ax[1].set_xlabel("worst joint F"); ax[1].set_ylabel("share"); ax[1].set_title("which failure sets K")
 fig.tight_layout()"""),
@@ -67,7 +66,7 @@ for name, med, p90, zero in zip(rows["name"], rows["k_median"], rows["k_p90"], r
     print(f"{name:28s} median K {med:.4f}  p90 {p90:.4f}  structural zero: {zero}")
 fig, ax = plt.subplots(figsize=(6, 3.2))
 ax.bar(rows["name"], rows["k_median"])
-ax.set_ylabel("median K (m)"); ax.tick_params(axis="x", rotation=20)
+ax.set_ylabel("median K (L = 1 m)"); ax.tick_params(axis="x", rotation=20)
 fig.tight_layout()"""),
     ("md", "## A study with a progress bar\n\nEvery study takes `progress(done, total)`; Ctrl-C stops it."),
     ("code", """def bar(done, total, width=40):
