@@ -13,7 +13,7 @@ use crate::arrays::{configuration, configurations, numbers};
 use crate::errors::{invalid, to_py};
 use crate::measures::{Measures, Report, jacobian_array};
 use crate::pools::Workers;
-use crate::{batch, counts, selfmotion};
+use crate::{batch, batch_measures, counts, selfmotion};
 
 /// (∇K, ∇I) as two numpy arrays.
 type GradientArrays<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>);
@@ -21,7 +21,11 @@ type GradientArrays<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>
 /// A serial arm of 2–32 revolute joints described by DH rows (lengths in metres; every angle
 /// the Python API takes or returns is in radians).
 ///
-/// Build one with `Robot.preset`, `Robot.from_json`, `Robot.from_dh` or `Robot.from_rtb`.
+/// Build one with `Robot.preset`, `Robot.from_urdf`, `Robot.from_json`, `Robot.from_dh`,
+/// `Robot.from_rtb` or `Robot.from_pinocchio`; `to_json` and `to_urdf` write it back, and it pickles (as its JSON).
+/// Batches of configurations (N, n) run on the fast kernel with the GIL released: `k`,
+/// `k_above`, `measures`, `jacobian`, `fkine`; `measure` and `measure_batch` are the
+/// reference SVD path with gradients.
 ///
 /// Configurations (`q`) are ndarrays of an integer or floating dtype or lists of ints and
 /// floats: another dtype (bool, complex, str, object, datetime64, …), a bool in a list or a
@@ -46,6 +50,16 @@ impl PyRobot {
             None => Ok(self.arm.robot.home().to_vec()),
         }
     }
+}
+
+/// A frame as a 4×4 homogeneous matrix.
+fn homogeneous(f: &ftarm::Frame) -> numpy::ndarray::Array2<f64> {
+    numpy::ndarray::Array2::from_shape_fn((4, 4), |(r, c)| match (r, c) {
+        (3, 3) => 1.0,
+        (3, _) => 0.0,
+        (_, 3) => f.translation[r],
+        _ => f.rotation[(r, c)],
+    })
 }
 
 /// A path-like (str or os.PathLike) as a string.
@@ -146,8 +160,13 @@ fn limit_pairs(limits: &Bound<'_, PyAny>) -> PyResult<Vec<Option<[f64; 2]>>> {
 
 #[pymethods]
 impl PyRobot {
-    /// A shipped robot: "pa10" (Table I), "modified" (Table II, a2 = a4 = 2 m, d7 = 1 m) or
-    /// "optimized" (Table III, d7 = 1.1 m, home = the design configuration of eq. 18).
+    /// A shipped robot (`ftarm.PRESETS`): the paper's "pa10" (Table I), "modified" (Table II,
+    /// a2 = a4 = 2 m, d7 = 1 m) and "optimized" (Table III, d7 = 1.1 m, home = the design
+    /// configuration of eq. 18), and the 7-joint arms "panda" (Franka Emika Panda), "fr3"
+    /// (Franka Research 3), "iiwa7" and "iiwa14" (KUKA LBR iiwa 7 R800, 14 R820), "gen3"
+    /// (Kinova Gen3), "jaco2_7dof" (Kinova Jaco2 j2s7s300), "sawyer" (Rethink Sawyer),
+    /// "baxter_left" (one Baxter arm), "xarm7" (UFACTORY xArm 7) and "wam7" (Barrett WAM).
+    /// An unknown name is a ValueError listing them.
     #[staticmethod]
     fn preset(name: &str) -> PyResult<Self> {
         ftarm::preset(name).map(Self::new).ok_or_else(|| {
@@ -354,10 +373,128 @@ impl PyRobot {
         Bound::new(py, robot)
     }
 
+    /// The serial chain of a `pinocchio.Model` from `base_frame` (a frame name; default: the
+    /// world) to `tip_frame` (a frame name: the tool point is its origin): its revolute joints
+    /// (about x, y, z, an unaligned axis, or unbounded) with their placements and position
+    /// limits, and the base and tip frames' placements, written exactly as standard DH rows
+    /// with base and tool frames (through the URDF importer) and checked against pinocchio's
+    /// own forward kinematics; θ is the chain's joint angles, base first (pinocchio's (cos,
+    /// sin) pair of an unbounded joint is one angle here). Prismatic, spherical, planar and
+    /// free-flyer joints on the chain, unknown frames and a base frame off the tip's path to
+    /// the world are a ValueError saying so.
+    #[staticmethod]
+    #[pyo3(signature = (model, tip_frame, base_frame=None))]
+    fn from_pinocchio<'py>(
+        model: &Bound<'py, PyAny>,
+        tip_frame: &Bound<'py, PyAny>,
+        base_frame: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let py = model.py();
+        py.import("ftarm._pinocchio")?.getattr("build")?.call1((
+            py.get_type::<Self>(),
+            model,
+            tip_frame,
+            base_frame,
+        ))
+    }
+
     /// The robot as `ftarm` robot JSON (degrees and metres), readable by `Robot.from_json`,
     /// the CLI and the app.
     fn to_json(&self) -> String {
         self.arm.robot.spec().to_json()
+    }
+
+    /// The robot as URDF text (links `link0` … `linkN` and `tool`, joints named as in the
+    /// robot; `ftarm to-urdf`), which `Robot.from_urdf` reads back to the same kinematics.
+    /// With `path` (str or os.PathLike) the text is also written there, atomically (an existing
+    /// file is replaced whole or not at all; a folder, device or FIFO is refused).
+    #[pyo3(signature = (path=None))]
+    fn to_urdf(&self, path: Option<&Bound<'_, PyAny>>) -> PyResult<String> {
+        let text = ftarm::model::urdf::export::to_urdf(&self.arm.robot);
+        if let Some(path) = path {
+            let path = path_text(path)?;
+            ftarm::file::write_atomic("path", &path, text.as_bytes()).map_err(to_py)?;
+        }
+        Ok(text)
+    }
+
+    /// This robot with length scale `length_scale` (the CLI's `--length-scale`): a number of
+    /// metres, or "auto" (the arm's reach, Σ√(aᵢ² + dᵢ²) + |tool|). The linear rows of J, and
+    /// so K, fσm, σ, I and their gradients, are in units of L; poses stay in metres. Studies
+    /// and comparisons run on the robot you pass, so pass the scaled one.
+    fn with_length_scale(&self, length_scale: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let what = "length_scale";
+        let scale = if let Ok(text) = length_scale.extract::<String>() {
+            ftarm::model::length_scale::LengthScale::parse(&text, what).map_err(to_py)?
+        } else {
+            if counts::is_bool(length_scale) {
+                return Err(pyo3::exceptions::PyTypeError::new_err(format!(
+                    "{what}: expected a number of metres or 'auto', got {}",
+                    counts::described(length_scale)
+                )));
+            }
+            let l: f64 = length_scale.extract().map_err(|_| {
+                pyo3::exceptions::PyTypeError::new_err(format!(
+                    "{what}: expected a number of metres or 'auto', got {}",
+                    counts::described(length_scale)
+                ))
+            })?;
+            ftarm::model::length_scale::LengthScale::Metres(
+                ftarm::model::length_scale::check_length_scale(what, l).map_err(to_py)?,
+            )
+        };
+        scale
+            .apply(&self.arm.robot, what)
+            .map(Self::new)
+            .map_err(to_py)
+    }
+
+    /// L, metres (1 unless set): K, fσm, σ and I are in units of L.
+    #[getter]
+    fn length_scale(&self) -> f64 {
+        self.arm.robot.length_scale()
+    }
+
+    /// The joints' names, one str per joint: the file's (URDF, robot JSON), else "joint i".
+    #[getter]
+    fn joint_names(&self) -> Vec<String> {
+        (0..self.arm.dof())
+            .map(|i| self.arm.robot.joint_name(i))
+            .collect()
+    }
+
+    /// DH frame 0 in the world as a 4×4 homogeneous matrix (metres): the robot's base frame.
+    #[getter]
+    fn base<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        homogeneous(self.arm.robot.base()).into_pyarray(py)
+    }
+
+    /// The tool frame in the last DH frame as a 4×4 homogeneous matrix (metres): its origin is
+    /// the tool point whose velocity J's linear rows give.
+    #[getter]
+    fn tool<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        homogeneous(self.arm.robot.tool_frame()).into_pyarray(py)
+    }
+
+    /// Pickling (joblib, multiprocessing): the robot travels as its robot JSON, which
+    /// rebuilds it exactly (`Robot.from_json`), so the copy is equal and gives the same bits.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        let ctor = slf.get_type().getattr("from_json")?;
+        Ok((ctor, (slf.get().arm.robot.spec().to_json(),)))
+    }
+
+    /// Two robots are equal when their descriptions (what `to_json` writes) are.
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<Self>()
+            .is_ok_and(|o| o.get().arm.robot.spec() == self.arm.robot.spec())
+    }
+
+    fn __hash__(&self) -> u64 {
+        use std::hash::{Hash, Hasher};
+        let mut h = std::collections::hash_map::DefaultHasher::new();
+        self.arm.robot.spec().to_json().hash(&mut h);
+        h.finish()
     }
 
     /// Display name.
@@ -424,16 +561,76 @@ impl PyRobot {
         Ok((g.grad_k.into_pyarray(py), g.grad_i.into_pyarray(py)))
     }
 
-    /// The 6×n geometric Jacobian at `q` (eq. 1): linear rows on top, base frame.
-    #[pyo3(signature = (q=None))]
+    /// The 6×n geometric Jacobian (eq. 1; linear rows on top, base frame, linear rows divided
+    /// by the length scale L). For one configuration `q` of shape (n,) (the home configuration
+    /// when omitted): a (6, n) array from the reference kinematics, bit-equal to `measure(q).
+    /// jacobian`. For an (N, n) array: an (N, 6, n) array from the fast kernel's closed-form
+    /// chain, the very J that `k(Q)` uses (`k_of_jacobian(jacobian(Q))` equals `k(Q)` bit for
+    /// bit), equal to the reference to about 1e-15; GIL released, `threads` as for `k`.
+    #[pyo3(signature = (q=None, threads=None))]
     fn jacobian<'py>(
         &self,
         py: Python<'py>,
         q: Option<&Bound<'py, PyAny>>,
-    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        #[pyo3(from_py_with = counts::threads)] threads: Option<usize>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let workers = Workers::new(threads)?;
+        let n = self.arm.dof();
+        if let Some(q) = q {
+            let q = configurations(q, n, "q", true)?;
+            if !q.single {
+                let j = batch_measures::jacobians(py, self.arm.kernel.chain(), &q.data, &workers);
+                return batch_measures::blocks(py, j, (6, n), false);
+            }
+        }
         let theta = self.theta_or_home(q, "q")?;
         let j = Kinematics::new(&self.arm.robot, &theta).jacobian();
-        Ok(jacobian_array(&j).into_pyarray(py))
+        Ok(jacobian_array(&j).into_pyarray(py).into_any())
+    }
+
+    /// The end-effector pose (the tool frame in the world) as a 4×4 homogeneous matrix
+    /// (metres). For one configuration `q` of shape (n,) (home when omitted): a (4, 4) array,
+    /// bit-equal to `measure(q).pose`. For an (N, n) array: an (N, 4, 4) array from the fast
+    /// kernel's chain, equal to the reference to about 1e-15; GIL released.
+    #[pyo3(signature = (q=None, threads=None))]
+    fn fkine<'py>(
+        &self,
+        py: Python<'py>,
+        q: Option<&Bound<'py, PyAny>>,
+        #[pyo3(from_py_with = counts::threads)] threads: Option<usize>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let workers = Workers::new(threads)?;
+        if let Some(q) = q {
+            let q = configurations(q, self.arm.dof(), "q", true)?;
+            if !q.single {
+                let t = batch_measures::poses(py, self.arm.kernel.chain(), &q.data, &workers);
+                return batch_measures::blocks(py, t, (4, 4), false);
+            }
+        }
+        let theta = self.theta_or_home(q, "q")?;
+        let kin = Kinematics::new(&self.arm.robot, &theta);
+        Ok(homogeneous(&kin.end_effector).into_pyarray(py).into_any())
+    }
+
+    /// The fast kernel's measures of an (N, n) array of configurations (rad), as a dict of
+    /// arrays: "k" (N,) K = min_f fσm (eq. 3), "worst" (N,) F as a 0-based joint index (int64),
+    /// "isotropy" (N,) I = σ₆/σ₁ (eq. 7), "sigma_ave" (N,) σave (eq. 6), "sigma" (N, 6)
+    /// σ₁ ≥ … ≥ σ₆ of J, "fsigma" (N, n) every fσm (eq. 2). One configuration of shape (n,)
+    /// gives floats, an int and (6,) and (n,) arrays. Equal to `measure_batch` (the reference
+    /// SVDs) to 1e-10 relative / 1e-12 absolute for fσm, K, σ₆ and I, to ≈ ε·tr(JJᵀ)/σ_i for
+    /// σ₁…σ₅; `k` agrees with `k(Q)` to the same tolerance (another kernel routine). No
+    /// gradients (see `measure_batch`). GIL released, `threads` as for `k`.
+    #[pyo3(signature = (q, threads=None))]
+    fn measures<'py>(
+        &self,
+        py: Python<'py>,
+        q: &Bound<'py, PyAny>,
+        #[pyo3(from_py_with = counts::threads)] threads: Option<usize>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let workers = Workers::new(threads)?;
+        let q = configurations(q, self.arm.dof(), "q", true)?;
+        let source = batch_measures::Source::Chain(self.arm.kernel.chain());
+        batch_measures::measures(py, source, &q.data, q.single, &workers)
     }
 
     /// K = min_f fσm (eq. 3) by the fast kernel for an (N, n) array of configurations (rad):
@@ -500,6 +697,9 @@ impl PyRobot {
     /// by a turn into them when one does, else refused (ValueError naming the joint) unless
     /// `allow_outside_limits=True`; ρ must lie in [0, 1e6].
     #[pyo3(signature = (q=None, rho=1.0, max_steps=100_000, locked=Vec::new(), allow_outside_limits=false))]
+    #[pyo3(
+        text_signature = "(self, /, q=None, rho=1.0, max_steps=100000, locked=(), allow_outside_limits=False)"
+    )]
     #[expect(
         clippy::needless_pass_by_value,
         reason = "PyO3 hands the extracted `locked` over by value"
@@ -533,6 +733,67 @@ impl PyRobot {
                 })
             })?;
         selfmotion::run(py, &self.arm.robot, theta, rho, max_steps, &locked)
+    }
+
+    /// The self-motion manifold through `q` (`ftarm manifold`; home when omitted): every
+    /// configuration with the same end-effector pose (`task="pose"`) or tool position
+    /// (`"position"`), traced as curves of steps of at most `step` rad (joint-space arc length),
+    /// at most `max_points` points per component; with `starts` > 0, IK from that many random
+    /// starts (seeded by `seed`) looks for the other components (at most `max_components`).
+    /// `locked` (0-based joint indices) never move. Returns {"nullity" (n_free − m: 1 for a
+    /// curve), "note", "length_scale", "components": a list of dicts with the points as
+    /// columns "s" (P,), "q" (P, n), "k", "isotropy", "objective" (ρK + I), "fsigma" (P, n),
+    /// "worst" (0-based), and "closed", "sampled", "start", "ends", "length", "k_max",
+    /// "k_min", "k_mean", "best" (the largest K on it, refined by the max-min ascent)}.
+    /// `progress(done, total)` is called as it goes; Ctrl-C stops it (KeyboardInterrupt).
+    #[pyo3(signature = (q=None, *, task="pose", rho=1.0, step=0.05, starts=0, max_points=20_000, max_components=8, locked=Vec::new(), seed=1, threads=None, progress=None))]
+    #[pyo3(
+        text_signature = "(self, /, q=None, *, task='pose', rho=1.0, step=0.05, starts=0, max_points=20000, max_components=8, locked=(), seed=1, threads=None, progress=None)"
+    )]
+    #[expect(
+        clippy::too_many_arguments,
+        reason = "the CLI's parameters as keywords"
+    )]
+    fn manifold<'py>(
+        &self,
+        py: Python<'py>,
+        q: Option<&Bound<'py, PyAny>>,
+        task: &str,
+        rho: f64,
+        step: f64,
+        #[pyo3(from_py_with = counts::starts)] starts: usize,
+        #[pyo3(from_py_with = counts::max_points)] max_points: usize,
+        #[pyo3(from_py_with = counts::max_components)] max_components: usize,
+        #[pyo3(from_py_with = counts::locked)] locked: Vec<usize>,
+        #[pyo3(from_py_with = counts::seed)] seed: u64,
+        #[pyo3(from_py_with = counts::threads)] threads: Option<usize>,
+        progress: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let theta = self.theta_or_home(q, "q")?;
+        let theta = self
+            .arm
+            .robot
+            .admit_theta(
+                &theta,
+                "q",
+                ftarm::model::joint_angles::OutsideLimits::Refuse,
+            )
+            .map_err(to_py)?;
+        crate::manifold::trace(
+            py,
+            &self.arm.robot,
+            theta,
+            task,
+            rho,
+            step,
+            starts,
+            max_points,
+            max_components,
+            locked,
+            seed,
+            threads,
+            progress,
+        )
     }
 
     fn __repr__(&self) -> String {

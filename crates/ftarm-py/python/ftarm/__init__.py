@@ -13,6 +13,11 @@ value ᶠσm; K = min_f ᶠσm (eq. 3) is the arm's tolerance to one locked join
 >>> Q = np.random.default_rng(1).uniform(-np.pi, np.pi, (1000, robot.dof))
 >>> robot.k(Q).shape                                    # the fast kernel, GIL released
 (1000,)
+>>> robot.measures(Q)["fsigma"].shape                   # every fσm, fast, GIL released
+(1000, 7)
+>>> J = robot.jacobian(Q)                               # (1000, 6, 7), or your own J
+>>> bool((ftarm.k_of_jacobian(J) == robot.k(Q)).all())
+True
 """
 
 from ._ftarm import (
@@ -21,9 +26,13 @@ from ._ftarm import (
     PanicException,
     Robot,
     __version__,
+    compare,
     design_search,
+    k_of_jacobian,
+    measures_of_jacobian,
     optimize,
     trajectory,
+    volume,
     workspace,
     workspace_slice,
 )
@@ -34,9 +43,13 @@ __all__ = [
     "PanicException",
     "Robot",
     "__version__",
+    "compare",
     "design_search",
+    "k_of_jacobian",
+    "measures_of_jacobian",
     "optimize",
     "trajectory",
+    "volume",
     "workspace",
     "workspace_slice",
 ]
