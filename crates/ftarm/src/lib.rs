@@ -70,6 +70,7 @@ pub mod solvers;
 pub mod spatial;
 pub mod stepper;
 pub mod study;
+pub mod task_space;
 pub mod workload;
 
 pub use analysis::{AnalysisError, Arm, Control};

@@ -26,6 +26,8 @@
 pub mod compare;
 pub mod compare_job;
 pub mod design_search;
+pub mod ftw;
+pub mod ftw_optimize;
 pub mod ik;
 pub mod job;
 pub mod manifold;

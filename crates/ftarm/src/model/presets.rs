@@ -1,5 +1,5 @@
 //! Robots shipped with ftarm (`assets/robots/`), addressable by name wherever a robot file is:
-//! the paper's three arms and ten commercial 7-joint arms from their published kinematics (each
+//! the paper's three arms, the planar 3R of the failure-tolerant workspace papers and ten commercial 7-joint arms from their published kinematics (each
 //! file's `description` names its source and convention).
 
 use crate::model::robot::Robot;
@@ -45,11 +45,13 @@ macro_rules! presets {
 }
 
 /// All presets: PA-10 (Table I), the modified arm (Table II, a2 = a4 = 2, d7 = 1), the
-/// optimized arm (Table III, d7 = 1.1, home = eq. 18), then the commercial arms.
-pub const PRESETS: [Preset; 13] = presets![
+/// optimized arm (Table III, d7 = 1.1, home = eq. 18), the planar 3R of the failure-tolerant
+/// workspace papers (equal 1 m links), then the commercial arms.
+pub const PRESETS: [Preset; 14] = presets![
     "pa10" => Paper,
     "modified" => Paper,
     "optimized" => Paper,
+    "planar3r" => Paper,
     "panda" => Commercial,
     "fr3" => Commercial,
     "iiwa7" => Commercial,

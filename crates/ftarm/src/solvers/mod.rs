@@ -17,6 +17,7 @@ pub mod free_joints;
 pub mod min_norm_hull;
 pub mod newton;
 pub mod projector;
+pub mod reach_after_lock;
 pub mod task;
 
 pub use free_joints::FreeJoints;

@@ -9,6 +9,7 @@
 //! result from the partial files.
 
 pub mod design_search;
+pub mod ftw;
 pub mod grid;
 pub mod merge;
 pub mod optimize;
