@@ -23,7 +23,8 @@ use crate::progress::check_threads;
 use crate::sharding::Outputs;
 use crate::svg::check_plot_path;
 use crate::{
-    Cli, Command, bench, compare, design_search, manifold, measure, merge, optimize, selfmotion,
+    Cli, Command, bench, compare, design_search, ftw, manifold, measure, merge, optimize,
+    selfmotion,
 };
 use crate::{slice, trajectory, volume, workspace};
 
@@ -167,9 +168,12 @@ fn good_values(opt: &Opt, files: &Files) -> Option<Vec<String>> {
     let v =
         |xs: &[&str]| -> Option<Vec<String>> { Some(xs.iter().map(|s| (*s).to_owned()).collect()) };
     match opt.long.as_str() {
-        "json" | "no-timings" | "allow-partial" | "allow-outside-limits" => {
-            Some(vec![String::new()])
-        }
+        "json"
+        | "no-timings"
+        | "allow-partial"
+        | "allow-outside-limits"
+        | "no-refine"
+        | "optimize" => Some(vec![String::new()]),
         "robot" => Some(vec![
             "pa10".into(),
             "optimized".into(),
@@ -217,6 +221,15 @@ fn good_values(opt: &Opt, files: &Files) -> Option<Vec<String>> {
         "status" => Some(vec![files.path("parts")]),
         "plot" => Some(vec![files.path("plot.svg"), files.path("plot.png")]),
         "length-scale" => v(&["auto", "1", "0.5", "AUTO"]),
+        "task" => v(&["position", "pose", "Position"]),
+        "limits-deg" => v(&[
+            "-10:10,-10:10,-10:10,-10:10,-10:10,-10:10,-10:10",
+            "-30:0,0:30,-5:5,20:20,-1:1,-45:45,0:10",
+        ]),
+        "lock-samples" => v(&["2", "32"]),
+        "step-deg" => v(&["8", "2"]),
+        "min-step-deg" => v(&["0.5", "1"]),
+        "max-evaluations" => v(&["1", "50"]),
         _ => None,
     }
 }
@@ -286,6 +299,20 @@ fn bad_values(cmd: &str, opt: &Opt, files: &Files) -> Vec<String> {
             files.path("five-rows.txt"),
         ],
         ("slice", "resolution") => v(&["1", "257", "x"]),
+        ("ftw", "resolution") => v(&["1", "129", "x"]),
+        (_, "task") => v(&["orbit", "", "planar"]),
+        (_, "limits-deg") => v(&[
+            "",
+            "x",
+            "1:2",
+            "10:-10,-10:10,-10:10,-10:10,-10:10,-10:10,-10:10",
+            "-500:500,-10:10,-10:10,-10:10,-10:10,-10:10,-10:10",
+            "-10:10,-10:10,-10:10,-10:10,-10:10,-10:10,NaN:1",
+        ]),
+        (_, "lock-samples") => v(&["0", "1", "5000", "x"]),
+        (_, "step-deg") => v(&["0", "NaN", "400"]),
+        (_, "min-step-deg") => v(&["0", "NaN", "x"]),
+        (_, "max-evaluations") => v(&["0", "20000", "x"]),
         ("slice", "orientations") => v(&["0", "1025", "x"]),
         ("volume", "resolution") => v(&["1", "65", "x"]),
         ("volume", "orientations") => v(&["0", "1025", "x"]),
@@ -384,6 +411,7 @@ fn validate(command: &Command) -> ftarm::error::Result<()> {
         Command::Manifold(a) => manifold::prepare(a).map(|_| ()),
         Command::Export(a) => a.chain.load(&a.robot).map(|_| ()),
         Command::Compare(a) => compare::prepare(a).map(|_| ()),
+        Command::Ftw(a) => ftw::prepare(a).map(|_| ()),
         Command::Merge(a) => {
             check_plot_path(a.plot.as_deref())?;
             let parts = match &a.status {
@@ -429,6 +457,9 @@ fn agree(command: &str, args: &mut Vec<String>, bad: Option<&str>, files: &Files
         for (flag, takes_value) in outputs {
             remove(args, flag, takes_value);
         }
+    }
+    if command == "ftw" && has(args, "--partial") && bad != Some("--optimize") {
+        remove(args, "--optimize", false);
     }
     if command == "merge" && !has(args, "--status") {
         args.push(files.path("parts/optimize.json"));

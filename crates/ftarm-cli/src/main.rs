@@ -6,6 +6,7 @@ mod compare;
 mod compare_plot;
 mod design_search;
 mod export;
+mod ftw;
 #[cfg(test)]
 mod fuzz;
 mod manifold;
@@ -80,6 +81,9 @@ enum Command {
     /// Arms side by side: K percentiles, worst joints, structural zeros, best K, sigma_ave, reach.
     #[command(allow_negative_numbers = true)]
     Compare(compare::CompareArgs),
+    /// The failure-tolerant workspace under artificial joint limits: W(A), FTW(A), per-joint losses; --optimize the limits.
+    #[command(allow_negative_numbers = true)]
+    Ftw(ftw::FtwArgs),
     /// Merges the partial files of a sharded study (--shard I/N --partial FILE) into the single run's outputs.
     Merge(merge::MergeArgs),
 }
@@ -105,6 +109,7 @@ fn main() -> ExitCode {
         Command::Manifold(a) => manifold::run(a),
         Command::Merge(a) => merge::run(a),
         Command::Compare(a) => compare::run(a),
+        Command::Ftw(a) => ftw::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -5,6 +5,7 @@
 use ftarm::error::Result;
 use ftarm::study::Study;
 use ftarm::study::design_search::DesignSearchStudy;
+use ftarm::study::ftw::FtwStudy;
 use ftarm::study::merge::Merged;
 use ftarm::study::optimize::OptimizeStudy;
 use ftarm::study::slice::SliceStudy;
@@ -68,6 +69,7 @@ pub const STUDIES: &[Entry] = &[
     entry::<DesignSearchStudy>(),
     entry::<OptimizeStudy>(),
     entry::<TrajectoryStudy>(),
+    entry::<FtwStudy>(),
 ];
 
 /// The study named `name`.

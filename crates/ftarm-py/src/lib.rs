@@ -21,6 +21,7 @@ pub mod arrays;
 pub mod batch;
 pub mod counts;
 pub mod errors;
+pub mod ftw;
 pub mod measures;
 pub mod pools;
 pub mod robot;
@@ -63,6 +64,7 @@ fn ftarm_py(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(studies::design_search, m)?)?;
     m.add_function(wrap_pyfunction!(studies::trajectory, m)?)?;
     m.add_function(wrap_pyfunction!(studies::workspace_slice, m)?)?;
+    m.add_function(wrap_pyfunction!(ftw::ftw, m)?)?;
     m.add_function(wrap_pyfunction!(_panic_for_tests, m)?)?;
     m.add("PRESETS", robot::preset_keys())?;
     m.add(

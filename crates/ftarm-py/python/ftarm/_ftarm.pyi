@@ -200,3 +200,22 @@ def workspace_slice(
     threads: Optional[int] = None,
     progress: Progress = None,
 ) -> Result: ...
+
+def ftw(
+    robot: Robot,
+    *,
+    task: Optional[str] = None,
+    limits_deg: Optional[Sequence[Tuple[float, float]]] = None,
+    resolution: Optional[int] = None,
+    lock_samples: int = 32,
+    orientations: int = 8,
+    ik_starts: int = 8,
+    refine: bool = True,
+    optimize: bool = False,
+    step_deg: float = 8.0,
+    min_step_deg: float = 0.5,
+    max_evaluations: int = 200,
+    seed: int = 1,
+    threads: Optional[int] = None,
+    progress: Progress = None,
+) -> Result: ...
