@@ -564,9 +564,10 @@ fn task_measures_fast_equal_the_reference() {
 #[test]
 fn a_spatial_position_ftw_is_certified_and_inside_w() {
     let robot = preset("iiwa7").expect("iiwa7");
-    let limits: Vec<[f64; 2]> = vec![[-20.0, 20.0]; 7];
+    let mut limits: Vec<[f64; 2]> = vec![[-60.0, 60.0]; 7];
+    limits[3] = [-110.0, -30.0];
     let c = FtwConfig {
-        resolution: 5,
+        resolution: 6,
         lock_samples: 3,
         ik_starts: 4,
         ..FtwConfig::new(TaskSpace::Position, limits)

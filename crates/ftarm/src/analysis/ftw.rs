@@ -13,9 +13,9 @@
 //!    Elsewhere: certified IK from `ik_starts` starts drawn in A ([`reach_ik`]).
 //! 2. For each joint f, x ∈ W_f(φ) for every φ ∈ A_f? φ is sampled at `lock_samples` equally
 //!    spaced angles from a_f to b_f (both ends included). For the planar 3R, where the closed
-//!    form gives a reach margin that moves with φ at most 2R per radian, every sample bracket
-//!    whose margin is below 2R·h (h the sample spacing) is searched by golden section for the
-//!    worst φ (the critical angle), and x is kept only if it is reachable there too
+//!    form gives a reach margin that moves with φ at most 6R per radian, every sample bracket
+//!    is bisected until that Lipschitz bound proves the margin non-negative all over it, or a
+//!    midpoint does not reach x (the critical angle found), to brackets of 10⁻⁹ rad
 //!    (`refine`). Elsewhere the samples are IK-tested in order, each from the last sample's
 //!    solution and then from `ik_starts` seeded starts in the physical limits.
 //!
@@ -44,8 +44,14 @@ pub const MAX_SPATIAL_RESOLUTION: usize = 128;
 pub const MAX_LOCK_SAMPLES: usize = 4096;
 /// Slack when comparing artificial with physical limits, degrees.
 const LIMIT_SLACK_DEG: f64 = 1e-9;
-/// Golden-section steps of the critical-angle search (the bracket shrinks by 0.618 each).
+/// Golden-section steps of the search for a reaching angle of W(A) (the bracket shrinks by
+/// 0.618 each).
 const GOLDEN_STEPS: usize = 40;
+/// The narrowest bracket the critical-angle bisection splits, rad (the margin is then known
+/// to within 6R·10⁻⁹ m).
+const MIN_BRACKET: f64 = 1e-9;
+/// The most bisections per cell and joint; a cell not proven within them is not kept.
+const MAX_BISECTIONS: usize = 20_000;
 
 /// The parameters of an FTW study.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -475,9 +481,10 @@ impl<'a> FtwEvaluator<'a> {
         (b - a) / (self.angles[f].len().max(2) - 1) as f64
     }
 
-    /// The margin bound on a bracket: the reach margin moves at most 2R per radian of φ.
+    /// The margin below which a sweep's best sample is searched nearby: what the margin can
+    /// move over one sample spacing.
     fn bracket_bound(&self, f: usize) -> f64 {
-        2.0 * self.grid.half_width * self.spacing(f)
+        self.lipschitz() * self.spacing(f)
     }
 
     /// Planar 3R: is `x` in W(A)?
@@ -520,7 +527,11 @@ impl<'a> FtwEvaluator<'a> {
         false
     }
 
-    /// Planar 3R: does `x` stay reachable after joint `f` locks anywhere in A_f?
+    /// Planar 3R: does `x` stay reachable after joint `f` locks anywhere in A_f? Every
+    /// sample must reach it; then, with `refine`, each bracket between samples is bisected
+    /// until the Lipschitz bound (margin moves at most [`Self::lipschitz`] per radian) proves
+    /// its minimum non-negative, or a midpoint is found that does not reach x (the critical
+    /// angle), down to brackets of [`MIN_BRACKET`] rad.
     fn planar3_survives(&self, p3: &Planar3, f: usize, x: [f64; 2], eval: &mut ChainEval) -> bool {
         let locks = &p3.locks[f];
         if locks.iter().any(|r| r.solve(x).is_none()) {
@@ -529,29 +540,41 @@ impl<'a> FtwEvaluator<'a> {
         if !self.config.refine || locks.len() < 2 {
             return true;
         }
-        let bound = self.bracket_bound(f);
+        let l = self.lipschitz();
         let a = &self.angles[f];
         let m: Vec<f64> = locks.iter().map(|r| r.margin(x)).collect();
-        for i in 0..m.len() {
-            let low_here = m[i] < bound;
-            let local_min = (i == 0 || m[i] <= m[i - 1]) && (i + 1 == m.len() || m[i] <= m[i + 1]);
-            if !(low_here && local_min) {
+        let mut stack: Vec<(f64, f64, f64, f64)> = (0..m.len() - 1)
+            .map(|i| (a[i], a[i + 1], m[i], m[i + 1]))
+            .collect();
+        let mut evaluations = 0;
+        while let Some((lo, hi, mlo, mhi)) = stack.pop() {
+            if (mlo + mhi) / 2.0 - l * (hi - lo) / 2.0 >= 0.0 || hi - lo < MIN_BRACKET {
                 continue;
             }
-            let (lo, hi) = (a[i.saturating_sub(1)], a[(i + 1).min(a.len() - 1)]);
-            let (phi, worst) = golden_min(lo, hi, |p| {
-                self.reduced(f, p, &self.physical, eval).margin(x)
-            });
-            if worst < bound
-                && self
-                    .reduced(f, phi, &self.physical, eval)
-                    .solve(x)
-                    .is_none()
-            {
+            evaluations += 1;
+            if evaluations > MAX_BISECTIONS {
+                // Not proven within the budget: not counted as failure tolerant.
                 return false;
             }
+            let mid = 0.5 * (lo + hi);
+            let r = self.reduced(f, mid, &self.physical, eval);
+            if r.solve(x).is_none() {
+                return false;
+            }
+            let mm = r.margin(x);
+            stack.push((lo, mid, mlo, mm));
+            stack.push((mid, hi, mm, mhi));
         }
         true
+    }
+
+    /// How fast a reach margin (m) can move with a lock angle (per radian): r = |x − o|, the
+    /// 2R's link lengths |c₁| and |c₂| each change at most at the speed of a point of the arm
+    /// about joint f's axis, ≤ 2R; the margin at most at the sum, 6R. (It bounds the annulus
+    /// margin; where the remaining joints have physical limits, the limit part of the margin
+    /// is not bounded by it and the search is a heuristic there.)
+    fn lipschitz(&self) -> f64 {
+        6.0 * self.grid.half_width
     }
 
     /// The task of a pose of the cell at `centre` (its orientation drawn for pose `o` of cell
