@@ -27,6 +27,7 @@ pub mod batch_measures;
 pub mod compare;
 pub mod counts;
 pub mod errors;
+pub mod ftw;
 pub mod manifold;
 pub mod measures;
 pub mod own_jacobians;
@@ -76,6 +77,7 @@ fn ftarm_py(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(own_jacobians::measures_of_jacobian, m)?)?;
     m.add_function(wrap_pyfunction!(study_layer::volume, m)?)?;
     m.add_function(wrap_pyfunction!(compare::compare, m)?)?;
+    m.add_function(wrap_pyfunction!(ftw::ftw, m)?)?;
     m.add_function(wrap_pyfunction!(_panic_for_tests, m)?)?;
     m.add("PRESETS", robot::preset_keys())?;
     m.add(
