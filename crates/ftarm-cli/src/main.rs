@@ -15,6 +15,7 @@ mod optimize;
 mod out;
 mod progress;
 mod raster;
+mod recording;
 mod report;
 mod selfmotion;
 mod sharding;
@@ -80,6 +81,8 @@ enum Command {
     /// Arms side by side: K percentiles, worst joints, structural zeros, best K, sigma_ave, reach.
     #[command(allow_negative_numbers = true)]
     Compare(compare::CompareArgs),
+    /// K, the worst joint and I along a recorded run: a joint trajectory (CSV, JSON) or a ROS 2 bag.
+    Recording(recording::RecordingArgs),
     /// Merges the partial files of a sharded study (--shard I/N --partial FILE) into the single run's outputs.
     Merge(merge::MergeArgs),
 }
@@ -103,6 +106,7 @@ fn main() -> ExitCode {
         Command::Trajectory(a) => trajectory::run(a),
         Command::Export(a) => export::run(a),
         Command::Manifold(a) => manifold::run(a),
+        Command::Recording(a) => recording::run(a),
         Command::Merge(a) => merge::run(a),
         Command::Compare(a) => compare::run(a),
     };

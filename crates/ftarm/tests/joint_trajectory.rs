@@ -13,10 +13,12 @@ use ftarm::model::joint_angles::OutsideLimits;
 use ftarm::model::presets::preset;
 use ftarm::model::robot::Robot;
 
-const BAGS: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/bags");
-
+/// The committed bags, or those `tests/bags/fresh.sh` has just written with `rosbags` into
+/// `FTARM_BAGS_DIR`.
 fn bag(name: &str) -> String {
-    format!("{BAGS}/{name}")
+    let dir = std::env::var("FTARM_BAGS_DIR")
+        .unwrap_or_else(|_| concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/bags").to_owned());
+    format!("{dir}/{name}")
 }
 
 /// `expected.json`: (t_ns, name → position) per sample, the positions parsed from Python's

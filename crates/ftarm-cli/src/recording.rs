@@ -1,0 +1,217 @@
+//! `ftarm recording`: K, the worst joint and I along a recorded joint trajectory (a CSV or
+//! JSON θ(t) file, or a ROS 2 bag's `sensor_msgs/msg/JointState` topic), from the fast kernel.
+
+use clap::Args;
+use serde::Serialize;
+
+use ftarm::error::{Error, Result, shown};
+use ftarm::io::joint_trajectory::{JointNames, JointTrajectory};
+use ftarm::io::joint_trajectory_text::{from_csv, from_json};
+use ftarm::io::ros2_bag::read_joint_states_at;
+use ftarm::kernel::FaultKernel;
+use ftarm::model::joint_angles::OutsideLimits;
+use ftarm::model::robot::Robot;
+
+use crate::args::{ChainArgs, flag_named, print_json};
+use crate::out::outln;
+use crate::progress::write_file;
+
+/// The largest CSV or JSON trajectory file read (bytes).
+const MAX_TEXT_BYTES: usize = 256 << 20;
+
+/// Arguments of `ftarm recording`.
+#[derive(Debug, Args)]
+pub struct RecordingArgs {
+    /// A preset (pa10, panda, iiwa7, …), a robot JSON file or a URDF file.
+    #[arg(long)]
+    pub robot: String,
+    /// The chain of a URDF robot.
+    #[command(flatten)]
+    pub chain: ChainArgs,
+    /// A joint trajectory: CSV (header `t,NAME1,…`, seconds and degrees) or JSON
+    /// (`{"t": […], "theta_deg": [[…], …]}`); see docs/recordings.md.
+    #[arg(long, conflicts_with = "bag", required_unless_present = "bag")]
+    pub joint_trajectory: Option<String>,
+    /// A ROS 2 bag (MCAP): the bag's folder or its .mcap file.
+    #[arg(long, requires = "topic")]
+    pub bag: Option<String>,
+    /// The bag's topic of sensor_msgs/msg/JointState messages.
+    #[arg(long)]
+    pub topic: Option<String>,
+    /// The recorded name of each of the robot's joints, in its order, "a,b,…" (default: the
+    /// robot file's joint names, or theta1 … thetaN).
+    #[arg(long)]
+    pub joint_names: Option<String>,
+    /// Accept recorded angles outside the robot's joint limits (refused by default).
+    #[arg(long)]
+    pub allow_outside_limits: bool,
+    /// Print one JSON object instead of text.
+    #[arg(long)]
+    pub json: bool,
+    /// Write t, K, the worst joint, I and θ (degrees) per sample to this CSV file.
+    #[arg(long)]
+    pub csv: Option<String>,
+}
+
+/// K, the worst joint (1-based) and I at every sample.
+#[derive(Debug, Serialize)]
+struct Along {
+    robot: String,
+    source: String,
+    samples: usize,
+    duration_s: f64,
+    t: Vec<f64>,
+    k: Vec<f64>,
+    worst_joint: Vec<usize>,
+    isotropy: Vec<f64>,
+    k_min: f64,
+    k_min_t: f64,
+    k_mean: f64,
+}
+
+/// Runs `ftarm recording`.
+pub fn run(a: &RecordingArgs) -> Result<()> {
+    if let Some(out) = &a.csv {
+        let inputs: Vec<&str> = [a.joint_trajectory.as_deref(), a.bag.as_deref()]
+            .into_iter()
+            .flatten()
+            .collect();
+        ftarm::file::refuse_overwriting_inputs(&[("--csv", out.as_str())], &inputs)?;
+    }
+    let robot = a.chain.load(&a.robot)?;
+    let traj = read(a, &robot)?;
+    let along = measures_along(&robot, &traj, source(a));
+    if let Some(path) = &a.csv {
+        write_file("--csv", path, &csv(&along, &traj))?;
+    }
+    if a.json {
+        return print_json(&along);
+    }
+    outln!(
+        "{}: {} samples over {} s of robot '{}'",
+        along.source,
+        along.samples,
+        shown(along.duration_s),
+        along.robot
+    );
+    let i = along.k.iter().position(|&k| k == along.k_min).unwrap_or(0);
+    outln!(
+        "K: min {:.6} at t = {} s (worst joint {}), mean {:.6}",
+        along.k_min,
+        shown(along.k_min_t),
+        along.worst_joint[i],
+        along.k_mean
+    );
+    let i_min = along.isotropy.iter().copied().fold(f64::INFINITY, f64::min);
+    outln!("I: min {i_min:.6}");
+    Ok(())
+}
+
+fn source(a: &RecordingArgs) -> &str {
+    a.joint_trajectory
+        .as_deref()
+        .or(a.bag.as_deref())
+        .unwrap_or_default()
+}
+
+/// The trajectory named by `--joint-trajectory` or `--bag`/`--topic`.
+fn read(a: &RecordingArgs, robot: &Robot) -> Result<JointTrajectory> {
+    let names = match &a.joint_names {
+        Some(text) => JointNames::Given(text.split(',').map(|s| s.trim().to_owned()).collect()),
+        None => JointNames::Robot,
+    };
+    names
+        .check(robot, "joint_names")
+        .map_err(flag_named_indexed)?;
+    let outside = if a.allow_outside_limits {
+        OutsideLimits::Allow
+    } else {
+        OutsideLimits::Refuse
+    };
+    let hint = |e: Error| match e {
+        Error::Invalid { what, why } => Error::Invalid {
+            what,
+            why: why
+                .replace("(joint_names)", "(--joint-names)")
+                .replace("allow it explicitly", "--allow-outside-limits"),
+        },
+        other => other,
+    };
+    if let Some(path) = &a.joint_trajectory {
+        let text = ftarm::file::read_limited(path, "joint trajectory", MAX_TEXT_BYTES)?;
+        let json = text.trim_start().starts_with('{');
+        let parse = if json { from_json } else { from_csv };
+        return parse(&text, path, robot, &names, outside).map_err(hint);
+    }
+    let (Some(bag), Some(topic)) = (&a.bag, &a.topic) else {
+        return Err(Error::invalid(
+            "--bag",
+            "give --joint-trajectory FILE or --bag PATH --topic T",
+        ));
+    };
+    read_joint_states_at(bag, topic)?
+        .trajectory(robot, &names, bag, outside)
+        .map_err(hint)
+}
+
+/// `joint_names[3]` → `--joint-names[3]`, `joint_names` → `--joint-names`.
+fn flag_named_indexed(e: Error) -> Error {
+    match e {
+        Error::Invalid { what, why } if what.starts_with("joint_names") => Error::Invalid {
+            what: what.replacen("joint_names", "--joint-names", 1),
+            why,
+        },
+        other => flag_named(other),
+    }
+}
+
+/// K, F and I at every sample, by the fast kernel.
+fn measures_along(robot: &Robot, traj: &JointTrajectory, source: &str) -> Along {
+    let kernel = FaultKernel::new(robot);
+    let mut along = Along {
+        robot: robot.name().to_owned(),
+        source: source.to_owned(),
+        samples: traj.len(),
+        duration_s: traj.duration(),
+        t: traj.t().to_vec(),
+        k: Vec::with_capacity(traj.len()),
+        worst_joint: Vec::with_capacity(traj.len()),
+        isotropy: Vec::with_capacity(traj.len()),
+        k_min: f64::INFINITY,
+        k_min_t: 0.0,
+        k_mean: 0.0,
+    };
+    for (q, &t) in traj.theta().iter().zip(traj.t()) {
+        let m = kernel.analyze(q);
+        if m.failures.k < along.k_min {
+            along.k_min = m.failures.k;
+            along.k_min_t = t;
+        }
+        along.k.push(m.failures.k);
+        along.worst_joint.push(m.failures.worst + 1);
+        along.isotropy.push(m.isotropy);
+    }
+    along.k_mean = along.k.iter().sum::<f64>() / along.k.len() as f64;
+    along
+}
+
+/// One row per sample: t, K, the worst joint, I, θ in degrees.
+fn csv(along: &Along, traj: &JointTrajectory) -> String {
+    let n = traj.theta()[0].len();
+    let mut s = String::from("t,k,worst_joint,isotropy");
+    for i in 1..=n {
+        s.push_str(&format!(",theta{i}_deg"));
+    }
+    s.push('\n');
+    for (k, q) in traj.theta().iter().enumerate() {
+        s.push_str(&format!(
+            "{},{},{},{}",
+            along.t[k], along.k[k], along.worst_joint[k], along.isotropy[k]
+        ));
+        for x in q {
+            s.push_str(&format!(",{}", x.to_degrees()));
+        }
+        s.push('\n');
+    }
+    s
+}
