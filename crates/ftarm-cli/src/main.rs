@@ -16,6 +16,7 @@ mod optimize;
 mod out;
 mod progress;
 mod raster;
+mod recording;
 mod report;
 mod selfmotion;
 mod sharding;
@@ -84,6 +85,8 @@ enum Command {
     /// The failure-tolerant workspace under artificial joint limits: W(A), FTW(A), per-joint losses; --optimize the limits.
     #[command(allow_negative_numbers = true)]
     Ftw(ftw::FtwArgs),
+    /// K, the worst joint and I along a recorded run: a joint trajectory (CSV, JSON) or a ROS 2 bag.
+    Recording(recording::RecordingArgs),
     /// Merges the partial files of a sharded study (--shard I/N --partial FILE) into the single run's outputs.
     Merge(merge::MergeArgs),
 }
@@ -107,6 +110,7 @@ fn main() -> ExitCode {
         Command::Trajectory(a) => trajectory::run(a),
         Command::Export(a) => export::run(a),
         Command::Manifold(a) => manifold::run(a),
+        Command::Recording(a) => recording::run(a),
         Command::Merge(a) => merge::run(a),
         Command::Compare(a) => compare::run(a),
         Command::Ftw(a) => ftw::run(a),
