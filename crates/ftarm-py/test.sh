@@ -17,7 +17,7 @@ venv=target/py/venv
 rm -rf "$venv"
 python3 -m venv "$venv"
 "$venv/bin/pip" install --quiet --upgrade pip
-"$venv/bin/pip" install --quiet "maturin>=1.16,<2" numpy pytest mypy
+"$venv/bin/pip" install --quiet "maturin>=1.16,<2" numpy pytest mypy "rosbags>=0.11,<0.12"
 # FTARM_PY_WITH_RTB=1: also the Robotics Toolbox (about a minute more), for the tests of
 # Robot.from_rtb against its real models (skipped without it; they use only models it ships).
 # Pinocchio (the pin wheel, about 100 MB with its cmeel libraries) for the tests of

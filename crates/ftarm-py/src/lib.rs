@@ -22,6 +22,7 @@
 //! abort: the release profile unwinds.
 
 pub mod arrays;
+pub mod bag;
 pub mod batch;
 pub mod batch_measures;
 pub mod compare;
@@ -78,6 +79,7 @@ fn ftarm_py(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(study_layer::volume, m)?)?;
     m.add_function(wrap_pyfunction!(compare::compare, m)?)?;
     m.add_function(wrap_pyfunction!(ftw::ftw, m)?)?;
+    m.add_function(wrap_pyfunction!(bag::read_bag, m)?)?;
     m.add_function(wrap_pyfunction!(_panic_for_tests, m)?)?;
     m.add("PRESETS", robot::preset_keys())?;
     m.add(

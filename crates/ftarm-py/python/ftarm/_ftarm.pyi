@@ -313,3 +313,13 @@ def ftw(
     threads: Optional[int] = None,
     progress: _Progress = None,
 ) -> _Result: ...
+
+def read_bag(
+    path: str,
+    topic: str,
+    robot: Optional[Robot] = None,
+    *,
+    joint_names: Optional[Sequence[str]] = None,
+    allow_outside_limits: bool = False,
+) -> Dict[str, Any]:
+    """The joint states on a topic of a ROS 2 bag (MCAP) as numpy arrays."""

@@ -1,0 +1,84 @@
+"""ftarm.read_bag: a bag written here and now by a real ROS 2 bag writer (rosbags) reads back
+bit for bit; the robot's joints are taken in its order; bad names and corrupt bags raise
+ValueError naming what is wrong."""
+
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import ftarm
+
+rosbags = pytest.importorskip("rosbags")
+from rosbags.rosbag2 import StoragePlugin, Writer  # noqa: E402
+from rosbags.typesys import Stores, get_typestore  # noqa: E402
+
+TS = get_typestore(Stores.ROS2_JAZZY)
+JS = TS.types["sensor_msgs/msg/JointState"]
+HEADER = TS.types["std_msgs/msg/Header"]
+TIME = TS.types["builtin_interfaces/msg/Time"]
+ARM = [f"panda_joint{i}" for i in range(1, 8)]
+
+
+def write_bag(path: Path, positions: np.ndarray, names, t0_ns=1_000_000_000, period_ns=2_000_000):
+    if path.exists():
+        shutil.rmtree(path)
+    with Writer(path, version=9, storage_plugin=StoragePlugin.MCAP) as w:
+        c = w.add_connection("/joint_states", JS.__msgtype__, typestore=TS)
+        for k, row in enumerate(positions):
+            t = t0_ns + k * period_ns
+            msg = JS(
+                header=HEADER(stamp=TIME(sec=t // 10**9, nanosec=t % 10**9), frame_id=""),
+                name=list(names),
+                position=np.asarray(row, dtype=np.float64),
+                velocity=np.zeros(0),
+                effort=np.zeros(0),
+            )
+            w.write(c, t, TS.serialize_cdr(msg, JS.__msgtype__))
+
+
+def random_panda_run(n=30, seed=3):
+    rng = np.random.default_rng(seed)
+    robot = ftarm.Robot.preset("panda")
+    lims = np.clip(robot.limits, -np.pi, np.pi)
+    return lims[:, 0] + (lims[:, 1] - lims[:, 0]) * rng.random((n, 7))
+
+
+def test_a_fresh_bag_reads_back_bit_for_bit(tmp_path):
+    q = random_panda_run()
+    fingers = np.full((len(q), 2), 0.04)
+    write_bag(tmp_path / "run", np.hstack([q, fingers]), ARM + ["f1", "f2"])
+    raw = ftarm.read_bag(str(tmp_path / "run"), "/joint_states")
+    assert raw["names"] == ARM + ["f1", "f2"]
+    assert raw["start_ns"] == 1_000_000_000
+    assert not raw["log_times"]
+    assert raw["position"].shape == (30, 9)
+    assert np.array_equal(raw["position"][:, :7].view(np.uint64), q.view(np.uint64))
+    assert np.array_equal(raw["t"], np.arange(30) * 2_000_000 * 1e-9)
+
+    robot = ftarm.Robot.preset("panda")
+    names = list(reversed(ARM))
+    got = ftarm.read_bag(str(tmp_path / "run"), "/joint_states", robot, joint_names=names)
+    assert got["theta"].shape == (30, 7)
+    assert np.array_equal(got["theta"].view(np.uint64), q[:, ::-1].copy().view(np.uint64))
+    # The robot's K along the run, at kernel speed.
+    assert robot.k(got["theta"]).shape == (30,)
+
+
+def test_names_and_corruption_raise_value_error(tmp_path):
+    q = random_panda_run(5)
+    write_bag(tmp_path / "run", q, ARM)
+    robot = ftarm.Robot.preset("panda")
+    with pytest.raises(ValueError, match=r"joint 1 \(theta1\).*joint_names"):
+        ftarm.read_bag(str(tmp_path / "run"), "/joint_states", robot)
+    with pytest.raises(ValueError, match="no message on topic '/js'"):
+        ftarm.read_bag(str(tmp_path / "run"), "/js")
+    mcap = next((tmp_path / "run").glob("*.mcap"))
+    data = mcap.read_bytes()
+    cut = tmp_path / "cut.mcap"
+    cut.write_bytes(data[: len(data) // 2])
+    with pytest.raises(ValueError, match="is not a readable MCAP bag"):
+        ftarm.read_bag(str(cut), "/joint_states")
+    with pytest.raises(FileNotFoundError):
+        ftarm.read_bag(str(tmp_path / "nothing.mcap"), "/joint_states")
