@@ -64,6 +64,9 @@ cargo test --workspace --all-targets
 step "cargo test --workspace --doc"
 cargo test --workspace --doc
 
+step "ROS 2 bags written anew by rosbags and read back bit for bit (tests/bags/fresh.sh; ~20 s + pip install)"
+bash tests/bags/fresh.sh
+
 step "sharded studies on a real single-node Slurm (scale/slurm/ci/test.sh; ~20 s + apt install)"
 cargo build -p ftarm-cli --quiet
 time bash scale/slurm/ci/test.sh
