@@ -185,7 +185,7 @@ def check_against_fk(model, built, joints, tip_frame, base_frame, fk, neutral):
 def build(robot_cls, model, tip_frame, base_frame=None):
     """``Robot.from_pinocchio``: the chain as a ``robot_cls`` (via its URDF), checked against
     pinocchio's forward kinematics (pinocchio is imported here, since the model is its)."""
-    import pinocchio as pin
+    import pinocchio as pin  # type: ignore  # (no stubs; not installed everywhere)
 
     args = urdf_arguments(model, tip_frame, base_frame)
     built = robot_cls.from_urdf(args["urdf"], base=args["base"], tip=args["tip"])
