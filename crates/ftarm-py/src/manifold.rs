@@ -67,7 +67,7 @@ fn component<'py>(
 pub fn trace<'py>(
     py: Python<'py>,
     robot: &ftarm::Robot,
-    theta: Vec<f64>,
+    theta: &[f64],
     task: &str,
     rho: f64,
     step: f64,
@@ -101,7 +101,7 @@ pub fn trace<'py>(
     };
     config.check(robot).map_err(to_py)?;
     let m = run_study(py, threads, progress, |c| {
-        trace_manifold(robot, &theta, &config, c)
+        trace_manifold(robot, theta, &config, c)
     })?;
     let n = robot.dof();
     let d = PyDict::new(py);

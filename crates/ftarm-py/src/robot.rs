@@ -782,7 +782,7 @@ impl PyRobot {
         crate::manifold::trace(
             py,
             &self.arm.robot,
-            theta,
+            &theta,
             task,
             rho,
             step,

@@ -48,14 +48,12 @@ fn check(name: &str, cols: &[Column], m: &FastMeasures, theta: &[f64]) {
     );
     let s = reference.singular_values;
     let trace: f64 = s.iter().map(|x| x * x).sum();
-    for i in 0..5 {
-        let tol = 64.0 * f64::EPSILON * trace / s[i].max(1e-300);
+    for (i, (&fast, &exact)) in m.sigma.iter().zip(&s).take(5).enumerate() {
+        let tol = 64.0 * f64::EPSILON * trace / exact.max(1e-300);
         assert!(
-            (m.sigma[i] - s[i]).abs() <= tol,
-            "{name}: σ{} {} vs {}",
-            i + 1,
-            m.sigma[i],
-            s[i]
+            (fast - exact).abs() <= tol,
+            "{name}: σ{} {fast} vs {exact}",
+            i + 1
         );
     }
     assert!(
