@@ -9,6 +9,9 @@ numpy's batch is the vectorised DH chain of bench/compare.py and numpy's stacked
 `Robot.measure`, with gradients) is shown for scale. BLAS/OpenMP threads are pinned to 1
 before numpy is imported; ftarm runs with threads=1 (and threads=None for every core).
 
+numpy and ftarm run alternately and the ratio is the median of the pairs' ratios, so that a
+busy machine slows both alike.
+
 Usage: python bench/py_batches.py [--configurations N] [--repeat R] [--json FILE]
 """
 
@@ -71,6 +74,18 @@ def best_of(repeat, f):
     return best, out
 
 
+def paired(repeat, f_numpy, f_ftarm):
+    """numpy and ftarm run alternately `repeat` times (so that a busy machine slows both
+    alike): their fastest times, the median of the per-pair ratios, and the results."""
+    ratios, t_np, t_ft = [], float("inf"), float("inf")
+    for _ in range(repeat):
+        a, out_np = best_of(1, f_numpy)
+        b, out_ft = best_of(1, f_ftarm)
+        t_np, t_ft = min(t_np, a), min(t_ft, b)
+        ratios.append(a / b)
+    return t_np, t_ft, float(np.median(ratios)), out_np, out_ft
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--configurations", type=int, default=100_000)
@@ -83,37 +98,29 @@ def main():
     r = a.repeat
     rows = []
 
-    def row(what, t_numpy, t_one, t_all):
-        rows.append({"what": what, "numpy_s": t_numpy, "ftarm_1_thread_s": t_one, "ftarm_all_s": t_all})
+    def row(what, f_numpy, f_ftarm, f_all):
+        t_np, t_one, ratio, out_np, out_ft = paired(r, f_numpy, f_ftarm)
+        t_all, _ = best_of(r, f_all)
+        rows.append({"what": what, "numpy_s": t_np, "ftarm_1_thread_s": t_one,
+                     "median_ratio": ratio, "ftarm_all_s": t_all})
+        return out_np, out_ft
 
-    t_np_j, j_np = best_of(r, lambda: numpy_jacobians(q))
-    t_j1, j = best_of(r, lambda: robot.jacobian(q, threads=1))
-    t_ja, _ = best_of(r, lambda: robot.jacobian(q))
-    row("jacobian(Q) (N, 6, 7)", t_np_j, t_j1, t_ja)
+    j_np, j = row("jacobian(Q) (N, 6, 7)", lambda: numpy_jacobians(q),
+                  lambda: robot.jacobian(q, threads=1), lambda: robot.jacobian(q))
     assert np.abs(j - j_np).max() < 1e-12
-
-    t_np_t, t_np_out = best_of(r, lambda: numpy_poses(q))
-    t_t1, t = best_of(r, lambda: robot.fkine(q, threads=1))
-    t_ta, _ = best_of(r, lambda: robot.fkine(q))
-    row("fkine(Q) (N, 4, 4)", t_np_t, t_t1, t_ta)
+    t_np_out, t = row("fkine(Q) (N, 4, 4)", lambda: numpy_poses(q),
+                      lambda: robot.fkine(q, threads=1), lambda: robot.fkine(q))
     assert np.abs(t - t_np_out).max() < 1e-12
-
-    t_np_m, m_np = best_of(r, lambda: numpy_measures(numpy_jacobians(q)))
-    t_m1, m = best_of(r, lambda: robot.measures(q, threads=1))
-    t_ma, _ = best_of(r, lambda: robot.measures(q))
-    row("measures(Q): fσm, K, F, σ₁…σ₆, I, σave", t_np_m, t_m1, t_ma)
+    m_np, m = row("measures(Q): fσm, K, F, σ₁…σ₆, I, σave",
+                  lambda: numpy_measures(numpy_jacobians(q)),
+                  lambda: robot.measures(q, threads=1), lambda: robot.measures(q))
     assert (np.abs(m["fsigma"] - m_np["fsigma"]) < 1e-10 * m_np["fsigma"] + 1e-12).all()
-
-    t_np_k, k_np = best_of(r, lambda: numpy_measures(j_np)["k"])
-    t_k1, k = best_of(r, lambda: ftarm.k_of_jacobian(j, threads=1))
-    t_ka, _ = best_of(r, lambda: ftarm.k_of_jacobian(j))
-    row("k_of_jacobian(J) (J given)", t_np_k, t_k1, t_ka)
+    _, k = row("k_of_jacobian(J) (J given)", lambda: numpy_measures(j_np)["k"],
+               lambda: ftarm.k_of_jacobian(j, threads=1), lambda: ftarm.k_of_jacobian(j))
     assert np.array_equal(k, robot.k(q))
-
-    t_np_mj, _ = best_of(r, lambda: numpy_measures(j_np))
-    t_mj1, mj = best_of(r, lambda: ftarm.measures_of_jacobian(j, threads=1))
-    t_mja, _ = best_of(r, lambda: ftarm.measures_of_jacobian(j))
-    row("measures_of_jacobian(J) (J given)", t_np_mj, t_mj1, t_mja)
+    _, mj = row("measures_of_jacobian(J) (J given)", lambda: numpy_measures(j_np),
+                lambda: ftarm.measures_of_jacobian(j, threads=1),
+                lambda: ftarm.measures_of_jacobian(j))
     assert all(np.array_equal(mj[key], m[key]) for key in m)
 
     t_k, _ = best_of(r, lambda: robot.k(q, threads=1))
@@ -126,7 +133,9 @@ def main():
     print(f"{'':44} {'numpy':>9} {'ftarm 1 thr':>12} {'ratio':>7} {'all thr':>9}")
     for x in rows:
         print(f"{x['what']:44} {x['numpy_s']:8.3f}s {x['ftarm_1_thread_s']:11.4f}s "
-              f"{x['numpy_s'] / x['ftarm_1_thread_s']:6.1f}× {x['ftarm_all_s']:8.4f}s")
+              f"{x['median_ratio']:6.1f}× {x['ftarm_all_s']:8.4f}s")
+    print("ratio: the median over the repeats of numpy's time / ftarm's one-thread time, the two "
+          "run alternately")
     print(f"for scale: k(Q) 1 thread {t_k:.4f} s; measure_batch (reference SVDs + gradients), "
           f"1 thread, extrapolated from {len(small)}: {t_ref:.2f} s")
     if a.json:
