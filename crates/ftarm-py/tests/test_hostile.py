@@ -26,6 +26,10 @@ ANGLE_TAKERS = [
     ("workspace", "design", lambda q: ftarm.workspace(ROBOT, design=q, positions=1, orientations=1)),
     ("trajectory", "design", lambda q: ftarm.trajectory(ROBOT, design=q, from_=0.0, to=0.0)),
     ("workspace_slice", "design", lambda q: ftarm.workspace_slice(ROBOT, design=q, resolution=2, orientations=1)),
+    ("fkine", "q", lambda q: ROBOT.fkine(q)),
+    ("measures", "q", lambda q: ROBOT.measures(q)),
+    ("manifold", "q", lambda q: ROBOT.manifold(q, max_points=10)),
+    ("volume", "design", lambda q: ftarm.volume(ROBOT, design=q, resolution=2, orientations=1)),
 ]
 
 NOT_REAL = [
@@ -142,6 +146,25 @@ COUNTS = [
     ("ik_starts", lambda v: ftarm.workspace_slice(ROBOT, ik_starts=v)),
     ("seed", lambda v: ftarm.workspace_slice(ROBOT, seed=v)),
     ("threads", lambda v: ftarm.workspace_slice(ROBOT, threads=v)),
+    ("threads", lambda v: ROBOT.measures([Q7], threads=v)),
+    ("threads", lambda v: ROBOT.jacobian([Q7], threads=v)),
+    ("threads", lambda v: ROBOT.fkine([Q7], threads=v)),
+    ("threads", lambda v: ftarm.k_of_jacobian(np.zeros((6, 7)), threads=v)),
+    ("threads", lambda v: ftarm.measures_of_jacobian(np.zeros((6, 7)), threads=v)),
+    ("configs", lambda v: ftarm.compare(["pa10"], configs=v)),
+    ("starts", lambda v: ftarm.compare(["pa10"], starts=v)),
+    ("seed", lambda v: ftarm.compare(["pa10"], seed=v)),
+    ("threads", lambda v: ftarm.compare(["pa10"], threads=v)),
+    ("resolution", lambda v: ftarm.volume(ROBOT, resolution=v)),
+    ("orientations", lambda v: ftarm.volume(ROBOT, orientations=v)),
+    ("ik_starts", lambda v: ftarm.volume(ROBOT, ik_starts=v)),
+    ("seed", lambda v: ftarm.volume(ROBOT, seed=v)),
+    ("threads", lambda v: ftarm.volume(ROBOT, threads=v)),
+    ("starts", lambda v: ROBOT.manifold(starts=v)),
+    ("max_points", lambda v: ROBOT.manifold(max_points=v)),
+    ("max_components", lambda v: ROBOT.manifold(max_components=v)),
+    ("seed", lambda v: ROBOT.manifold(seed=v)),
+    ("threads", lambda v: ROBOT.manifold(threads=v)),
 ]
 COUNT_IDS = [f"{i}-{name}" for i, (name, _) in enumerate(COUNTS)]
 
