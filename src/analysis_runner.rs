@@ -4,13 +4,13 @@
 //! frame. Either way it can be cancelled between units and the partial result stays.
 
 use ftarm::analysis::AnalysisError;
+use ftarm::analysis::compare::CompareJob;
 use ftarm::analysis::compare::{ArmComparison, CompareConfig};
-use ftarm::analysis::compare_job::CompareJob;
 use ftarm::analysis::design_search::{SigmaAveConfig, SigmaAveJob, SigmaAveTable};
-use ftarm::analysis::job::Job;
 use ftarm::analysis::slice::{SliceConfig, SliceJob, SliceResult};
 use ftarm::analysis::trajectory::{TrajectoryConfig, TrajectoryJob, TrajectoryResult};
 use ftarm::analysis::volume::{VolumeConfig, VolumeJob, VolumeResult};
+use ftarm::job::Job;
 use ftarm::model::robot::Robot;
 
 /// The background thread publishes at most this often, ms.

@@ -371,7 +371,7 @@ impl FtApp {
             && let Some(n) = volume_bench::requested()
         {
             let robot = self.model.robot();
-            let radius = ftarm::analysis::sampling::reach_bound(robot);
+            let radius = ftarm::solvers::sampling::reach_bound(robot);
             let centre = robot.base().translation.into();
             let view = &mut self.analyses.volume.view;
             self.volume_bench = Some(volume_bench::VolumeBenchRun::start(view, n, radius, centre));

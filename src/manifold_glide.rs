@@ -5,8 +5,8 @@
 //! the pose) and the fσm chart follows. The glide takes [`MIN_SECONDS`] to [`MAX_SECONDS`]
 //! of wall-clock time, at [`SPEED`] in between.
 
-use ftarm::analysis::sampling::config_distance as distance;
 use ftarm::analysis::self_motion_manifold::ManifoldComponent;
+use ftarm::solvers::sampling::config_distance as distance;
 
 /// Joint-space arc length per second (rad/s) of a glide between its shortest and longest time.
 pub const SPEED: f64 = 4.0;

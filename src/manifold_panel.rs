@@ -27,14 +27,14 @@ use super::arm_view::Ghost;
 use super::manifold_glide::Glide;
 use super::model::ArmModel;
 use super::palette;
-use ftarm::analysis::job::Job as _;
-use ftarm::analysis::manifold_job::ManifoldJob;
-use ftarm::analysis::sampling::config_distance;
+use ftarm::analysis::self_motion_manifold::ManifoldJob;
 use ftarm::analysis::self_motion_manifold::{
     Manifold, ManifoldComponent, ManifoldConfig, ManifoldPoint,
 };
+use ftarm::job::Job as _;
 use ftarm::model::robot::Robot;
 use ftarm::reference::kinematics::end_frame;
+use ftarm::solvers::sampling::config_distance;
 use ftarm::spatial::frame::Frame;
 
 /// Accessible name of the top bar's button that opens the window.

@@ -6,10 +6,10 @@
 use std::sync::Arc;
 
 use egui::{RichText, Ui};
-use ftarm::analysis::ik::end_frame;
 use ftarm::analysis::volume::VolumeResult;
 use ftarm::analysis::workspace_cloud::WorkspaceCloud;
 use ftarm::model::robot::Robot;
+use ftarm::solvers::ik::end_frame;
 use ftarm::study::result_file::ResultFile;
 
 use super::file_io::{FileIo, Loaded, RESULT_FILES, TextKind, save_text};

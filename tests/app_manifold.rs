@@ -371,7 +371,7 @@ fn ghost_arms_hold_the_pose_along_the_loop() {
         .enumerate()
         .flat_map(|(i, a)| ghosts[i + 1..].iter().map(move |b| (a, b)))
         .filter(|(a, b)| !(a.best || b.best))
-        .map(|(a, b)| ftarm::analysis::sampling::config_distance(&a.theta, &b.theta))
+        .map(|(a, b)| ftarm::solvers::sampling::config_distance(&a.theta, &b.theta))
         .fold(f64::INFINITY, f64::min);
     assert!(min_gap > 0.05, "two ghosts {min_gap} rad apart");
     assert_eq!(status(&h).ghosts, manifold_panel::GHOSTS + 1);

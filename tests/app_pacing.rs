@@ -5,8 +5,8 @@
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
-use ftarm::analysis::sampling::config_distance;
 use ftarm::kernel::Chain;
+use ftarm::solvers::sampling::config_distance;
 use ftarm_app::selfmotion::Pace;
 use ftarm_app::{FtApp, selfmotion_panel};
 

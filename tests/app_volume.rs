@@ -177,7 +177,7 @@ fn result_files_load_for_this_robot_and_are_refused_for_another_robot_or_length_
         assert_eq!(source.cloud.points.len(), complete, "{name}");
         assert_eq!(h.state().view().cells_drawn(), complete, "{name}");
         // The design point is the tool at the file's design configuration (eq. 18).
-        let tool = ftarm::analysis::ik::end_frame(&optimized(), optimized().home()).translation;
+        let tool = ftarm::solvers::ik::end_frame(&optimized(), optimized().home()).translation;
         assert_eq!(source.design_point, Some(tool.into()));
         assert!(h.query_by_label_contains("32 of 32 points drawn").is_some());
         // Export grid CSV…: every point, whatever is hidden, with the three shares.

@@ -66,17 +66,7 @@ impl ChainArgs {
                 base: self.base.clone(),
                 tip: self.tip.clone(),
             },
-        )
-        .map_err(|e| match e {
-            // The core names its inputs (`robot 'x'`, `base/tip`); here they are options.
-            Error::Invalid { what, why } if what.starts_with("robot '") || what == "base/tip" => {
-                Error::Invalid {
-                    what: format!("--{}", what.replace("base/tip", "base/--tip")),
-                    why,
-                }
-            }
-            other => other,
-        })?;
+        )?;
         match &self.length_scale {
             Some(text) => LengthScale::parse(text, LENGTH_SCALE)?.apply(&robot, LENGTH_SCALE),
             None => Ok(robot),
@@ -102,15 +92,7 @@ pub fn robot_and_theta(
             } else {
                 OutsideLimits::Refuse
             };
-            robot
-                .admit_theta_deg(&deg, "--theta-deg", outside)
-                .map_err(|e| match e {
-                    Error::Invalid { what, why } => Error::Invalid {
-                        what,
-                        why: why.replace("allow it explicitly", "--allow-outside-limits"),
-                    },
-                    other => other,
-                })?
+            robot.admit_theta_deg(&deg, "theta_deg", outside)?
         }
         None => robot.home().to_vec(),
     };
@@ -150,6 +132,11 @@ impl DesignArgs {
     }
 }
 
+/// The CLI's spelling of a core field: `allow_outside_limits` is `--allow-outside-limits`.
+pub fn flag(field: &str) -> String {
+    format!("--{}", field.replace('_', "-"))
+}
+
 /// An error of a core config's `check` named like the CLI option: the field `ik_starts`
 /// becomes `--ik-starts`. Other errors, and names that are not field names, pass unchanged.
 pub fn flag_named(e: Error) -> Error {
@@ -161,7 +148,7 @@ pub fn flag_named(e: Error) -> Error {
                     .all(|b| b.is_ascii_lowercase() || b.is_ascii_digit() || b == b'_') =>
         {
             Error::Invalid {
-                what: format!("--{}", what.replace('_', "-")),
+                what: flag(&what),
                 why,
             }
         }
@@ -199,7 +186,7 @@ mod tests {
     fn field_names_become_option_names() {
         let named = |what: &str| match flag_named(Error::invalid(what, "why")) {
             Error::Invalid { what, .. } => what,
-            Error::Io { .. } => unreachable!(),
+            Error::Field { .. } | Error::Io { .. } => unreachable!(),
         };
         assert_eq!(named("orientations"), "--orientations");
         assert_eq!(named("ik_starts"), "--ik-starts");
@@ -207,5 +194,19 @@ mod tests {
         assert_eq!(named("design configuration"), "design configuration");
         assert_eq!(named("--robot"), "--robot");
         assert_eq!(named(""), "");
+    }
+
+    #[test]
+    fn a_core_field_and_the_fields_its_message_names_are_spelled_as_options() {
+        let e = Error::field_words(
+            ftarm::error::Words::field("theta_deg").then("[2]"),
+            ftarm::error::Words::text("outside (")
+                .then_field("allow_outside_limits")
+                .then(")"),
+        );
+        assert_eq!(
+            e.spelled(&flag).to_string(),
+            "--theta-deg[2]: outside (--allow-outside-limits)"
+        );
     }
 }

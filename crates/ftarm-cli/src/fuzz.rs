@@ -591,7 +591,7 @@ fn every_command_validates_good_arguments_and_names_the_one_bad_one() {
                 }
                 (Some((flag, value)), Err(e)) => {
                     c.refused_by_validation += 1;
-                    let msg = e.to_string();
+                    let msg = e.spelled(&crate::args::flag).to_string();
                     prop_assert!(
                         names(&msg, flag, value),
                         "the refusal of {flag} {value:?} does not name it: {msg}"
@@ -690,7 +690,7 @@ fn unstructured_argument_vectors_never_panic() {
             }
             validated.set(validated.get() + 1);
             if let Err(e) = validate(&cli.command) {
-                let msg = e.to_string();
+                let msg = e.spelled(&crate::args::flag).to_string();
                 // An option, or a file: "PATH: …" or "… 'PATH' …" (merge's positional PART).
                 let named = msg.starts_with("--")
                     || msg.starts_with("PART:")

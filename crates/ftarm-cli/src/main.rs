@@ -109,7 +109,8 @@ fn main() -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("error: {e}");
+            // The core names fields (`base`, `allow_outside_limits`); here they are options.
+            eprintln!("error: {}", e.spelled(&args::flag));
             ExitCode::from(2)
         }
     }

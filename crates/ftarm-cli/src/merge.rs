@@ -114,7 +114,7 @@ fn status(dir: &str, out: &Outputs) -> Result<()> {
     let mut unreadable = Vec::new();
     let m = merge(status_parts(dir, |e| unreadable.push(e))?, true)?;
     for e in unreadable {
-        outln!("unreadable: {e}");
+        outln!("unreadable: {}", e.spelled(&crate::args::flag));
     }
     outln!(
         "study {}: {} of {} shards done, {} missing",

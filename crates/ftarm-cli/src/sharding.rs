@@ -31,8 +31,8 @@ pub struct ShardArgs {
 
 fn parse_shard(s: &str) -> std::result::Result<Shard, String> {
     Shard::parse(s).map_err(|e| match e {
-        Error::Invalid { why, .. } => why,
-        Error::Io { why, .. } => why,
+        Error::Invalid { why, .. } | Error::Io { why, .. } => why,
+        Error::Field { why, .. } => why.spelled(&crate::args::flag),
     })
 }
 

@@ -76,14 +76,14 @@ pub fn measure_batch<'py>(
             return q
                 .data
                 .chunks(n.max(1))
-                .map(|theta| Report::of(robot, theta))
+                .map(|theta| Report::of_robot(robot, theta))
                 .collect();
         }
         workers.install(|| {
             q.data
                 .par_chunks(n.max(1))
                 .with_min_len(64)
-                .map(|theta| Report::of(robot, theta))
+                .map(|theta| Report::of_robot(robot, theta))
                 .collect()
         })
     });
@@ -91,7 +91,7 @@ pub fn measure_batch<'py>(
     let d = PyDict::new(py);
     let scalar = |f: fn(&Report) -> f64| reports.iter().map(f).collect::<Vec<f64>>();
     d.set_item("k", scalar(|r| r.k).into_pyarray(py))?;
-    let worst: Vec<i64> = reports.iter().map(|r| r.worst as i64 + 1).collect();
+    let worst: Vec<i64> = reports.iter().map(|r| r.worst_joint as i64).collect();
     d.set_item("worst_joint", PyArray1::from_vec(py, worst))?;
     d.set_item("isotropy", scalar(|r| r.isotropy).into_pyarray(py))?;
     d.set_item("sigma_ave", scalar(|r| r.sigma_ave).into_pyarray(py))?;
@@ -100,16 +100,29 @@ pub fn measure_batch<'py>(
         Array2::from_shape_fn((rows, n), |(c, i)| f(&reports[c])[i]).into_pyarray(py)
     };
     d.set_item("sigma_fail", per_joint(|r| &r.sigma_fail))?;
-    d.set_item("grad_k", per_joint(|r| &r.grad_k))?;
-    d.set_item("grad_i", per_joint(|r| &r.grad_i))?;
+    d.set_item(
+        "grad_k",
+        per_joint(|r| r.grad_k.as_deref().unwrap_or_default()),
+    )?;
+    d.set_item(
+        "grad_i",
+        per_joint(|r| r.grad_i.as_deref().unwrap_or_default()),
+    )?;
     let sv = Array2::from_shape_fn((rows, 6), |(c, i)| reports[c].singular_values[i]);
     d.set_item("singular_values", sv.into_pyarray(py))?;
-    let pos = Array2::from_shape_fn((rows, 3), |(c, i)| reports[c].position[i]);
+    let pose = |c: usize| {
+        reports[c]
+            .pose
+            .as_ref()
+            .map(|p| (p.position, p.rotation))
+            .unwrap_or_default()
+    };
+    let pos = Array2::from_shape_fn((rows, 3), |(c, i)| pose(c).0[i]);
     d.set_item("position", pos.into_pyarray(py))?;
-    let rot = Array3::from_shape_fn((rows, 3, 3), |(c, r, s)| reports[c].rotation[r][s]);
+    let rot = Array3::from_shape_fn((rows, 3, 3), |(c, r, s)| pose(c).1[r][s]);
     d.set_item("rotation", rot.into_pyarray(py))?;
     if with_jacobian {
-        let j = Array3::from_shape_fn((rows, 6, n), |(c, r, s)| reports[c].jacobian[(r, s)]);
+        let j = Array3::from_shape_fn((rows, 6, n), |(c, r, s)| reports[c].jacobian[r][s]);
         d.set_item("jacobian", j.into_pyarray(py))?;
     }
     Ok(d)

@@ -6,10 +6,20 @@ use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyValueError};
 
 use ftarm::Error;
 
-/// The Python exception for a core [`Error`].
+/// Python's spelling of a core field: the keyword argument (`base`, `tip`), a flag with the
+/// value that sets it (`allow_outside_limits=True`).
+pub fn keyword(field: &str) -> String {
+    match field {
+        "allow_outside_limits" | "allow_partial" => format!("{field}=True"),
+        other => other.to_owned(),
+    }
+}
+
+/// The Python exception for a core [`Error`], its fields spelled as keywords ([`keyword`]).
 pub fn to_py(e: Error) -> PyErr {
-    match e {
+    match e.spelled(&keyword) {
         Error::Invalid { what, why } => PyValueError::new_err(format!("{what}: {why}")),
+        e @ Error::Field { .. } => PyValueError::new_err(e.to_string()),
         Error::Io { path, why } => {
             let message = format!("cannot read '{path}': {why}");
             if std::path::Path::new(&path).exists() {

@@ -7,67 +7,23 @@ use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use ftarm::reference::kinematics::{Jacobian, Kinematics};
-use ftarm::{Robot, analyze, gradients};
+use ftarm::reference::kinematics::Jacobian;
+use ftarm::report::{ConfigReport, PoseReport};
 
-/// Everything `ftarm measure --json` reports for one configuration.
-#[derive(Debug, Clone)]
-pub struct Report {
-    pub jacobian: Jacobian,
-    pub singular_values: [f64; 6],
-    pub sigma_fail: Vec<f64>,
-    pub k: f64,
-    /// F, 0-based.
-    pub worst: usize,
-    pub isotropy: f64,
-    pub sigma_ave: f64,
-    pub bound: f64,
-    pub grad_k: Vec<f64>,
-    pub grad_i: Vec<f64>,
-    pub position: [f64; 3],
-    /// By rows.
-    pub rotation: [[f64; 3]; 3],
+/// The report of one configuration: the core's, assembled there once.
+pub type Report = ConfigReport;
+
+/// The end-effector pose of `r` as a 4×4 homogeneous transform.
+pub fn pose_array(r: &Report) -> Array2<f64> {
+    let t = r.pose.as_ref().map(PoseReport::matrix).unwrap_or_default();
+    Array2::from_shape_fn((4, 4), |(i, j)| t[i][j])
 }
 
-impl Report {
-    /// The measures of `robot` at `theta` (rad, checked by the caller).
-    pub fn of(robot: &Robot, theta: &[f64]) -> Self {
-        let kin = Kinematics::new(robot, theta);
-        let jacobian = kin.jacobian();
-        let a = analyze(&jacobian);
-        let g = gradients(&kin, &a);
-        let ee = &kin.end_effector;
-        let m = a.measures;
-        Self {
-            jacobian,
-            singular_values: m.singular_values,
-            sigma_fail: m.sigma_fail,
-            k: m.k,
-            worst: m.worst,
-            isotropy: m.isotropy,
-            sigma_ave: m.sigma_ave,
-            bound: m.bound,
-            grad_k: g.grad_k,
-            grad_i: g.grad_i,
-            position: [ee.translation.x, ee.translation.y, ee.translation.z],
-            rotation: [0, 1, 2].map(|r| [0, 1, 2].map(|c| ee.rotation[(r, c)])),
-        }
-    }
-
-    /// The 4×4 homogeneous end-effector pose.
-    pub fn pose(&self) -> Array2<f64> {
-        let mut t = Array2::eye(4);
-        for r in 0..3 {
-            for c in 0..3 {
-                t[[r, c]] = self.rotation[r][c];
-            }
-            t[[r, 3]] = self.position[r];
-        }
-        t
-    }
+/// J of `r` (6×n).
+pub fn report_jacobian(r: &Report) -> Array2<f64> {
+    Array2::from_shape_fn((6, r.n), |(i, j)| r.jacobian[i][j])
 }
 
-/// J as a 6×n array (linear rows on top).
 pub fn jacobian_array(j: &Jacobian) -> Array2<f64> {
     Array2::from_shape_fn((6, j.ncols()), |(r, c)| j[(r, c)])
 }
@@ -100,13 +56,13 @@ impl Measures {
     /// `ftarm measure --json`).
     #[getter]
     fn worst_joint(&self) -> usize {
-        self.report.worst + 1
+        self.report.worst_joint
     }
 
     /// F as a 0-based index into q and `sigma_fail`.
     #[getter]
     fn worst(&self) -> usize {
-        self.report.worst
+        self.report.worst()
     }
 
     /// I = σ₆/σ₁ (eq. 7).
@@ -142,37 +98,51 @@ impl Measures {
     /// J (eq. 1), a (6, n) array: linear rows on top, base frame.
     #[getter]
     fn jacobian<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        jacobian_array(&self.report.jacobian).into_pyarray(py)
+        report_jacobian(&self.report).into_pyarray(py)
     }
 
     /// ∇K per radian (eq. 11), an (n,) array.
     #[getter]
     fn grad_k<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        PyArray1::from_slice(py, &self.report.grad_k)
+        PyArray1::from_slice(py, self.report.grad_k.as_deref().unwrap_or_default())
     }
 
     /// ∇I per radian (eq. 17), an (n,) array.
     #[getter]
     fn grad_i<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        PyArray1::from_slice(py, &self.report.grad_i)
+        PyArray1::from_slice(py, self.report.grad_i.as_deref().unwrap_or_default())
     }
 
     /// The end-effector pose as a 4×4 homogeneous matrix (metres).
     #[getter]
     fn pose<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        self.report.pose().into_pyarray(py)
+        pose_array(&self.report).into_pyarray(py)
     }
 
     /// The tool point in the base frame, a (3,) array (m).
     #[getter]
     fn position<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        PyArray1::from_slice(py, &self.report.position)
+        PyArray1::from_slice(
+            py,
+            &self
+                .report
+                .pose
+                .as_ref()
+                .map(|p| p.position)
+                .unwrap_or_default(),
+        )
     }
 
     /// The end-effector orientation, a (3, 3) rotation matrix.
     #[getter]
     fn rotation<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        Array2::from_shape_fn((3, 3), |(r, c)| self.report.rotation[r][c]).into_pyarray(py)
+        let rot = self
+            .report
+            .pose
+            .as_ref()
+            .map(|p| p.rotation)
+            .unwrap_or_default();
+        Array2::from_shape_fn((3, 3), |(r, c)| rot[r][c]).into_pyarray(py)
     }
 
     /// Every measure in a dict (the keys of the properties).
@@ -200,11 +170,7 @@ impl Measures {
         let r = &self.report;
         format!(
             "Measures(k={:.6}, worst_joint={}, isotropy={:.6}, sigma_ave={:.6}, bound={:.6})",
-            r.k,
-            r.worst + 1,
-            r.isotropy,
-            r.sigma_ave,
-            r.bound
+            r.k, r.worst_joint, r.isotropy, r.sigma_ave, r.bound
         )
     }
 }

@@ -407,7 +407,7 @@ impl PyRobot {
     #[pyo3(signature = (q=None))]
     fn measure(&self, q: Option<&Bound<'_, PyAny>>) -> PyResult<Measures> {
         let theta = self.theta_or_home(q, "q")?;
-        Ok(Measures::new(Report::of(&self.arm.robot, &theta)))
+        Ok(Measures::new(Report::of_robot(&self.arm.robot, &theta)))
     }
 
     /// (∇K, ∇I) at `q` per radian (eqs. 11 and 17), two (n,) arrays. Where two failures tie,
@@ -523,15 +523,7 @@ impl PyRobot {
             .arm
             .robot
             .admit_theta(&theta, "q", outside)
-            .map_err(|e| {
-                to_py(match e {
-                    ftarm::Error::Invalid { what, why } => ftarm::Error::Invalid {
-                        what,
-                        why: why.replace("allow it explicitly", "allow_outside_limits=True"),
-                    },
-                    other => other,
-                })
-            })?;
+            .map_err(to_py)?;
         selfmotion::run(py, &self.arm.robot, theta, rho, max_steps, &locked)
     }
 

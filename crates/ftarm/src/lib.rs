@@ -37,6 +37,27 @@
 //! # Ok::<(), ftarm::Error>(())
 //! ```
 //!
+//! One configuration's report, and an error that names the caller's field apart from its
+//! words, so that each front end writes it its own way (the CLI as `--theta-deg`, Python as the
+//! keyword):
+//!
+//! ```
+//! use ftarm::model::joint_angles::OutsideLimits;
+//! use ftarm::{ConfigReport, preset};
+//!
+//! let robot = preset("optimized").expect("a shipped preset");
+//! let report = ConfigReport::of_robot(&robot, robot.home());
+//! assert!((report.k - 0.366752).abs() < 1e-6 && report.worst_joint == 2); // eq. 18
+//! assert_eq!(report.grad_k.as_ref().map(Vec::len), Some(7)); // ∇K (eq. 11)
+//!
+//! let e = robot
+//!     .admit_theta_deg(&[0.0; 3], "theta_deg", OutsideLimits::Refuse)
+//!     .unwrap_err();
+//! assert_eq!(e.field_name(), Some("theta_deg"));
+//! let shouted = e.spelled(&|field| field.to_uppercase()); // a front end's own spelling
+//! assert!(shouted.to_string().starts_with("THETA_DEG: expected 7 joint angles"));
+//! ```
+//!
 //! # Layout
 //!
 //! By layer, as Pinocchio separates its model, spatial algebra, algorithms and parsers
@@ -49,8 +70,12 @@
 //! - [`kernel`]: the fast path for K, K > γ, ∇K, ∇I and one stepper step's analysis;
 //! - [`linalg`]: the dense linear algebra both paths use (depends on nothing else here);
 //! - [`solvers`]: one Newton pose corrector, one nullspace projector and one min-norm-hull
-//!   ascent direction, shared by the stepper, the IK and the manifold ascent;
+//!   ascent direction, shared by the stepper, the IK and the manifold ascent; and the blocks
+//!   of the studies: sampling, IK, the ascent of K and self-motion loop tracing;
+//! - [`report`]: the report of one configuration (K, F, I, σ, every ᶠσm, J, ∇K, ∇I, pose);
 //! - [`stepper`]: the self-motion stepper of eq. 8;
+//! - [`job`]: the job machinery — progress and cancellation ([`Control`]), resumable jobs,
+//!   coarse-to-fine unit orders, the parallel map and per-unit seeds;
 //! - [`analysis`]: the paper's studies (§III–IV), each seeded, cancellable and resumable;
 //! - [`study`]: the studies behind one trait — shards, partial files, merging, result files;
 //! - [`mod@file`]: bounded reads and atomic writes of the files a user names (on wasm32 every
@@ -62,20 +87,22 @@ pub mod cpu;
 pub mod error;
 pub mod file;
 pub mod io;
+pub mod job;
 pub mod kernel;
 pub mod linalg;
 pub mod model;
 pub mod reference;
+pub mod report;
 pub mod solvers;
 pub mod spatial;
 pub mod stepper;
 pub mod study;
 pub mod workload;
 
-pub use analysis::{AnalysisError, Arm, Control};
 pub use error::{Error, Result};
 #[cfg(not(target_arch = "wasm32"))]
 pub use io::robot_file::{load_robot, load_robot_with};
+pub use job::{AnalysisError, Control};
 pub use kernel::{FailureValues, FastAnalysis, FaultKernel};
 pub use model::dh::Convention;
 pub use model::presets::{PRESETS, preset};
@@ -84,5 +111,7 @@ pub use model::spec::{JointSpec, RobotSpec, ToolSpec};
 pub use reference::gradients::{Gradients, gradients};
 pub use reference::kinematics::{Jacobian, Kinematics};
 pub use reference::measures::{FaultAnalysis, FaultMeasures, analyze};
+pub use report::ConfigReport;
+pub use solvers::Arm;
 pub use spatial::frame::Frame;
 pub use stepper::{Finish, StepOutcome, Stepper, StepperConfig};

@@ -1,15 +1,16 @@
 //! Tests of the paper's analyses (§III–IV): small seeded runs, so they stay fast in debug builds.
 
 use ftarm::analysis::design_search::{eq5_sigma_ave, modified_arm, sigma_ave_table};
-use ftarm::analysis::ik::{NewtonOptions, Task, end_frame, newton};
-use ftarm::analysis::manifold::{AscentOptions, TraceOptions, ascend_k, min_norm_hull, trace_loop};
 use ftarm::analysis::optimize::{OptimizeConfig, optimize};
-use ftarm::analysis::sampling::{config_distance, haar_rotation};
 use ftarm::analysis::trajectory::{Mode, TrajectoryConfig, trajectory};
 use ftarm::analysis::workspace::{WorkspaceConfig, WorkspaceResult, workspace};
-use ftarm::analysis::{Arm, Control, rng_for};
+use ftarm::analysis::{Arm, Control};
+use ftarm::job::rng_for;
 use ftarm::model::presets::preset;
 use ftarm::model::robot::Robot;
+use ftarm::solvers::ik::{NewtonOptions, Task, end_frame, newton};
+use ftarm::solvers::manifold::{AscentOptions, TraceOptions, ascend_k, min_norm_hull, trace_loop};
+use ftarm::solvers::sampling::{config_distance, haar_rotation};
 
 fn robot(name: &str) -> Robot {
     preset(name).expect("preset")

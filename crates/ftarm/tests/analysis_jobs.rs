@@ -6,12 +6,12 @@ use ftarm::analysis::design_search::{
     BestKConfig, CHUNK, SigmaAveConfig, SigmaAveJob, best_k_per_d7, best_k_search, sigma_ave,
     sigma_ave_table,
 };
-use ftarm::analysis::job::{Job, run_to_end};
 use ftarm::analysis::optimize::{OptimizeConfig, optimize};
 use ftarm::analysis::slice::{Plane, SliceConfig, SliceJob, SliceQuantity, slice};
 use ftarm::analysis::trajectory::{Mode, TrajectoryConfig, TrajectoryJob, trajectory};
 use ftarm::analysis::workspace::{WorkspaceConfig, workspace};
 use ftarm::analysis::{AnalysisError, Control};
+use ftarm::job::{Job, run_to_end};
 use ftarm::model::presets::preset;
 use ftarm::model::robot::Robot;
 

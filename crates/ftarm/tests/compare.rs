@@ -4,8 +4,8 @@
 
 use ftarm::analysis::Control;
 use ftarm::analysis::compare::{ArmComparison, CompareConfig, compare, quantile};
-use ftarm::analysis::compare_job::{BLOCK, CompareJob};
-use ftarm::analysis::job::Job as _;
+use ftarm::analysis::compare::{BLOCK, CompareJob};
+use ftarm::job::Job as _;
 use ftarm::model::length_scale::LengthScale;
 use ftarm::model::presets::preset;
 use ftarm::model::robot::Robot;

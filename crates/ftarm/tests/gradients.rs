@@ -265,8 +265,8 @@ fn rng_unit(rng: &mut rand::rngs::SmallRng) -> f64 {
 /// ∇(fσm) from the SVD of ᶠJ, for every failure f, where fσm is simple.
 #[test]
 fn kernel_failure_gradients_match_the_reference() {
-    use ftarm::analysis::sampling::uniform_config;
     use ftarm::kernel::{FaultKernel, analyze_with_failure_vectors};
+    use ftarm::solvers::sampling::uniform_config;
     use rand::SeedableRng;
     let mut rng = rand::rngs::SmallRng::seed_from_u64(11);
     let mut compared = 0;

@@ -4,14 +4,14 @@
 //! iterations.
 
 use ftarm::analysis::Control;
-use ftarm::analysis::ik::end_frame;
-use ftarm::analysis::job::Job;
-use ftarm::analysis::manifold_job::{ManifoldJob, UNIT_ITERATIONS};
 use ftarm::analysis::self_motion_manifold::{
     CurveEnd, Manifold, ManifoldConfig, ManifoldPoint, ManifoldTask, trace_manifold,
 };
+use ftarm::analysis::self_motion_manifold::{ManifoldJob, UNIT_ITERATIONS};
+use ftarm::job::Job;
 use ftarm::model::robot::Robot;
 use ftarm::preset;
+use ftarm::solvers::ik::end_frame;
 use ftarm::spatial::pose_error::{error_norms, pose_error};
 
 const EQ18: [f64; 7] = [0.0, 23.0, 132.0, 316.0, 307.0, 273.0, 114.0];

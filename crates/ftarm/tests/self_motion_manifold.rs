@@ -4,11 +4,11 @@
 //! same pose are found and traced.
 
 use ftarm::analysis::Control;
-use ftarm::analysis::ik::{NewtonOptions, Task, end_frame, newton};
-use ftarm::analysis::sampling::{config_distance, wrap_angle};
 use ftarm::analysis::self_motion_manifold::{
     CurveEnd, ManifoldConfig, ManifoldTask, trace_manifold,
 };
+use ftarm::solvers::ik::{NewtonOptions, Task, end_frame, newton};
+use ftarm::solvers::sampling::{config_distance, wrap_angle};
 use ftarm::spatial::pose_error::{error_norms, pose_error};
 use ftarm::{Arm, Stepper, StepperConfig, preset};
 

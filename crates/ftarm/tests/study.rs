@@ -6,8 +6,9 @@ use std::ops::Range;
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 
-use ftarm::analysis::{AnalysisError, Control, rng_for};
+use ftarm::analysis::{AnalysisError, Control};
 use ftarm::error::{Error, Result};
+use ftarm::job::rng_for;
 use ftarm::model::presets::preset;
 use ftarm::model::robot::Robot;
 use ftarm::study::merge::merge;

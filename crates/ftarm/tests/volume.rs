@@ -5,16 +5,16 @@
 //! refuse truncated or broken files naming the file.
 
 use ftarm::analysis::Control;
-use ftarm::analysis::job::{Job, run_to_end};
-use ftarm::analysis::sampling::reach_bound;
 use ftarm::analysis::slice::{Plane, SliceConfig, SliceQuantity, slice};
 use ftarm::analysis::volume::{
     VolumeConfig, VolumeJob, volume, volume_outcomes, volume_result, volume_units,
 };
 use ftarm::analysis::workspace::{WorkspaceConfig, workspace};
 use ftarm::analysis::workspace_cloud::{CloudSource, WorkspaceCloud};
+use ftarm::job::{Job, run_to_end};
 use ftarm::model::presets::preset;
 use ftarm::model::robot::Robot;
+use ftarm::solvers::sampling::reach_bound;
 use ftarm::study::result_file::{ResultBody, ResultFile};
 
 fn robot(name: &str) -> Robot {

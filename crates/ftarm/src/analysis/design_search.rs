@@ -11,16 +11,16 @@ use std::ops::Range;
 
 use serde::{Deserialize, Serialize};
 
-use super::job::Job;
 use super::optimize::{Candidate, OptimizeConfig, optimize};
-use super::sampling::uniform_config;
 use super::{AnalysisError, Control, in_range, par_map, rng_for};
 use crate::error::{Error, Result};
+use crate::job::Job;
 use crate::kernel::{Chain, ChainEval, SigmaAveLanes};
 use crate::linalg::lanes::LANES;
 use crate::model::presets::preset;
 use crate::model::robot::Robot;
 use crate::reference::measures::analyze;
+use crate::solvers::sampling::uniform_config;
 
 /// The most random configurations of the σave table (eq. 6), per (a, d7) cell.
 pub const MAX_DESIGN_CONFIGS: usize = 1_000_000_000;

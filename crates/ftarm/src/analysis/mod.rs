@@ -1,38 +1,29 @@
-//! The paper's analyses (§III–IV of Ben-Gharbia, Maciejewski and Roberts, ICRA 2015):
+//! The paper's analyses (§III–IV of Ben-Gharbia, Maciejewski and Roberts, ICRA 2015), the
+//! studies only:
 //!
 //! - [`compare`]: arms side by side — K's distribution, worst joints, structural zeros
-//!   ([`compare_job`]: the same as a resumable job);
+//!   ([`compare::CompareJob`]: the same as a resumable job);
 //! - [`optimize`]: multi-start maximisation of K (eq. 3) and of ρK + I (eq. 8) over θ;
 //! - [`design_search`]: §III — the σave table (eq. 6) over a and d7, and the best K per d7;
 //! - [`workspace`]: §IV.A and Table IV — Monte Carlo reachable and fault-tolerant volumes;
 //!   [`slice`](mod@slice) and [`volume`]: the orientation shares on a plane grid and a 3-D
 //!   grid (Figs. 5, 6, 8); [`workspace_cloud`] puts any workspace result (samples, slice,
-//!   3-D grid) in one 3-D form, and [`crate::study::result_file`] stores a result with its robot for the
-//!   app to load;
-//! - [`trajectory`]: §IV.B–C — max K along lines through the design point (Figs. 4 and 7).
+//!   3-D grid) in one 3-D form (the study layer's result files store one with its robot);
+//! - [`trajectory`]: §IV.B–C — max K along lines through the design point (Figs. 4 and 7);
+//! - [`self_motion_manifold`]: the whole self-motion manifold through one configuration
+//!   ([`self_motion_manifold::ManifoldJob`]: as a resumable job).
 //!
-//! The building blocks are [`sampling`] (uniform joint configurations, uniform positions in a
-//! ball, Haar-uniform rotations), [`ik`] (damped Newton to a 6D pose or a 3D position) and
-//! [`manifold`] (ascent of K on a self-motion manifold, with a max-min bundle at the kinks
-//! where the worst failure switches, and tracing of the one-dimensional self-motion loops of
-//! a 7-joint arm).
-//!
-//! Every analysis takes a seed, sample counts and a [`Control`] (progress callback and cancel
-//! flag). Sample i draws its random numbers from its own generator seeded by (seed, i)
-//! ([`rng_for`]) and results are reduced in index order, so a run is deterministic for a given
-//! seed whatever the number of threads. Each config's `check` names the offending field and
-//! the analyses and their jobs call it first, so the CLI and the app refuse the same inputs.
+//! They are built of the solvers' blocks ([`crate::solvers`]: sampling, IK, the ascent of K
+//! and loop tracing) and run as resumable jobs ([`crate::job`]). Every analysis takes a seed,
+//! sample counts and a [`Control`] (progress callback and cancel flag). Sample i draws its
+//! random numbers from its own generator seeded by (seed, i) ([`crate::job::rng_for`]) and
+//! results are reduced in index order, so a run is deterministic for a given seed whatever
+//! the number of threads. Each config's `check` names the offending field and the analyses
+//! and their jobs call it first, so the CLI and the app refuse the same inputs.
 
 pub mod compare;
-pub mod compare_job;
 pub mod design_search;
-pub mod ik;
-pub mod job;
-pub mod manifold;
-pub mod manifold_job;
 pub mod optimize;
-pub(crate) mod pose_grid;
-pub mod sampling;
 pub mod self_motion_manifold;
 pub mod slice;
 pub mod trajectory;
@@ -40,77 +31,11 @@ pub mod volume;
 pub mod workspace;
 pub mod workspace_cloud;
 
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-
-use rand::SeedableRng;
-use rand::rngs::SmallRng;
-
-use crate::kernel::FaultKernel;
-use crate::model::robot::Robot;
-
-/// Progress reporting and cancellation for a long analysis.
-#[derive(Clone, Copy)]
-pub struct Control<'a> {
-    /// Called with (done, total) work units, from any worker thread.
-    pub progress: &'a (dyn Fn(usize, usize) + Sync),
-    /// When set, the analysis stops as soon as it can and reports that it was cancelled.
-    pub cancel: &'a AtomicBool,
-}
-
-static NEVER: AtomicBool = AtomicBool::new(false);
-
-fn no_progress(_: usize, _: usize) {}
-
-impl Control<'static> {
-    /// No progress reports, never cancelled.
-    pub fn silent() -> Self {
-        Self {
-            progress: &no_progress,
-            cancel: &NEVER,
-        }
-    }
-}
-
-impl std::fmt::Debug for Control<'_> {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Control")
-            .field("cancelled", &self.cancelled())
-            .finish_non_exhaustive()
-    }
-}
-
-impl Control<'_> {
-    /// Whether cancellation was requested.
-    pub fn cancelled(&self) -> bool {
-        self.cancel.load(Ordering::Relaxed)
-    }
-}
-
-/// Why an analysis returned no result: cancelled, or an invalid input.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum AnalysisError {
-    /// The cancel flag was raised.
-    Cancelled,
-    /// An input was invalid (for example a design-search length).
-    Invalid(crate::error::Error),
-}
-
-impl std::fmt::Display for AnalysisError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Self::Cancelled => f.write_str("the analysis was cancelled"),
-            Self::Invalid(e) => write!(f, "{e}"),
-        }
-    }
-}
-
-impl std::error::Error for AnalysisError {}
-
-impl From<crate::error::Error> for AnalysisError {
-    fn from(e: crate::error::Error) -> Self {
-        Self::Invalid(e)
-    }
-}
+/// What a caller of a study needs beside its config: the control and the error of a run, and
+/// the arm it runs on.
+pub use crate::job::{AnalysisError, Control};
+pub(crate) use crate::job::{par_map, rng_for};
+pub use crate::solvers::Arm;
 
 /// The most worker threads a study may ask for (`threads`; every front end checks it with
 /// [`check_threads`]).
@@ -161,76 +86,6 @@ pub(crate) fn at_least(what: &str, value: usize, min: usize) -> Result<(), crate
         ));
     }
     Ok(())
-}
-
-/// SplitMix64: decorrelates (seed, index) pairs.
-fn splitmix64(mut x: u64) -> u64 {
-    x = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    x = (x ^ (x >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    x = (x ^ (x >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    x ^ (x >> 31)
-}
-
-/// The random generator of sample `index` of a run seeded with `seed` (and a `stream` that
-/// separates independent uses of one seed).
-pub fn rng_for(seed: u64, stream: u64, index: u64) -> SmallRng {
-    SmallRng::seed_from_u64(splitmix64(
-        splitmix64(seed ^ splitmix64(stream)).wrapping_add(index),
-    ))
-}
-
-/// A robot with its fast kernel ([`crate::kernel`]).
-#[derive(Debug, Clone)]
-pub struct Arm {
-    /// The robot.
-    pub robot: Robot,
-    /// Its fast K kernel.
-    pub kernel: FaultKernel,
-}
-
-impl Arm {
-    /// Prepares `robot`.
-    pub fn new(robot: Robot) -> Self {
-        let kernel = FaultKernel::new(&robot);
-        Self { robot, kernel }
-    }
-
-    /// Number of joints.
-    pub fn dof(&self) -> usize {
-        self.robot.dof()
-    }
-
-    /// K at `theta` (fast kernel).
-    pub fn k(&self, theta: &[f64]) -> f64 {
-        self.kernel.k(theta)
-    }
-}
-
-/// `f(0) … f(count−1)` in parallel (rayon, native) or sequentially (wasm), in index order,
-/// reporting progress; `Err(AnalysisError::Cancelled)` if the cancel flag was raised.
-pub(crate) fn par_map<T: Send>(
-    count: usize,
-    control: Control<'_>,
-    f: impl Fn(usize) -> T + Sync + Send,
-) -> Result<Vec<T>, AnalysisError> {
-    let done = AtomicUsize::new(0);
-    let one = |i: usize| {
-        if control.cancelled() {
-            return None;
-        }
-        let r = f(i);
-        let d = done.fetch_add(1, Ordering::Relaxed) + 1;
-        (control.progress)(d, count);
-        Some(r)
-    };
-    #[cfg(not(target_arch = "wasm32"))]
-    let out: Option<Vec<T>> = {
-        use rayon::prelude::*;
-        (0..count).into_par_iter().map(one).collect()
-    };
-    #[cfg(target_arch = "wasm32")]
-    let out: Option<Vec<T>> = (0..count).map(one).collect();
-    out.ok_or(AnalysisError::Cancelled)
 }
 
 /// Mean and standard error of the mean of `xs` (0 for fewer than two values).

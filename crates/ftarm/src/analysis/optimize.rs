@@ -4,20 +4,20 @@
 //! manifold by the eq. 8 stepper ([`crate::stepper`]) to a local maximum of ρK + I. The paper
 //! then takes the start with the largest K. Because K is a max-min function that the stepper
 //! (which also weighs I) leaves at a kink or at a compromise with I, the best `refine` starts
-//! by K are then refined by the max-min bundle ascent of [`super::manifold::ascend_k`] in free
+//! by K are then refined by the max-min bundle ascent of [`crate::solvers::manifold::ascend_k`] in free
 //! joint space, which never lowers K: the refined K is ≥ the stepper's best K.
 
 use std::ops::Range;
 
 use serde::Serialize;
 
-use super::manifold::{AscentOptions, ascend_k};
-use super::sampling::{uniform_config, wrap_angle};
 use super::{AnalysisError, Arm, Control, MAX_STARTS, in_range, par_map, rng_for};
 use crate::error::Error;
 use crate::model::robot::Robot;
 use crate::reference::kinematics::Kinematics;
 use crate::reference::measures::analyze;
+use crate::solvers::manifold::{AscentOptions, ascend_k};
+use crate::solvers::sampling::{uniform_config, wrap_angle};
 use crate::stepper::{Stepper, StepperConfig, check_rho};
 
 /// The most stepper steps of one start.
@@ -176,7 +176,7 @@ pub(crate) fn run_start(
     }
 }
 
-/// The max-min refinement of `start` ([`super::manifold::ascend_k`], free joint space).
+/// The max-min refinement of `start` ([`crate::solvers::manifold::ascend_k`], free joint space).
 pub(crate) fn refine_start(arm: &Arm, config: &OptimizeConfig, start: &StartOutcome) -> Candidate {
     let asc = ascend_k(
         arm,

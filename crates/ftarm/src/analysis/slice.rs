@@ -15,15 +15,15 @@ use std::ops::Range;
 
 use serde::{Deserialize, Serialize};
 
-use super::ik::{Task, end_frame};
-use super::job::{Job, coarse_to_fine_grid, grid_ancestor};
-use super::pose_grid::{PoseGridJob, from_outcomes, outcomes_of, run_all};
-use super::sampling::{haar_rotation, reach_bound};
 use super::trajectory::FollowOptions;
 use super::workspace::{PoseOutcome, WorkspaceConfig, pose_outcome};
 use super::{AnalysisError, Arm, Control, MAX_IK_STARTS, MAX_ORIENTATIONS, in_range, rng_for};
 use crate::error::Error;
+use crate::job::pose_grid::{PoseGridJob, from_outcomes, outcomes_of, run_all};
+use crate::job::{Job, coarse_to_fine_grid, grid_ancestor};
 use crate::model::robot::Robot;
+use crate::solvers::ik::{Task, end_frame};
+use crate::solvers::sampling::{haar_rotation, reach_bound};
 use crate::spatial::frame::Frame;
 
 /// The plane of a slice, named by the two axes it spans.
@@ -468,7 +468,7 @@ impl Job for SliceJob {
 
 impl PoseGridJob for SliceJob {
     type Output = SliceResult;
-    const NAME: &'static str = "slice";
+    type Outcome = PoseOutcome;
 
     fn evaluate(&self, k: usize) -> PoseOutcome {
         self.evaluate(k)

@@ -4,12 +4,12 @@
 //!
 //! - [`Mode::Global`] (Fig. 4, point-to-point tasks): the largest K over all self-motion
 //!   manifolds of the pose — IK from random starts, every loop found traced
-//!   ([`super::manifold::global_max_k`]); consecutive maxima may lie on different manifolds,
+//!   ([`crate::solvers::manifold::global_max_k`]); consecutive maxima may lie on different manifolds,
 //!   hence the large ‖Δθ‖ jumps of Fig. 4.
 //! - [`Mode::Local`] (Fig. 7, trajectory tasks): the arm starts at the design configuration
 //!   and is moved along the line in small substeps by the Newton corrector, following ∇K on
 //!   its current manifold after each substep and ascending to the local maximum of K at each
-//!   point ([`super::manifold::ascend_k`]); it never jumps manifolds.
+//!   point ([`crate::solvers::manifold::ascend_k`]); it never jumps manifolds.
 //!
 //! ‖Δθ‖ uses joint differences wrapped to (−π, π].
 
@@ -19,13 +19,13 @@ use std::ops::Range;
 use nalgebra::{Rotation3, Vector3};
 use serde::Serialize;
 
-use super::ik::{NewtonOptions, Task, end_frame, newton, solve_from_starts};
-use super::job::{Job, coarse_to_fine, run_to_end};
-use super::manifold::{AscentOptions, TraceOptions, ascend_k, loop_maxima};
-use super::sampling::{config_distance, wrap_angle};
 use super::{AnalysisError, Arm, Control, MAX_IK_STARTS, in_range, par_map, rng_for};
 use crate::error::Error;
+use crate::job::{Job, coarse_to_fine, run_to_end};
 use crate::model::robot::Robot;
+use crate::solvers::ik::{NewtonOptions, Task, end_frame, newton, solve_from_starts};
+use crate::solvers::manifold::{AscentOptions, TraceOptions, ascend_k, loop_maxima};
+use crate::solvers::sampling::{config_distance, wrap_angle};
 use crate::spatial::frame::Frame;
 use crate::spatial::pose_error::rotation_vector;
 
@@ -555,8 +555,8 @@ pub type PointMaxima = (usize, Vec<(f64, Vec<f64>)>);
 /// Refuses a local-mode trajectory: one walk, each point started from the previous one.
 fn global_only(config: &TrajectoryConfig) -> Result<(), Error> {
     if config.mode == Mode::Local {
-        return Err(Error::invalid(
-            "--shard",
+        return Err(Error::field(
+            "shard",
             "a local-mode trajectory is one walk along the line (each point starts from the \
              previous one) and cannot be sharded; run it whole",
         ));

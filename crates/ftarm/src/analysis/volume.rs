@@ -17,16 +17,16 @@ use std::ops::Range;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-use super::ik::{Task, end_frame};
-use super::job::{Job, coarse_to_fine_grid_3d, grid_ancestor_3d};
-use super::pose_grid::{PoseGridJob, from_outcomes, outcomes_of, run_all};
-use super::sampling::{haar_rotation, reach_bound};
 use super::slice::SliceQuantity;
 use super::trajectory::FollowOptions;
 use super::workspace::{PoseOutcome, WorkspaceConfig, pose_outcome};
 use super::{AnalysisError, Arm, Control, MAX_IK_STARTS, MAX_ORIENTATIONS, in_range, rng_for};
 use crate::error::Error;
+use crate::job::pose_grid::{PoseGridJob, from_outcomes, outcomes_of, run_all};
+use crate::job::{Job, coarse_to_fine_grid_3d, grid_ancestor_3d};
 use crate::model::robot::Robot;
+use crate::solvers::ik::{Task, end_frame};
+use crate::solvers::sampling::{haar_rotation, reach_bound};
 use crate::spatial::frame::Frame;
 
 /// Parameters of a 3-D grid of the workspace.
@@ -409,7 +409,7 @@ impl Job for VolumeJob {
 
 impl PoseGridJob for VolumeJob {
     type Output = VolumeResult;
-    const NAME: &'static str = "volume";
+    type Outcome = PoseOutcome;
 
     fn evaluate(&self, k: usize) -> PoseOutcome {
         self.evaluate(k)

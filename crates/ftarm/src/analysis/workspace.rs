@@ -8,12 +8,12 @@
 //! - **global** (point-to-point tasks, Table IV's "global measure"): a position is fault
 //!   tolerant when the largest K over every configuration placing the tool at p_i exceeds γ —
 //!   K is ascended on the 4-dimensional position manifold from every IK solution with the
-//!   max-min bundle of [`super::manifold`] (a multi-start search, so a lower bound that rises
+//!   max-min bundle of [`crate::solvers::manifold`] (a multi-start search, so a lower bound that rises
 //!   with `position_starts`), and a position with a fault-tolerant sampled orientation counts
 //!   too. Where no K > γ turns up, most ascents climb to the same few maxima: the search
 //!   stops once the best K found has been reached by `confirmations` ascents (8 by default;
 //!   on Table IV's run this ascends 46 % fewer starts and changes one position of 3000); a pose is fault tolerant when the largest K over all of its self-motion loops
-//!   exceeds γ ([`super::manifold::global_max_k`]);
+//!   exceeds γ ([`crate::solvers::manifold::global_max_k`]);
 //! - **local** (trajectory tasks, Table IV's "null motion ∇K"): the arm starts at the design
 //!   configuration and is moved along the straight path to the pose (or position) following
 //!   ∇K on its current manifold, then ascends to the local maximum
@@ -31,9 +31,6 @@ use std::ops::Range;
 
 use serde::{Deserialize, Serialize};
 
-use super::ik::{Task, end_frame, solve_from_starts, solve_until};
-use super::manifold::{AscentOptions, TraceOptions, ascend_k, global_max_k};
-use super::sampling::{haar_rotation, reach_bound, uniform_ball};
 use super::trajectory::{FollowOptions, follow_path};
 use super::{
     AnalysisError, Arm, Control, MAX_IK_STARTS, MAX_ORIENTATIONS, MAX_POSITIONS, MAX_STARTS,
@@ -41,6 +38,9 @@ use super::{
 };
 use crate::error::Error;
 use crate::model::robot::Robot;
+use crate::solvers::ik::{Task, end_frame, solve_from_starts, solve_until};
+use crate::solvers::manifold::{AscentOptions, TraceOptions, ascend_k, global_max_k};
+use crate::solvers::sampling::{haar_rotation, reach_bound, uniform_ball};
 use crate::spatial::frame::Frame;
 
 /// Parameters of [`workspace`].

@@ -1,7 +1,7 @@
 //! Robot files: a preset by name, a robot JSON file or a URDF file by path (`--robot` in the
 //! CLI, with `--base`/`--tip` choosing a URDF chain).
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, Words};
 use crate::file::read_limited;
 use crate::model::presets::{preset, preset_names};
 use crate::model::robot::Robot;
@@ -29,9 +29,12 @@ pub fn load_robot_with(name_or_path: &str, choice: &ChainChoice) -> Result<Robot
         return Ok(r);
     }
     if !std::path::Path::new(name_or_path).exists() {
-        return Err(Error::invalid(
-            format!("robot '{name_or_path}'"),
-            format!("not a preset ({}) and no such file", preset_names()),
+        return Err(Error::field_words(
+            Words::field("robot").then(format!(" '{name_or_path}'")),
+            Words::text(format!(
+                "not a preset ({}) and no such file",
+                preset_names()
+            )),
         ));
     }
     // A URDF may be larger; robot JSON's own limit applies once it is known to be JSON.
@@ -48,8 +51,8 @@ pub fn load_robot_with(name_or_path: &str, choice: &ChainChoice) -> Result<Robot
 
 /// The error of a chain choice given for a robot that is not a URDF.
 fn chain_of_json(name_or_path: &str) -> Error {
-    Error::invalid(
-        "base/tip",
-        format!("apply to URDF files only, not to '{name_or_path}'"),
+    Error::field_words(
+        Words::field("base").then("/").then_field("tip"),
+        Words::text(format!("apply to URDF files only, not to '{name_or_path}'")),
     )
 }

@@ -342,7 +342,7 @@ fn failure_gradient_of(
 /// fσm and u₆ of every failure of an analysis (the kernel's lanes, each marked certified or
 /// not), so that the gradient of any fσm (eq. 13) costs one contraction: what the max-min
 /// ascent's bundle needs at a kink, where several failures are active
-/// ([`crate::analysis::manifold::ascend_k`]).
+/// ([`crate::solvers::manifold::ascend_k`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FailureVectors {
     n: usize,

@@ -2,7 +2,7 @@
 //! limits, so that θ₁ = 3.6e9° is the 0° it is equivalent to (not a value whose sine has lost
 //! its digits) and a configuration outside the limits is refused by default, the joint named.
 
-use crate::error::{Error, Result, shown};
+use crate::error::{Error, Result, Words, shown};
 use crate::model::robot::Robot;
 
 /// Angles within ±this many degrees are taken as given; larger ones are reduced modulo 360°
@@ -32,14 +32,15 @@ impl Robot {
     /// The configuration `theta_deg` (degrees, as a user gives it) in radians: length n,
     /// finite, each angle reduced by [`reduce_deg`]; for a joint with limits, an angle outside
     /// them is moved by whole turns into them when one does, else refused, unless `outside` is
-    /// [`OutsideLimits::Allow`], which keeps every angle as given. `what` names the input.
+    /// [`OutsideLimits::Allow`], which keeps every angle as given. `what` is the caller's field
+    /// ([`Error::Field`]; a refusal names `allow_outside_limits`, the field that allows it).
     pub fn admit_theta_deg(
         &self,
         theta_deg: &[f64],
         what: &str,
         outside: OutsideLimits,
     ) -> Result<Vec<f64>> {
-        self.check_theta(theta_deg, what)?;
+        self.check_theta_field(theta_deg, what)?;
         let mut theta = Vec::with_capacity(theta_deg.len());
         for (i, (&deg, joint)) in theta_deg.iter().zip(self.joints()).enumerate() {
             let mut d = reduce_deg(deg);
@@ -57,15 +58,16 @@ impl Robot {
                     } else {
                         format!("joint {} ({name})", i + 1)
                     };
-                    return Err(Error::invalid(
-                        what,
-                        format!(
-                            "{joint} at {}° is outside its limits [{}°, {}°] (allow it \
-                             explicitly to analyse such a configuration)",
+                    return Err(Error::field_words(
+                        Words::field(what),
+                        Words::text(format!(
+                            "{joint} at {}° is outside its limits [{}°, {}°] (",
                             shown(deg),
                             shown(lo),
                             shown(hi)
-                        ),
+                        ))
+                        .then_field("allow_outside_limits")
+                        .then(" to analyse such a configuration)"),
                     ));
                 }
             }
@@ -126,6 +128,14 @@ mod tests {
         assert!(
             msg.starts_with("theta: joint 1 at 170° is outside its limits [-166.0031°, 166.0031°]"),
             "{msg}"
+        );
+        // The field and the one that would allow it are named apart from the words.
+        assert_eq!(e.field_name(), Some("theta"));
+        let spelled = e.spelled(&|f| f.to_uppercase()).to_string();
+        assert!(spelled.starts_with("THETA: joint 1 at 170°"), "{spelled}");
+        assert!(
+            spelled.ends_with("(ALLOW_OUTSIDE_LIMITS to analyse such a configuration)"),
+            "{spelled}"
         );
         let t = panda
             .admit_theta_deg(&deg, "theta", OutsideLimits::Allow)

@@ -237,25 +237,34 @@ impl Robot {
     }
 
     /// Checks a configuration (rad): length n, finite values. Limits are not enforced here.
+    /// `what` describes the configuration ("design configuration").
     pub fn check_theta(&self, theta: &[f64], what: &str) -> Result<()> {
+        self.theta_problem(theta)
+            .map_or(Ok(()), |why| Err(Error::invalid(what, why)))
+    }
+
+    /// [`Self::check_theta`] of the caller's input field `field` ([`Error::field`]).
+    pub fn check_theta_field(&self, theta: &[f64], field: &str) -> Result<()> {
+        self.theta_problem(theta)
+            .map_or(Ok(()), |why| Err(Error::field(field, why)))
+    }
+
+    /// What is wrong with `theta` (rad) as a configuration: its length or a value not finite.
+    fn theta_problem(&self, theta: &[f64]) -> Option<String> {
         if theta.len() != self.dof() {
-            return Err(Error::invalid(
-                what,
-                format!(
-                    "expected {} joint angles for robot '{}', got {}",
-                    self.dof(),
-                    self.name(),
-                    theta.len()
-                ),
+            return Some(format!(
+                "expected {} joint angles for robot '{}', got {}",
+                self.dof(),
+                self.name(),
+                theta.len()
             ));
         }
-        if let Some(i) = theta.iter().position(|t| !t.is_finite()) {
-            return Err(Error::invalid(
-                what,
-                format!("angle {} (joint {}) is not finite", theta[i], i + 1),
-            ));
-        }
-        Ok(())
+        let i = theta.iter().position(|t| !t.is_finite())?;
+        Some(format!(
+            "angle {} (joint {}) is not finite",
+            theta[i],
+            i + 1
+        ))
     }
 
     /// Whether `theta` (rad) lies inside every joint's limits.

@@ -8,7 +8,7 @@ use serde::de::DeserializeOwned;
 
 use super::partial::{Partial, StudyId};
 use super::unit_check::UnitCheck;
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, Words};
 use crate::model::robot::Robot;
 
 /// The parts of one study run, put back in unit order.
@@ -97,13 +97,15 @@ pub fn merge(parts: Vec<(String, Partial)>, allow_partial: bool) -> Result<Merge
     }
     let missing: Vec<usize> = (0..count).filter(|&i| owner[i].is_none()).collect();
     if !missing.is_empty() && !allow_partial {
-        return Err(Error::invalid(
-            "merge",
-            format!(
-                "{} of {count} shards missing: {} (rerun them, or merge with --allow-partial)",
+        return Err(Error::field_words(
+            Words::text("merge"),
+            Words::text(format!(
+                "{} of {count} shards missing: {} (rerun them, or merge with ",
                 missing.len(),
                 list(&missing)
-            ),
+            ))
+            .then_field("allow_partial")
+            .then(")"),
         ));
     }
     timings.sort_by_key(|t| t.0);

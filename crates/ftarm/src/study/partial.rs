@@ -202,8 +202,8 @@ impl Partial {
     ) -> Result<Self> {
         let range = shard.range(units);
         if data.len() != range.len() {
-            return Err(Error::invalid(
-                "--partial",
+            return Err(Error::field(
+                "partial",
                 format!(
                     "shard {shard} has {} units but {} results",
                     range.len(),
@@ -215,7 +215,7 @@ impl Partial {
             .iter()
             .map(serde_json::to_value)
             .collect::<std::result::Result<Vec<_>, _>>()
-            .map_err(|e| Error::invalid("--partial", format!("cannot encode a result: {e}")))?;
+            .map_err(|e| Error::field("partial", format!("cannot encode a result: {e}")))?;
         Ok(Self {
             format: FORMAT.to_owned(),
             id,

@@ -24,7 +24,7 @@ use crate::analysis::workspace::{
     PositionSample, WorkspaceConfig, WorkspaceResult, sample_position, workspace_result,
 };
 use crate::analysis::workspace_cloud::WorkspaceCloud;
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, Words};
 use crate::model::robot::Robot;
 use crate::model::spec::RobotSpec;
 
@@ -145,12 +145,15 @@ impl ResultFile {
         } else if start.starts_with(&format!("# {FORMAT} ")) {
             csv::parse(file_name, start)?
         } else {
-            return Err(Error::invalid(
-                file_name,
-                format!(
-                    "not an ftarm result: neither its JSON (--result) nor a CSV opening with \
-                     '# {FORMAT} <study> v{VERSION}' (--csv)"
-                ),
+            return Err(Error::field_words(
+                Words::text(file_name),
+                Words::text("not an ftarm result: neither its JSON (")
+                    .then_field("result")
+                    .then(format!(
+                        ") nor a CSV opening with '# {FORMAT} <study> v{VERSION}' ("
+                    ))
+                    .then_field("csv")
+                    .then(")"),
             ));
         };
         file.validate().map_err(|e| e.within(file_name))?;
@@ -623,7 +626,7 @@ mod csv {
         let cols = "x,y,z,reach3,k3_global,k3_local,orient_reach_pct,orient_ft_global_pct,orient_ft_local_pct";
         let radius = c
             .radius
-            .unwrap_or_else(|| crate::analysis::sampling::reach_bound(robot));
+            .unwrap_or_else(|| crate::solvers::sampling::reach_bound(robot));
         let m = c.orientations;
         let mut next = 0;
         let mut samples = Vec::new();

@@ -1,6 +1,6 @@
 //! Shards: shard I of N of a study does the contiguous block of its work units
 //! ⌊U·I/N⌋ .. ⌊U·(I+1)/N⌋. Every unit draws its random numbers from its own generator
-//! ([`crate::analysis::rng_for`] with the unit's global index), so a unit computes the same values in a
+//! ([`crate::job::rng_for`] with the unit's global index), so a unit computes the same values in a
 //! shard as in the single run and the union of the N shards is exactly the single run
 //! ([`super::merge`] puts them back together in unit order).
 
@@ -30,14 +30,14 @@ impl Shard {
     /// Shard `index` of `count`, refused unless 1 ≤ count ≤ [`MAX_SHARDS`] and index < count.
     pub fn new(index: usize, count: usize) -> Result<Self> {
         if !(1..=MAX_SHARDS).contains(&count) {
-            return Err(Error::invalid(
-                "--shard",
+            return Err(Error::field(
+                "shard",
                 format!("the shard count must lie in 1..={MAX_SHARDS}, got {count}"),
             ));
         }
         if index >= count {
-            return Err(Error::invalid(
-                "--shard",
+            return Err(Error::field(
+                "shard",
                 format!(
                     "shard index {index} is not below the shard count {count} (indices are 0-based)"
                 ),
@@ -49,8 +49,8 @@ impl Shard {
     /// Parses `I/N`.
     pub fn parse(text: &str) -> Result<Self> {
         let bad = || {
-            Error::invalid(
-                "--shard",
+            Error::field(
+                "shard",
                 format!("'{text}' is not I/N (shard I of N, 0 ≤ I < N, for example 0/4)"),
             )
         };
@@ -107,7 +107,8 @@ mod tests {
         assert_eq!(Shard::parse(" 0 / 1 ").expect("0/1"), Shard::WHOLE);
         for bad in ["7/7", "1/0", "x/3", "3", "-1/3", "1/2/3", ""] {
             let e = Shard::parse(bad).expect_err(bad).to_string();
-            assert!(e.starts_with("--shard: "), "{bad}: {e}");
+            assert!(e.starts_with("shard: "), "{bad}: {e}");
+            assert_eq!(Shard::parse(bad).unwrap_err().field_name(), Some("shard"));
         }
         assert!(
             Shard::parse("7/7")

@@ -9,7 +9,7 @@ use std::collections::HashMap;
 use nalgebra::Vector3;
 
 use super::document::{JointType, UrdfDocument, UrdfJoint};
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, Words};
 use crate::spatial::frame::Frame;
 
 /// Which chain of a URDF tree to use: `None` picks the root link and the end of the longest
@@ -208,16 +208,17 @@ impl<'a> Tree<'a> {
         false
     }
 
-    fn check_link(&self, link: &str, flag: &str) -> Result<()> {
+    /// Refuses `link` of the field `field` (`base`, `tip`) unless the document has it.
+    fn check_link(&self, link: &str, field: &str) -> Result<()> {
         if self.doc.links.iter().any(|l| l == link) {
             Ok(())
         } else {
-            Err(Error::invalid(
-                format!("{flag} '{link}'"),
-                format!(
+            Err(Error::field_words(
+                Words::field(field).then(format!(" '{link}'")),
+                Words::text(format!(
                     "no such link; links: {}",
                     quoted(self.doc.links.iter().map(String::as_str).take(40))
-                ),
+                )),
             ))
         }
     }
@@ -227,9 +228,9 @@ impl<'a> Tree<'a> {
         let all = self.below(base);
         let most = all.iter().map(|&(_, n)| n).max().unwrap_or(0);
         if most == 0 {
-            return Err(Error::invalid(
-                format!("--base '{base}'"),
-                "has no revolute or continuous joint below it",
+            return Err(Error::field_words(
+                Words::field("base").then(format!(" '{base}'")),
+                Words::text("has no revolute or continuous joint below it"),
             ));
         }
         // Group the deepest links by the last turning joint above them.
@@ -278,13 +279,15 @@ impl<'a> Tree<'a> {
         }
         match tips.as_slice() {
             [one] => Ok(one),
-            many => Err(Error::invalid(
-                "tip link",
-                format!(
-                    "not unique: {} links end a chain of {most} turning joints or branch after it ({}); choose one with --tip",
+            many => Err(Error::field_words(
+                Words::text("tip link"),
+                Words::text(format!(
+                    "not unique: {} links end a chain of {most} turning joints or branch after \
+                     it ({}); choose one with ",
                     many.len(),
                     quoted(many.iter().copied())
-                ),
+                ))
+                .then_field("tip"),
             )),
         }
     }
@@ -303,18 +306,18 @@ impl UrdfChain {
         let tree = Tree::new(doc)?;
         let base = match &choice.base {
             Some(b) => {
-                tree.check_link(b, "--base")?;
+                tree.check_link(b, "base")?;
                 b.as_str()
             }
             None => tree.root,
         };
         let tip = match &choice.tip {
             Some(t) => {
-                tree.check_link(t, "--tip")?;
+                tree.check_link(t, "tip")?;
                 if !tree.is_below(t, base) {
-                    return Err(Error::invalid(
-                        format!("--tip '{t}'"),
-                        format!("is not below the base link '{base}'"),
+                    return Err(Error::field_words(
+                        Words::field("tip").then(format!(" '{t}'")),
+                        Words::text(format!("is not below the base link '{base}'")),
                     ));
                 }
                 t.as_str()
@@ -337,23 +340,29 @@ impl UrdfChain {
             match j.kind {
                 JointType::Fixed => {}
                 JointType::Revolute | JointType::Continuous if j.mimic => {
-                    return Err(Error::invalid(
-                        joint_at(j),
-                        format!(
+                    return Err(Error::field_words(
+                        Words::text(joint_at(j)),
+                        Words::text(
                             "is a mimic joint inside the chain; ftarm needs independent joints \
-                             (a gripper's finger? end the chain before it: tip '{}')",
-                            j.parent
-                        ),
+                             (a gripper's finger? end the chain before it: ",
+                        )
+                        .then_field("tip")
+                        .then(format!(" '{}')", j.parent)),
                     ));
                 }
                 JointType::Revolute | JointType::Continuous => {}
                 other => {
-                    return Err(Error::invalid(
-                        joint_at(j),
-                        format!(
-                            "is {} inside the chain from '{base}' to '{tip}'; ftarm models chains of revolute joints (choose another chain with --base/--tip)",
+                    return Err(Error::field_words(
+                        Words::text(joint_at(j)),
+                        Words::text(format!(
+                            "is {} inside the chain from '{base}' to '{tip}'; ftarm models \
+                             chains of revolute joints (choose another chain with ",
                             other.name()
-                        ),
+                        ))
+                        .then_field("base")
+                        .then("/")
+                        .then_field("tip")
+                        .then(")"),
                     ));
                 }
             }
@@ -383,7 +392,7 @@ pub fn tip_candidates(doc: &UrdfDocument, base: Option<&str>) -> Result<Vec<TipC
     let tree = Tree::new(doc)?;
     let base = match base {
         Some(b) => {
-            tree.check_link(b, "--base")?;
+            tree.check_link(b, "base")?;
             b
         }
         None => tree.root,

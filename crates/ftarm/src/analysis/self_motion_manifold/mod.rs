@@ -22,16 +22,20 @@
 //! - For n − m > 1 the manifold is not a curve: ftarm samples it by seeded walks along random
 //!   null directions and labels the result as sampled; for n − m = 0 (a joint of seven locked)
 //!   it is the start point alone, and says so.
-//! - The trace is a resumable job ([`super::manifold_job::ManifoldJob`]) cut into units of a
+//! - The trace is a resumable job ([`job::ManifoldJob`]) cut into units of a
 //!   bounded number of predictor–corrector iterations; [`trace_manifold`] runs it to its end.
 
-use super::sampling::config_distance;
-use super::{AnalysisError, Arm, Control};
+mod job;
+
+pub use job::{ManifoldJob, UNIT_ITERATIONS};
+
+use crate::analysis::{AnalysisError, Arm, Control};
 use crate::error::Error;
 use crate::kernel::ChainEval;
 use crate::linalg::svd::Svd6;
 use crate::model::robot::Robot;
 use crate::solvers::projector::task_matrix;
+use crate::solvers::sampling::config_distance;
 use crate::solvers::{FreeJoints, NewtonOptions, NullspaceProjector, Task, correct};
 
 /// Every point's pose error (m and rad) is within this of the start pose.
@@ -188,7 +192,7 @@ pub struct ManifoldComponent {
     /// Index into `points` of the configuration the trace started from.
     pub start: usize,
     /// The largest K on the component: its best point refined by the max-min ascent on the
-    /// manifold ([`super::manifold::ascend_k`]; the best point itself when joints are locked).
+    /// manifold ([`crate::solvers::manifold::ascend_k`]; the best point itself when joints are locked).
     pub best: ManifoldPoint,
 }
 
@@ -238,7 +242,7 @@ pub struct Manifold {
     pub note: Option<String>,
 }
 
-/// Scratch of one trace; owns its [`Arm`] so that a [`super::manifold_job::ManifoldJob`] can
+/// Scratch of one trace; owns its [`Arm`] so that a [`job::ManifoldJob`] can
 /// keep it between units (and move to a thread).
 pub(crate) struct Tracer {
     pub(crate) arm: Arm,
@@ -332,13 +336,13 @@ impl Tracer {
         if !self.free.is_all() {
             return sample.clone();
         }
-        let up = super::manifold::ascend_k(
+        let up = crate::solvers::manifold::ascend_k(
             &self.arm,
             Some(&self.task),
             sample.theta.clone(),
-            super::manifold::AscentOptions {
+            crate::solvers::manifold::AscentOptions {
                 min_step: 1e-10,
-                ..super::manifold::AscentOptions::default()
+                ..crate::solvers::manifold::AscentOptions::default()
             },
             None,
         );
@@ -439,7 +443,7 @@ impl HalfTrace {
             .iter()
             .zip(&next)
             .zip(&t_next)
-            .map(|((a, b), d)| super::sampling::wrap_angle(a - b) * d)
+            .map(|((a, b), d)| crate::solvers::sampling::wrap_angle(a - b) * d)
             .sum();
         self.push(tracer, next.clone());
         if self.travelled > 3.0 * cfg.step
@@ -497,7 +501,7 @@ fn violated_joint(robot: &Robot, theta: &[f64]) -> usize {
 
 /// Traces the self-motion manifold of `robot` through `theta` (rad) at its pose (or position),
 /// and, with `config.starts` > 0, the other components of the same pose: a
-/// [`ManifoldJob`](super::manifold_job::ManifoldJob) run to its end, with progress and the
+/// [`ManifoldJob`](job::ManifoldJob) run to its end, with progress and the
 /// cancel flag checked between its units.
 pub fn trace_manifold(
     robot: &Robot,
@@ -505,8 +509,8 @@ pub fn trace_manifold(
     config: &ManifoldConfig,
     control: Control<'_>,
 ) -> Result<Manifold, AnalysisError> {
-    let mut job = super::manifold_job::ManifoldJob::new(robot, theta, config)?;
-    super::job::run_to_end(&mut job, control)?;
+    let mut job = ManifoldJob::new(robot, theta, config)?;
+    crate::job::run_to_end(&mut job, control)?;
     // A finished job always has its result.
     job.into_result().ok_or(AnalysisError::Cancelled)
 }

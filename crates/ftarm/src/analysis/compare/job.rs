@@ -1,9 +1,9 @@
-//! [`super::compare::compare`] as a resumable [`Job`], for the app's Compare window: the same
+//! [`super::compare()`] as a resumable [`Job`], for the app's Compare window: the same
 //! rows, computed in units short enough for a browser frame.
 //!
 //! Per arm, in order, the units are
 //! 1. the N samples of K (eq. 3) in blocks of [`BLOCK`], in index order;
-//! 2. the `starts` starts of the short [`super::optimize`] run, one per unit (a start is up to
+//! 2. the `starts` starts of the short [`crate::analysis::optimize`] run, one per unit (a start is up to
 //!    3000 steps of the eq. 8 stepper);
 //! 3. the max-min refinements of its best min(4, starts) starts by K, one per unit;
 //! 4. the max-min ascent from the sample of largest K and the summary (σave, eq. 6; the
@@ -13,20 +13,20 @@
 //! the longest units are a refinement (3.0 ms on the Panda, 4.4 ms on the Table III arm) and
 //! the summary unit (2.7 ms, 3.8 ms); a start is at most 0.3 ms.
 //!
-//! Every unit runs the code [`super::compare::compare`] runs, in the same order per arm, so the
+//! Every unit runs the code [`super::compare()`] runs, in the same order per arm, so the
 //! finished job's [`CompareJob::results`] equal `compare`'s rows exactly.
 
-use super::compare::{
+use super::{
     ArmComparison, CompareConfig, Sample, ascend_from_best_sample, best_sample, better,
     optimize_config, sample, sample_config, summarise,
 };
-use super::job::Job;
-use super::optimize::{
+use crate::analysis::optimize::{
     Candidate, OptimizeConfig, OptimizeUnit, StartOutcome, best_by_k, optimize_result,
     refine_start, run_start,
 };
-use super::{AnalysisError, Arm, Control};
+use crate::analysis::{AnalysisError, Arm, Control};
 use crate::error::Error;
+use crate::job::Job;
 use crate::model::robot::Robot;
 
 /// Samples per unit: 32 reference-SVD evaluations of J (0.73–0.75 ms per block on the Panda
@@ -57,7 +57,7 @@ pub struct CompareJob {
 
 impl CompareJob {
     /// The comparison of `robots` (in the order given) with `config`, refused as
-    /// [`super::compare::compare`] refuses it: `config.check()`, at least one robot.
+    /// [`super::compare()`] refuses it: `config.check()`, at least one robot.
     pub fn new(robots: Vec<Robot>, config: &CompareConfig) -> Result<Self, AnalysisError> {
         config.check()?;
         if robots.is_empty() {
@@ -90,7 +90,7 @@ impl CompareJob {
         self.config.configs.div_ceil(BLOCK) + self.optimize.starts + self.optimize.refine + 1
     }
 
-    /// The rows of the arms finished so far, in order (exactly [`super::compare::compare`]'s).
+    /// The rows of the arms finished so far, in order (exactly [`super::compare()`]'s).
     pub fn results(&self) -> &[ArmComparison] {
         &self.finished
     }

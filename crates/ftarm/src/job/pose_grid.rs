@@ -1,4 +1,4 @@
-//! What a slice ([`super::slice`]) and a 3-D grid ([`super::volume`]) share: a job whose units
+//! What a slice ([`crate::analysis::slice`]) and a 3-D grid ([`crate::analysis::volume`]) share: a job whose units
 //! are independent poses (a cell and one of its M orientations, each seeded by its own
 //! indices), so that the whole run can be evaluated in parallel, a shard can evaluate any
 //! range of the units, and a merge can put recorded outcomes back — all with exactly the
@@ -6,22 +6,21 @@
 
 use std::ops::Range;
 
-use super::job::Job;
-use super::workspace::PoseOutcome;
-use super::{AnalysisError, Control, par_map};
+use super::Job;
+use super::control::{AnalysisError, Control, par_map};
 use crate::error::Error;
 
 /// A [`Job`] of independent poses.
 pub(crate) trait PoseGridJob: Job + Sync {
     /// The study's result.
     type Output;
-    /// "slice" or "volume", for messages.
-    const NAME: &'static str;
+    /// The outcome of one pose.
+    type Outcome: Copy + Send;
 
     /// Evaluates unit `k` (whatever else has been evaluated).
-    fn evaluate(&self, k: usize) -> PoseOutcome;
+    fn evaluate(&self, k: usize) -> Self::Outcome;
     /// Records the outcome of unit `k`.
-    fn record(&mut self, k: usize, o: PoseOutcome);
+    fn record(&mut self, k: usize, o: Self::Outcome);
     /// Marks every unit done and gives the result.
     fn into_output(self) -> Self::Output;
 }
@@ -43,9 +42,11 @@ pub(crate) fn outcomes_of<J: PoseGridJob>(
     job: &J,
     range: Range<usize>,
     control: Control<'_>,
-) -> Result<Vec<PoseOutcome>, AnalysisError> {
+) -> Result<Vec<J::Outcome>, AnalysisError> {
     if range.end > job.total() {
-        return Err(Error::invalid("range", format!("beyond the {}'s poses", J::NAME)).into());
+        return Err(
+            Error::invalid("range", format!("beyond the grid's {} poses", job.total())).into(),
+        );
     }
     let start = range.start;
     par_map(range.len(), control, |k| job.evaluate(start + k))
@@ -55,17 +56,12 @@ pub(crate) fn outcomes_of<J: PoseGridJob>(
 /// stays incomplete).
 pub(crate) fn from_outcomes<J: PoseGridJob>(
     mut job: J,
-    outcomes: &[Option<PoseOutcome>],
+    outcomes: &[Option<J::Outcome>],
 ) -> Result<J::Output, AnalysisError> {
     if outcomes.len() != job.total() {
         return Err(Error::invalid(
             "outcomes",
-            format!(
-                "{} for a {} of {} poses",
-                outcomes.len(),
-                J::NAME,
-                job.total()
-            ),
+            format!("{} for a grid of {} poses", outcomes.len(), job.total()),
         )
         .into());
     }

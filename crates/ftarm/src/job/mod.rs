@@ -1,4 +1,4 @@
-//! Analyses as resumable jobs: the work is cut into small units (one trajectory point, one
+//! The job machinery of the studies, resumable jobs: the work is cut into small units (one trajectory point, one
 //! pose of a workspace slice, one block of σave configurations) done one [`Job::step`] at a
 //! time, so a caller can run them on a background thread or time-sliced between the frames of
 //! a single-threaded browser tab, cancel between units and show partial results as they
@@ -7,7 +7,11 @@
 //! Units are done in a coarse-to-fine order where the analysis allows it (`coarse_to_fine`),
 //! so the first few percent of the work already give a rough picture of the whole.
 
-use super::{AnalysisError, Control};
+pub mod control;
+pub(crate) mod pose_grid;
+
+pub(crate) use control::par_map;
+pub use control::{AnalysisError, Control, rng_for};
 
 /// A resumable analysis.
 pub trait Job: Send {

@@ -24,19 +24,25 @@
 //! shoulder centre) and those after it at W (the wrist centre), that line is SW: an S-R-S arm
 //! whose elbow locks cannot move along its shoulder–wrist line.
 
+mod job;
+
+pub use job::{BLOCK, CompareJob};
+
 use std::fmt::Write as _;
 
 use serde::{Deserialize, Serialize};
 
-use super::manifold::{AscentOptions, ascend_k};
-use super::optimize::{Candidate, OptimizeConfig, optimize};
-use super::sampling::uniform_config;
-use super::{AnalysisError, Arm, Control, MAX_IK_STARTS, at_least, in_range, par_map, rng_for};
+use crate::analysis::optimize::{Candidate, OptimizeConfig, optimize};
+use crate::analysis::{
+    AnalysisError, Arm, Control, MAX_IK_STARTS, at_least, in_range, par_map, rng_for,
+};
 use crate::error::Error;
 use crate::model::length_scale::auto_length_scale;
 use crate::model::robot::Robot;
 use crate::reference::kinematics::Kinematics;
 use crate::reference::measures::{TASK_DIM, analyze, failure_svd};
+use crate::solvers::manifold::{AscentOptions, ascend_k};
+use crate::solvers::sampling::uniform_config;
 
 /// fσm ≤ this · σ₁ counts as zero to machine precision (see the module docs).
 pub const STRUCTURAL_RELATIVE: f64 = 1e-10;
@@ -300,7 +306,7 @@ pub(crate) fn better(a: Candidate, b: Candidate) -> Candidate {
     if b.k > a.k { b } else { a }
 }
 
-/// The max-min ascent of K ([`super::manifold::ascend_k`], free joint space, inside the limits)
+/// The max-min ascent of K ([`crate::solvers::manifold::ascend_k`], free joint space, inside the limits)
 /// from the sample with the largest K (the first such): never below `k_max`.
 pub(crate) fn ascend_from_best_sample(robot: &Robot, seed: u64, samples: &[Sample]) -> Candidate {
     let theta = sample_config(robot, seed, best_sample(samples).unwrap_or(0));

@@ -380,8 +380,8 @@ pub fn global_max_k(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::analysis::sampling::uniform_config;
     use crate::model::presets::preset;
+    use crate::solvers::sampling::uniform_config;
     use rand::SeedableRng;
 
     /// The Cramer path equals the seven minors (normalised) to round-off on random

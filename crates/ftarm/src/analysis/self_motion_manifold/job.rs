@@ -1,4 +1,4 @@
-//! The trace of a self-motion manifold ([`super::self_motion_manifold`], §IV) as a resumable
+//! The trace of a self-motion manifold ([`super`], §IV) as a resumable
 //! [`Job`], so that the app can run it off the UI thread natively and time-sliced in the
 //! browser, drawing the curve as it grows ([`ManifoldJob::partial`]).
 //!
@@ -17,21 +17,21 @@
 //! assembly, the refinement) and 205 with the app's 16 IK starts (7 components).
 //!
 //! The same operations run in the same order as one uninterrupted trace, so
-//! [`super::self_motion_manifold::trace_manifold`] (which runs this job to its end) gives the
+//! [`super::trace_manifold`] (which runs this job to its end) gives the
 //! same result bit for bit.
 
 use rand::Rng;
 use rand::rngs::SmallRng;
 
-use super::job::Job;
-use super::sampling::{config_distance, uniform_config};
-use super::self_motion_manifold::{
+use super::{
     CurveEnd, HalfTrace, Manifold, ManifoldComponent, ManifoldConfig, ManifoldPoint, ManifoldTask,
     POSE_TOLERANCE, Tracer,
 };
-use super::{AnalysisError, Arm, rng_for};
+use crate::analysis::{AnalysisError, Arm, rng_for};
+use crate::job::Job;
 use crate::kernel::ChainEval;
 use crate::model::robot::Robot;
+use crate::solvers::sampling::{config_distance, uniform_config};
 use crate::solvers::{FreeJoints, NewtonOptions, Task, correct};
 
 /// Most predictor–corrector iterations in one unit.
