@@ -52,7 +52,7 @@
 //!
 //! let e = robot
 //!     .admit_theta_deg(&[0.0; 3], "theta_deg", OutsideLimits::Refuse)
-//!     .unwrap_err();
+//!     .expect_err("three angles for seven joints");
 //! assert_eq!(e.field_name(), Some("theta_deg"));
 //! let shouted = e.spelled(&|field| field.to_uppercase()); // a front end's own spelling
 //! assert!(shouted.to_string().starts_with("THETA_DEG: expected 7 joint angles"));

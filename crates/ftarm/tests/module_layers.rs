@@ -147,10 +147,10 @@ fn find_cycle(graph: &BTreeMap<String, BTreeSet<String>>) -> Option<Vec<String>>
     }
     let mut marks = BTreeMap::new();
     for m in graph.keys() {
-        if marks.get(m).copied().unwrap_or(Mark::New) == Mark::New {
-            if let Some(c) = visit(m, graph, &mut marks, &mut Vec::new()) {
-                return Some(c);
-            }
+        if marks.get(m).copied().unwrap_or(Mark::New) == Mark::New
+            && let Some(c) = visit(m, graph, &mut marks, &mut Vec::new())
+        {
+            return Some(c);
         }
     }
     None

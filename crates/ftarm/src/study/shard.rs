@@ -108,7 +108,8 @@ mod tests {
         for bad in ["7/7", "1/0", "x/3", "3", "-1/3", "1/2/3", ""] {
             let e = Shard::parse(bad).expect_err(bad).to_string();
             assert!(e.starts_with("shard: "), "{bad}: {e}");
-            assert_eq!(Shard::parse(bad).unwrap_err().field_name(), Some("shard"));
+            let field = Shard::parse(bad).expect_err("refused");
+            assert_eq!(field.field_name(), Some("shard"));
         }
         assert!(
             Shard::parse("7/7")
