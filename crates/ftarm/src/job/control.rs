@@ -1,6 +1,6 @@
 //! Long work's control: progress reports and the cancel flag ([`Control`]), why a run returned
 //! nothing ([`AnalysisError`]), the parallel map of independent units in index order
-//! ([`par_map`]) and each unit's own random generator ([`rng_for`]), so that a run is
+//! (`par_map`) and each unit's own random generator ([`rng_for`]), so that a run is
 //! deterministic for a seed whatever the number of threads.
 
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};

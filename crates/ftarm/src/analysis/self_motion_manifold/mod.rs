@@ -501,7 +501,7 @@ fn violated_joint(robot: &Robot, theta: &[f64]) -> usize {
 
 /// Traces the self-motion manifold of `robot` through `theta` (rad) at its pose (or position),
 /// and, with `config.starts` > 0, the other components of the same pose: a
-/// [`ManifoldJob`](job::ManifoldJob) run to its end, with progress and the
+/// [`ManifoldJob`] run to its end, with progress and the
 /// cancel flag checked between its units.
 pub fn trace_manifold(
     robot: &Robot,
