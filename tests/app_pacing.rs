@@ -5,7 +5,7 @@
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
-use ftarm::analysis::sampling::config_distance;
+use ftarm::solvers::sampling::config_distance;
 use ftarm::kernel::Chain;
 use ftarm_app::FtApp;
 use ftarm_app::panels::selfmotion_panel;

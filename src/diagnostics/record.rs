@@ -97,7 +97,7 @@ impl Diagnostics {
         if self.frames == 3
             && let Some(n) = volume_bench::requested()
         {
-            let radius = ftarm::analysis::sampling::reach_bound(robot);
+            let radius = ftarm::solvers::sampling::reach_bound(robot);
             let centre = robot.base().translation.into();
             self.volume_bench = Some(VolumeBenchRun::start(volume, n, radius, centre));
         }

@@ -27,9 +27,9 @@ use crate::runs::analysis_runner::SNAPSHOT_MS;
 use crate::state::model::ArmModel;
 use crate::style::palette;
 use crate::view3d::arm_view::Ghost;
-use ftarm::analysis::job::Job as _;
-use ftarm::analysis::manifold_job::ManifoldJob;
-use ftarm::analysis::sampling::config_distance;
+use ftarm::job::Job as _;
+use ftarm::analysis::self_motion_manifold::ManifoldJob;
+use ftarm::solvers::sampling::config_distance;
 use ftarm::analysis::self_motion_manifold::{
     Manifold, ManifoldComponent, ManifoldConfig, ManifoldPoint,
 };
