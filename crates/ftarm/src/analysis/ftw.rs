@@ -25,7 +25,7 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-use super::sampling::{haar_rotation, reach_bound};
+use crate::solvers::sampling::{haar_rotation, reach_bound};
 use super::{AnalysisError, Control, MAX_IK_STARTS, MAX_ORIENTATIONS, in_range, par_map, rng_for};
 use crate::error::{Error, Result, shown};
 use crate::kernel::{Chain, ChainEval};
