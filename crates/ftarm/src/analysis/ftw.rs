@@ -13,7 +13,8 @@
 //!    Elsewhere: certified IK from `ik_starts` starts drawn in A ([`reach_ik`]).
 //! 2. For each joint f, x ∈ W_f(φ) for every φ ∈ A_f? φ is sampled at `lock_samples` equally
 //!    spaced angles from a_f to b_f (both ends included). For the planar 3R, where the closed
-//!    form gives a reach margin that moves with φ at most 6R per radian, every sample bracket
+//!    form gives a reach margin that moves with φ at most R_f per radian (R_f the reach of the
+//!    links after joint f), every sample bracket
 //!    is bisected until that Lipschitz bound proves the margin non-negative all over it, or a
 //!    midpoint does not reach x (the critical angle found), to brackets of 10⁻⁹ rad
 //!    (`refine`). Elsewhere the samples are IK-tested in order, each from the last sample's
@@ -48,7 +49,7 @@ const LIMIT_SLACK_DEG: f64 = 1e-9;
 /// 0.618 each).
 const GOLDEN_STEPS: usize = 40;
 /// The narrowest bracket the critical-angle bisection splits, rad (the margin is then known
-/// to within 6R·10⁻⁹ m).
+/// to within R_f·10⁻⁹ m).
 const MIN_BRACKET: f64 = 1e-9;
 /// The most bisections per cell and joint; a cell not proven within them is not kept.
 const MAX_BISECTIONS: usize = 20_000;
@@ -484,7 +485,7 @@ impl<'a> FtwEvaluator<'a> {
     /// The margin below which a sweep's best sample is searched nearby: what the margin can
     /// move over one sample spacing.
     fn bracket_bound(&self, f: usize) -> f64 {
-        self.lipschitz() * self.spacing(f)
+        self.lipschitz(f) * self.spacing(f)
     }
 
     /// Planar 3R: is `x` in W(A)?
@@ -529,7 +530,7 @@ impl<'a> FtwEvaluator<'a> {
 
     /// Planar 3R: does `x` stay reachable after joint `f` locks anywhere in A_f? Every
     /// sample must reach it; then, with `refine`, each bracket between samples is bisected
-    /// until the Lipschitz bound (margin moves at most [`Self::lipschitz`] per radian) proves
+    /// until the Lipschitz bound (the margin moves at most [`Self::lipschitz`] per radian) proves
     /// its minimum non-negative, or a midpoint is found that does not reach x (the critical
     /// angle), down to brackets of [`MIN_BRACKET`] rad.
     fn planar3_survives(&self, p3: &Planar3, f: usize, x: [f64; 2], eval: &mut ChainEval) -> bool {
@@ -540,7 +541,7 @@ impl<'a> FtwEvaluator<'a> {
         if !self.config.refine || locks.len() < 2 {
             return true;
         }
-        let l = self.lipschitz();
+        let l = self.lipschitz(f);
         let a = &self.angles[f];
         let m: Vec<f64> = locks.iter().map(|r| r.margin(x)).collect();
         let mut stack: Vec<(f64, f64, f64, f64)> = (0..m.len() - 1)
@@ -568,13 +569,19 @@ impl<'a> FtwEvaluator<'a> {
         true
     }
 
-    /// How fast a reach margin (m) can move with a lock angle (per radian): r = |x − o|, the
-    /// 2R's link lengths |c₁| and |c₂| each change at most at the speed of a point of the arm
-    /// about joint f's axis, ≤ 2R; the margin at most at the sum, 6R. (It bounds the annulus
-    /// margin; where the remaining joints have physical limits, the limit part of the margin
-    /// is not bounded by it and the search is a heuristic there.)
-    fn lipschitz(&self) -> f64 {
-        6.0 * self.grid.half_width
+    /// How fast joint f's reach margin (m) can move with its lock angle (per radian): turning
+    /// joint f moves only the points after it, each at most at its distance from f's axis,
+    /// ≤ R_f = Σ_{i ≥ f} √(aᵢ² + dᵢ²) + |tool|; and of the 2R's r = |x − o|, |c₁| and |c₂| only
+    /// one moves with it (o and the whole 2R turn rigidly when f is before both free joints;
+    /// |c₁| changes when f lies between them; |c₂| when f is after both), so the annulus
+    /// margin moves at most R_f per radian. Where the remaining joints have physical limits the
+    /// limit part of the margin is not bounded by it and the search is a heuristic there.
+    fn lipschitz(&self, f: usize) -> f64 {
+        self.robot.joints()[f..]
+            .iter()
+            .map(|j| j.a.hypot(j.d))
+            .sum::<f64>()
+            + self.robot.tool().norm()
     }
 
     /// The task of a pose of the cell at `centre` (its orientation drawn for pose `o` of cell
