@@ -573,7 +573,7 @@ fn every_command_validates_good_arguments_and_names_the_one_bad_one() {
             (cmd, entries)
         })
         .collect();
-    assert_eq!(table.len(), 14, "every command is fuzzed");
+    assert_eq!(table.len(), 15, "every command is fuzzed");
     let counts = std::cell::RefCell::new(BTreeMap::<String, Counts>::new());
     let mut runner = TestRunner::new(Config {
         cases: cases() * 7 / 8,
@@ -648,7 +648,7 @@ fn every_command_validates_good_arguments_and_names_the_one_bad_one() {
         );
     }
     eprintln!("all: {total:?}");
-    assert_eq!(counts.len(), 14);
+    assert_eq!(counts.len(), 15);
     assert!(
         total.reached_validation * 2 > total.cases,
         "most cases reach validation: {total:?}"
