@@ -491,7 +491,7 @@ impl<'a> FtwEvaluator<'a> {
     /// Planar 3R: is `x` in W(A)?
     fn planar3_in_w(&self, p3: &Planar3, x: [f64; 2], eval: &mut ChainEval) -> bool {
         for s in 0..3 {
-            if p3.sweeps[s].iter().any(|r| r.solve(x).is_some()) {
+            if p3.sweeps[s].iter().any(|r| r.reaches(x)) {
                 return true;
             }
         }
@@ -535,7 +535,7 @@ impl<'a> FtwEvaluator<'a> {
     /// angle), down to brackets of [`MIN_BRACKET`] rad.
     fn planar3_survives(&self, p3: &Planar3, f: usize, x: [f64; 2], eval: &mut ChainEval) -> bool {
         let locks = &p3.locks[f];
-        if locks.iter().any(|r| r.solve(x).is_none()) {
+        if locks.iter().any(|r| !r.reaches(x)) {
             return false;
         }
         if !self.config.refine || locks.len() < 2 {
@@ -559,7 +559,7 @@ impl<'a> FtwEvaluator<'a> {
             }
             let mid = 0.5 * (lo + hi);
             let r = self.reduced(f, mid, &self.physical, eval);
-            if r.solve(x).is_none() {
+            if !r.reaches(x) {
                 return false;
             }
             let mm = r.margin(x);

@@ -93,6 +93,11 @@ pub struct Reduced2R {
     c2: [f64; 2],
     signs: [f64; 2],
     limits: [Interval; 2],
+    /// |c₁|, |c₂| and β = ∠c₂ − ∠c₁, fixed for the 2R.
+    lengths: [f64; 2],
+    beta: f64,
+    /// Both free joints turn fully: the limits never bind.
+    free: bool,
 }
 
 impl Reduced2R {
@@ -114,37 +119,47 @@ impl Reduced2R {
         let l = 1.0 / eval.inv_length;
         let lever = |i: usize| [eval.levers[i][0] * l, eval.levers[i][1] * l];
         let (pj, pk) = (lever(j), lever(k));
+        let (c1, c2) = ([pj[0] - pk[0], pj[1] - pk[1]], pk);
         Self {
             joints: [j, k],
             origin: [eval.end[0] - pj[0], eval.end[1] - pj[1]],
-            c1: [pj[0] - pk[0], pj[1] - pk[1]],
-            c2: pk,
+            c1,
+            c2,
             signs: [eval.axes[j][2].signum(), eval.axes[k][2].signum()],
             limits,
+            lengths: [c1[0].hypot(c1[1]), c2[0].hypot(c2[1])],
+            beta: angle(c2) - angle(c1),
+            free: limits.iter().all(|[lo, hi]| hi - lo >= TAU),
         }
     }
 
-    /// The (at most two) solutions (θ_j, θ_k) for the point `x`, ignoring limits, with the
-    /// annulus margin min(|q| − ||c₁| − |c₂||, |c₁| + |c₂| − |q|) (m; negative outside).
-    fn branches(&self, x: [f64; 2]) -> (f64, [[f64; 2]; 2]) {
+    /// q = x − o, |q| and the annulus margin min(|q| − ||c₁| − |c₂||, |c₁| + |c₂| − |q|) (m;
+    /// negative outside).
+    fn annulus(&self, x: [f64; 2]) -> ([f64; 2], f64, f64) {
         let q = [x[0] - self.origin[0], x[1] - self.origin[1]];
         let r = q[0].hypot(q[1]);
-        let (a, b) = (self.c1[0].hypot(self.c1[1]), self.c2[0].hypot(self.c2[1]));
-        let margin = (r - (a - b).abs()).min(a + b - r);
+        let [a, b] = self.lengths;
+        (q, r, (r - (a - b).abs()).min(a + b - r))
+    }
+
+    /// The two solutions (θ_j, θ_k) for q = x − o at |q| = r, ignoring limits (NaN when a
+    /// link of the 2R has length 0).
+    fn branches(&self, q: [f64; 2], r: f64) -> [[f64; 2]; 2] {
+        let [a, b] = self.lengths;
         if a * b == 0.0 {
-            return (margin, [[f64::NAN; 2]; 2]);
+            return [[f64::NAN; 2]; 2];
         }
         let c = ((r * r - a * a - b * b) / (2.0 * a * b)).clamp(-1.0, 1.0);
-        let beta = angle(self.c2) - angle(self.c1);
         let mut out = [[f64::NAN; 2]; 2];
         for (o, sign) in out.iter_mut().zip([1.0, -1.0]) {
-            let u = sign * c.acos() - beta;
+            let u = sign * c.acos() - self.beta;
             let w = rotate(u, self.c2);
             let w = [self.c1[0] + w[0], self.c1[1] + w[1]];
-            let v = angle(q) - angle(w);
+            // v = ∠q − ∠w, by one atan2 of the cross and dot products.
+            let v = (w[0] * q[1] - w[1] * q[0]).atan2(w[0] * q[0] + w[1] * q[1]);
             *o = [self.signs[0] * v, self.signs[1] * u];
         }
-        (margin, out)
+        out
     }
 
     /// The point the 2R reaches at (θ_j, θ_k).
@@ -157,27 +172,38 @@ impl Reduced2R {
     /// (θ_j, θ_k) inside the limits that put the tool point on `x` (to
     /// [`CERTIFY_TOLERANCE`]), if any.
     pub fn solve(&self, x: [f64; 2]) -> Option<[f64; 2]> {
-        let (margin, branches) = self.branches(x);
+        let (q, r, margin) = self.annulus(x);
         if margin < -CERTIFY_TOLERANCE {
             return None;
         }
-        branches.into_iter().find_map(|[tj, tk]| {
+        self.branches(q, r).into_iter().find_map(|[tj, tk]| {
             let s = [fit(tj, self.limits[0])?, fit(tk, self.limits[1])?];
             let p = self.point(s);
             ((p[0] - x[0]).hypot(p[1] - x[1]) <= CERTIFY_TOLERANCE).then_some(s)
         })
     }
 
+    /// Whether `x` is reached inside the limits: for two joints that turn fully, exactly
+    /// when it lies in the annulus (to [`CERTIFY_TOLERANCE`]); else [`Self::solve`].
+    pub fn reaches(&self, x: [f64; 2]) -> bool {
+        if self.free {
+            self.annulus(x).2 >= -CERTIFY_TOLERANCE
+        } else {
+            self.solve(x).is_some()
+        }
+    }
+
     /// How well `x` is reached (m): the annulus margin, capped by the best branch's limit
     /// margin (rad × |c₁| + |c₂|); negative when it is not. Guides the search for the worst
     /// lock angle; [`Self::solve`] decides.
     pub fn margin(&self, x: [f64; 2]) -> f64 {
-        let (margin, branches) = self.branches(x);
-        if margin < 0.0 {
+        let (q, r, margin) = self.annulus(x);
+        if margin < 0.0 || self.free {
             return margin;
         }
-        let reach = self.c1[0].hypot(self.c1[1]) + self.c2[0].hypot(self.c2[1]);
-        let limit = branches
+        let reach = self.lengths[0] + self.lengths[1];
+        let limit = self
+            .branches(q, r)
             .iter()
             .map(|&[tj, tk]| {
                 inside_margin(tj, self.limits[0]).min(inside_margin(tk, self.limits[1]))
