@@ -439,10 +439,10 @@ impl<'a> FtwEvaluator<'a> {
             };
             let mut sweeps = Vec::new();
             let mut locks = Vec::new();
-            for f in 0..3 {
+            for (f, phis) in angles.iter().enumerate() {
                 let mut sweep = Vec::new();
                 let mut lock = Vec::new();
-                for &p in &angles[f] {
+                for &p in phis {
                     sweep.push(reduced(f, p, &artificial));
                     lock.push(reduced(f, p, &physical));
                 }
