@@ -458,6 +458,10 @@ fn agree(command: &str, args: &mut Vec<String>, bad: Option<&str>, files: &Files
             remove(args, flag, takes_value);
         }
     }
+    // ftw's default robot is the 3-joint planar3r; the limits fuzzed are of 7-joint arms.
+    if command == "ftw" && !has(args, "--robot") {
+        args.extend(["--robot".to_owned(), "pa10".to_owned()]);
+    }
     if command == "ftw" && has(args, "--partial") && bad != Some("--optimize") {
         remove(args, "--optimize", false);
     }
