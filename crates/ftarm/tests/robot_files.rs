@@ -14,7 +14,13 @@ fn err(json: &str) -> String {
 fn presets_load_and_round_trip() {
     for p in PRESETS {
         let r = preset(p.key).expect("preset loads");
-        assert_eq!(r.dof(), 7);
+        // The planar 3R of the failure-tolerant workspace papers; the others are 7-joint arms.
+        assert_eq!(
+            r.dof(),
+            if p.key == "planar3r" { 3 } else { 7 },
+            "{}",
+            p.key
+        );
         let again = Robot::from_json(&r.spec().to_json(), "again").expect("round trip");
         assert_eq!(again, r);
     }
