@@ -5,8 +5,8 @@
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
-use ftarm::solvers::sampling::config_distance;
 use ftarm::kernel::Chain;
+use ftarm::solvers::sampling::config_distance;
 use ftarm_app::FtApp;
 use ftarm_app::panels::selfmotion_panel;
 use ftarm_app::state::selfmotion::Pace;

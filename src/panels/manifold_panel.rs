@@ -27,14 +27,14 @@ use crate::runs::analysis_runner::SNAPSHOT_MS;
 use crate::state::model::ArmModel;
 use crate::style::palette;
 use crate::view3d::arm_view::Ghost;
-use ftarm::job::Job as _;
 use ftarm::analysis::self_motion_manifold::ManifoldJob;
-use ftarm::solvers::sampling::config_distance;
 use ftarm::analysis::self_motion_manifold::{
     Manifold, ManifoldComponent, ManifoldConfig, ManifoldPoint,
 };
+use ftarm::job::Job as _;
 use ftarm::model::robot::Robot;
 use ftarm::reference::kinematics::end_frame;
+use ftarm::solvers::sampling::config_distance;
 use ftarm::spatial::frame::Frame;
 
 /// Accessible name of the top bar's button that opens the window.

@@ -238,7 +238,7 @@ impl RobotPanel {
             ui.label(RichText::new(group.name()).strong())
                 .on_hover_text(match group {
                     PresetGroup::Paper => {
-                        "the arms of Ben-Gharbia, Maciejewski, Roberts (Tables I–III)"
+                        "the arms of Ben-Gharbia, Maciejewski, Roberts (Tables I–III) and the planar 3R of the failure-tolerant workspace papers"
                     }
                     PresetGroup::Commercial => {
                         "commercial 7-joint arms from their published kinematics"

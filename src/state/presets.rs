@@ -23,6 +23,7 @@ pub fn preset_label(key: &str) -> &'static str {
         "baxter_left" => "Baxter (left arm)",
         "xarm7" => "xArm 7",
         "wam7" => "WAM",
+        "planar3r" => "Planar 3R",
         _ => "preset",
     }
 }

@@ -25,7 +25,9 @@ use crate::robot::PyRobot;
 /// `allow_outside_limits`.
 #[pyfunction]
 #[pyo3(signature = (path, topic, robot=None, *, joint_names=None, allow_outside_limits=false))]
-#[pyo3(text_signature = "(path, topic, robot=None, *, joint_names=None, allow_outside_limits=False)")]
+#[pyo3(
+    text_signature = "(path, topic, robot=None, *, joint_names=None, allow_outside_limits=False)"
+)]
 pub fn read_bag<'py>(
     py: Python<'py>,
     path: &str,
@@ -34,7 +36,9 @@ pub fn read_bag<'py>(
     joint_names: Option<Vec<String>>,
     allow_outside_limits: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let rec = py.detach(|| read_joint_states_at(path, topic)).map_err(to_py)?;
+    let rec = py
+        .detach(|| read_joint_states_at(path, topic))
+        .map_err(to_py)?;
     let d = PyDict::new(py);
     let matrix = |rows: &[Vec<f64>], width: usize| {
         Array2::from_shape_fn((rows.len(), width), |(k, i)| rows[k][i])
@@ -43,7 +47,10 @@ pub fn read_bag<'py>(
         None => {
             d.set_item("t", rec.t.clone().into_pyarray(py))?;
             d.set_item("names", rec.names.clone())?;
-            d.set_item("position", matrix(&rec.position, rec.names.len()).into_pyarray(py))?;
+            d.set_item(
+                "position",
+                matrix(&rec.position, rec.names.len()).into_pyarray(py),
+            )?;
             d.set_item("start_ns", rec.start_ns)?;
             d.set_item("log_times", rec.log_times)?;
         }
@@ -58,7 +65,10 @@ pub fn read_bag<'py>(
                 .trajectory(&r.arm.robot, &names, path, outside)
                 .map_err(to_py)?;
             d.set_item("t", traj.t().to_vec().into_pyarray(py))?;
-            d.set_item("theta", matrix(traj.theta(), r.arm.robot.dof()).into_pyarray(py))?;
+            d.set_item(
+                "theta",
+                matrix(traj.theta(), r.arm.robot.dof()).into_pyarray(py),
+            )?;
         }
     }
     Ok(d)

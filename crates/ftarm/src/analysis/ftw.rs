@@ -26,7 +26,6 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-use crate::solvers::sampling::{haar_rotation, reach_bound};
 use super::{AnalysisError, Control, MAX_IK_STARTS, MAX_ORIENTATIONS, in_range, par_map, rng_for};
 use crate::error::{Error, Result, shown};
 use crate::kernel::{Chain, ChainEval};
@@ -34,6 +33,7 @@ use crate::model::robot::Robot;
 use crate::solvers::FreeJoints;
 use crate::solvers::Task;
 use crate::solvers::reach_after_lock::{Interval, Reduced2R, physical_limits, reach_ik};
+use crate::solvers::sampling::{haar_rotation, reach_bound};
 use crate::spatial::frame::Frame;
 use crate::task_space::TaskSpace;
 

@@ -7,7 +7,8 @@ use crate::model::robot::Robot;
 /// Where a preset comes from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum PresetGroup {
-    /// The arms of Ben-Gharbia, Maciejewski and Roberts (Tables I–III).
+    /// The arms of Ben-Gharbia, Maciejewski and Roberts (Tables I–III) and the planar 3R of
+    /// the same group's failure-tolerant workspace papers.
     Paper,
     /// Commercial 7-joint arms, from the makers' published tables or their URDFs.
     Commercial,
