@@ -100,6 +100,11 @@ impl Files {
         )
         .expect("configurations");
         std::fs::write(dir.join("thetas-short.txt"), "0 1 2\n").expect("configurations");
+        std::fs::write(
+            dir.join("run.csv"),
+            "t,theta1,theta2,theta3,theta4,theta5,theta6,theta7\n0,0,0,0,0,0,0,0\n0.1,1,1,1,1,1,1,1\n",
+        )
+        .expect("joint trajectory");
         std::fs::write(dir.join("broken.json"), "{\"name\": \"x\", \"joints\": [").expect("json");
         std::fs::write(dir.join("arm.urdf"), urdf_arm()).expect("urdf");
         // A real partial file for `merge` (one optimize start, the whole study as one shard).
@@ -230,6 +235,13 @@ fn good_values(opt: &Opt, files: &Files) -> Option<Vec<String>> {
         "step-deg" => v(&["8", "2"]),
         "min-step-deg" => v(&["0.5", "1"]),
         "max-evaluations" => v(&["1", "50"]),
+        "joint-trajectory" => Some(vec![files.path("run.csv")]),
+        "bag" => Some(vec![format!(
+            "{}/../../tests/bags/panda_run",
+            env!("CARGO_MANIFEST_DIR")
+        )]),
+        "topic" => v(&["/joint_states"]),
+        "joint-names" => v(&["theta1,theta2,theta3,theta4,theta5,theta6,theta7"]),
         _ => None,
     }
 }
@@ -313,6 +325,13 @@ fn bad_values(cmd: &str, opt: &Opt, files: &Files) -> Vec<String> {
         (_, "step-deg") => v(&["0", "NaN", "400"]),
         (_, "min-step-deg") => v(&["0", "NaN", "x"]),
         (_, "max-evaluations") => v(&["0", "20000", "x"]),
+        (_, "joint-trajectory") => vec!["/nonexistent/run.csv".into(), files.path("broken.json")],
+        (_, "bag") => vec!["/nonexistent/run.mcap".into(), files.path("five-rows.txt")],
+        (_, "joint-names") => v(&[
+            "a,b",
+            "",
+            "theta1,theta1,theta3,theta4,theta5,theta6,theta7",
+        ]),
         ("slice", "orientations") => v(&["0", "1025", "x"]),
         ("volume", "resolution") => v(&["1", "65", "x"]),
         ("volume", "orientations") => v(&["0", "1025", "x"]),
@@ -412,6 +431,7 @@ fn validate(command: &Command) -> ftarm::error::Result<()> {
         Command::Export(a) => a.chain.load(&a.robot).map(|_| ()),
         Command::Compare(a) => compare::prepare(a).map(|_| ()),
         Command::Ftw(a) => ftw::prepare(a).map(|_| ()),
+        Command::Recording(a) => crate::recording::prepare(a).map(|_| ()),
         Command::Merge(a) => {
             check_plot_path(a.plot.as_deref())?;
             let parts = match &a.status {
@@ -464,6 +484,18 @@ fn agree(command: &str, args: &mut Vec<String>, bad: Option<&str>, files: &Files
     }
     if command == "ftw" && has(args, "--partial") && bad != Some("--optimize") {
         remove(args, "--optimize", false);
+    }
+    // recording reads one input: the fuzzed joint trajectory (7 joints named theta1 … theta7,
+    // which every fuzzed robot accepts) unless the bag is the bad value.
+    if command == "recording" {
+        if bad == Some("--bag") {
+            remove(args, "--joint-trajectory", true);
+        } else {
+            remove(args, "--bag", true);
+            if !has(args, "--joint-trajectory") {
+                args.extend(["--joint-trajectory".to_owned(), files.path("run.csv")]);
+            }
+        }
     }
     if command == "merge" && !has(args, "--status") {
         args.push(files.path("parts/optimize.json"));
@@ -577,7 +609,7 @@ fn every_command_validates_good_arguments_and_names_the_one_bad_one() {
             (cmd, entries)
         })
         .collect();
-    assert_eq!(table.len(), 15, "every command is fuzzed");
+    assert_eq!(table.len(), 16, "every command is fuzzed");
     let counts = std::cell::RefCell::new(BTreeMap::<String, Counts>::new());
     let mut runner = TestRunner::new(Config {
         cases: cases() * 7 / 8,

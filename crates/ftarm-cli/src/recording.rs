@@ -33,11 +33,11 @@ pub struct RecordingArgs {
     #[arg(long, conflicts_with = "bag", required_unless_present = "bag")]
     pub joint_trajectory: Option<String>,
     /// A ROS 2 bag (MCAP): the bag's folder or its .mcap file.
-    #[arg(long, requires = "topic")]
+    #[arg(long)]
     pub bag: Option<String>,
     /// The bag's topic of sensor_msgs/msg/JointState messages.
-    #[arg(long)]
-    pub topic: Option<String>,
+    #[arg(long, default_value = "/joint_states")]
+    pub topic: String,
     /// The recorded name of each of the robot's joints, in its order, "a,b,…" (default: the
     /// robot file's joint names, or theta1 … thetaN).
     #[arg(long)]
@@ -69,8 +69,8 @@ struct Along {
     k_mean: f64,
 }
 
-/// Runs `ftarm recording`.
-pub fn run(a: &RecordingArgs) -> Result<()> {
+/// The checks before any work: the output is not an input, the robot, the recording.
+pub fn prepare(a: &RecordingArgs) -> Result<(Robot, JointTrajectory)> {
     if let Some(out) = &a.csv {
         let inputs: Vec<&str> = [a.joint_trajectory.as_deref(), a.bag.as_deref()]
             .into_iter()
@@ -80,6 +80,12 @@ pub fn run(a: &RecordingArgs) -> Result<()> {
     }
     let robot = a.chain.load(&a.robot)?;
     let traj = read(a, &robot)?;
+    Ok((robot, traj))
+}
+
+/// Runs `ftarm recording`.
+pub fn run(a: &RecordingArgs) -> Result<()> {
+    let (robot, traj) = prepare(a)?;
     let along = measures_along(&robot, &traj, source(a));
     if let Some(path) = &a.csv {
         write_file("--csv", path, &csv(&along, &traj))?;
