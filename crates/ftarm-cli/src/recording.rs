@@ -149,13 +149,13 @@ fn read(a: &RecordingArgs, robot: &Robot) -> Result<JointTrajectory> {
         let parse = if json { from_json } else { from_csv };
         return parse(&text, path, robot, &names, outside).map_err(hint);
     }
-    let (Some(bag), Some(topic)) = (&a.bag, &a.topic) else {
+    let Some(bag) = &a.bag else {
         return Err(Error::invalid(
             "--bag",
-            "give --joint-trajectory FILE or --bag PATH --topic T",
+            "give --joint-trajectory FILE or --bag PATH",
         ));
     };
-    read_joint_states_at(bag, topic)?
+    read_joint_states_at(bag, &a.topic)?
         .trajectory(robot, &names, bag, outside)
         .map_err(hint)
 }
