@@ -25,12 +25,12 @@ fn ftarm(args: &[&str]) -> Output {
 fn refused(args: &[&str]) -> String {
     let out = ftarm(args);
     assert_eq!(out.status.code(), Some(2), "{args:?}");
-    String::from_utf8(out.stderr).unwrap()
+    String::from_utf8(out.stderr).expect("fixture")
 }
 
 fn temp(name: &str) -> std::path::PathBuf {
     let dir = std::env::temp_dir().join(format!("ftarm-recording-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::create_dir_all(&dir).expect("fixture");
     dir.join(name)
 }
 
@@ -54,22 +54,22 @@ fn k_along_a_bag_matches_the_reference_at_every_sample() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("fixture");
     assert_eq!(v["samples"], 50);
     assert_eq!(v["robot"], "Franka Emika Panda (FER)");
     // 50 messages at 100 Hz.
-    assert!((v["duration_s"].as_f64().unwrap() - 0.49).abs() < 1e-12);
+    assert!((v["duration_s"].as_f64().expect("fixture") - 0.49).abs() < 1e-12);
 
-    let panda = preset("panda").unwrap();
+    let panda = preset("panda").expect("fixture");
     let names = JointNames::Given(PANDA_NAMES.split(',').map(String::from).collect());
     let traj = read_joint_states_at(&bag, "/joint_states")
-        .unwrap()
+        .expect("fixture")
         .trajectory(&panda, &names, "bag", OutsideLimits::Refuse)
-        .unwrap();
+        .expect("fixture");
     let mut k_min = f64::INFINITY;
     for (s, q) in traj.theta().iter().enumerate() {
         let m = analyze(&Kinematics::new(&panda, q).jacobian()).measures;
-        let k = v["k"][s].as_f64().unwrap();
+        let k = v["k"][s].as_f64().expect("fixture");
         // The kernel's certified eigenvalues against full SVDs: agreement to 1e-12 relative.
         assert!(
             (k - m.k).abs() <= 1e-12 * m.k.max(1e-3),
@@ -77,12 +77,12 @@ fn k_along_a_bag_matches_the_reference_at_every_sample() {
             m.k
         );
         assert_eq!(v["worst_joint"][s], m.worst + 1, "sample {s}");
-        let i = v["isotropy"][s].as_f64().unwrap();
+        let i = v["isotropy"][s].as_f64().expect("fixture");
         assert!((i - m.isotropy).abs() <= 1e-12, "sample {s}");
         k_min = k_min.min(m.k);
-        assert_eq!(v["t"][s].as_f64().unwrap(), traj.t()[s]);
+        assert_eq!(v["t"][s].as_f64().expect("fixture"), traj.t()[s]);
     }
-    assert!((v["k_min"].as_f64().unwrap() - k_min).abs() <= 1e-12);
+    assert!((v["k_min"].as_f64().expect("fixture") - k_min).abs() <= 1e-12);
 }
 
 #[test]
@@ -93,9 +93,9 @@ fn a_csv_trajectory_and_its_csv_output() {
         "t,theta1,theta2,theta3,theta4,theta5,theta6,theta7\n\
          0,0,23,132,316,307,273,114\n0.1,1,23,132,316,307,273,114\n",
     )
-    .unwrap();
+    .expect("fixture");
     let out_csv = temp("along.csv");
-    let input_s = input.to_str().unwrap();
+    let input_s = input.to_str().expect("fixture");
     let out = ftarm(&[
         "recording",
         "--robot",
@@ -103,21 +103,21 @@ fn a_csv_trajectory_and_its_csv_output() {
         "--joint-trajectory",
         input_s,
         "--csv",
-        out_csv.to_str().unwrap(),
+        out_csv.to_str().expect("fixture"),
     ]);
     assert!(
         out.status.success(),
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let text = String::from_utf8(out.stdout).unwrap();
+    let text = String::from_utf8(out.stdout).expect("fixture");
     assert!(
         text.contains("2 samples over 0.1 s of robot 'Optimized (Table III)'"),
         "{text}"
     );
     // Eq. 18's configuration of the Table III arm: K = 0.366752 (`ftarm measure`'s test).
     let rows: Vec<String> = std::fs::read_to_string(&out_csv)
-        .unwrap()
+        .expect("fixture")
         .lines()
         .map(String::from)
         .collect();
@@ -125,10 +125,20 @@ fn a_csv_trajectory_and_its_csv_output() {
         rows[0],
         "t,k,worst_joint,isotropy,theta1_deg,theta2_deg,theta3_deg,theta4_deg,theta5_deg,theta6_deg,theta7_deg"
     );
-    let k0: f64 = rows[1].split(',').nth(1).unwrap().parse().unwrap();
+    let k0: f64 = rows[1]
+        .split(',')
+        .nth(1)
+        .expect("fixture")
+        .parse()
+        .expect("fixture");
     assert!((k0 - 0.366752).abs() < 1e-6, "{k0}");
     // K does not depend on θ1 (a base rotation): both rows have the same K.
-    let k1: f64 = rows[2].split(',').nth(1).unwrap().parse().unwrap();
+    let k1: f64 = rows[2]
+        .split(',')
+        .nth(1)
+        .expect("fixture")
+        .parse()
+        .expect("fixture");
     assert!((k0 - k1).abs() < 1e-12, "{k0} {k1}");
 
     // The output may not be the input.
@@ -144,7 +154,7 @@ fn a_csv_trajectory_and_its_csv_output() {
     assert!(e.contains("--csv"), "{e}");
     assert!(
         std::fs::read_to_string(&input)
-            .unwrap()
+            .expect("fixture")
             .starts_with("t,theta1")
     );
 }
@@ -193,21 +203,21 @@ fn bad_recordings_are_refused_by_name() {
     ]);
     assert!(e.contains("--joint-names: expected 7 names"), "{e}");
     let cut = temp("cut.mcap");
-    let bytes = std::fs::read(format!("{bag}/panda_run.mcap")).unwrap();
-    std::fs::write(&cut, &bytes[..bytes.len() / 3]).unwrap();
+    let bytes = std::fs::read(format!("{bag}/panda_run.mcap")).expect("fixture");
+    std::fs::write(&cut, &bytes[..bytes.len() / 3]).expect("fixture");
     let out_csv = temp("never.csv");
     let e = refused(&[
         "recording",
         "--robot",
         "panda",
         "--bag",
-        cut.to_str().unwrap(),
+        cut.to_str().expect("fixture"),
         "--topic",
         "/joint_states",
         "--joint-names",
         PANDA_NAMES,
         "--csv",
-        out_csv.to_str().unwrap(),
+        out_csv.to_str().expect("fixture"),
     ]);
     assert!(e.contains("is not a readable MCAP bag"), "{e}");
     assert!(!out_csv.exists(), "nothing written");

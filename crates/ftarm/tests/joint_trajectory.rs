@@ -24,20 +24,28 @@ fn bag(name: &str) -> String {
 /// `expected.json`: (t_ns, name → position) per sample, the positions parsed from Python's
 /// `repr` (shortest round trip, so the same bits).
 fn expected(name: &str) -> Vec<(u64, HashMap<String, f64>)> {
-    let text = std::fs::read_to_string(format!("{}/expected.json", bag(name))).unwrap();
-    let doc: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let text = std::fs::read_to_string(format!("{}/expected.json", bag(name))).expect("fixture");
+    let doc: serde_json::Value = serde_json::from_str(&text).expect("fixture");
     doc["samples"]
         .as_array()
-        .unwrap()
+        .expect("fixture")
         .iter()
         .map(|s| {
             let pos = s["position"]
                 .as_object()
-                .unwrap()
+                .expect("fixture")
                 .iter()
-                .map(|(n, p)| (n.clone(), p.as_str().unwrap().parse::<f64>().unwrap()))
+                .map(|(n, p)| {
+                    (
+                        n.clone(),
+                        p.as_str()
+                            .expect("fixture")
+                            .parse::<f64>()
+                            .expect("fixture"),
+                    )
+                })
                 .collect();
-            (s["t_ns"].as_u64().unwrap(), pos)
+            (s["t_ns"].as_u64().expect("fixture"), pos)
         })
         .collect()
 }
@@ -71,7 +79,7 @@ fn panda_names() -> JointNames {
 #[test]
 fn a_real_bag_reads_back_bit_for_bit() {
     for name in ["panda_run", "panda_run_zstd"] {
-        let rec = read_joint_states_at(&bag(name), "/joint_states").unwrap();
+        let rec = read_joint_states_at(&bag(name), "/joint_states").expect("fixture");
         assert!(!rec.log_times);
         assert_eq!(rec.names.len(), 9);
         assert_eq!(rec.names[0], "panda_joint1");
@@ -82,50 +90,50 @@ fn a_real_bag_reads_back_bit_for_bit() {
 
 #[test]
 fn the_folder_and_the_file_read_the_same() {
-    let folder = read_joint_states_at(&bag("panda_run"), "/joint_states").unwrap();
+    let folder = read_joint_states_at(&bag("panda_run"), "/joint_states").expect("fixture");
     let file = read_joint_states_at(
         &format!("{}/panda_run.mcap", bag("panda_run")),
         "/joint_states",
     )
-    .unwrap();
+    .expect("fixture");
     assert_eq!(folder, file);
 }
 
 #[test]
 fn joints_recorded_at_different_rates_are_held() {
-    let rec = read_joint_states_at(&bag("split_rates"), "/joint_states").unwrap();
+    let rec = read_joint_states_at(&bag("split_rates"), "/joint_states").expect("fixture");
     check_bitwise(&rec, "split_rates");
     // The fingers appear only in the third message: NaN before, held after.
     let finger = rec
         .names
         .iter()
         .position(|n| n == "panda_finger_joint1")
-        .unwrap();
+        .expect("fixture");
     assert!(rec.position[0][finger].is_nan());
     // Only the robot's joints count: the arm is complete from the first sample.
-    let panda = preset("panda").unwrap();
+    let panda = preset("panda").expect("fixture");
     let traj = rec
         .trajectory(&panda, &panda_names(), "split_rates", OutsideLimits::Refuse)
-        .unwrap();
+        .expect("fixture");
     assert_eq!(traj.len(), rec.t.len());
     // The other topic's joints are not mixed in.
     assert!(!rec.names.iter().any(|n| n == "wheel"));
-    let other = read_joint_states_at(&bag("split_rates"), "/other/joint_states").unwrap();
+    let other = read_joint_states_at(&bag("split_rates"), "/other/joint_states").expect("fixture");
     assert_eq!(other.names, ["wheel"]);
     assert_eq!(other.position[3][0], 1.5);
 }
 
 #[test]
 fn zero_stamps_fall_back_to_log_times() {
-    let rec = read_joint_states_at(&bag("zero_stamps"), "/joint_states").unwrap();
+    let rec = read_joint_states_at(&bag("zero_stamps"), "/joint_states").expect("fixture");
     assert!(rec.log_times);
     check_bitwise(&rec, "zero_stamps");
 }
 
 #[test]
 fn the_trajectory_takes_the_robots_joints_in_its_order() {
-    let rec = read_joint_states_at(&bag("panda_run"), "/joint_states").unwrap();
-    let panda = preset("panda").unwrap();
+    let rec = read_joint_states_at(&bag("panda_run"), "/joint_states").expect("fixture");
+    let panda = preset("panda").expect("fixture");
     // Given in reverse order: columns follow the names, not the recording's order.
     let mut reversed: Vec<String> = (1..=7).map(|i| format!("panda_joint{i}")).collect();
     reversed.reverse();
@@ -136,7 +144,7 @@ fn the_trajectory_takes_the_robots_joints_in_its_order() {
             "bag",
             OutsideLimits::Allow,
         )
-        .unwrap();
+        .expect("fixture");
     let want = expected("panda_run");
     for (k, q) in traj.theta().iter().enumerate() {
         for (i, &qi) in q.iter().enumerate() {
@@ -150,8 +158,8 @@ fn the_trajectory_takes_the_robots_joints_in_its_order() {
 
 #[test]
 fn names_that_do_not_match_are_refused_by_name() {
-    let rec = read_joint_states_at(&bag("panda_run"), "/joint_states").unwrap();
-    let panda = preset("panda").unwrap();
+    let rec = read_joint_states_at(&bag("panda_run"), "/joint_states").expect("fixture");
+    let panda = preset("panda").expect("fixture");
     // The preset names no joints: the message says so and asks for the names.
     let e = rec
         .trajectory(
@@ -160,7 +168,7 @@ fn names_that_do_not_match_are_refused_by_name() {
             "run.mcap",
             OutsideLimits::Refuse,
         )
-        .unwrap_err()
+        .expect_err("refused")
         .to_string();
     assert!(e.contains("run.mcap"), "{e}");
     assert!(e.contains("joint 1 (theta1)"), "{e}");
@@ -176,7 +184,7 @@ fn names_that_do_not_match_are_refused_by_name() {
             "run.mcap",
             OutsideLimits::Refuse,
         )
-        .unwrap_err()
+        .expect_err("refused")
         .to_string();
     assert!(e.contains("joint 4 (fr3_joint4)"), "{e}");
     assert!(!e.contains("joint 3 ("), "{e}");
@@ -185,7 +193,7 @@ fn names_that_do_not_match_are_refused_by_name() {
     for (i, j) in spec.joints.iter_mut().enumerate() {
         j.name = Some(format!("panda_joint{}", i + 1));
     }
-    let named = Robot::new(spec).unwrap();
+    let named = Robot::new(spec).expect("fixture");
     let traj = rec
         .trajectory(
             &named,
@@ -193,14 +201,14 @@ fn names_that_do_not_match_are_refused_by_name() {
             "run.mcap",
             OutsideLimits::Refuse,
         )
-        .unwrap();
+        .expect("fixture");
     assert_eq!(traj.len(), 50);
 }
 
 #[test]
 fn a_wrong_topic_names_the_topics_there() {
     let e = read_joint_states_at(&bag("split_rates"), "/joint_state")
-        .unwrap_err()
+        .expect_err("refused")
         .to_string();
     assert!(e.contains("'/joint_state'"), "{e}");
     assert!(
@@ -212,10 +220,10 @@ fn a_wrong_topic_names_the_topics_there() {
 #[test]
 fn truncated_and_corrupt_bags_are_refused() {
     let file = format!("{}/panda_run_zstd.mcap", bag("panda_run_zstd"));
-    let bytes = std::fs::read(&file).unwrap();
+    let bytes = std::fs::read(&file).expect("fixture");
     for cut in [0, 7, 100, bytes.len() / 2, bytes.len() - 9] {
         let e = read_joint_states(&bytes[..cut], "cut.mcap", "/joint_states")
-            .unwrap_err()
+            .expect_err("refused")
             .to_string();
         assert!(e.starts_with("cut.mcap"), "cut at {cut}: {e}");
     }
@@ -237,7 +245,7 @@ fn truncated_and_corrupt_bags_are_refused() {
             "flip at {i}"
         );
     }
-    let e = read_joint_states(b"not a bag at all", "x.mcap", "/joint_states").unwrap_err();
+    let e = read_joint_states(b"not a bag at all", "x.mcap", "/joint_states").expect_err("refused");
     assert!(e.to_string().contains("is not a readable MCAP bag"), "{e}");
 }
 
@@ -246,7 +254,7 @@ fn every_flipped_byte_of_an_uncompressed_bag_is_handled() {
     // Uncompressed messages carry no CRC: a flip inside a message decodes to other values or
     // to an error — never a panic or an unbounded allocation (lengths are checked).
     let file = format!("{}/panda_run.mcap", bag("panda_run"));
-    let bytes = std::fs::read(&file).unwrap();
+    let bytes = std::fs::read(&file).expect("fixture");
     for i in (0..bytes.len()).step_by(3) {
         let mut b = bytes.clone();
         b[i] ^= 0xff;
@@ -256,7 +264,7 @@ fn every_flipped_byte_of_an_uncompressed_bag_is_handled() {
 
 #[test]
 fn csv_by_joint_names_in_any_order() {
-    let panda = preset("panda").unwrap();
+    let panda = preset("panda").expect("fixture");
     let csv = "# a recorded run\nt,theta2,theta1,theta3,theta4,theta5,theta6,theta7\n\
                0,10,0,0,-90,0,90,45\n0.5, 20 ,5,0,-90,0,90,45\n\n1.0,30,10,0,-90,0,90,45\n";
     let traj = from_csv(
@@ -266,7 +274,7 @@ fn csv_by_joint_names_in_any_order() {
         &JointNames::Robot,
         OutsideLimits::Refuse,
     )
-    .unwrap();
+    .expect("fixture");
     assert_eq!(traj.t(), [0.0, 0.5, 1.0]);
     assert_eq!(traj.theta()[1][0], 5f64.to_radians());
     assert_eq!(traj.theta()[1][1], 20f64.to_radians());
@@ -275,7 +283,7 @@ fn csv_by_joint_names_in_any_order() {
 
 #[test]
 fn csv_and_json_errors_name_the_place() {
-    let panda = preset("panda").unwrap();
+    let panda = preset("panda").expect("fixture");
     let r = |csv: &str| {
         from_csv(
             csv,
@@ -284,7 +292,7 @@ fn csv_and_json_errors_name_the_place() {
             &JointNames::Robot,
             OutsideLimits::Refuse,
         )
-        .unwrap_err()
+        .expect_err("refused")
         .to_string()
     };
     let head = "t,theta1,theta2,theta3,theta4,theta5,theta6,theta7\n";
@@ -328,31 +336,35 @@ fn csv_and_json_errors_name_the_place() {
             OutsideLimits::Refuse,
         )
     };
-    let ok = j(r#"{"t":[0,1],"theta_deg":[[0,0,0,-90,0,90,45],[1,0,0,-90,0,90,45]]}"#).unwrap();
+    let ok =
+        j(r#"{"t":[0,1],"theta_deg":[[0,0,0,-90,0,90,45],[1,0,0,-90,0,90,45]]}"#).expect("fixture");
     assert_eq!(ok.theta()[1][0], 1f64.to_radians());
-    let e = j(r#"{"t":[0,1],"theta_deg":[[0,0,0,-90,0,90,45],[1,0,0,-90,0,90]]}"#).unwrap_err();
+    let e = j(r#"{"t":[0,1],"theta_deg":[[0,0,0,-90,0,90,45],[1,0,0,-90,0,90]]}"#)
+        .expect_err("refused");
     assert!(
         e.to_string()
             .contains("run.json: theta_deg[1]: holds 6 angles, expected 7"),
         "{e}"
     );
-    let e = j(r#"{"t":[0,1],"theta":[]}"#).unwrap_err().to_string();
+    let e = j(r#"{"t":[0,1],"theta":[]}"#)
+        .expect_err("refused")
+        .to_string();
     assert!(e.contains("run.json") && e.contains("theta"), "{e}");
     let named = j(
         r#"{"t":[0,1],"joints":["theta7","theta6","theta5","theta4","theta3","theta2","theta1"],
                      "theta_deg":[[45,90,0,-90,0,0,0],[45,90,0,-90,0,0,2]]}"#,
     )
-    .unwrap();
+    .expect("fixture");
     assert_eq!(named.theta()[1][0], 2f64.to_radians());
 }
 
 #[test]
 fn given_names_are_checked() {
-    let panda = preset("panda").unwrap();
+    let panda = preset("panda").expect("fixture");
     let few = JointNames::Given(vec!["a".into(); 3]);
     assert!(
         few.check(&panda, "joint_names")
-            .unwrap_err()
+            .expect_err("refused")
             .to_string()
             .contains("expected 7 names")
     );
@@ -361,7 +373,10 @@ fn given_names_are_checked() {
             .map(String::from)
             .to_vec(),
     );
-    let e = dup.check(&panda, "joint_names").unwrap_err().to_string();
+    let e = dup
+        .check(&panda, "joint_names")
+        .expect_err("refused")
+        .to_string();
     assert!(
         e.contains("joint_names[6]: 'a' is also joint_names[0]"),
         "{e}"
@@ -369,7 +384,7 @@ fn given_names_are_checked() {
     let t = JointTrajectory::new(
         &panda,
         vec![0.0],
-        vec![vec![0.0; 7]],
+        &[vec![0.0; 7]],
         "x",
         OutsideLimits::Allow,
     );

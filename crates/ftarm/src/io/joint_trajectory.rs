@@ -133,7 +133,7 @@ impl JointTrajectory {
     pub fn new(
         robot: &Robot,
         t: Vec<f64>,
-        theta: Vec<Vec<f64>>,
+        theta: &[Vec<f64>],
         what: &str,
         outside: OutsideLimits,
     ) -> Result<Self> {
@@ -159,7 +159,7 @@ impl JointTrajectory {
             ));
         }
         let mut admitted = Vec::with_capacity(theta.len());
-        for (k, (&tk, q)) in t.iter().zip(&theta).enumerate() {
+        for (k, (&tk, q)) in t.iter().zip(theta).enumerate() {
             let sample = format!("{what}: sample {k} (t = {} s)", shown(tk));
             if !tk.is_finite() {
                 return Err(Error::invalid(sample, "the time is not finite"));

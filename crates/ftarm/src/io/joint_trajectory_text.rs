@@ -174,9 +174,9 @@ fn finish(
     source: &str,
     outside: OutsideLimits,
 ) -> Result<JointTrajectory> {
-    let theta = theta_deg
+    let theta: Vec<Vec<f64>> = theta_deg
         .into_iter()
         .map(|q| q.into_iter().map(f64::to_radians).collect())
         .collect();
-    JointTrajectory::new(robot, t, theta, source, outside)
+    JointTrajectory::new(robot, t, &theta, source, outside)
 }

@@ -75,11 +75,11 @@ impl Recording {
             .unwrap_or(self.t.len());
         let t0 = self.t.get(first).copied().unwrap_or(0.0);
         let t = self.t[first..].iter().map(|&t| t - t0).collect();
-        let theta = self.position[first..]
+        let theta: Vec<Vec<f64>> = self.position[first..]
             .iter()
             .map(|p| columns.iter().map(|&c| p[c]).collect())
             .collect();
-        JointTrajectory::new(robot, t, theta, source, outside)
+        JointTrajectory::new(robot, t, &theta, source, outside)
     }
 }
 
