@@ -684,7 +684,7 @@ fn every_command_validates_good_arguments_and_names_the_one_bad_one() {
         );
     }
     eprintln!("all: {total:?}");
-    assert_eq!(counts.len(), 15);
+    assert_eq!(counts.len(), 16);
     assert!(
         total.reached_validation * 2 > total.cases,
         "most cases reach validation: {total:?}"

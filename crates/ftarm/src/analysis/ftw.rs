@@ -212,21 +212,6 @@ pub struct FtwCell {
     pub lost: Vec<u32>,
 }
 
-impl crate::study::unit_check::UnitCheck for FtwCell {
-    fn check(&self) -> std::result::Result<(), String> {
-        if self.ftw > self.reach {
-            return Err(format!("ftw = {} exceeds reach = {}", self.ftw, self.reach));
-        }
-        if let Some((f, l)) = self.lost.iter().enumerate().find(|(_, l)| **l > self.reach) {
-            return Err(format!("lost[{f}] = {l} exceeds reach = {}", self.reach));
-        }
-        if self.lost.iter().any(|&l| l > self.reach - self.ftw) && self.reach > 0 {
-            return Err("a joint loses a pose counted in FTW".into());
-        }
-        Ok(())
-    }
-}
-
 /// The grid: its centre, half-width R (m) and cells per side.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct FtwGrid {

@@ -70,3 +70,19 @@ impl Study for FtwStudy {
         Ok(FtwResult::new(&self.robot, &self.config, units))
     }
 }
+
+/// A cell's counts are consistent: FTW(A) ⊆ W(A), and a joint loses only poses outside FTW(A).
+impl super::unit_check::UnitCheck for FtwCell {
+    fn check(&self) -> std::result::Result<(), String> {
+        if self.ftw > self.reach {
+            return Err(format!("ftw = {} exceeds reach = {}", self.ftw, self.reach));
+        }
+        if let Some((f, l)) = self.lost.iter().enumerate().find(|(_, l)| **l > self.reach) {
+            return Err(format!("lost[{f}] = {l} exceeds reach = {}", self.reach));
+        }
+        if self.lost.iter().any(|&l| l > self.reach - self.ftw) && self.reach > 0 {
+            return Err("a joint loses a pose counted in FTW".into());
+        }
+        Ok(())
+    }
+}
