@@ -1,5 +1,5 @@
 //! The application: [`FtApp`] holds the arm, the panels and the 3D view; each frame is
-//! `logic` (stepper, runs, files received) → `ui` (panels) → status ([`frame`], [`status`]).
+//! `logic` (stepper, runs, files received) → `ui` (panels) → status (`frame.rs`, `status.rs`).
 
 mod frame;
 mod status;

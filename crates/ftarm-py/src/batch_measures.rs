@@ -1,6 +1,6 @@
 //! Batches on the fast kernel with the GIL released: J (eq. 1) and the end-effector pose of
 //! every configuration from the kernel's closed-form chain ([`ftarm::kernel::Chain`]), and
-//! the fast measures (fσm, K, F, σ₁…σ₆, I, σave: [`ftarm::kernel::fast_measures`]) of every
+//! the fast measures (fσm, K, F, σ₁…σ₆, I, σave: [`mod@ftarm::kernel::fast_measures`]) of every
 //! configuration or of every Jacobian a caller brings. Rows are spread over the pool of
 //! `threads=` in chunks; each chunk reuses one evaluation buffer.
 

@@ -8,7 +8,7 @@
 //!
 //! Accuracy: fσm, K and σ₆ as the kernel's (1e-10 relative / 1e-12 absolute against the
 //! reference); σ₁…σ₅ from eigenvalues of G carry ≈ ε·tr G / (2σ_i) absolutely (see
-//! `sigma_ave`). [`k_of_columns`] is [`super::failure::k_only`], the routine behind
+//! `sigma_ave`). [`k_of_columns`] is `kernel::failure::k_only`, the routine behind
 //! [`super::FaultKernel::k`], so a Jacobian taken from [`super::Chain`] gives K bit for bit.
 
 use super::chain::Column;
