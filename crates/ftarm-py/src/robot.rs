@@ -162,7 +162,8 @@ fn limit_pairs(limits: &Bound<'_, PyAny>) -> PyResult<Vec<Option<[f64; 2]>>> {
 impl PyRobot {
     /// A shipped robot (`ftarm.PRESETS`): the paper's "pa10" (Table I), "modified" (Table II,
     /// a2 = a4 = 2 m, d7 = 1 m) and "optimized" (Table III, d7 = 1.1 m, home = the design
-    /// configuration of eq. 18), and the 7-joint arms "panda" (Franka Emika Panda), "fr3"
+    /// configuration of eq. 18), "planar3r" (a planar 3R of 1 m links, the failure-tolerant
+    /// workspace papers' arm), and the 7-joint arms "panda" (Franka Emika Panda), "fr3"
     /// (Franka Research 3), "iiwa7" and "iiwa14" (KUKA LBR iiwa 7 R800, 14 R820), "gen3"
     /// (Kinova Gen3), "jaco2_7dof" (Kinova Jaco2 j2s7s300), "sawyer" (Rethink Sawyer),
     /// "baxter_left" (one Baxter arm), "xarm7" (UFACTORY xArm 7) and "wam7" (Barrett WAM).

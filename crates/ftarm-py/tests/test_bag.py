@@ -59,11 +59,16 @@ def test_a_fresh_bag_reads_back_bit_for_bit(tmp_path):
 
     robot = ftarm.Robot.preset("panda")
     names = list(reversed(ARM))
-    got = ftarm.read_bag(str(tmp_path / "run"), "/joint_states", robot, joint_names=names)
+    # Reversed, the angles fall outside the Panda's limits: allowed here, kept as recorded.
+    got = ftarm.read_bag(
+        str(tmp_path / "run"), "/joint_states", robot, joint_names=names, allow_outside_limits=True
+    )
     assert got["theta"].shape == (30, 7)
     assert np.array_equal(got["theta"].view(np.uint64), q[:, ::-1].copy().view(np.uint64))
-    # The robot's K along the run, at kernel speed.
-    assert robot.k(got["theta"]).shape == (30,)
+    # In the robot's own order the run is inside the limits, and K along it is the kernel's.
+    inside = ftarm.read_bag(str(tmp_path / "run"), "/joint_states", robot, joint_names=ARM)
+    assert np.array_equal(inside["theta"].view(np.uint64), q.view(np.uint64))
+    assert robot.k(inside["theta"]).shape == (30,)
 
 
 def test_names_and_corruption_raise_value_error(tmp_path):
