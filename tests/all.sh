@@ -55,7 +55,7 @@ fi
 step "cargo clippy --workspace --all-targets -- -D warnings"
 cargo clippy --workspace --all-targets -- -D warnings
 
-step "the core's dependencies: nalgebra, serde, serde_json, rand, rayon and nothing of a UI"
+step "the core's dependency contract (tests/core_deps.sh: the listed crates, nothing of a UI)"
 bash tests/core_deps.sh
 
 step "cargo test --workspace --all-targets"
