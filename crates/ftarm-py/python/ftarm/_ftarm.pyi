@@ -38,6 +38,8 @@ __all__ = [
     "measures_of_jacobian",
     "volume",
     "compare",
+    "ftw",
+    "read_bag",
     "_panic_for_tests",
     "PRESETS",
     "PanicException",
