@@ -12,7 +12,7 @@ use ftarm::kernel::FaultKernel;
 use ftarm::model::joint_angles::OutsideLimits;
 use ftarm::model::robot::Robot;
 
-use crate::args::{ChainArgs, flag_named, print_json};
+use crate::args::{ChainArgs, print_json};
 use crate::out::outln;
 use crate::progress::write_file;
 
@@ -126,28 +126,18 @@ fn read(a: &RecordingArgs, robot: &Robot) -> Result<JointTrajectory> {
         Some(text) => JointNames::Given(text.split(',').map(|s| s.trim().to_owned()).collect()),
         None => JointNames::Robot,
     };
-    names
-        .check(robot, "joint_names")
-        .map_err(flag_named_indexed)?;
+    // Before the bag is read: the names alone can be wrong.
+    names.check(robot)?;
     let outside = if a.allow_outside_limits {
         OutsideLimits::Allow
     } else {
         OutsideLimits::Refuse
     };
-    let hint = |e: Error| match e {
-        Error::Invalid { what, why } => Error::Invalid {
-            what,
-            why: why
-                .replace("(joint_names)", "(--joint-names)")
-                .replace("allow it explicitly", "--allow-outside-limits"),
-        },
-        other => other,
-    };
     if let Some(path) = &a.joint_trajectory {
         let text = ftarm::file::read_limited(path, "joint trajectory", MAX_TEXT_BYTES)?;
         let json = text.trim_start().starts_with('{');
         let parse = if json { from_json } else { from_csv };
-        return parse(&text, path, robot, &names, outside).map_err(hint);
+        return parse(&text, path, robot, &names, outside);
     }
     let Some(bag) = &a.bag else {
         return Err(Error::invalid(
@@ -155,20 +145,7 @@ fn read(a: &RecordingArgs, robot: &Robot) -> Result<JointTrajectory> {
             "give --joint-trajectory FILE or --bag PATH",
         ));
     };
-    read_joint_states_at(bag, &a.topic)?
-        .trajectory(robot, &names, bag, outside)
-        .map_err(hint)
-}
-
-/// `joint_names[3]` → `--joint-names[3]`, `joint_names` → `--joint-names`.
-fn flag_named_indexed(e: Error) -> Error {
-    match e {
-        Error::Invalid { what, why } if what.starts_with("joint_names") => Error::Invalid {
-            what: what.replacen("joint_names", "--joint-names", 1),
-            why,
-        },
-        other => flag_named(other),
-    }
+    read_joint_states_at(bag, &a.topic)?.trajectory(robot, &names, bag, outside)
 }
 
 /// K, F and I at every sample, by the fast kernel.

@@ -141,6 +141,30 @@ fn a_csv_trajectory_and_its_csv_output() {
         .expect("fixture");
     assert!((k0 - k1).abs() < 1e-12, "{k0} {k1}");
 
+    // A sample outside the limits: the file is named as given (not spelled as an option) and
+    // the switch that allows it as the CLI spells it.
+    let outside = temp("my_run.csv");
+    std::fs::write(
+        &outside,
+        "t,theta1,theta2,theta3,theta4,theta5,theta6,theta7\n0,0,0,0,-90,0,90,45\n1,0,0,0,10,0,90,45\n",
+    )
+    .expect("fixture");
+    let outside_s = outside.to_str().expect("fixture");
+    let e = refused(&[
+        "recording",
+        "--robot",
+        "panda",
+        "--joint-trajectory",
+        outside_s,
+    ]);
+    assert!(
+        e.starts_with(&format!(
+            "error: {outside_s}: sample 1 (t = 1 s): joint 4 at 10°"
+        )),
+        "{e}"
+    );
+    assert!(e.contains("(--allow-outside-limits to analyse"), "{e}");
+
     // The output may not be the input.
     let e = refused(&[
         "recording",

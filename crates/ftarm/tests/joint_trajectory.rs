@@ -363,7 +363,7 @@ fn given_names_are_checked() {
     let panda = preset("panda").expect("fixture");
     let few = JointNames::Given(vec!["a".into(); 3]);
     assert!(
-        few.check(&panda, "joint_names")
+        few.check(&panda)
             .expect_err("refused")
             .to_string()
             .contains("expected 7 names")
@@ -373,10 +373,7 @@ fn given_names_are_checked() {
             .map(String::from)
             .to_vec(),
     );
-    let e = dup
-        .check(&panda, "joint_names")
-        .expect_err("refused")
-        .to_string();
+    let e = dup.check(&panda).expect_err("refused").to_string();
     assert!(
         e.contains("joint_names[6]: 'a' is also joint_names[0]"),
         "{e}"

@@ -7,7 +7,7 @@
 //! configuration is admitted by [`Robot::admit_theta`]: finite, and inside the joint limits
 //! (moved by whole turns where one does) unless the caller allows angles outside them.
 
-use crate::error::{Error, Result, shown};
+use crate::error::{Error, Result, Words, shown};
 use crate::model::joint_angles::OutsideLimits;
 use crate::model::robot::Robot;
 
@@ -40,14 +40,16 @@ impl JointNames {
         }
     }
 
-    /// Checks a [`JointNames::Given`] list against `robot`: one name a joint, no repeats.
-    pub fn check(&self, robot: &Robot, what: &str) -> Result<()> {
+    /// Checks a [`JointNames::Given`] list against `robot`: one name a joint, no repeats. The
+    /// errors name the field `joint_names`, spelled by each front end.
+    pub fn check(&self, robot: &Robot) -> Result<()> {
         let Self::Given(names) = self else {
             return Ok(());
         };
+        let at = |i: usize| Words::field("joint_names").then(format!("[{i}]"));
         if names.len() != robot.dof() {
-            return Err(Error::invalid(
-                what,
+            return Err(Error::field(
+                "joint_names",
                 format!(
                     "expected {} names (one per joint of robot '{}'), got {}",
                     robot.dof(),
@@ -58,13 +60,13 @@ impl JointNames {
         }
         for (i, name) in names.iter().enumerate() {
             if name.trim().is_empty() {
-                return Err(Error::invalid(format!("{what}[{i}]"), "is empty"));
+                return Err(Error::field_words(at(i), Words::text("is empty")));
             }
             if let Some(j) = names[..i].iter().position(|n| n == name) {
-                return Err(Error::invalid(
-                    format!("{what}[{i}]"),
-                    format!("'{name}' is also {what}[{j}]"),
-                ));
+                let why = Words::text(format!("'{name}' is also "))
+                    .then_field("joint_names")
+                    .then(format!("[{j}]"));
+                return Err(Error::field_words(at(i), why));
             }
         }
         Ok(())
@@ -73,7 +75,7 @@ impl JointNames {
     /// For each of the robot's joints, the index of its column among `recorded`; an error
     /// names every joint that has none. `what` names the recording.
     pub fn columns(&self, robot: &Robot, recorded: &[String], what: &str) -> Result<Vec<usize>> {
-        self.check(robot, "joint_names")?;
+        self.check(robot)?;
         let mut columns = Vec::with_capacity(robot.dof());
         let mut missing = Vec::new();
         for i in 0..robot.dof() {
@@ -86,23 +88,22 @@ impl JointNames {
         if missing.is_empty() {
             return Ok(columns);
         }
-        let hint = if *self == Self::Robot && robot.spec().joints.iter().all(|j| j.name.is_none()) {
-            format!(
-                "; robot '{}' names no joints, so give the recorded names in its joint order (joint_names)",
-                robot.name()
-            )
-        } else {
-            String::new()
-        };
-        Err(Error::invalid(
-            what,
-            format!(
-                "no recorded joint for {} of robot '{}' (recorded: {}){hint}",
-                missing.join(", "),
-                robot.name(),
-                listed(recorded)
-            ),
-        ))
+        let mut why = Words::text(format!(
+            "no recorded joint for {} of robot '{}' (recorded: {})",
+            missing.join(", "),
+            robot.name(),
+            listed(recorded)
+        ));
+        if *self == Self::Robot && robot.spec().joints.iter().all(|j| j.name.is_none()) {
+            why = why
+                .then(format!(
+                    "; robot '{}' names no joints, so give the recorded names in its joint order (",
+                    robot.name()
+                ))
+                .then_field("joint_names")
+                .then(")");
+        }
+        Err(Error::field_words(Words::text(what), why))
     }
 }
 
@@ -173,7 +174,10 @@ impl JointTrajectory {
                     ),
                 ));
             }
-            admitted.push(robot.admit_theta(q, &sample, outside)?);
+            let admitted_q = robot
+                .admit_theta(q, "theta", outside)
+                .map_err(|e| in_sample(e, &sample))?;
+            admitted.push(admitted_q);
         }
         Ok(Self { t, theta: admitted })
     }
@@ -201,5 +205,16 @@ impl JointTrajectory {
     /// The duration (s) from the first sample to the last.
     pub fn duration(&self) -> f64 {
         self.t[self.t.len() - 1] - self.t[0]
+    }
+}
+
+/// An error of one sample's configuration, named by the sample (words of the recording, not a
+/// field a front end would spell as its own option); the reason keeps its fields
+/// (`allow_outside_limits`).
+fn in_sample(e: Error, sample: &str) -> Error {
+    match e {
+        Error::Field { why, .. } => Error::field_words(Words::text(sample), why),
+        Error::Invalid { why, .. } => Error::invalid(sample, why),
+        other @ Error::Io { .. } => other,
     }
 }
