@@ -2,7 +2,7 @@
 bit for bit; the robot's joints are taken in its order; bad names and corrupt bags raise
 ValueError naming what is wrong."""
 
-import shutil
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -11,31 +11,19 @@ import pytest
 import ftarm
 
 rosbags = pytest.importorskip("rosbags")
-from rosbags.rosbag2 import StoragePlugin, Writer  # noqa: E402
-from rosbags.typesys import Stores, get_typestore  # noqa: E402
+# The fixture bags' own writer (tests/bags/make_bags.py): one way to write a bag.
+sys.path.insert(0, str(Path(__file__).resolve().parents[3] / "tests" / "bags"))
+import make_bags  # noqa: E402
 
-TS = get_typestore(Stores.ROS2_JAZZY)
-JS = TS.types["sensor_msgs/msg/JointState"]
-HEADER = TS.types["std_msgs/msg/Header"]
-TIME = TS.types["builtin_interfaces/msg/Time"]
-ARM = [f"panda_joint{i}" for i in range(1, 8)]
+ARM = make_bags.ARM
 
 
 def write_bag(path: Path, positions: np.ndarray, names, t0_ns=1_000_000_000, period_ns=2_000_000):
-    if path.exists():
-        shutil.rmtree(path)
-    with Writer(path, version=9, storage_plugin=StoragePlugin.MCAP) as w:
-        c = w.add_connection("/joint_states", JS.__msgtype__, typestore=TS)
-        for k, row in enumerate(positions):
-            t = t0_ns + k * period_ns
-            msg = JS(
-                header=HEADER(stamp=TIME(sec=t // 10**9, nanosec=t % 10**9), frame_id=""),
-                name=list(names),
-                position=np.asarray(row, dtype=np.float64),
-                velocity=np.zeros(0),
-                effort=np.zeros(0),
-            )
-            w.write(c, t, TS.serialize_cdr(msg, JS.__msgtype__))
+    messages = []
+    for k, row in enumerate(positions):
+        t = t0_ns + k * period_ns
+        messages.append(("/joint_states", t, make_bags.message(t, list(names), row)))
+    return make_bags.write(path.parent, path.name, messages)
 
 
 def random_panda_run(n=30, seed=3):
