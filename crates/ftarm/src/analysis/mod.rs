@@ -10,6 +10,8 @@
 //!   grid (Figs. 5, 6, 8); [`workspace_cloud`] puts any workspace result (samples, slice,
 //!   3-D grid) in one 3-D form (the study layer's result files store one with its robot);
 //! - [`trajectory`]: §IV.B–C — max K along lines through the design point (Figs. 4 and 7);
+//! - [`survival`]: would a task have survived one locked-joint failure — the survival map of
+//!   failure time × joint, the probability of completing the task, and plans that raise it;
 //! - [`self_motion_manifold`]: the whole self-motion manifold through one configuration
 //!   ([`self_motion_manifold::ManifoldJob`]: as a resumable job).
 //!
@@ -28,6 +30,7 @@ pub mod ftw_optimize;
 pub mod optimize;
 pub mod self_motion_manifold;
 pub mod slice;
+pub mod survival;
 pub mod trajectory;
 pub mod volume;
 pub mod workspace;

@@ -16,7 +16,7 @@
 use std::fmt::Write as _;
 use std::ops::Range;
 
-use nalgebra::{Rotation3, Vector3};
+use nalgebra::Vector3;
 use serde::Serialize;
 
 use super::{AnalysisError, Arm, Control, MAX_IK_STARTS, in_range, par_map, rng_for};
@@ -27,7 +27,6 @@ use crate::solvers::ik::{NewtonOptions, Task, end_frame, newton, solve_from_star
 use crate::solvers::manifold::{AscentOptions, TraceOptions, ascend_k, loop_maxima};
 use crate::solvers::sampling::{config_distance, wrap_angle};
 use crate::spatial::frame::Frame;
-use crate::spatial::pose_error::rotation_vector;
 
 /// How K is maximised at each point.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
@@ -37,23 +36,6 @@ pub enum Mode {
     Global,
     /// On the current manifold by ∇K following from the design configuration (Fig. 7).
     Local,
-}
-
-/// The task at fraction `t` ∈ [0, 1] of the straight path from `a` to `b` (linear in
-/// position, geodesic in orientation).
-pub(crate) fn interpolate(a: &Task, b: &Task, t: f64) -> Task {
-    match (a, b) {
-        (Task::Pose(fa), Task::Pose(fb)) => {
-            let w = rotation_vector(&(fb.rotation * fa.rotation.transpose()));
-            let r = Rotation3::from_scaled_axis(w * t).into_inner() * fa.rotation;
-            Task::Pose(Frame {
-                rotation: r,
-                translation: fa.translation.lerp(&fb.translation, t),
-            })
-        }
-        (Task::Position(pa), Task::Position(pb)) => Task::Position(pa.lerp(pb, t)),
-        _ => *b,
-    }
 }
 
 /// Options of `follow_path`.
@@ -89,14 +71,7 @@ pub(crate) fn follow_path(
     to: &Task,
     opts: FollowOptions,
 ) -> Option<(Vec<f64>, f64)> {
-    let (dist, angle) = match (from, to) {
-        (Task::Pose(fa), Task::Pose(fb)) => (
-            (fb.translation - fa.translation).norm(),
-            rotation_vector(&(fb.rotation * fa.rotation.transpose())).norm(),
-        ),
-        (Task::Position(pa), Task::Position(pb)) => ((pb - pa).norm(), 0.0),
-        _ => return None,
-    };
+    let (dist, angle) = Task::distance(from, to)?;
     let substeps = ((dist / opts.substep_m).max(angle / opts.substep_rad).ceil() as usize).max(1);
     let mut theta = theta.to_vec();
     let small = AscentOptions {
@@ -104,15 +79,15 @@ pub(crate) fn follow_path(
         ..AscentOptions::default()
     };
     for s in 1..=substeps {
-        let task = interpolate(from, to, s as f64 / substeps as f64);
+        let task = Task::between(from, to, s as f64 / substeps as f64);
         let mut next = newton(arm, &task, theta.clone(), NewtonOptions::CORRECT);
         if next.is_none() {
             // Retry in finer pieces before giving up.
-            let prev = interpolate(from, to, (s - 1) as f64 / substeps as f64);
+            let prev = Task::between(from, to, (s - 1) as f64 / substeps as f64);
             let mut th = theta.clone();
             let mut ok = true;
             for q in 1..=8 {
-                let t = interpolate(&prev, &task, f64::from(q) / 8.0);
+                let t = Task::between(&prev, &task, f64::from(q) / 8.0);
                 match newton(arm, &t, th.clone(), NewtonOptions::CORRECT) {
                     Some(x) => th = x,
                     None => {

@@ -147,6 +147,11 @@ impl Chain {
         self.n
     }
 
+    /// The robot's length scale L, m.
+    pub fn length_scale(&self) -> f64 {
+        1.0 / self.inv_length
+    }
+
     /// Evaluates FK and the Jacobian at `theta` (rad, length n) into `out`.
     pub fn evaluate_into(&self, theta: &[f64], out: &mut ChainEval) {
         let n = self.n;

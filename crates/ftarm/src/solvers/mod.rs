@@ -29,7 +29,9 @@ pub mod newton;
 pub mod projector;
 pub mod reach_after_lock;
 pub mod sampling;
+pub mod path_follow;
 pub mod task;
+pub mod task_path;
 
 pub use arm::Arm;
 pub use free_joints::FreeJoints;

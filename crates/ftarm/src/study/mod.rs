@@ -17,6 +17,7 @@ pub mod partial;
 pub mod result_file;
 pub mod shard;
 pub mod slice;
+pub mod survival;
 pub mod trajectory;
 pub mod unit_check;
 pub mod volume;
