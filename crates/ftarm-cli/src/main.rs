@@ -22,6 +22,7 @@ mod selfmotion;
 mod sharding;
 mod slice;
 mod studies;
+mod survive;
 mod svg;
 mod text;
 mod theta_list;
@@ -87,6 +88,9 @@ enum Command {
     Ftw(ftw::FtwArgs),
     /// K, the worst joint and I along a recorded run: a joint trajectory (CSV, JSON) or a ROS 2 bag.
     Recording(recording::RecordingArgs),
+    /// Would a task survive one locked joint? Survival maps (failure time × joint) and P(completion) per plan.
+    #[command(allow_negative_numbers = true)]
+    Survive(survive::SurviveArgs),
     /// Merges the partial files of a sharded study (--shard I/N --partial FILE) into the single run's outputs.
     Merge(merge::MergeArgs),
 }
@@ -114,6 +118,7 @@ fn main() -> ExitCode {
         Command::Merge(a) => merge::run(a),
         Command::Compare(a) => compare::run(a),
         Command::Ftw(a) => ftw::run(a),
+        Command::Survive(a) => survive::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

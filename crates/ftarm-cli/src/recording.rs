@@ -19,18 +19,13 @@ use crate::progress::write_file;
 /// The largest CSV or JSON trajectory file read (bytes).
 const MAX_TEXT_BYTES: usize = 256 << 20;
 
-/// Arguments of `ftarm recording`.
+/// Where a recorded run comes from: a joint trajectory file or a ROS 2 bag's topic (shared by
+/// `ftarm recording` and `ftarm survive`).
 #[derive(Debug, Args)]
-pub struct RecordingArgs {
-    /// A preset (pa10, panda, iiwa7, …), a robot JSON file or a URDF file.
-    #[arg(long)]
-    pub robot: String,
-    /// The chain of a URDF robot.
-    #[command(flatten)]
-    pub chain: ChainArgs,
+pub struct RecordedRun {
     /// A joint trajectory: CSV (header `t,NAME1,…`, seconds and degrees) or JSON
     /// (`{"t": […], "theta_deg": [[…], …]}`); see docs/recordings.md.
-    #[arg(long, conflicts_with = "bag", required_unless_present = "bag")]
+    #[arg(long, conflicts_with = "bag")]
     pub joint_trajectory: Option<String>,
     /// A ROS 2 bag (MCAP): the bag's folder or its .mcap file.
     #[arg(long)]
@@ -42,6 +37,52 @@ pub struct RecordingArgs {
     /// robot file's joint names, or theta1 … thetaN).
     #[arg(long)]
     pub joint_names: Option<String>,
+}
+
+impl RecordedRun {
+    /// The file given (`--joint-trajectory` or `--bag`), if any.
+    pub fn source(&self) -> Option<&str> {
+        self.joint_trajectory.as_deref().or(self.bag.as_deref())
+    }
+
+    /// The trajectory named by `--joint-trajectory` or `--bag`/`--topic`.
+    pub fn read(&self, robot: &Robot, outside: OutsideLimits) -> Result<JointTrajectory> {
+        let names = match &self.joint_names {
+            Some(text) => {
+                JointNames::Given(text.split(',').map(|s| s.trim().to_owned()).collect())
+            }
+            None => JointNames::Robot,
+        };
+        // Before the bag is read: the names alone can be wrong.
+        names.check(robot)?;
+        if let Some(path) = &self.joint_trajectory {
+            let text = ftarm::file::read_limited(path, "joint trajectory", MAX_TEXT_BYTES)?;
+            let json = text.trim_start().starts_with('{');
+            let parse = if json { from_json } else { from_csv };
+            return parse(&text, path, robot, &names, outside);
+        }
+        let Some(bag) = &self.bag else {
+            return Err(Error::invalid(
+                "--joint-trajectory",
+                "give --joint-trajectory FILE or --bag PATH",
+            ));
+        };
+        read_joint_states_at(bag, &self.topic)?.trajectory(robot, &names, bag, outside)
+    }
+}
+
+/// Arguments of `ftarm recording`.
+#[derive(Debug, Args)]
+pub struct RecordingArgs {
+    /// A preset (pa10, panda, iiwa7, …), a robot JSON file or a URDF file.
+    #[arg(long)]
+    pub robot: String,
+    /// The chain of a URDF robot.
+    #[command(flatten)]
+    pub chain: ChainArgs,
+    /// The recorded run.
+    #[command(flatten)]
+    pub recorded: RecordedRun,
     /// Accept recorded angles outside the robot's joint limits (refused by default).
     #[arg(long)]
     pub allow_outside_limits: bool,
@@ -72,21 +113,23 @@ struct Along {
 /// The checks before any work: the output is not an input, the robot, the recording.
 pub fn prepare(a: &RecordingArgs) -> Result<(Robot, JointTrajectory)> {
     if let Some(out) = &a.csv {
-        let inputs: Vec<&str> = [a.joint_trajectory.as_deref(), a.bag.as_deref()]
-            .into_iter()
-            .flatten()
-            .collect();
+        let inputs: Vec<&str> = a.recorded.source().into_iter().collect();
         ftarm::file::refuse_overwriting_inputs(&[("--csv", out.as_str())], &inputs)?;
     }
     let robot = a.chain.load(&a.robot)?;
-    let traj = read(a, &robot)?;
+    let outside = if a.allow_outside_limits {
+        OutsideLimits::Allow
+    } else {
+        OutsideLimits::Refuse
+    };
+    let traj = a.recorded.read(&robot, outside)?;
     Ok((robot, traj))
 }
 
 /// Runs `ftarm recording`.
 pub fn run(a: &RecordingArgs) -> Result<()> {
     let (robot, traj) = prepare(a)?;
-    let along = measures_along(&robot, &traj, source(a));
+    let along = measures_along(&robot, &traj, a.recorded.source().unwrap_or_default());
     if let Some(path) = &a.csv {
         write_file("--csv", path, &csv(&along, &traj))?;
     }
@@ -111,41 +154,6 @@ pub fn run(a: &RecordingArgs) -> Result<()> {
     let i_min = along.isotropy.iter().copied().fold(f64::INFINITY, f64::min);
     outln!("I: min {i_min:.6}");
     Ok(())
-}
-
-fn source(a: &RecordingArgs) -> &str {
-    a.joint_trajectory
-        .as_deref()
-        .or(a.bag.as_deref())
-        .unwrap_or_default()
-}
-
-/// The trajectory named by `--joint-trajectory` or `--bag`/`--topic`.
-fn read(a: &RecordingArgs, robot: &Robot) -> Result<JointTrajectory> {
-    let names = match &a.joint_names {
-        Some(text) => JointNames::Given(text.split(',').map(|s| s.trim().to_owned()).collect()),
-        None => JointNames::Robot,
-    };
-    // Before the bag is read: the names alone can be wrong.
-    names.check(robot)?;
-    let outside = if a.allow_outside_limits {
-        OutsideLimits::Allow
-    } else {
-        OutsideLimits::Refuse
-    };
-    if let Some(path) = &a.joint_trajectory {
-        let text = ftarm::file::read_limited(path, "joint trajectory", MAX_TEXT_BYTES)?;
-        let json = text.trim_start().starts_with('{');
-        let parse = if json { from_json } else { from_csv };
-        return parse(&text, path, robot, &names, outside);
-    }
-    let Some(bag) = &a.bag else {
-        return Err(Error::invalid(
-            "--bag",
-            "give --joint-trajectory FILE or --bag PATH",
-        ));
-    };
-    read_joint_states_at(bag, &a.topic)?.trajectory(robot, &names, bag, outside)
 }
 
 /// K, F and I at every sample, by the fast kernel.

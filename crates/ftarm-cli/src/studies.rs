@@ -3,6 +3,7 @@
 //! study here by its name. Adding a study is its module plus one line in [`STUDIES`].
 
 use ftarm::error::Result;
+use ftarm::analysis::survival::Survival;
 use ftarm::study::Study;
 use ftarm::study::design_search::DesignSearchStudy;
 use ftarm::study::ftw::FtwStudy;
@@ -70,6 +71,7 @@ pub const STUDIES: &[Entry] = &[
     entry::<OptimizeStudy>(),
     entry::<TrajectoryStudy>(),
     entry::<FtwStudy>(),
+    entry::<Survival>(),
 ];
 
 /// The study named `name`.

@@ -323,7 +323,7 @@ fn bad_inputs_are_refused_naming_the_field() {
         ("plan", Box::new(|c| c.plans = vec![Plan::Recorded])),
         ("plan", Box::new(|c| c.plans = vec![Plan::Pinv, Plan::Pinv])),
         ("times", Box::new(|c| c.times = Some(0))),
-        ("speed_limit", Box::new(|c| c.speed_limits = Some(vec![1.0, f64::NAN, 1.0]))),
+        ("speed_limits_deg", Box::new(|c| c.speed_limits_deg = Some(vec![1.0, f64::NAN, 1.0]))),
         ("start", Box::new(|c| c.start = vec![0.0; 2])),
     ];
     for (field, edit) in cases {

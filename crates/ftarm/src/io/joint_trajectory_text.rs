@@ -132,16 +132,7 @@ pub fn from_json(
     names: &JointNames,
     outside: OutsideLimits,
 ) -> Result<JointTrajectory> {
-    let de = &mut serde_json::Deserializer::from_str(text);
-    let doc: TrajectoryJson = serde_path_to_error::deserialize(de).map_err(|e| {
-        let path = e.path().to_string();
-        let what = if path == "." {
-            source.to_owned()
-        } else {
-            format!("{source}: {path}")
-        };
-        Error::invalid(what, e.into_inner().to_string())
-    })?;
+    let doc: TrajectoryJson = super::json_document(text, source)?;
     if doc.t.len() > MAX_TRAJECTORY_SAMPLES {
         return Err(Error::invalid(
             format!("{source}: t"),

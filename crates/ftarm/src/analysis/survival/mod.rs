@@ -62,16 +62,16 @@ pub struct SurvivalConfig {
     /// How many failure times, equally spaced over the samples (ends included); `None`: every
     /// sample.
     pub times: Option<usize>,
-    /// Joint speed limits, rad/s; `None`: none.
-    pub speed_limits: Option<Vec<f64>>,
+    /// Joint speed limits, °/s; `None`: none.
+    pub speed_limits_deg: Option<Vec<f64>>,
     /// ρ of the gradient plan's ρK + I (eq. 8).
     pub rho: f64,
-    /// The gradient plan's largest self-motion per sample, rad.
-    pub gradient_step: f64,
+    /// The gradient plan's largest self-motion per sample, degrees.
+    pub gradient_step_deg: f64,
     /// Self-motion points per sample for the optimal plan.
     pub manifold_points: usize,
-    /// The optimal plan's largest change of any joint between samples, rad.
-    pub max_plan_step: f64,
+    /// The optimal plan's largest change of any joint between samples, degrees.
+    pub max_plan_step_deg: f64,
     /// How paths are followed.
     pub follow: FollowSettings,
     /// Seed of the optimal plan's inverse-kinematics starts.
@@ -94,11 +94,11 @@ impl SurvivalConfig {
             plans,
             failure_prob: None,
             times: None,
-            speed_limits: None,
+            speed_limits_deg: None,
             rho: 1.0,
-            gradient_step: 0.02,
+            gradient_step_deg: 1.0,
             manifold_points: 64,
-            max_plan_step: 0.2,
+            max_plan_step_deg: 10.0,
             follow: FollowSettings::default(),
             seed: 1,
         }
@@ -161,19 +161,19 @@ impl SurvivalConfig {
         if let Some(t) = self.times {
             in_range("times", t, 1, self.path.len().min(MAX_FAILURE_TIMES))?;
         }
-        if let Some(v) = &self.speed_limits {
-            joints("speed_limit", v)?;
+        if let Some(v) = &self.speed_limits_deg {
+            joints("speed_limits_deg", v)?;
             if let Some(i) = v.iter().position(|x| !(x.is_finite() && *x > 0.0)) {
                 return Err(Error::field(
-                    "speed_limit",
+                    "speed_limits_deg",
                     format!("joint {}: must be a positive speed, got {}", i + 1, shown(v[i])),
                 ));
             }
         }
         crate::stepper::check_rho(self.rho)?;
-        positive("gradient_step", self.gradient_step, 1.0)?;
+        positive("gradient_step_deg", self.gradient_step_deg, 45.0)?;
         in_range("manifold_points", self.manifold_points, 1, MAX_MANIFOLD_POINTS)?;
-        positive("max_plan_step", self.max_plan_step, std::f64::consts::PI)?;
+        positive("max_plan_step_deg", self.max_plan_step_deg, 180.0)?;
         let f = &self.follow;
         positive("substep", f.substep, 1.0)?;
         positive("substep_rad", f.substep_rad, 1.0)?;
@@ -288,6 +288,8 @@ pub struct Survival {
     /// Each plan's θ at every sample, or why it cannot follow the path.
     pub plans: Vec<std::result::Result<Vec<Vec<f64>>, String>>,
     limits: Vec<Interval>,
+    /// The speed limits, rad/s.
+    speed: Option<Vec<f64>>,
 }
 
 impl Survival {
@@ -300,11 +302,16 @@ impl Survival {
     ) -> std::result::Result<Self, AnalysisError> {
         config.check(&robot)?;
         let limits = physical_limits(&robot);
+        let speed = config
+            .speed_limits_deg
+            .as_ref()
+            .map(|v| v.iter().map(|x| x.to_radians()).collect());
         let mut run = Self {
             arm: Arm::new(robot),
             config,
             plans: Vec::new(),
             limits,
+            speed,
         };
         plans::check_reachable(&run)?;
         let mut done = Vec::new();
@@ -325,7 +332,7 @@ impl Survival {
             chain: self.arm.kernel.chain(),
             path: &self.config.path,
             limits: &self.limits,
-            speed: self.config.speed_limits.as_deref(),
+            speed: self.speed.as_deref(),
             settings: self.config.follow,
         }
     }
@@ -333,6 +340,11 @@ impl Survival {
     /// The joint limits, rad.
     pub fn limits(&self) -> &[Interval] {
         &self.limits
+    }
+
+    /// The joint speed limits, rad/s.
+    pub fn speed_limits(&self) -> Option<&[f64]> {
+        self.speed.as_deref()
     }
 
     /// The map entries of joint `f` … for every joint, locked at sample `k` from `theta`.

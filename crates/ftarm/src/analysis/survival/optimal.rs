@@ -16,7 +16,7 @@
 //!   solutions from `manifold_points` seeded random starts inside the limits.
 //!
 //! Two nodes of consecutive samples are joined when no joint changes by more than
-//! `max_plan_step` (wrapped for a joint that turns fully) nor faster than its speed limit.
+//! `max_plan_step_deg` (wrapped for a joint that turns fully) nor faster than its speed limit.
 //! The programme maximises Σₖ v, ties going to the least joint motion, and may start
 //! anywhere on the first sample's manifolds (the arm self-moves there before the task).
 
@@ -145,8 +145,8 @@ fn programme(
     }
     let Some((_, mut i)) = top else {
         return Err(format!(
-            "no continuous plan joins the self-motion points of every sample; raise max_plan_step ({:.2}°) or manifold_points ({})",
-            run.config.max_plan_step.to_degrees(),
+            "no continuous plan joins the self-motion points of every sample; raise max_plan_step_deg ({}) or manifold_points ({})",
+            run.config.max_plan_step_deg,
             run.config.manifold_points
         ));
     };
@@ -176,11 +176,9 @@ fn joined(run: &Survival, a: &Node, b: &Node, dt: f64) -> Option<f64> {
             d = d.min(2.0 * PI - d);
         }
         let too_fast = run
-            .config
-            .speed_limits
-            .as_ref()
+            .speed_limits()
             .is_some_and(|v| d > v[i] * dt * (1.0 + 1e-9));
-        if !same_plan && (d > run.config.max_plan_step || too_fast) {
+        if !same_plan && (d > run.config.max_plan_step_deg.to_radians() || too_fast) {
             return None;
         }
         largest = largest.max(d);

@@ -173,7 +173,7 @@ fn objective_gradient(run: &Survival, theta: &[f64], eval: &mut ChainEval) -> Ve
 }
 
 /// The gradient plan's self-motion at `theta`: (I − J⁺J)∇(ρK + I) scaled to at most
-/// `gradient_step` rad, halved (up to three times) until ρK + I rises at first order along it.
+/// `gradient_step_deg`, halved (up to three times) until ρK + I rises at first order along it.
 fn gradient_step(run: &Survival, theta: &[f64], eval: &mut ChainEval) -> Option<Vec<f64>> {
     let g = objective_gradient(run, theta, eval);
     let j = run.config.path.space.jacobian(&run.arm.robot, theta);
@@ -184,7 +184,7 @@ fn gradient_step(run: &Survival, theta: &[f64], eval: &mut ChainEval) -> Option<
     if !(biggest.is_finite() && biggest > 0.0) {
         return None;
     }
-    let mut scale = (run.config.gradient_step / biggest).min(1.0);
+    let mut scale = (run.config.gradient_step_deg.to_radians() / biggest).min(1.0);
     let before = objective(run, theta, eval);
     for _ in 0..4 {
         let delta: Vec<f64> = pg.iter().map(|x| x * scale).collect();
