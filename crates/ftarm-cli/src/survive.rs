@@ -16,7 +16,7 @@ use ftarm::solvers::task_path::TaskPath;
 use ftarm::study::merge::Merged;
 use ftarm::task_space::TaskSpace;
 
-use crate::args::{DesignArgs, RunOptions, finite_f64, print_json};
+use crate::args::{DesignArgs, RunOptions, finite_f64, flag_named, print_json};
 use crate::out::outln;
 use crate::recording::RecordedRun;
 use crate::sharding::{Outputs, run_study};
@@ -225,7 +225,7 @@ fn checked(a: &SurviveArgs) -> Result<(SurvivalConfig, Robot, Outputs)> {
         ));
     }
     let space = match &a.task {
-        Some(t) => TaskSpace::parse(t)?,
+        Some(t) => TaskSpace::parse(t).map_err(flag_named)?,
         None if TaskSpace::Planar.check(&robot).is_ok() => TaskSpace::Planar,
         None => TaskSpace::Pose,
     };
@@ -245,7 +245,7 @@ fn checked(a: &SurviveArgs) -> Result<(SurvivalConfig, Robot, Outputs)> {
         seed: a.run.seed,
         ..SurvivalConfig::new(path, start, recorded)
     };
-    config.check(&robot)?;
+    config.check(&robot).map_err(flag_named)?;
     let out = Outputs {
         json: a.json,
         csv: a.csv.clone(),
@@ -263,7 +263,7 @@ pub fn run(a: &SurviveArgs) -> Result<()> {
     let study = crate::progress::with_progress("survive: plans", a.run.threads, |c| {
         Survival::prepare(robot, config, c)
     })
-    .map_err(|e| path_named(e, a))?;
+    .map_err(|e| path_named(flag_named(e), a))?;
     let Some(res) = run_study(&study, &a.run, &mut out, |s, c| {
         let rows = s.rows(0..s.units(), c)?;
         Ok(s.result(rows.into_iter().map(Some).collect())?)
@@ -386,7 +386,7 @@ fn plot(run: &Survival, res: &SurvivalResult) -> String {
         let w = cw / times.len() as f64;
         for (f, row) in plan.map.iter().enumerate() {
             for (k, e) in row.iter().enumerate() {
-                let colour = if e.completed { "#1a9850" } else { "#d73027" };
+                let colour = if e.completed { "#4575b4" } else { "#f08a24" };
                 let _ = writeln!(
                     s,
                     r#"<rect x="{:.2}" y="{:.2}" width="{:.2}" height="22" fill="{colour}"/>"#,
@@ -433,6 +433,16 @@ fn plot(run: &Survival, res: &SurvivalResult) -> String {
             shown(t1)
         );
     }
+    let ly = height - 24.0;
+    let _ = writeln!(
+        s,
+        r##"<rect x="{left}" y="{}" width="14" height="14" fill="#4575b4"/><text x="{}" y="{ly}">completed</text><rect x="{}" y="{}" width="14" height="14" fill="#f08a24"/><text x="{}" y="{ly}">failed (joint locked at that time)</text>"##,
+        ly - 12.0,
+        left + 20.0,
+        left + 110.0,
+        ly - 12.0,
+        left + 130.0
+    );
     s.push_str("</svg>\n");
     s
 }

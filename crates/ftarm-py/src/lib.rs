@@ -38,6 +38,7 @@ pub mod selfmotion;
 pub mod studies;
 pub mod study;
 pub mod study_layer;
+pub mod survive;
 pub mod to_python;
 
 use pyo3::prelude::*;
@@ -80,6 +81,7 @@ fn ftarm_py(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(compare::compare, m)?)?;
     m.add_function(wrap_pyfunction!(ftw::ftw, m)?)?;
     m.add_function(wrap_pyfunction!(bag::read_bag, m)?)?;
+    m.add_function(wrap_pyfunction!(survive::survive, m)?)?;
     m.add_function(wrap_pyfunction!(_panic_for_tests, m)?)?;
     m.add("PRESETS", robot::preset_keys())?;
     m.add(

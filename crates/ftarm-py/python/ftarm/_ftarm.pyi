@@ -40,6 +40,7 @@ __all__ = [
     "compare",
     "ftw",
     "read_bag",
+    "survive",
     "_panic_for_tests",
     "PRESETS",
     "PanicException",
@@ -325,3 +326,30 @@ def read_bag(
     allow_outside_limits: bool = False,
 ) -> Dict[str, Any]:
     """The joint states on a topic of a ROS 2 bag (MCAP) as numpy arrays."""
+
+def survive(
+    robot: Robot,
+    *,
+    path: Optional[Any] = None,
+    t: Optional[Any] = None,
+    joint_path: Optional[Any] = None,
+    line: Optional[Tuple[float, float, float]] = None,
+    arc: Optional[Tuple[float, float, float, float]] = None,
+    arc_axis: Optional[Tuple[float, float, float]] = None,
+    duration: float = 1.0,
+    samples: int = 101,
+    theta: Optional[Any] = None,
+    task: Optional[str] = None,
+    plan: str = "all",
+    failure_prob: Optional[Sequence[float]] = None,
+    times: Optional[int] = None,
+    speed_limits_deg: Optional[Sequence[float]] = None,
+    rho: float = 1.0,
+    gradient_step_deg: float = 1.0,
+    manifold_points: int = 64,
+    max_plan_step_deg: float = 10.0,
+    seed: int = 1,
+    threads: Optional[int] = None,
+    progress: _Progress = None,
+) -> Dict[str, Any]:
+    """Would a task survive one locked-joint failure? Survival maps and P per plan."""
