@@ -105,6 +105,11 @@ impl Files {
             "t,theta1,theta2,theta3,theta4,theta5,theta6,theta7\n0,0,0,0,0,0,0,0\n0.1,1,1,1,1,1,1,1\n",
         )
         .expect("joint trajectory");
+        std::fs::write(
+            dir.join("path.csv"),
+            "t,x,y,z,qw,qx,qy,qz\n0,0.3,0,0.5,1,0,0,0\n1,0.3,0.1,0.5,1,0,0,0\n",
+        )
+        .expect("task path");
         std::fs::write(dir.join("broken.json"), "{\"name\": \"x\", \"joints\": [").expect("json");
         std::fs::write(dir.join("arm.urdf"), urdf_arm()).expect("urdf");
         // A real partial file for `merge` (one optimize start, the whole study as one shard).
@@ -242,6 +247,19 @@ fn good_values(opt: &Opt, files: &Files) -> Option<Vec<String>> {
         )]),
         "topic" => v(&["/joint_states"]),
         "joint-names" => v(&["theta1,theta2,theta3,theta4,theta5,theta6,theta7"]),
+        "line" => v(&["0.1,0,0", "0,0.05,-0.05"]),
+        "arc" => v(&["0,0.1,0,30", "0.05,0,0,-45"]),
+        "arc-axis" => v(&["0,0,1", "1,0,0"]),
+        "duration" => v(&["1", "2.5"]),
+        "samples" => v(&["2", "21"]),
+        "path" => Some(vec![files.path("path.csv")]),
+        "plan" => v(&["all", "pinv", "pinv,optimal"]),
+        "failure-prob" => v(&["1,1,1,1,1,1,1", "0,1,2,3,4,5,6"]),
+        "times" => v(&["1", "2"]),
+        "speed-limits-deg" => v(&["90,90,90,90,90,90,90"]),
+        "gradient-step-deg" => v(&["1", "0.5"]),
+        "manifold-points" => v(&["1", "64"]),
+        "max-plan-step-deg" => v(&["10", "1"]),
         _ => None,
     }
 }
@@ -332,6 +350,18 @@ fn bad_values(cmd: &str, opt: &Opt, files: &Files) -> Vec<String> {
             "",
             "theta1,theta1,theta3,theta4,theta5,theta6,theta7",
         ]),
+        (_, "line") => v(&["1,2", "x", "NaN,0,0"]),
+        (_, "arc") => v(&["0,0,0", "0,0,0,0", "x,0,0,1"]),
+        (_, "duration") => v(&["0", "-1", "NaN"]),
+        (_, "samples") => v(&["0", "1", "200000", "x"]),
+        (_, "path") => vec!["/nonexistent/path.csv".into(), files.path("five-rows.txt")],
+        (_, "plan") => v(&["fastest", "", "pinv,pinv"]),
+        (_, "failure-prob") => v(&["1,1", "1,1,1,1,1,1,-1", "0,0,0,0,0,0,0", "x"]),
+        (_, "times") => v(&["0", "x"]),
+        (_, "speed-limits-deg") => v(&["0,1,1,1,1,1,1", "1,1"]),
+        (_, "gradient-step-deg") => v(&["0", "NaN", "90"]),
+        (_, "manifold-points") => v(&["0", "5000", "x"]),
+        (_, "max-plan-step-deg") => v(&["0", "NaN", "181"]),
         ("slice", "orientations") => v(&["0", "1025", "x"]),
         ("volume", "resolution") => v(&["1", "65", "x"]),
         ("volume", "orientations") => v(&["0", "1025", "x"]),
@@ -432,6 +462,7 @@ fn validate(command: &Command) -> ftarm::error::Result<()> {
         Command::Compare(a) => compare::prepare(a).map(|_| ()),
         Command::Ftw(a) => ftw::prepare(a).map(|_| ()),
         Command::Recording(a) => crate::recording::prepare(a).map(|_| ()),
+        Command::Survive(a) => crate::survive::prepare(a).map(|_| ()),
         Command::Merge(a) => {
             check_plot_path(a.plot.as_deref())?;
             let parts = match &a.status {
@@ -495,6 +526,40 @@ fn agree(command: &str, args: &mut Vec<String>, bad: Option<&str>, files: &Files
             if !has(args, "--joint-trajectory") {
                 args.extend(["--joint-trajectory".to_owned(), files.path("run.csv")]);
             }
+        }
+    }
+    // survive follows one task: the bad one if a task option is bad, else the first given
+    // (a line if none); a recorded task starts where it was recorded (no --theta-deg), and
+    // the fuzzed robots do not match the bag's joint names unless the bag is the bad value.
+    if command == "survive" {
+        let sources = ["--line", "--arc", "--path", "--joint-trajectory", "--bag"];
+        let mut keep = sources
+            .into_iter()
+            .find(|s| bad == Some(*s))
+            .or((bad == Some("--joint-names")).then_some("--joint-trajectory"))
+            .or_else(|| {
+                sources
+                    .into_iter()
+                    .find(|s| has(args, s) && *s != "--bag")
+            });
+        let recorded = |k: Option<&str>| matches!(k, Some("--joint-trajectory" | "--bag"));
+        if recorded(keep) && bad == Some("--theta-deg") {
+            keep = None;
+        }
+        for s in sources {
+            if Some(s) != keep {
+                remove(args, s, true);
+            }
+        }
+        match keep {
+            None => args.extend(["--line".to_owned(), "0.1,0,0".to_owned()]),
+            Some(k) if recorded(Some(k)) => {
+                remove(args, "--theta-deg", true);
+                if !has(args, k) {
+                    args.extend([k.to_owned(), files.path("run.csv")]);
+                }
+            }
+            Some(_) => {}
         }
     }
     if command == "merge" && !has(args, "--status") {
@@ -609,7 +674,7 @@ fn every_command_validates_good_arguments_and_names_the_one_bad_one() {
             (cmd, entries)
         })
         .collect();
-    assert_eq!(table.len(), 16, "every command is fuzzed");
+    assert_eq!(table.len(), 17, "every command is fuzzed");
     let counts = std::cell::RefCell::new(BTreeMap::<String, Counts>::new());
     let mut runner = TestRunner::new(Config {
         cases: cases() * 7 / 8,
@@ -684,7 +749,7 @@ fn every_command_validates_good_arguments_and_names_the_one_bad_one() {
         );
     }
     eprintln!("all: {total:?}");
-    assert_eq!(counts.len(), 16);
+    assert_eq!(counts.len(), 17);
     assert!(
         total.reached_validation * 2 > total.cases,
         "most cases reach validation: {total:?}"

@@ -12,7 +12,7 @@ use ftarm::error::{Error, Result, shown};
 use ftarm::io::task_path_text::{path_from_csv, path_from_json};
 use ftarm::model::joint_angles::OutsideLimits;
 use ftarm::model::robot::Robot;
-use ftarm::solvers::task_path::TaskPath;
+use ftarm::solvers::task_path::{MAX_PATH_SAMPLES, TaskPath};
 use ftarm::study::merge::Merged;
 use ftarm::task_space::TaskSpace;
 
@@ -217,6 +217,18 @@ fn checked(a: &SurviveArgs) -> Result<(SurvivalConfig, Robot, Outputs)> {
     }
     check_plot_path(a.plot.as_deref())?;
     crate::progress::check_threads(a.run.threads)?;
+    if !(a.duration > 0.0) {
+        return Err(Error::invalid(
+            "--duration",
+            format!("must be a positive number of seconds, got {}", shown(a.duration)),
+        ));
+    }
+    if !(2..=MAX_PATH_SAMPLES).contains(&a.samples) {
+        return Err(Error::invalid(
+            "--samples",
+            format!("must be between 2 and {MAX_PATH_SAMPLES}, got {}", a.samples),
+        ));
+    }
     let (robot, theta) = a.design.load()?;
     if a.recorded.source().is_some() && a.design.theta.theta_deg.is_some() {
         return Err(Error::invalid(
@@ -229,7 +241,7 @@ fn checked(a: &SurviveArgs) -> Result<(SurvivalConfig, Robot, Outputs)> {
         None if TaskSpace::Planar.check(&robot).is_ok() => TaskSpace::Planar,
         None => TaskSpace::Pose,
     };
-    let (path, start, recorded) = task(a, &robot, theta, space)?;
+    let (path, start, recorded) = task(a, &robot, theta, space).map_err(flag_named)?;
     let per_joint = |text: &Option<String>, what: &str| -> Result<Option<Vec<f64>>> {
         text.as_deref().map(|t| parse_list(t, what)).transpose()
     };

@@ -101,7 +101,8 @@ impl TaskPath {
     }
 
     /// `samples` points equally spaced in time over `duration` s along the straight line from
-    /// the pose of `robot` at `theta` to that pose moved by `offset` (m), orientation fixed.
+    /// the pose of `robot` at `theta` to that pose moved by `offset` (m), orientation fixed;
+    /// refused (naming `task`) when `space` does not fit the robot.
     pub fn line(
         robot: &Robot,
         space: TaskSpace,
@@ -110,6 +111,7 @@ impl TaskPath {
         duration: f64,
         samples: usize,
     ) -> Result<Self> {
+        space.check(robot)?;
         check_offset(space, "line", &offset)?;
         let start = end_frame(robot, theta);
         Self::generated(space, duration, samples, |s| Frame {
@@ -130,6 +132,7 @@ impl TaskPath {
         duration: f64,
         samples: usize,
     ) -> Result<Self> {
+        space.check(robot)?;
         check_offset(space, "arc", &centre)?;
         if !(angle.is_finite() && angle != 0.0 && angle.abs() <= std::f64::consts::TAU) {
             return Err(Error::field(
