@@ -274,6 +274,9 @@ fn bad_values(cmd: &str, opt: &Opt, files: &Files) -> Vec<String> {
     if !opt.takes_value {
         return vec![format!("--{}=yes", opt.long)];
     }
+    if let Some(bad) = survive_bad_values(&opt.long, files) {
+        return bad;
+    }
     match (cmd, opt.long.as_str()) {
         (_, "robot") => vec![
             "nonsense".into(),
@@ -350,18 +353,6 @@ fn bad_values(cmd: &str, opt: &Opt, files: &Files) -> Vec<String> {
             "",
             "theta1,theta1,theta3,theta4,theta5,theta6,theta7",
         ]),
-        (_, "line") => v(&["1,2", "x", "NaN,0,0"]),
-        (_, "arc") => v(&["0,0,0", "0,0,0,0", "x,0,0,1"]),
-        (_, "duration") => v(&["0", "-1", "NaN"]),
-        (_, "samples") => v(&["0", "1", "200000", "x"]),
-        (_, "path") => vec!["/nonexistent/path.csv".into(), files.path("five-rows.txt")],
-        (_, "plan") => v(&["fastest", "", "pinv,pinv"]),
-        (_, "failure-prob") => v(&["1,1", "1,1,1,1,1,1,-1", "0,0,0,0,0,0,0", "x"]),
-        (_, "times") => v(&["0", "x"]),
-        (_, "speed-limits-deg") => v(&["0,1,1,1,1,1,1", "1,1"]),
-        (_, "gradient-step-deg") => v(&["0", "NaN", "90"]),
-        (_, "manifold-points") => v(&["0", "5000", "x"]),
-        (_, "max-plan-step-deg") => v(&["0", "NaN", "181"]),
         ("slice", "orientations") => v(&["0", "1025", "x"]),
         ("volume", "resolution") => v(&["1", "65", "x"]),
         ("volume", "orientations") => v(&["0", "1025", "x"]),
@@ -373,6 +364,30 @@ fn bad_values(cmd: &str, opt: &Opt, files: &Files) -> Vec<String> {
             files.path("plot.txt"),
         ],
         _ => Vec::new(),
+    }
+}
+
+/// Bad values of the options only `survive` has.
+fn survive_bad_values(long: &str, files: &Files) -> Option<Vec<String>> {
+    let v =
+        |xs: &[&str]| -> Option<Vec<String>> { Some(xs.iter().map(|s| (*s).to_owned()).collect()) };
+    match long {
+        "line" => v(&["1,2", "x", "NaN,0,0"]),
+        "arc" => v(&["0,0,0", "0,0,0,0", "x,0,0,1"]),
+        "duration" => v(&["0", "-1", "NaN"]),
+        "samples" => v(&["0", "1", "200000", "x"]),
+        "path" => Some(vec![
+            "/nonexistent/path.csv".into(),
+            files.path("five-rows.txt"),
+        ]),
+        "plan" => v(&["fastest", "", "pinv,pinv"]),
+        "failure-prob" => v(&["1,1", "1,1,1,1,1,1,-1", "0,0,0,0,0,0,0", "x"]),
+        "times" => v(&["0", "x"]),
+        "speed-limits-deg" => v(&["0,1,1,1,1,1,1", "1,1"]),
+        "gradient-step-deg" => v(&["0", "NaN", "90"]),
+        "manifold-points" => v(&["0", "5000", "x"]),
+        "max-plan-step-deg" => v(&["0", "NaN", "181"]),
+        _ => None,
     }
 }
 
@@ -537,11 +552,7 @@ fn agree(command: &str, args: &mut Vec<String>, bad: Option<&str>, files: &Files
             .into_iter()
             .find(|s| bad == Some(*s))
             .or((bad == Some("--joint-names")).then_some("--joint-trajectory"))
-            .or_else(|| {
-                sources
-                    .into_iter()
-                    .find(|s| has(args, s) && *s != "--bag")
-            });
+            .or_else(|| sources.into_iter().find(|s| has(args, s) && *s != "--bag"));
         let recorded = |k: Option<&str>| matches!(k, Some("--joint-trajectory" | "--bag"));
         if recorded(keep) && bad == Some("--theta-deg") {
             keep = None;

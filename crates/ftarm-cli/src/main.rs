@@ -90,7 +90,7 @@ enum Command {
     Recording(recording::RecordingArgs),
     /// Would a task survive one locked joint? Survival maps (failure time × joint) and P(completion) per plan.
     #[command(allow_negative_numbers = true)]
-    Survive(survive::SurviveArgs),
+    Survive(Box<survive::SurviveArgs>),
     /// Merges the partial files of a sharded study (--shard I/N --partial FILE) into the single run's outputs.
     Merge(merge::MergeArgs),
 }

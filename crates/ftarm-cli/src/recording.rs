@@ -48,9 +48,7 @@ impl RecordedRun {
     /// The trajectory named by `--joint-trajectory` or `--bag`/`--topic`.
     pub fn read(&self, robot: &Robot, outside: OutsideLimits) -> Result<JointTrajectory> {
         let names = match &self.joint_names {
-            Some(text) => {
-                JointNames::Given(text.split(',').map(|s| s.trim().to_owned()).collect())
-            }
+            Some(text) => JointNames::Given(text.split(',').map(|s| s.trim().to_owned()).collect()),
             None => JointNames::Robot,
         };
         // Before the bag is read: the names alone can be wrong.

@@ -2,8 +2,8 @@
 //! a study type and its CLI rendering ([`Rendered`]); `ftarm merge` finds the partial files'
 //! study here by its name. Adding a study is its module plus one line in [`STUDIES`].
 
-use ftarm::error::Result;
 use ftarm::analysis::survival::Survival;
+use ftarm::error::Result;
 use ftarm::study::Study;
 use ftarm::study::design_search::DesignSearchStudy;
 use ftarm::study::ftw::FtwStudy;

@@ -7,7 +7,7 @@ use std::fmt::Write as _;
 use clap::Args;
 use nalgebra::Vector3;
 
-use ftarm::analysis::survival::{Plan, Survival, SurvivalConfig, SurvivalResult};
+use ftarm::analysis::survival::{Plan, Survival, SurvivalConfig, SurvivalResult, SurvivalTask};
 use ftarm::error::{Error, Result, shown};
 use ftarm::io::task_path_text::{path_from_csv, path_from_json};
 use ftarm::model::joint_angles::OutsideLimits;
@@ -112,17 +112,15 @@ fn vector(text: &str, what: &str) -> Result<Vector3<f64>> {
     let v = parse_list(text, what)?;
     match v.as_slice() {
         &[x, y, z] => Ok(Vector3::new(x, y, z)),
-        _ => Err(Error::invalid(what, format!("expected x,y,z, got {} values", v.len()))),
+        _ => Err(Error::invalid(
+            what,
+            format!("expected x,y,z, got {} values", v.len()),
+        )),
     }
 }
 
 /// The task path, the start configuration and the recorded motion `a` names.
-fn task(
-    a: &SurviveArgs,
-    robot: &Robot,
-    theta: Vec<f64>,
-    space: TaskSpace,
-) -> Result<(TaskPath, Vec<f64>, Option<Vec<Vec<f64>>>)> {
+fn task(a: &SurviveArgs, robot: &Robot, theta: Vec<f64>, space: TaskSpace) -> Result<SurvivalTask> {
     let given = [
         a.line.is_some(),
         a.arc.is_some(),
@@ -143,7 +141,10 @@ fn task(
     if let Some(text) = &a.arc {
         let v = parse_list(text, "--arc")?;
         let &[cx, cy, cz, angle] = v.as_slice() else {
-            return Err(Error::invalid("--arc", format!("expected cx,cy,cz,angle_deg, got {} values", v.len())));
+            return Err(Error::invalid(
+                "--arc",
+                format!("expected cx,cy,cz,angle_deg, got {} values", v.len()),
+            ));
         };
         let axis = vector(&a.arc_axis, "--arc-axis")?;
         let path = TaskPath::arc(
@@ -217,16 +218,22 @@ fn checked(a: &SurviveArgs) -> Result<(SurvivalConfig, Robot, Outputs)> {
     }
     check_plot_path(a.plot.as_deref())?;
     crate::progress::check_threads(a.run.threads)?;
-    if !(a.duration > 0.0) {
+    if a.duration <= 0.0 {
         return Err(Error::invalid(
             "--duration",
-            format!("must be a positive number of seconds, got {}", shown(a.duration)),
+            format!(
+                "must be a positive number of seconds, got {}",
+                shown(a.duration)
+            ),
         ));
     }
     if !(2..=MAX_PATH_SAMPLES).contains(&a.samples) {
         return Err(Error::invalid(
             "--samples",
-            format!("must be between 2 and {MAX_PATH_SAMPLES}, got {}", a.samples),
+            format!(
+                "must be between 2 and {MAX_PATH_SAMPLES}, got {}",
+                a.samples
+            ),
         ));
     }
     let (robot, theta) = a.design.load()?;

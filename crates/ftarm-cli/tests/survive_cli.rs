@@ -83,7 +83,10 @@ fn a_line_gives_maps_whose_weighed_shares_are_p_and_the_optimum_is_highest() {
         }
         assert!((f(&plan["p_completion"]) - total).abs() < 1e-15);
         assert_eq!(plan["theta_deg"].as_array().expect("theta").len(), 41);
-        p.push((plan["plan"].as_str().expect("name").to_owned(), f(&plan["p_completion"])));
+        p.push((
+            plan["plan"].as_str().expect("name").to_owned(),
+            f(&plan["p_completion"]),
+        ));
     }
     let names: Vec<&str> = p.iter().map(|(n, _)| n.as_str()).collect();
     assert_eq!(names, ["pinv", "gradient", "optimal"]);
@@ -112,7 +115,11 @@ fn shards_merge_byte_for_byte_into_the_single_run() {
     whole.extend(["--no-timings", "--json"]);
     let single = ok(&whole);
     let parts: Vec<String> = (0..3)
-        .map(|i| temp(&format!("part{i}.json")).to_string_lossy().into_owned())
+        .map(|i| {
+            temp(&format!("part{i}.json"))
+                .to_string_lossy()
+                .into_owned()
+        })
         .collect();
     for (i, part) in parts.iter().enumerate() {
         let shard = format!("{i}/3");
@@ -134,7 +141,12 @@ fn a_path_file_and_a_joint_trajectory_are_tasks_and_the_recording_is_a_plan() {
     let t: Vec<f64> = v["t"].as_array().expect("t").iter().map(f).collect();
     let mut traj = String::from("t,theta1,theta2,theta3\n");
     for (ti, q) in t.iter().zip(theta) {
-        let q: Vec<String> = q.as_array().expect("q").iter().map(|x| f(x).to_string()).collect();
+        let q: Vec<String> = q
+            .as_array()
+            .expect("q")
+            .iter()
+            .map(|x| f(x).to_string())
+            .collect();
         traj.push_str(&format!("{ti},{}\n", q.join(",")));
     }
     let file = temp("run.csv");
@@ -155,7 +167,10 @@ fn a_path_file_and_a_joint_trajectory_are_tasks_and_the_recording_is_a_plan() {
         .map(|p| p["plan"].as_str().expect("name"))
         .collect();
     assert_eq!(names, ["recorded", "pinv", "gradient", "optimal"]);
-    let (rec, pinv) = (f(&r["plans"][0]["p_completion"]), f(&v["plans"][0]["p_completion"]));
+    let (rec, pinv) = (
+        f(&r["plans"][0]["p_completion"]),
+        f(&v["plans"][0]["p_completion"]),
+    );
     assert!((rec - pinv).abs() <= 1.0 / 123.0 + 1e-12, "{rec} vs {pinv}");
     let x0 = (1.0_f64, 2.0_f64.sqrt());
     let mut path = String::from("# the line\nt,x,y,z\n");
@@ -235,5 +250,8 @@ fn bad_inputs_are_refused_naming_the_option_and_nothing_is_written() {
         "--samples",
         "11",
     ]);
-    assert!(err.contains("--line: sample") && err.contains("out of reach"), "{err}");
+    assert!(
+        err.contains("--line: sample") && err.contains("out of reach"),
+        "{err}"
+    );
 }

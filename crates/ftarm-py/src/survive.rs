@@ -8,7 +8,7 @@ use numpy::ndarray::{Array1, Array2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
-use ftarm::analysis::survival::{Plan, Survival, SurvivalConfig, SurvivalResult};
+use ftarm::analysis::survival::{Plan, Survival, SurvivalConfig, SurvivalResult, SurvivalTask};
 use ftarm::solvers::task_path::TaskPath;
 use ftarm::spatial::frame::Frame;
 use ftarm::task_space::TaskSpace;
@@ -30,35 +30,52 @@ fn task_path(
     joint_path: Option<Vec<Vec<f64>>>,
     line: Option<[f64; 3]>,
     (arc, arc_axis, duration, samples): (Option<[f64; 4]>, [f64; 3], f64, usize),
-) -> PyResult<(TaskPath, Vec<f64>, Option<Vec<Vec<f64>>>)> {
-    let given = [path.is_some(), joint_path.is_some(), line.is_some(), arc.is_some()];
+) -> PyResult<SurvivalTask> {
+    let given = [
+        path.is_some(),
+        joint_path.is_some(),
+        line.is_some(),
+        arc.is_some(),
+    ];
     if given.iter().filter(|g| **g).count() != 1 {
         return Err(invalid(
             "survive",
             "give one task: path= (with t=), joint_path= (with t=), line= or arc=",
         ));
     }
-    let times = |what: &str| {
-        t.clone()
-            .ok_or_else(|| invalid(what, "needs t= (the sample times, s)"))
-    };
+    let needs_t = |what: &str| invalid(what, "needs t= (the sample times, s)");
     if let Some(poses) = path {
         let frames = poses
             .iter()
             .enumerate()
-            .map(|(k, m)| frame(m).ok_or_else(|| invalid("path", format!("[{k}] is not a 4×4 pose or a 3-vector"))))
+            .map(|(k, m)| {
+                frame(m).ok_or_else(|| {
+                    invalid("path", format!("[{k}] is not a 4×4 pose or a 3-vector"))
+                })
+            })
             .collect::<PyResult<Vec<_>>>()?;
-        let path = TaskPath::new(space, times("path")?, &frames).map_err(to_py)?;
+        let path =
+            TaskPath::new(space, t.ok_or_else(|| needs_t("path"))?, &frames).map_err(to_py)?;
         return Ok((path, theta, None));
     }
     if let Some(q) = joint_path {
-        let t = times("joint_path")?;
-        let rec = q.first().cloned().ok_or_else(|| invalid("joint_path", "is empty"))?;
+        let t = t.ok_or_else(|| needs_t("joint_path"))?;
+        let rec = q
+            .first()
+            .cloned()
+            .ok_or_else(|| invalid("joint_path", "is empty"))?;
         let path = TaskPath::of_joint_path(robot, space, &t, &q).map_err(to_py)?;
         return Ok((path, rec, Some(q)));
     }
     let path = if let Some([dx, dy, dz]) = line {
-        TaskPath::line(robot, space, &theta, Vector3::new(dx, dy, dz), duration, samples)
+        TaskPath::line(
+            robot,
+            space,
+            &theta,
+            Vector3::new(dx, dy, dz),
+            duration,
+            samples,
+        )
     } else {
         let [cx, cy, cz, angle] = arc.unwrap_or_default();
         TaskPath::arc(
@@ -198,7 +215,10 @@ pub fn survive<'py>(
             .filter(|p| recorded.is_some() || *p != Plan::Recorded)
             .collect()
     } else {
-        plan.split(',').map(Plan::parse).collect::<Result<_, _>>().map_err(to_py)?
+        plan.split(',')
+            .map(Plan::parse)
+            .collect::<Result<_, _>>()
+            .map_err(to_py)?
     };
     let config = SurvivalConfig {
         plans,

@@ -19,7 +19,9 @@ use ftarm::task_space::TaskSpace;
 
 /// The planar 3R of unit links, joint 2 limited to `limit2` degrees when given.
 fn planar3r(limit2: Option<[f64; 2]>) -> Robot {
-    let lim = limit2.map_or(String::new(), |[a, b]| format!(r#", "limits_deg": [{a}, {b}]"#));
+    let lim = limit2.map_or(String::new(), |[a, b]| {
+        format!(r#", "limits_deg": [{a}, {b}]"#)
+    });
     let json = format!(
         r#"{{"name": "planar 3R", "convention": "standard", "joints": [
             {{"alpha_deg": 0, "a": 1, "d": 0}},
@@ -30,7 +32,10 @@ fn planar3r(limit2: Option<[f64; 2]>) -> Robot {
 }
 
 fn start() -> Vec<f64> {
-    [0.0_f64, 45.0, 90.0].iter().map(|d| d.to_radians()).collect()
+    [0.0_f64, 45.0, 90.0]
+        .iter()
+        .map(|d| d.to_radians())
+        .collect()
 }
 
 /// The line from the start's tool point by `offset` over 1 s in `samples` samples.
@@ -208,7 +213,10 @@ fn the_planar_3r_map_on_a_line_matches_the_hand_derived_2r_closed_form() {
     )
     .expect("survival");
     let (done, failed) = compare_with_hand(&robot, offset, &res, None);
-    assert!(done >= 10 && failed >= 10, "{done} completed, {failed} failed");
+    assert!(
+        done >= 10 && failed >= 10,
+        "{done} completed, {failed} failed"
+    );
     // P from the map: the shares weighed equally.
     let plan = &res.plans[0];
     let p: f64 = plan.per_joint.iter().sum::<f64>() / 3.0;
@@ -292,7 +300,10 @@ fn the_optimal_plan_is_at_least_every_other_plan() {
     let p: Vec<f64> = res.plans.iter().map(|p| p.p_completion).collect();
     assert!(res.plans.iter().all(|p| p.error.is_none()));
     assert!(p[2] >= p[0] && p[2] >= p[1], "P = {p:?}");
-    assert!(p[2] > p[0], "the optimum gains nothing over the pseudo-inverse: {p:?}");
+    assert!(
+        p[2] > p[0],
+        "the optimum gains nothing over the pseudo-inverse: {p:?}"
+    );
     // The optimal plan is on the path at every sample.
     let plan = &res.plans[2];
     assert_eq!(plan.theta.len(), res.plans[0].theta.len());
@@ -310,20 +321,35 @@ fn an_unreachable_path_is_refused_before_the_study_starts() {
     )
     .expect_err("out of reach");
     let msg = err.to_string();
-    assert!(msg.contains("out of reach") && msg.contains("sample"), "{msg}");
+    assert!(
+        msg.contains("out of reach") && msg.contains("sample"),
+        "{msg}"
+    );
 }
+
+/// A change that breaks a configuration.
+type Edit = Box<dyn Fn(&mut SurvivalConfig)>;
 
 #[test]
 fn bad_inputs_are_refused_naming_the_field() {
     let robot = planar3r(None);
     let path = line(&robot, [0.2, 0.2], 11);
-    let cases: Vec<(&str, Box<dyn Fn(&mut SurvivalConfig)>)> = vec![
-        ("failure_prob", Box::new(|c| c.failure_prob = Some(vec![1.0, -1.0, 1.0]))),
-        ("failure_prob", Box::new(|c| c.failure_prob = Some(vec![1.0]))),
+    let cases: Vec<(&str, Edit)> = vec![
+        (
+            "failure_prob",
+            Box::new(|c| c.failure_prob = Some(vec![1.0, -1.0, 1.0])),
+        ),
+        (
+            "failure_prob",
+            Box::new(|c| c.failure_prob = Some(vec![1.0])),
+        ),
         ("plan", Box::new(|c| c.plans = vec![Plan::Recorded])),
         ("plan", Box::new(|c| c.plans = vec![Plan::Pinv, Plan::Pinv])),
         ("times", Box::new(|c| c.times = Some(0))),
-        ("speed_limits_deg", Box::new(|c| c.speed_limits_deg = Some(vec![1.0, f64::NAN, 1.0]))),
+        (
+            "speed_limits_deg",
+            Box::new(|c| c.speed_limits_deg = Some(vec![1.0, f64::NAN, 1.0])),
+        ),
         ("start", Box::new(|c| c.start = vec![0.0; 2])),
     ];
     for (field, edit) in cases {
@@ -341,10 +367,18 @@ fn shards_give_the_single_runs_rows() {
     let path = line(&robot, [0.6, 0.6], 16);
     let c = config(&robot, path, vec![Plan::Pinv, Plan::Gradient]);
     let run = Survival::prepare(robot, c, Control::silent()).expect("prepared");
-    let all = run.run_units(0..run.units(), Control::silent()).expect("all");
+    let all = run
+        .run_units(0..run.units(), Control::silent())
+        .expect("all");
     let id = run.id().expect("an id");
     let again = Survival::from_id(&id).expect("from the id");
-    let mut parts = again.run_units(0..7, Control::silent()).expect("first part");
-    parts.extend(again.run_units(7..16, Control::silent()).expect("second part"));
+    let mut parts = again
+        .run_units(0..7, Control::silent())
+        .expect("first part");
+    parts.extend(
+        again
+            .run_units(7..16, Control::silent())
+            .expect("second part"),
+    );
     assert_eq!(all, parts);
 }

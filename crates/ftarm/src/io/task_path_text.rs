@@ -26,13 +26,15 @@ fn frame(p: [f64; 3], q: Option<[f64; 4]>, at: &dyn Fn() -> String) -> Result<Fr
         Some([w, x, y, z]) => {
             let q = Quaternion::new(w, x, y, z);
             let norm = q.norm();
-            if !((norm - 1.0).abs() <= 1e-3) {
+            if (norm - 1.0).abs().is_nan() || (norm - 1.0).abs() > 1e-3 {
                 return Err(Error::invalid(
                     at(),
                     format!("the quaternion's norm is {}, not 1", shown(norm)),
                 ));
             }
-            UnitQuaternion::from_quaternion(q).to_rotation_matrix().into_inner()
+            UnitQuaternion::from_quaternion(q)
+                .to_rotation_matrix()
+                .into_inner()
         }
     };
     Ok(Frame {
@@ -41,7 +43,13 @@ fn frame(p: [f64; 3], q: Option<[f64; 4]>, at: &dyn Fn() -> String) -> Result<Fr
     })
 }
 
-fn finish(space: TaskSpace, t: Vec<f64>, frames: &[Frame], oriented: bool, source: &str) -> Result<TaskPath> {
+fn finish(
+    space: TaskSpace,
+    t: Vec<f64>,
+    frames: &[Frame],
+    oriented: bool,
+    source: &str,
+) -> Result<TaskPath> {
     if space == TaskSpace::Pose && !oriented {
         return Err(Error::invalid(
             source,
@@ -59,7 +67,10 @@ pub fn path_from_csv(text: &str, source: &str, space: TaskSpace) -> Result<TaskP
         .map(|(i, l)| (i + 1, l.trim()))
         .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
     let Some((header_line, header)) = rows.next() else {
-        return Err(Error::invalid(source, "is empty (expected a header row: t,x,y,z)"));
+        return Err(Error::invalid(
+            source,
+            "is empty (expected a header row: t,x,y,z)",
+        ));
     };
     let header: Vec<&str> = header.split(',').map(str::trim).collect();
     let oriented = match header.as_slice() {
@@ -85,15 +96,20 @@ pub fn path_from_csv(text: &str, source: &str, space: TaskSpace) -> Result<TaskP
         if fields.len() != header.len() {
             return Err(Error::invalid(
                 at(),
-                format!("{} values, but the header has {} columns", fields.len(), header.len()),
+                format!(
+                    "{} values, but the header has {} columns",
+                    fields.len(),
+                    header.len()
+                ),
             ));
         }
         let v = fields
             .iter()
             .zip(&header)
             .map(|(f, h)| {
-                f.parse::<f64>()
-                    .map_err(|_| Error::invalid(at(), format!("column '{h}': '{f}' is not a number")))
+                f.parse::<f64>().map_err(|_| {
+                    Error::invalid(at(), format!("column '{h}': '{f}' is not a number"))
+                })
             })
             .collect::<Result<Vec<f64>>>()?;
         t.push(v[0]);
@@ -123,7 +139,10 @@ pub fn path_from_json(text: &str, source: &str, space: TaskSpace) -> Result<Task
         ));
     }
     if doc.position.len() != doc.t.len()
-        || doc.quaternion.as_ref().is_some_and(|q| q.len() != doc.t.len())
+        || doc
+            .quaternion
+            .as_ref()
+            .is_some_and(|q| q.len() != doc.t.len())
     {
         return Err(Error::invalid(
             source,

@@ -26,10 +26,10 @@ pub mod ik;
 pub mod manifold;
 pub mod min_norm_hull;
 pub mod newton;
+pub mod path_follow;
 pub mod projector;
 pub mod reach_after_lock;
 pub mod sampling;
-pub mod path_follow;
 pub mod task;
 pub mod task_path;
 

@@ -150,7 +150,11 @@ impl PathFollower<'_> {
         let mut eval = ChainEval::default();
         let mut theta = theta.to_vec();
         let mut out = Followed {
-            theta: if record { vec![theta.clone()] } else { Vec::new() },
+            theta: if record {
+                vec![theta.clone()]
+            } else {
+                Vec::new()
+            },
             stop: None,
         };
         let t = self.path.times();
@@ -194,7 +198,11 @@ impl PathFollower<'_> {
         let full = 1.0 / pieces;
         let (mut frac, mut h) = (0.0_f64, full);
         while frac < 1.0 {
-            let next = if frac + h > 1.0 - 1e-12 { 1.0 } else { frac + h };
+            let next = if frac + h > 1.0 - 1e-12 {
+                1.0
+            } else {
+                frac + h
+            };
             let target = Task::between(&a, &b, next);
             let mut trial = theta.clone();
             if !self.converges(&target, free, &mut trial, theta, eval) {
@@ -249,7 +257,11 @@ impl PathFollower<'_> {
         if sigma < self.settings.singular_below {
             return Err(Stop::Singular { sigma });
         }
-        match free.index().iter().find(|&&i| !within(theta[i], self.limits[i])) {
+        match free
+            .index()
+            .iter()
+            .find(|&&i| !within(theta[i], self.limits[i]))
+        {
             Some(&joint) => Err(Stop::Limit { joint }),
             None => Ok(()),
         }

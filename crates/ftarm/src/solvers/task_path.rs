@@ -71,8 +71,14 @@ impl TaskPath {
                     t[i - 1]
                 )));
             }
-            if f.translation.iter().chain(f.rotation.iter()).any(|x| !x.is_finite()) {
-                return Err(at("the frame holds a value that is not a finite number".into()));
+            if f.translation
+                .iter()
+                .chain(f.rotation.iter())
+                .any(|x| !x.is_finite())
+            {
+                return Err(at(
+                    "the frame holds a value that is not a finite number".into()
+                ));
             }
             let defect = (f.rotation.transpose() * f.rotation - Matrix3::identity()).amax();
             if defect > ROTATION_SLACK || f.rotation.determinant() < 0.0 {
@@ -174,7 +180,10 @@ impl TaskPath {
         if !(duration.is_finite() && duration > 0.0) {
             return Err(Error::field(
                 "duration",
-                format!("must be a positive number of seconds, got {}", shown(duration)),
+                format!(
+                    "must be a positive number of seconds, got {}",
+                    shown(duration)
+                ),
             ));
         }
         if !(2..=MAX_PATH_SAMPLES).contains(&samples) {
@@ -252,7 +261,10 @@ impl TaskPath {
 
 fn check_offset(space: TaskSpace, what: &str, v: &Vector3<f64>) -> Result<()> {
     if v.iter().any(|x| !x.is_finite()) {
-        return Err(Error::field(what, "holds a value that is not a finite number"));
+        return Err(Error::field(
+            what,
+            "holds a value that is not a finite number",
+        ));
     }
     if space == TaskSpace::Planar && v.z != 0.0 {
         return Err(Error::field(

@@ -72,7 +72,10 @@ impl UnitCheck for SurvivalRow {
                     x.failed_at.is_some_and(f64::is_finite) && x.reason.is_some()
                 };
                 if !ok {
-                    return Err(format!("plan {}: an entry is neither completed nor failed", p + 1));
+                    return Err(format!(
+                        "plan {}: an entry is neither completed nor failed",
+                        p + 1
+                    ));
                 }
             }
         }

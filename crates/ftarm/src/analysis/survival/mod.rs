@@ -39,6 +39,10 @@ use crate::task_space::fast_measures;
 
 pub use plans::Plan;
 
+/// A task as the front ends build it: the path, the start configuration (rad) and the
+/// recorded motion it came from, if any.
+pub type SurvivalTask = (TaskPath, Vec<f64>, Option<Vec<Vec<f64>>>);
+
 /// The most failure times of a map.
 pub const MAX_FAILURE_TIMES: usize = 100_000;
 /// The most self-motion points per sample of the optimal plan.
@@ -118,7 +122,10 @@ impl SurvivalConfig {
         };
         joints("start", &self.start)?;
         if let Some(i) = self.start.iter().position(|t| !t.is_finite()) {
-            return Err(Error::field("start", format!("joint {} is not a number", i + 1)));
+            return Err(Error::field(
+                "start",
+                format!("joint {} is not a number", i + 1),
+            ));
         }
         if !robot.within_limits(&self.start) {
             return Err(Error::field("start", "lies outside the joint limits"));
@@ -128,7 +135,11 @@ impl SurvivalConfig {
             if rec.len() != self.path.len() {
                 return Err(Error::field(
                     "recorded",
-                    format!("{} configurations for {} samples", rec.len(), self.path.len()),
+                    format!(
+                        "{} configurations for {} samples",
+                        rec.len(),
+                        self.path.len()
+                    ),
                 ));
             }
             for q in rec {
@@ -140,7 +151,10 @@ impl SurvivalConfig {
         }
         for (i, p) in self.plans.iter().enumerate() {
             if self.plans[..i].contains(p) {
-                return Err(Error::field("plan", format!("'{}' is named twice", p.name())));
+                return Err(Error::field(
+                    "plan",
+                    format!("'{}' is named twice", p.name()),
+                ));
             }
             if *p == Plan::Recorded && self.recorded.is_none() {
                 return Err(Error::field(
@@ -166,13 +180,22 @@ impl SurvivalConfig {
             if let Some(i) = v.iter().position(|x| !(x.is_finite() && *x > 0.0)) {
                 return Err(Error::field(
                     "speed_limits_deg",
-                    format!("joint {}: must be a positive speed, got {}", i + 1, shown(v[i])),
+                    format!(
+                        "joint {}: must be a positive speed, got {}",
+                        i + 1,
+                        shown(v[i])
+                    ),
                 ));
             }
         }
         crate::stepper::check_rho(self.rho)?;
         positive("gradient_step_deg", self.gradient_step_deg, 45.0)?;
-        in_range("manifold_points", self.manifold_points, 1, MAX_MANIFOLD_POINTS)?;
+        in_range(
+            "manifold_points",
+            self.manifold_points,
+            1,
+            MAX_MANIFOLD_POINTS,
+        )?;
         positive("max_plan_step_deg", self.max_plan_step_deg, 180.0)?;
         let f = &self.follow;
         positive("substep", f.substep, 1.0)?;
@@ -375,7 +398,10 @@ impl Survival {
                 entries: self
                     .plans
                     .iter()
-                    .map(|p| p.as_ref().map_or_else(|_| Vec::new(), |th| self.entries_at(k, &th[k])))
+                    .map(|p| {
+                        p.as_ref()
+                            .map_or_else(|_| Vec::new(), |th| self.entries_at(k, &th[k]))
+                    })
                     .collect(),
             }
         })
@@ -397,7 +423,10 @@ impl Survival {
             .enumerate()
             .map(|(i, r)| {
                 r.ok_or_else(|| {
-                    Error::invalid("survival", format!("failure time {} was not computed", i + 1))
+                    Error::invalid(
+                        "survival",
+                        format!("failure time {} was not computed", i + 1),
+                    )
                 })
             })
             .collect::<Result<_>>()?;
@@ -432,7 +461,9 @@ impl Survival {
                 let p_completion = per_joint.iter().zip(&weights).map(|(s, w)| s * w).sum();
                 let k = theta
                     .iter()
-                    .map(|q| fast_measures(&self.arm.kernel, q, self.config.path.space, &mut eval).k)
+                    .map(|q| {
+                        fast_measures(&self.arm.kernel, q, self.config.path.space, &mut eval).k
+                    })
                     .collect();
                 Ok(PlanResult {
                     plan,

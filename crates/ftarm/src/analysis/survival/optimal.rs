@@ -40,7 +40,7 @@ const MAX_TRACE_STEPS: usize = 5000;
 /// Seeded inverse-kinematics starts per sample for other self-motion curves (n − m = 1).
 const CURVE_SEEDS: u64 = 8;
 /// Random stream of the optimal plan's starts.
-const STREAM: u64 = 0x6f70_7469_6d61_6c;
+const STREAM: u64 = 0x006f_7074_696d_616c;
 
 /// A configuration at one sample, and the plan it comes from.
 #[derive(Debug, Clone)]
@@ -86,7 +86,12 @@ pub(super) fn optimal_plan(
         let (k, i) = flat[u];
         let theta = &nodes[k][i].theta;
         (0..run.arm.dof())
-            .filter(|&f| follower.follow(k, theta, Some(f), None, false).stop.is_none())
+            .filter(|&f| {
+                follower
+                    .follow(k, theta, Some(f), None, false)
+                    .stop
+                    .is_none()
+            })
             .map(|f| weights[f])
             .sum::<f64>()
     })?;
@@ -146,8 +151,7 @@ fn programme(
     let Some((_, mut i)) = top else {
         return Err(format!(
             "no continuous plan joins the self-motion points of every sample; raise max_plan_step_deg ({}) or manifold_points ({})",
-            run.config.max_plan_step_deg,
-            run.config.manifold_points
+            run.config.max_plan_step_deg, run.config.manifold_points
         ));
     };
     let mut plan = Vec::with_capacity(s);
@@ -289,7 +293,11 @@ fn trace(run: &Survival, k: usize, start: &[f64], eval: &mut ChainEval) -> Vec<V
             if flip {
                 v.iter_mut().for_each(|x| *x = -*x);
             }
-            let mut trial: Vec<f64> = theta.iter().zip(&v).map(|(t, d)| t + TRACE_STEP * d).collect();
+            let mut trial: Vec<f64> = theta
+                .iter()
+                .zip(&v)
+                .map(|(t, d)| t + TRACE_STEP * d)
+                .collect();
             let ok = correct(chain, &task, &free, &mut trial, eval, &opts)
                 .is_some_and(|(ep, eo)| ep <= opts.tolerance && eo <= opts.tolerance);
             let inside = trial.iter().zip(run.limits()).all(|(&t, &l)| within(t, l));

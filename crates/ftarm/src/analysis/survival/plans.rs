@@ -8,8 +8,8 @@ use serde::{Deserialize, Serialize};
 
 use super::Survival;
 use crate::error::{Error, Result};
-use crate::kernel::ChainEval;
 use crate::job::rng_for;
+use crate::kernel::ChainEval;
 use crate::solvers::FreeJoints;
 use crate::solvers::path_follow::within;
 use crate::solvers::reach_after_lock::reach_ik;
@@ -76,7 +76,7 @@ pub(super) fn check_reachable(run: &Survival) -> Result<()> {
     for k in 0..path.len() {
         let task = path.task(k);
         let mut found = reach_ik(robot, chain, &task, &free, run.limits(), &last, &mut eval);
-        let mut rng = rng_for(run.config.seed, 0x7265_6163_68, k as u64);
+        let mut rng = rng_for(run.config.seed, 0x0072_6561_6368, k as u64);
         for _ in 0..REACH_STARTS {
             if found.is_some() {
                 break;
@@ -106,7 +106,10 @@ pub(super) fn check_reachable(run: &Survival) -> Result<()> {
 
 /// The recorded, pseudo-inverse or gradient plan's θ at every sample, or why it cannot follow
 /// the path.
-pub(super) fn follow_plan(run: &Survival, plan: Plan) -> std::result::Result<Vec<Vec<f64>>, String> {
+pub(super) fn follow_plan(
+    run: &Survival,
+    plan: Plan,
+) -> std::result::Result<Vec<Vec<f64>>, String> {
     let follower = run.follower();
     let followed = match plan {
         Plan::Recorded => return recorded(run),
@@ -131,7 +134,11 @@ pub(super) fn follow_plan(run: &Survival, plan: Plan) -> std::result::Result<Vec
 fn recorded(run: &Survival) -> std::result::Result<Vec<Vec<f64>>, String> {
     let rec = run.config.recorded.clone().ok_or("no recorded motion")?;
     for (k, q) in rec.iter().enumerate() {
-        if let Some(i) = q.iter().zip(run.limits()).position(|(&t, &l)| !within(t, l)) {
+        if let Some(i) = q
+            .iter()
+            .zip(run.limits())
+            .position(|(&t, &l)| !within(t, l))
+        {
             return Err(format!(
                 "the recorded motion puts joint {} outside its limits at sample {}",
                 i + 1,
