@@ -74,7 +74,7 @@ fn the_drawn_ellipsoids_are_the_singular_values_of_j_and_of_the_worst_failure() 
             .set_theta(&[0.3, -0.7, 0.4, -1.9, 0.6, 1.2, -0.5]);
         let mut h = harness(app);
         let s = status(&h);
-        let worst = h.state().model().measures().worst;
+        let worst = h.state().model().report().worst();
         assert_eq!(s.shown, 2, "{robot}: both ellipsoids are on by default");
         assert_eq!(s.motion, "translational");
         assert_eq!(
@@ -114,7 +114,7 @@ fn the_drawn_ellipsoids_are_the_singular_values_of_j_and_of_the_worst_failure() 
 #[test]
 fn hovering_a_bar_shows_that_failure_and_a_click_pins_it() {
     let mut h = harness(FtApp::default());
-    let worst = h.state().model().measures().worst;
+    let worst = h.state().model().report().worst();
     let other = (worst + 3) % 7;
     let at = bar(&h, other);
     pointer_to(&mut h, at);
@@ -157,7 +157,7 @@ fn hovering_a_bar_shows_that_failure_and_a_click_pins_it() {
 #[test]
 fn the_rotational_toggle_and_the_switch() {
     let mut h = harness(FtApp::default());
-    let worst = h.state().model().measures().worst;
+    let worst = h.state().model().report().worst();
     h.get_by_label("rotational").click();
     h.run_steps(2);
     let s = status(&h);

@@ -31,7 +31,7 @@ fn reference_k(h: &Harness<'static, FtApp>) -> f64 {
 #[test]
 fn auto_a_typed_value_and_one_metre_set_l_and_k_follows() {
     let mut h = harness(FtApp::default());
-    let k1 = h.state().model().measures().k;
+    let k1 = h.state().model().report().k;
     assert_eq!(h.state().model().robot().length_scale(), 1.0);
     assert!(h.query_by_label("L = 1 m").is_some());
     let auto = auto_length_scale(h.state().model().robot());
@@ -44,7 +44,7 @@ fn auto_a_typed_value_and_one_metre_set_l_and_k_follows() {
     h.run_steps(2);
     let robot = h.state().model().robot().clone();
     assert_eq!(robot.length_scale(), auto);
-    let k_auto = h.state().model().measures().k;
+    let k_auto = h.state().model().report().k;
     assert_eq!(k_auto, reference_k(&h), "K at L = auto is the core's");
     assert!(
         (k_auto - k1).abs() > 1e-3,
@@ -78,12 +78,12 @@ fn auto_a_typed_value_and_one_metre_set_l_and_k_follows() {
     h.get_by_label(FIELD).set_value_accesskit(0.5);
     h.run_steps(2);
     assert_eq!(h.state().model().robot().length_scale(), 0.5);
-    assert_eq!(h.state().model().measures().k, reference_k(&h));
+    assert_eq!(h.state().model().report().k, reference_k(&h));
 
     h.get_by_label(ONE).click();
     h.run_steps(2);
     assert_eq!(h.state().model().robot().length_scale(), 1.0);
-    assert_eq!(h.state().model().measures().k, reference_k(&h));
+    assert_eq!(h.state().model().report().k, reference_k(&h));
 }
 
 #[test]
@@ -96,5 +96,5 @@ fn the_default_is_one_metre_and_gives_the_papers_bits() {
         None,
         "the preset itself, untouched"
     );
-    assert_eq!(h.state().model().measures().k, reference_k(&h));
+    assert_eq!(h.state().model().report().k, reference_k(&h));
 }

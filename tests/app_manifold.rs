@@ -104,7 +104,7 @@ fn glide_to_end(h: &mut Harness<'static, FtApp>, start: &[f64]) -> (usize, usize
 #[test]
 fn tracing_at_eq18_gives_a_closed_loop_through_the_papers_k() {
     let mut h = harness(at_eq18());
-    let k0 = h.state().model().measures().k;
+    let k0 = h.state().model().report().k;
     assert!((k0 - K_EQ18).abs() < 1e-6, "K at eq. 18 = {k0}");
     let secs = trace(&mut h);
     let s = status(&h);
@@ -150,7 +150,7 @@ fn a_click_on_the_plot_moves_the_arm_along_the_loop_with_the_pose_held() {
     let c = &m.components[0];
     let robot = h.state().model().robot().clone();
     let before = h.state().model().theta().to_vec();
-    let k_before = h.state().model().measures().k;
+    let k_before = h.state().model().report().k;
     // A point half way round the loop.
     let target = &c.points[c.points.len() / 2];
     let pos = h
@@ -173,7 +173,7 @@ fn a_click_on_the_plot_moves_the_arm_along_the_loop_with_the_pose_held() {
         "{frames} frames of {dt} s"
     );
     let after = h.state().model().theta().to_vec();
-    let k_after = h.state().model().measures().k;
+    let k_after = h.state().model().report().k;
     let moved: f64 = before
         .iter()
         .zip(&after)
@@ -202,7 +202,7 @@ fn a_click_on_the_plot_moves_the_arm_along_the_loop_with_the_pose_held() {
     h.get_by_label(manifold_panel::BEST).click();
     h.step();
     glide_to_end(&mut h, &before);
-    let k_best = h.state().model().measures().k;
+    let k_best = h.state().model().report().k;
     assert!(
         (k_best - c.best.k).abs() < 1e-9 && k_best >= K_EQ18 - 1e-9,
         "best K {k_best}, component's best {}",
@@ -217,7 +217,7 @@ fn a_click_on_the_plot_moves_the_arm_along_the_loop_with_the_pose_held() {
         assert!(pose_distance(&robot, &before, h.state().model().theta()) < 1e-8);
         let s = status(&h);
         assert_eq!(s.shown, 1, "{s:?}");
-        assert!((h.state().model().measures().k - m.components[1].best.k).abs() < 1e-9);
+        assert!((h.state().model().report().k - m.components[1].best.k).abs() < 1e-9);
     } else {
         println!("one component for this pose: no jump to test");
     }
@@ -321,7 +321,7 @@ fn the_marker_follows_the_self_motion_and_the_stepper_ends_below_the_loops_best(
         (at_end - at_start).abs() > 0.1,
         "marker at {at_start} → {at_end}"
     );
-    let k_end = h.state().model().measures().k;
+    let k_end = h.state().model().report().k;
     println!(
         "default start: shown path {:.3} rad in {:.2} s, loop length {:.3} rad",
         h.state().selfmotion().travelled(),

@@ -65,7 +65,7 @@ fn play_until_done(app: FtApp, fps: f32) -> Run {
         frames,
         max_frame_move,
         max_pose_error,
-        k_end: app.model().measures().k,
+        k_end: app.model().report().k,
         theta_end: app.model().theta().to_vec(),
         steps: app.selfmotion().total_steps(),
     }

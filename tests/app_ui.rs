@@ -28,8 +28,8 @@ fn optimized_at(theta_deg: &[f64]) -> FtApp {
 #[test]
 fn moving_a_slider_changes_theta_and_the_k_readout() {
     let mut h = harness(FtApp::default());
-    let k0 = h.state().model().measures().k;
-    let label0 = k_text(h.state().model().measures());
+    let k0 = h.state().model().report().k;
+    let label0 = k_text(h.state().model().report());
     assert!(!h.query_all_by_label(&label0).collect::<Vec<_>>().is_empty());
 
     h.get_by_label(&slider_name(2)).set_value_accesskit(100.0);
@@ -37,9 +37,9 @@ fn moving_a_slider_changes_theta_and_the_k_readout() {
 
     let theta = h.state().model().theta_deg();
     assert!((theta[2] - 100.0).abs() < 1e-9, "θ3 = {}", theta[2]);
-    let k1 = h.state().model().measures().k;
+    let k1 = h.state().model().report().k;
     assert!((k1 - k0).abs() > 1e-4, "K did not change: {k0} → {k1}");
-    let label1 = k_text(h.state().model().measures());
+    let label1 = k_text(h.state().model().report());
     assert_ne!(label0, label1);
     assert!(
         !h.query_all_by_label(&label1).collect::<Vec<_>>().is_empty(),
@@ -51,7 +51,7 @@ fn moving_a_slider_changes_theta_and_the_k_readout() {
 fn play_from_a_fixed_start_on_the_table_iii_arm_raises_k() {
     let start = [0.0, 40.0, 100.0, 300.0, 300.0, 250.0, 90.0];
     let mut h = harness(optimized_at(&start));
-    let k0 = h.state().model().measures().k;
+    let k0 = h.state().model().report().k;
     h.get_by_label(selfmotion_panel::PLAY).click();
     h.run_steps(20);
     let app = h.state();
@@ -63,7 +63,7 @@ fn play_from_a_fixed_start_on_the_table_iii_arm_raises_k() {
         app.selfmotion().error(),
         app.selfmotion().finish()
     );
-    let k1 = app.model().measures().k;
+    let k1 = app.model().report().k;
     assert!(k1 > k0 + 1e-3, "K did not rise: {k0} → {k1}");
     // The sliders follow: the model's θ is the stepper's θ.
     assert_ne!(app.model().theta_deg(), start.to_vec());
@@ -119,7 +119,7 @@ fn a_preset_switch_loads_the_robot_at_home() {
     assert_eq!(app.model().theta_deg(), home);
     // PA-10 has K ≡ 0 (Table I: joint 4's column is needed everywhere), F = 4, at home and
     // after a slider moves it off the home singularity; the readout says K = 0.0000.
-    let m = app.model().measures();
+    let m = app.model().report();
     assert!(m.k.abs() < 1e-12, "PA-10 K at home = {}", m.k);
     assert!(h.query_all_by_label_contains("K = 0.0000").next().is_some());
     // θ3 and θ5 off zero too: with only the pitch joints moved the arm is planar and the
@@ -130,14 +130,21 @@ fn a_preset_switch_loads_the_robot_at_home() {
     h.state_mut().model_mut().set_joint_deg(4, -35.0);
     h.state_mut().model_mut().set_joint_deg(5, 40.0);
     h.run_steps(2);
-    let m = h.state().model().measures().clone();
+    let m = h.state().model().report().clone();
+    // The app's report is the core's one report of the configuration, as the CLI and Python
+    // print it.
+    let model = h.state().model();
+    assert_eq!(
+        m,
+        ftarm::report::ConfigReport::of_robot(model.robot(), model.theta())
+    );
     assert!(
         m.singular_values[5] > 1e-3,
         "not singular: σ6 = {}",
         m.singular_values[5]
     );
     assert!(m.k.abs() < 1e-12, "PA-10 K = {}", m.k);
-    assert_eq!(m.worst, 3, "F = 4 on PA-10: {:?}", m.sigma_fail);
+    assert_eq!(m.worst(), 3, "F = 4 on PA-10: {:?}", m.sigma_fail);
     assert!(h.query_all_by_label_contains("K = 0.0000").next().is_some());
 }
 
@@ -220,7 +227,7 @@ fn the_convention_switch_rebuilds_the_robot() {
     let app = h.state();
     assert_eq!(app.model().robot().convention().name(), "modified");
     assert!(!app.robot_panel().draft.has_errors());
-    assert!(app.model().measures().k.is_finite());
+    assert!(app.model().report().k.is_finite());
 }
 
 #[test]

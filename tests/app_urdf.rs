@@ -178,9 +178,9 @@ fn a_urdf_file_loads_with_its_names_limits_and_the_oracle_values() {
         "q_test is inside the Panda's limits"
     );
     assert_oracle(h.state().model().robot(), &PANDA_ORACLE, "panda.urdf");
-    let shown = &h.state().model().measures().sigma_fail;
+    let shown = &h.state().model().report().sigma_fail;
     assert_eq!(shown, &fail_sigmas(h.state().model().robot(), &Q_TEST));
-    let label = k_text(h.state().model().measures());
+    let label = k_text(h.state().model().report());
     assert!(
         h.query_all_by_label(&label).next().is_some(),
         "no K readout {label}"
@@ -578,7 +578,7 @@ fn a_urdf_robot_permalink_reopens_it() {
     let again = FtApp::with_model(back);
     let h2 = harness(again);
     assert_eq!(h2.state().model().robot().joint_name(6), "left_joint7");
-    assert!((h2.state().model().measures().k - app.model().measures().k).abs() < 1e-6);
+    assert!((h2.state().model().report().k - app.model().report().k).abs() < 1e-6);
 }
 
 #[test]

@@ -191,7 +191,7 @@ impl FtApp {
         ui.heading("Failure tolerance fσm (eqs. 2–4)");
         let chart = failure_chart::show(
             ui,
-            self.state.model.measures(),
+            self.state.model.report(),
             self.state.model.robot(),
             200.0,
         );
@@ -201,7 +201,7 @@ impl FtApp {
             self.view.ellipsoids.click(f);
         }
         self.diagnostics.rects.failure_bars = chart.bars;
-        readouts::show(ui, self.state.model.measures());
+        readouts::show(ui, self.state.model.report());
         if let Some(l) = length_scale_control::show(ui, self.state.model.robot()) {
             match self.state.model.robot().with_length_scale(l) {
                 Ok(r) => {
@@ -232,7 +232,7 @@ impl FtApp {
             ui.strong("ftarm");
             ui.label("— kinematic fault tolerance (Ben-Gharbia, Maciejewski, Roberts, ICRA 2015)");
             ui.separator();
-            ui.label(RichText::new(readouts::k_text(self.state.model.measures())).strong());
+            ui.label(RichText::new(readouts::k_text(self.state.model.report())).strong());
             ui.separator();
             if ui
                 .button("Copy link")
@@ -292,7 +292,7 @@ impl FtApp {
             let mut lines = vec![format!(
                 "drew {frames} frames with renderer {renderer}, K = {:.4}, self-motion {} steps \
                  ({:.0} steps/s while drawing, {:.0} µs per step)",
-                model.measures().k,
+                model.report().k,
                 selfmotion.total_steps(),
                 selfmotion.steps_per_second(),
                 selfmotion.step_micros()

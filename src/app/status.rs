@@ -11,12 +11,12 @@ impl FtApp {
         let analysis_rects = self.analyses.rects();
         let d = &self.diagnostics;
         let rects = &d.rects;
-        let m = self.state.model.measures();
+        let m = self.state.model.report();
         let robot = self.state.model.robot();
         Status {
             k: finite(m.k),
             length_scale: robot.length_scale(),
-            worst_joint: m.worst + 1,
+            worst_joint: m.worst_joint,
             isotropy: finite(m.isotropy),
             theta_deg: self.state.model.theta_deg(),
             steps: self.selfmotion.total_steps(),

@@ -9,7 +9,7 @@ use egui_plot::{AxisHints, Bar, BarChart, GridMark, HLine, Legend, Plot};
 
 use crate::style::palette;
 use ftarm::model::robot::Robot;
-use ftarm::reference::measures::FaultMeasures;
+use ftarm::report::ConfigReport;
 
 /// The longest prefix that every name shares, cut back to end at a separator (`_`, `-`, `/`,
 /// `.`, ` `) so that `left_s0`, `left_e1` give `left_`, and `panda_joint1` … `panda_joint7`
@@ -76,7 +76,7 @@ const HALF_BAR: f64 = 0.35;
 
 /// The bars of `m`, coloured from the worst (`m.k`) to the best failure (`max`), the worst
 /// outlined.
-fn bars(ui: &Ui, m: &FaultMeasures, robot: &Robot, max: f64) -> Vec<Bar> {
+fn bars(ui: &Ui, m: &ConfigReport, robot: &Robot, max: f64) -> Vec<Bar> {
     m.sigma_fail
         .iter()
         .enumerate()
@@ -93,7 +93,7 @@ fn bars(ui: &Ui, m: &FaultMeasures, robot: &Robot, max: f64) -> Vec<Bar> {
                 .width(2.0 * HALF_BAR)
                 .name(name)
                 .fill(palette::gradient32(t).gamma_multiply(0.85));
-            if f == m.worst {
+            if f == m.worst() {
                 bar = bar.stroke(egui::Stroke::new(2.5, egui::Color32::WHITE));
             }
             bar
@@ -103,7 +103,7 @@ fn bars(ui: &Ui, m: &FaultMeasures, robot: &Robot, max: f64) -> Vec<Bar> {
 
 /// Draws the bar chart of fσm, the bars labelled by [`bar_labels`]; says which bar is under
 /// the pointer or was clicked.
-pub fn show(ui: &mut Ui, m: &FaultMeasures, robot: &Robot, height: f32) -> ChartResponse {
+pub fn show(ui: &mut Ui, m: &ConfigReport, robot: &Robot, height: f32) -> ChartResponse {
     let n = m.sigma_fail.len();
     // Bars sit at 1…n in a range of n + 0.2: each has about this much width (the y axis takes
     // some 50 points).

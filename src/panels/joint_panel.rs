@@ -67,7 +67,7 @@ pub fn snap_to_range(deg: f64, [lo, hi]: [f64; 2]) -> f64 {
 pub fn show(ui: &mut Ui, model: &mut ArmModel, running: bool) -> JointEdits {
     let mut edits = JointEdits::default();
     let n = model.robot().dof();
-    let worst = model.measures().worst;
+    let worst = model.report().worst();
     // Leave room for the lock toggle, the label and the value box so the row never grows
     // the panel (which would widen the slider again on the next frame).
     let mono = egui::TextStyle::Monospace.resolve(ui.style());

@@ -5,20 +5,20 @@ use egui::{RichText, Ui};
 
 use crate::state::model::fmt_measure;
 use crate::style::palette;
-use ftarm::reference::measures::FaultMeasures;
+use ftarm::report::ConfigReport;
 
 /// The text of the K readout (tests look for it).
-pub fn k_text(m: &FaultMeasures) -> String {
+pub fn k_text(m: &ConfigReport) -> String {
     format!("K = {}", fmt_measure(m.k))
 }
 
 /// Draws the readouts.
-pub fn show(ui: &mut Ui, m: &FaultMeasures) {
+pub fn show(ui: &mut Ui, m: &ConfigReport) {
     ui.horizontal_wrapped(|ui| {
         ui.label(RichText::new(k_text(m)).strong().color(palette::K_LINE))
             .on_hover_text("K = min over f of fσm: the worst-case fault tolerance (eq. 3)");
         ui.separator();
-        ui.label(RichText::new(format!("F = joint {}", m.worst + 1)).color(palette::WORST))
+        ui.label(RichText::new(format!("F = joint {}", m.worst_joint)).color(palette::WORST))
             .on_hover_text("F: the joint whose failure is worst (argmin of fσm)");
         ui.separator();
         ui.label(format!("I = {}", fmt_measure(m.isotropy)))

@@ -1,9 +1,10 @@
 //! The arm being shown: a validated robot, its joint angles, the lock flags, and the
-//! kinematics and fault measures (eqs. 2–7) at those angles, recomputed whenever θ changes.
+//! kinematics and the core's report of the configuration (eqs. 2–7, 11, 17) at those angles,
+//! recomputed whenever θ changes.
 
 use ftarm::model::robot::Robot;
 use ftarm::reference::kinematics::Kinematics;
-use ftarm::reference::measures::{FaultMeasures, analyze};
+use ftarm::report::ConfigReport;
 
 /// Slider range (degrees) for joints without limits.
 pub const FREE_RANGE_DEG: f64 = 360.0;
@@ -15,7 +16,7 @@ pub struct ArmModel {
     theta: Vec<f64>,
     locked: Vec<bool>,
     kin: Kinematics,
-    measures: FaultMeasures,
+    report: ConfigReport,
 }
 
 impl ArmModel {
@@ -29,13 +30,13 @@ impl ArmModel {
     fn build(robot: Robot, theta: &[f64], locked: Vec<bool>) -> Self {
         let theta = normalise(&robot, theta);
         let kin = Kinematics::new(&robot, &theta);
-        let measures = analyze(&kin.jacobian()).measures;
+        let report = ConfigReport::of_kinematics(&robot, &theta, &kin);
         Self {
             robot,
             theta,
             locked,
             kin,
-            measures,
+            report,
         }
     }
 
@@ -80,9 +81,10 @@ impl ArmModel {
         &self.kin
     }
 
-    /// Fault measures at θ.
-    pub fn measures(&self) -> &FaultMeasures {
-        &self.measures
+    /// The report of the configuration ([`ConfigReport`], the core's one report): J, σ, every
+    /// fσm, K and F (eqs. 2–3), I (eq. 7), σave (eq. 6), the bound (eq. 4), ∇K, ∇I, the pose.
+    pub fn report(&self) -> &ConfigReport {
+        &self.report
     }
 
     /// Slider range of joint `i` in degrees: its limits, or ±[`FREE_RANGE_DEG`].
@@ -147,7 +149,7 @@ impl ArmModel {
 
     fn refresh(&mut self) {
         self.kin = Kinematics::new(&self.robot, &self.theta);
-        self.measures = analyze(&self.kin.jacobian()).measures;
+        self.report = ConfigReport::of_kinematics(&self.robot, &self.theta, &self.kin);
     }
 }
 

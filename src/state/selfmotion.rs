@@ -218,7 +218,7 @@ impl SelfMotion {
                 keep
             });
         }
-        let m = model.measures();
+        let m = model.report();
         self.history.push(Sample {
             t: self.clock,
             step: self.total_steps as f64,

@@ -3,7 +3,7 @@
 
 use egui::Color32;
 
-use ftarm::reference::measures::FaultMeasures;
+use ftarm::report::ConfigReport;
 
 /// The worst joint F.
 pub const WORST: Color32 = Color32::from_rgb(230, 60, 50);
@@ -30,7 +30,7 @@ pub const BOUND_LINE: Color32 = Color32::from_rgb(120, 170, 255);
 
 /// The largest finite fσm (the best failure), 0 when there is none: the green end of
 /// [`rank`].
-pub fn best_failure(m: &FaultMeasures) -> f64 {
+pub fn best_failure(m: &ConfigReport) -> f64 {
     m.sigma_fail
         .iter()
         .copied()

@@ -262,7 +262,7 @@ fn joints(
     floor: Option<f32>,
 ) {
     let kin = model.kinematics();
-    let m = model.measures();
+    let m = model.report();
     let robot = model.robot();
     let max = palette::best_failure(m);
     let mut placed: Vec<(Vec3, Vec3)> = Vec::new();

@@ -228,7 +228,7 @@ impl ArmView {
                 0.03 * scene.reach,
             ));
         }
-        let m = model.measures();
+        let m = model.report();
         let best = palette::best_failure(m);
         self.shown = ellipsoids::shapes(model, &self.ellipsoids, |f| {
             palette::gradient(palette::rank(m.sigma_fail[f], m.k, best))

@@ -111,10 +111,10 @@ pub fn shapes(
     options: &EllipsoidOptions,
     failure_rgb: impl Fn(usize) -> [f32; 3],
 ) -> Vec<EllipsoidShape> {
-    let m = model.measures();
+    let m = model.report();
     let robot = model.robot();
     let Some(f) = options
-        .failure(m.worst, robot.dof())
+        .failure(m.worst(), robot.dof())
         .filter(|_| options.show)
     else {
         return Vec::new();

@@ -45,9 +45,12 @@ fn map(c: &mut Criterion) {
     let (robot, config) = config(vec![Plan::Pinv]);
     let mut g = c.benchmark_group("survival");
     g.sample_size(10).measurement_time(Duration::from_secs(30));
-    g.bench_function("Table III arm, pose line, 200 samples, 7 x 200 failures", |b| {
-        b.iter(|| survival(robot.clone(), config.clone(), Control::silent()).expect("run"));
-    });
+    g.bench_function(
+        "Table III arm, pose line, 200 samples, 7 x 200 failures",
+        |b| {
+            b.iter(|| survival(robot.clone(), config.clone(), Control::silent()).expect("run"));
+        },
+    );
     g.finish();
 }
 

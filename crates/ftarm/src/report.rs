@@ -111,10 +111,15 @@ impl ConfigReport {
 
     /// Report of `robot` at `theta` (rad; checked by the caller, [`Robot::check_theta`]).
     pub fn of_robot(robot: &Robot, theta: &[f64]) -> Self {
-        let kin = Kinematics::new(robot, theta);
+        Self::of_kinematics(robot, theta, &Kinematics::new(robot, theta))
+    }
+
+    /// Report of `robot` at `theta` from its kinematics there, `kin` (for a caller that
+    /// keeps the frames too: the app draws them).
+    pub fn of_kinematics(robot: &Robot, theta: &[f64], kin: &Kinematics) -> Self {
         let j = kin.jacobian();
         let a = analyze(&j);
-        let g = gradients(&kin, &a);
+        let g = gradients(kin, &a);
         let ee = &kin.end_effector;
         let mut rep = Self::from_analysis(&j, &a);
         rep.robot = Some(robot.name().to_owned());
