@@ -188,17 +188,16 @@ fn path_option(a: &SurviveArgs) -> &'static str {
     }
 }
 
-/// A core error about the field `path` named by the option that gave the path.
+/// A core error about the field `path` named by the option that gave the path, and one about
+/// `start` by `--theta-deg`.
 fn path_named(e: Error, a: &SurviveArgs) -> Error {
-    if e.field_name() != Some("path") {
+    if !matches!(e.field_name(), Some("path" | "start")) {
         return e;
     }
-    e.spelled(&|f| {
-        if f == "path" {
-            path_option(a).to_owned()
-        } else {
-            crate::args::flag(f)
-        }
+    e.spelled(&|f| match f {
+        "path" => path_option(a).to_owned(),
+        "start" => "--theta-deg".to_owned(),
+        other => crate::args::flag(other),
     })
 }
 

@@ -11,6 +11,8 @@ use ftarm::Error;
 pub fn keyword(field: &str) -> String {
     match field {
         "allow_outside_limits" | "allow_partial" => format!("{field}=True"),
+        // ftarm.survive's start configuration is its `theta=`.
+        "start" => "theta".to_owned(),
         other => other.to_owned(),
     }
 }

@@ -127,8 +127,21 @@ impl SurvivalConfig {
                 format!("joint {} is not a number", i + 1),
             ));
         }
-        if !robot.within_limits(&self.start) {
-            return Err(Error::field("start", "lies outside the joint limits"));
+        if let Some((i, [lo, hi])) = robot.joints().iter().enumerate().find_map(|(i, j)| {
+            j.limits
+                .map(|l| (i, l))
+                .filter(|(_, [lo, hi])| !(*lo..=*hi).contains(&self.start[i]))
+        }) {
+            return Err(Error::field(
+                "start",
+                format!(
+                    "joint {} at {}° lies outside its limits [{}°, {}°] (a robot file without a home starts at zero)",
+                    i + 1,
+                    shown(self.start[i].to_degrees()),
+                    shown(lo.to_degrees()),
+                    shown(hi.to_degrees())
+                ),
+            ));
         }
         self.path.check(robot, &self.start)?;
         if let Some(rec) = &self.recorded {
