@@ -24,11 +24,7 @@ pub fn from_csv(
     names: &JointNames,
     outside: OutsideLimits,
 ) -> Result<JointTrajectory> {
-    let mut rows = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| (i + 1, l.trim()))
-        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
+    let mut rows = super::csv_lines(text);
     let Some((header_line, header)) = rows.next() else {
         return Err(Error::invalid(
             source,

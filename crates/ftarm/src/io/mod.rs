@@ -12,6 +12,15 @@ pub mod robot_file;
 pub mod ros2_bag;
 pub mod task_path_text;
 
+/// The lines of a CSV text that hold data or a header: 1-based line numbers with the trimmed
+/// lines, blank lines and `#` comments skipped.
+pub(crate) fn csv_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
+    text.lines()
+        .enumerate()
+        .map(|(i, l)| (i + 1, l.trim()))
+        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'))
+}
+
 /// `text` decoded as JSON into `T`; an error names `source` and the path inside the document
 /// where decoding failed (`source: t[3]`).
 pub(crate) fn json_document<T: serde::de::DeserializeOwned>(

@@ -61,11 +61,7 @@ fn finish(
 
 /// Reads a CSV task path (see the module docs). `source` names the file.
 pub fn path_from_csv(text: &str, source: &str, space: TaskSpace) -> Result<TaskPath> {
-    let mut rows = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| (i + 1, l.trim()))
-        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
+    let mut rows = super::csv_lines(text);
     let Some((header_line, header)) = rows.next() else {
         return Err(Error::invalid(
             source,
