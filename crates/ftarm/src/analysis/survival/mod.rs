@@ -121,28 +121,7 @@ impl SurvivalConfig {
             Ok(())
         };
         joints("start", &self.start)?;
-        if let Some(i) = self.start.iter().position(|t| !t.is_finite()) {
-            return Err(Error::field(
-                "start",
-                format!("joint {} is not a number", i + 1),
-            ));
-        }
-        if let Some((i, [lo, hi])) = robot.joints().iter().enumerate().find_map(|(i, j)| {
-            j.limits
-                .map(|l| (i, l))
-                .filter(|(_, [lo, hi])| !(*lo..=*hi).contains(&self.start[i]))
-        }) {
-            return Err(Error::field(
-                "start",
-                format!(
-                    "joint {} at {}° lies outside its limits [{}°, {}°] (a robot file without a home starts at zero)",
-                    i + 1,
-                    shown(self.start[i].to_degrees()),
-                    shown(lo.to_degrees()),
-                    shown(hi.to_degrees())
-                ),
-            ));
-        }
+        check_start(robot, &self.start)?;
         self.path.check(robot, &self.start)?;
         if let Some(rec) = &self.recorded {
             if rec.len() != self.path.len() {
@@ -236,6 +215,35 @@ impl SurvivalConfig {
         let sum: f64 = p.iter().sum();
         p.iter().map(|x| x / sum).collect()
     }
+}
+
+/// The start configuration is finite and inside every joint's limits, refused naming `start`
+/// and the joint.
+fn check_start(robot: &Robot, start: &[f64]) -> Result<()> {
+    if let Some(i) = start.iter().position(|t| !t.is_finite()) {
+        return Err(Error::field(
+            "start",
+            format!("joint {} is not a number", i + 1),
+        ));
+    }
+    let outside = robot.joints().iter().enumerate().find_map(|(i, j)| {
+        j.limits
+            .filter(|[lo, hi]| !(*lo..=*hi).contains(&start[i]))
+            .map(|l| (i, l))
+    });
+    if let Some((i, [lo, hi])) = outside {
+        return Err(Error::field(
+            "start",
+            format!(
+                "joint {} at {}° lies outside its limits [{}°, {}°] (a robot file without a home starts at zero)",
+                i + 1,
+                shown(start[i].to_degrees()),
+                shown(lo.to_degrees()),
+                shown(hi.to_degrees())
+            ),
+        ));
+    }
+    Ok(())
 }
 
 fn positive(what: &str, x: f64, max: f64) -> Result<()> {
