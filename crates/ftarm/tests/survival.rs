@@ -11,7 +11,10 @@ use nalgebra::Vector3;
 
 use ftarm::Robot;
 use ftarm::analysis::Control;
-use ftarm::analysis::survival::{Plan, Survival, SurvivalConfig, SurvivalResult, survival};
+use ftarm::analysis::survival::{
+    Plan, Survival, SurvivalConfig, SurvivalJob, SurvivalResult, survival,
+};
+use ftarm::job::{Job, run_to_end};
 use ftarm::reference::kinematics::end_frame;
 use ftarm::solvers::task_path::TaskPath;
 use ftarm::study::Study;
@@ -381,4 +384,33 @@ fn shards_give_the_single_runs_rows() {
             .expect("second part"),
     );
     assert_eq!(all, parts);
+}
+
+#[test]
+fn the_job_gives_the_single_runs_result_one_unit_at_a_time() {
+    let robot = planar3r(Some([-20.0, 170.0]));
+    let path = line(&robot, [0.6, 0.6], 11);
+    // The optimal plan between two others: it builds on the plans before it only.
+    let mut c = config(&robot, path, vec![Plan::Pinv, Plan::Optimal, Plan::Gradient]);
+    c.manifold_points = 16;
+    c.times = Some(6);
+    let whole = survival(robot.clone(), c.clone(), Control::silent()).expect("the whole run");
+    let mut job = SurvivalJob::new(robot.clone(), c).expect("a job");
+    let mut steps = 0;
+    while !job.finished() {
+        job.step();
+        steps += 1;
+        assert!(job.done() <= job.total(), "{} of {}", job.done(), job.total());
+        assert!(steps < 100_000, "the job does not end");
+    }
+    assert_eq!(steps, job.total());
+    assert!(job.rows().iter().all(Option::is_some));
+    let res = job.result().expect("finished").expect("a result");
+    assert_eq!(res, whole);
+    // An unreachable path ends the job with the error the whole run gives.
+    let far = config(&robot, line(&robot, [0.9, 1.2], 11), vec![Plan::Pinv]);
+    let mut job = SurvivalJob::new(robot, far).expect("a job");
+    run_to_end(&mut job, Control::silent()).expect("runs");
+    let err = job.result().expect("finished").expect_err("out of reach");
+    assert!(err.to_string().contains("out of reach"), "{err}");
 }

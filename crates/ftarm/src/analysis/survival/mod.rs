@@ -20,6 +20,7 @@
 //! the optimal plan a dynamic programme over configurations at the samples ([`optimal`]).
 //! One study unit is one failure time: every plan's entries at it, for every joint.
 
+pub mod job;
 pub mod optimal;
 pub mod plans;
 
@@ -37,6 +38,7 @@ use crate::solvers::reach_after_lock::{Interval, physical_limits};
 use crate::solvers::task_path::TaskPath;
 use crate::task_space::fast_measures;
 
+pub use job::SurvivalJob;
 pub use plans::Plan;
 
 /// A task as the front ends build it: the path, the start configuration (rad) and the
@@ -329,6 +331,24 @@ pub struct Survival {
 }
 
 impl Survival {
+    /// `config` checked against `robot`, no plan followed yet ([`Self::prepare`] and
+    /// [`SurvivalJob`] follow them).
+    pub fn unprepared(robot: Robot, config: SurvivalConfig) -> Result<Self> {
+        config.check(&robot)?;
+        let limits = physical_limits(&robot);
+        let speed = config
+            .speed_limits_deg
+            .as_ref()
+            .map(|v| v.iter().map(|x| x.to_radians()).collect());
+        Ok(Self {
+            arm: Arm::new(robot),
+            config,
+            plans: Vec::new(),
+            limits,
+            speed,
+        })
+    }
+
     /// Checks `config` against `robot`, refuses a path the arm cannot reach, and computes
     /// every plan (the optimal one's dynamic programme reports to `control`).
     pub fn prepare(
@@ -336,19 +356,7 @@ impl Survival {
         config: SurvivalConfig,
         control: Control<'_>,
     ) -> std::result::Result<Self, AnalysisError> {
-        config.check(&robot)?;
-        let limits = physical_limits(&robot);
-        let speed = config
-            .speed_limits_deg
-            .as_ref()
-            .map(|v| v.iter().map(|x| x.to_radians()).collect());
-        let mut run = Self {
-            arm: Arm::new(robot),
-            config,
-            plans: Vec::new(),
-            limits,
-            speed,
-        };
+        let mut run = Self::unprepared(robot, config)?;
         plans::check_reachable(&run)?;
         let mut done = Vec::new();
         for &plan in &run.config.plans {
@@ -360,6 +368,21 @@ impl Survival {
         }
         run.plans = done;
         Ok(run)
+    }
+
+    /// The entries of every plan at failure time `i` (of [`SurvivalConfig::failure_samples`]).
+    pub fn row(&self, i: usize) -> SurvivalRow {
+        let k = self.config.failure_samples()[i];
+        SurvivalRow {
+            entries: self
+                .plans
+                .iter()
+                .map(|p| {
+                    p.as_ref()
+                        .map_or_else(|_| Vec::new(), |th| self.entries_at(k, &th[k]))
+                })
+                .collect(),
+        }
     }
 
     /// The follower of this run's path, limits and settings.
@@ -403,21 +426,8 @@ impl Survival {
         control: Control<'_>,
     ) -> std::result::Result<Vec<SurvivalRow>, AnalysisError> {
         in_range("units", range.end, 0, self.units())?;
-        let samples = self.config.failure_samples();
         let start = range.start;
-        par_map(range.len(), control, |i| {
-            let k = samples[start + i];
-            SurvivalRow {
-                entries: self
-                    .plans
-                    .iter()
-                    .map(|p| {
-                        p.as_ref()
-                            .map_or_else(|_| Vec::new(), |th| self.entries_at(k, &th[k]))
-                    })
-                    .collect(),
-            }
-        })
+        par_map(range.len(), control, |i| self.row(start + i))
     }
 
     /// The result of the units `rows` (one per failure time; `None` where not computed is

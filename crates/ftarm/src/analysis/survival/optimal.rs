@@ -44,62 +44,80 @@ const STREAM: u64 = 0x006f_7074_696d_616c;
 
 /// A configuration at one sample, and the plan it comes from.
 #[derive(Debug, Clone)]
-struct Node {
+pub(super) struct Node {
     theta: Vec<f64>,
     plan: Option<usize>,
 }
+
+/// Plans followed so far: θ at every sample, or why not.
+pub(super) type Followed = [Result<Vec<Vec<f64>>, String>];
 
 /// The optimal plan's θ at every sample, or why there is none. `done` holds the plans
 /// already followed.
 pub(super) fn optimal_plan(
     run: &Survival,
-    done: &[Result<Vec<Vec<f64>>, String>],
+    done: &Followed,
     control: Control<'_>,
 ) -> Result<Result<Vec<Vec<f64>>, String>, AnalysisError> {
-    let s = run.config.path.len();
-    let nodes: Vec<Vec<Node>> = par_map(s, control, |k| {
-        let mut nodes: Vec<Node> = done
-            .iter()
-            .enumerate()
-            .filter_map(|(p, d)| d.as_ref().ok().map(|th| (p, th[k].clone())))
-            .map(|(p, theta)| Node {
-                theta,
-                plan: Some(p),
-            })
-            .collect();
-        let seeds: Vec<Vec<f64>> = nodes.iter().map(|n| n.theta.clone()).collect();
-        nodes.extend(
-            self_motion_points(run, k, &seeds)
-                .into_iter()
-                .map(|theta| Node { theta, plan: None }),
-        );
-        nodes
-    })?;
-    let grid = run.config.failure_samples();
-    let weights = run.config.weights(run.arm.dof());
-    let flat: Vec<(usize, usize)> = grid
+    let nodes = par_map(run.config.path.len(), control, |k| nodes_at(run, done, k))?;
+    let flat = valued(run, &nodes);
+    let values = par_map(flat.len(), control, |u| node_value(run, &nodes, flat[u]))?;
+    Ok(best_plan(run, &nodes, &flat, &values))
+}
+
+/// The nodes of sample `k`: the configurations of the plans in `done`, then the self-motion
+/// points.
+pub(super) fn nodes_at(run: &Survival, done: &Followed, k: usize) -> Vec<Node> {
+    let mut nodes: Vec<Node> = done
         .iter()
-        .flat_map(|&k| (0..nodes[k].len()).map(move |i| (k, i)))
+        .enumerate()
+        .filter_map(|(p, d)| d.as_ref().ok().map(|th| (p, th[k].clone())))
+        .map(|(p, theta)| Node {
+            theta,
+            plan: Some(p),
+        })
         .collect();
+    let seeds: Vec<Vec<f64>> = nodes.iter().map(|n| n.theta.clone()).collect();
+    nodes.extend(
+        self_motion_points(run, k, &seeds)
+            .into_iter()
+            .map(|theta| Node { theta, plan: None }),
+    );
+    nodes
+}
+
+/// The (sample, node) pairs that need a value: every node at a failure time.
+pub(super) fn valued(run: &Survival, nodes: &[Vec<Node>]) -> Vec<(usize, usize)> {
+    run.config
+        .failure_samples()
+        .into_iter()
+        .flat_map(|k| (0..nodes[k].len()).map(move |i| (k, i)))
+        .collect()
+}
+
+/// v(θ, k) of node `i` of sample `k`: Σ_f wᶠ over the joints whose lock there is survived.
+pub(super) fn node_value(run: &Survival, nodes: &[Vec<Node>], (k, i): (usize, usize)) -> f64 {
+    let weights = run.config.weights(run.arm.dof());
     let follower = run.follower();
-    let values = par_map(flat.len(), control, |u| {
-        let (k, i) = flat[u];
-        let theta = &nodes[k][i].theta;
-        (0..run.arm.dof())
-            .filter(|&f| {
-                follower
-                    .follow(k, theta, Some(f), None, false)
-                    .stop
-                    .is_none()
-            })
-            .map(|f| weights[f])
-            .sum::<f64>()
-    })?;
+    let theta = &nodes[k][i].theta;
+    (0..run.arm.dof())
+        .filter(|&f| follower.follow(k, theta, Some(f), None, false).stop.is_none())
+        .map(|f| weights[f])
+        .sum()
+}
+
+/// The programme's plan from the values `values` of the nodes `flat`.
+pub(super) fn best_plan(
+    run: &Survival,
+    nodes: &[Vec<Node>],
+    flat: &[(usize, usize)],
+    values: &[f64],
+) -> Result<Vec<Vec<f64>>, String> {
     let mut value: Vec<Vec<f64>> = nodes.iter().map(|n| vec![0.0; n.len()]).collect();
-    for (&(k, i), v) in flat.iter().zip(values) {
+    for (&(k, i), &v) in flat.iter().zip(values) {
         value[k][i] = v;
     }
-    Ok(programme(run, &nodes, &value))
+    programme(run, nodes, &value)
 }
 
 /// The dynamic programme over the nodes with values `value`.

@@ -67,41 +67,46 @@ const REACH_STARTS: u64 = 32;
 /// Refuses a path with a sample no configuration inside the joint limits reaches (certified
 /// IK from the previous sample's solution, then from seeded random starts), naming the sample.
 pub(super) fn check_reachable(run: &Survival) -> Result<()> {
+    let mut last = run.config.start.clone();
+    for k in 0..run.config.path.len() {
+        last = reach_sample(run, k, &last)?;
+    }
+    Ok(())
+}
+
+/// A certified configuration inside the limits at sample `k` (from `last`, the previous
+/// sample's, then from seeded random starts), or the error naming the sample.
+pub(super) fn reach_sample(run: &Survival, k: usize, last: &[f64]) -> Result<Vec<f64>> {
     let robot = &run.arm.robot;
     let chain = run.arm.kernel.chain();
     let path = &run.config.path;
     let free = FreeJoints::all(robot.dof());
     let mut eval = ChainEval::default();
-    let mut last = run.config.start.clone();
-    for k in 0..path.len() {
-        let task = path.task(k);
-        let mut found = reach_ik(robot, chain, &task, &free, run.limits(), &last, &mut eval);
-        let mut rng = rng_for(run.config.seed, 0x0072_6561_6368, k as u64);
-        for _ in 0..REACH_STARTS {
-            if found.is_some() {
-                break;
-            }
-            let start = uniform_config(robot, &mut rng);
-            found = reach_ik(robot, chain, &task, &free, run.limits(), &start, &mut eval);
+    let task = path.task(k);
+    let mut found = reach_ik(robot, chain, &task, &free, run.limits(), last, &mut eval);
+    let mut rng = rng_for(run.config.seed, 0x0072_6561_6368, k as u64);
+    for _ in 0..REACH_STARTS {
+        if found.is_some() {
+            break;
         }
-        let Some(theta) = found else {
-            let p = path.frame(k).translation;
-            return Err(Error::field(
-                "path",
-                format!(
-                    "sample {} (t = {} s, tool point ({:.4}, {:.4}, {:.4}) m) is out of reach of robot '{}' inside its joint limits",
-                    k + 1,
-                    path.times()[k],
-                    p.x,
-                    p.y,
-                    p.z,
-                    robot.name()
-                ),
-            ));
-        };
-        last = theta;
+        let start = uniform_config(robot, &mut rng);
+        found = reach_ik(robot, chain, &task, &free, run.limits(), &start, &mut eval);
     }
-    Ok(())
+    found.ok_or_else(|| {
+        let p = path.frame(k).translation;
+        Error::field(
+            "path",
+            format!(
+                "sample {} (t = {} s, tool point ({:.4}, {:.4}, {:.4}) m) is out of reach of robot '{}' inside its joint limits",
+                k + 1,
+                path.times()[k],
+                p.x,
+                p.y,
+                p.z,
+                robot.name()
+            ),
+        )
+    })
 }
 
 /// The recorded, pseudo-inverse or gradient plan's θ at every sample, or why it cannot follow
