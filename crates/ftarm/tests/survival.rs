@@ -391,7 +391,11 @@ fn the_job_gives_the_single_runs_result_one_unit_at_a_time() {
     let robot = planar3r(Some([-20.0, 170.0]));
     let path = line(&robot, [0.6, 0.6], 11);
     // The optimal plan between two others: it builds on the plans before it only.
-    let mut c = config(&robot, path, vec![Plan::Pinv, Plan::Optimal, Plan::Gradient]);
+    let mut c = config(
+        &robot,
+        path,
+        vec![Plan::Pinv, Plan::Optimal, Plan::Gradient],
+    );
     c.manifold_points = 16;
     c.times = Some(6);
     let whole = survival(robot.clone(), c.clone(), Control::silent()).expect("the whole run");
@@ -400,7 +404,12 @@ fn the_job_gives_the_single_runs_result_one_unit_at_a_time() {
     while !job.finished() {
         job.step();
         steps += 1;
-        assert!(job.done() <= job.total(), "{} of {}", job.done(), job.total());
+        assert!(
+            job.done() <= job.total(),
+            "{} of {}",
+            job.done(),
+            job.total()
+        );
         assert!(steps < 100_000, "the job does not end");
     }
     assert_eq!(steps, job.total());

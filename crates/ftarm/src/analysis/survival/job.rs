@@ -107,7 +107,8 @@ impl SurvivalJob {
         let valued = if self.nodes.len() == s {
             self.flat.len()
         } else {
-            self.run.config.failure_samples().len() * (self.run.config.manifold_points + plans.len())
+            self.run.config.failure_samples().len()
+                * (self.run.config.manifold_points + plans.len())
         };
         plans.len()
             + if plans.contains(&Plan::Optimal) {

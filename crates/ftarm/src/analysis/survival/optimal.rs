@@ -101,7 +101,12 @@ pub(super) fn node_value(run: &Survival, nodes: &[Vec<Node>], (k, i): (usize, us
     let follower = run.follower();
     let theta = &nodes[k][i].theta;
     (0..run.arm.dof())
-        .filter(|&f| follower.follow(k, theta, Some(f), None, false).stop.is_none())
+        .filter(|&f| {
+            follower
+                .follow(k, theta, Some(f), None, false)
+                .stop
+                .is_none()
+        })
         .map(|f| weights[f])
         .sum()
 }
