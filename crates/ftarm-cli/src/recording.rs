@@ -53,6 +53,14 @@ impl RecordedRun {
         };
         // Before the bag is read: the names alone can be wrong.
         names.check(robot)?;
+        for (flag, given) in [
+            ("--joint-trajectory", &self.joint_trajectory),
+            ("--bag", &self.bag),
+        ] {
+            if given.as_deref().is_some_and(|p| p.trim().is_empty()) {
+                return Err(Error::invalid(flag, "names no file (the path is empty)"));
+            }
+        }
         if let Some(path) = &self.joint_trajectory {
             let text = ftarm::file::read_limited(path, "joint trajectory", MAX_TEXT_BYTES)?;
             let json = text.trim_start().starts_with('{');

@@ -159,6 +159,9 @@ fn task(a: &SurviveArgs, robot: &Robot, theta: Vec<f64>, space: TaskSpace) -> Re
         return Ok((path, theta, None));
     }
     if let Some(file) = &a.path {
+        if file.trim().is_empty() {
+            return Err(Error::invalid("--path", "names no file (the path is empty)"));
+        }
         let text = ftarm::file::read_limited(file, "task path", MAX_PATH_BYTES)?;
         let parse = if text.trim_start().starts_with('{') {
             path_from_json
