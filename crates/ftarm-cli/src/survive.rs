@@ -160,7 +160,10 @@ fn task(a: &SurviveArgs, robot: &Robot, theta: Vec<f64>, space: TaskSpace) -> Re
     }
     if let Some(file) = &a.path {
         if file.trim().is_empty() {
-            return Err(Error::invalid("--path", "names no file (the path is empty)"));
+            return Err(Error::invalid(
+                "--path",
+                "names no file (the path is empty)",
+            ));
         }
         let text = ftarm::file::read_limited(file, "task path", MAX_PATH_BYTES)?;
         let parse = if text.trim_start().starts_with('{') {
