@@ -96,17 +96,6 @@ pub struct SurviveArgs {
     pub plot: Option<String>,
 }
 
-/// The plans of `--plan` ("all": those that apply).
-fn plans(text: &str, recorded: bool) -> Result<Vec<Plan>> {
-    if text.trim().eq_ignore_ascii_case("all") {
-        return Ok(Plan::ALL
-            .into_iter()
-            .filter(|p| recorded || *p != Plan::Recorded)
-            .collect());
-    }
-    text.split(',').map(Plan::parse).collect()
-}
-
 /// Three numbers "x,y,z" of `what`.
 fn vector(text: &str, what: &str) -> Result<Vector3<f64>> {
     let v = parse_list(text, what)?;
@@ -258,7 +247,7 @@ fn checked(a: &SurviveArgs) -> Result<(SurvivalConfig, Robot, Outputs)> {
         text.as_deref().map(|t| parse_list(t, what)).transpose()
     };
     let config = SurvivalConfig {
-        plans: plans(&a.plan, recorded.is_some())?,
+        plans: Plan::parse_list(&a.plan, recorded.is_some())?,
         failure_prob: per_joint(&a.failure_prob, "--failure-prob")?,
         times: a.times,
         speed_limits_deg: per_joint(&a.speed_limits_deg, "--speed-limits-deg")?,
@@ -288,11 +277,7 @@ pub fn run(a: &SurviveArgs) -> Result<()> {
         Survival::prepare(robot, config, c)
     })
     .map_err(|e| path_named(flag_named(e), a))?;
-    let Some(res) = run_study(&study, &a.run, &mut out, |s, c| {
-        let rows = s.rows(0..s.units(), c)?;
-        Ok(s.result(rows.into_iter().map(Some).collect())?)
-    })?
-    else {
+    let Some(res) = run_study(&study, &a.run, &mut out, |s, c| s.whole(c))? else {
         return Ok(());
     };
     // The plans' preparation counts too.

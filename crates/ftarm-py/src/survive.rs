@@ -209,17 +209,7 @@ pub fn survive<'py>(
         line,
         (arc, arc_axis.unwrap_or([0.0, 0.0, 1.0]), duration, samples),
     )?;
-    let plans = if plan.trim().eq_ignore_ascii_case("all") {
-        Plan::ALL
-            .into_iter()
-            .filter(|p| recorded.is_some() || *p != Plan::Recorded)
-            .collect()
-    } else {
-        plan.split(',')
-            .map(Plan::parse)
-            .collect::<Result<_, _>>()
-            .map_err(to_py)?
-    };
+    let plans = Plan::parse_list(plan, recorded.is_some()).map_err(to_py)?;
     let config = SurvivalConfig {
         plans,
         failure_prob,
@@ -236,8 +226,7 @@ pub fn survive<'py>(
     let robot = r.clone();
     let (run, res) = run_study(py, threads, progress, move |c| {
         let run = Survival::prepare(robot, config, c)?;
-        let rows = run.rows(0..run.units(), c)?;
-        let res = run.result(rows.into_iter().map(Some).collect())?;
+        let res = run.whole(c)?;
         Ok((run, res))
     })?;
     let d = PyDict::new(py);

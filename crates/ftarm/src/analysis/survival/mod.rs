@@ -414,7 +414,7 @@ impl Survival {
         self.speed.as_deref()
     }
 
-    /// The map entries of joint `f` … for every joint, locked at sample `k` from `theta`.
+    /// The map entries of every joint f, locked at sample `k` from `theta` (index f).
     pub fn entries_at(&self, k: usize, theta: &[f64]) -> Vec<MapEntry> {
         let follower = self.follower();
         (0..self.arm.dof())
@@ -425,6 +425,15 @@ impl Survival {
     /// How many units (failure times).
     pub fn units(&self) -> usize {
         self.config.failure_samples().len()
+    }
+
+    /// Every unit of the prepared run, then its result: the single run.
+    pub fn whole(
+        &self,
+        control: Control<'_>,
+    ) -> std::result::Result<SurvivalResult, AnalysisError> {
+        let rows = self.rows(0..self.units(), control)?;
+        Ok(self.result(rows.into_iter().map(Some).collect())?)
     }
 
     /// The units `range`: every plan's entries at those failure times.
@@ -535,7 +544,5 @@ pub fn survival(
     config: SurvivalConfig,
     control: Control<'_>,
 ) -> std::result::Result<SurvivalResult, AnalysisError> {
-    let run = Survival::prepare(robot, config, control)?;
-    let rows = run.rows(0..run.units(), control)?;
-    Ok(run.result(rows.into_iter().map(Some).collect())?)
+    Survival::prepare(robot, config, control)?.whole(control)
 }

@@ -44,6 +44,18 @@ impl Plan {
         }
     }
 
+    /// The plans of a list "pinv,gradient,…", or "all": every plan that applies (the
+    /// recorded one only with a recorded motion). Refused naming `plan`.
+    pub fn parse_list(s: &str, recorded: bool) -> Result<Vec<Self>> {
+        if s.trim().eq_ignore_ascii_case("all") {
+            return Ok(Self::ALL
+                .into_iter()
+                .filter(|p| recorded || *p != Self::Recorded)
+                .collect());
+        }
+        s.split(',').map(Self::parse).collect()
+    }
+
     /// The plan named `s`, refused naming `plan`.
     pub fn parse(s: &str) -> Result<Self> {
         Self::ALL
